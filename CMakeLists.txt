@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(Tessera LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TESSERA_WERROR "Treat warnings as errors" OFF)
+option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+find_package(glm REQUIRED)
+# Debian's OpenImageIOConfig.cmake points at packages it does not depend on; its .pc file is sound.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+
+add_library(tessera_warnings INTERFACE)
+target_compile_options(tessera_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${TESSERA_WERROR}>:-Werror>)
+if(TESSERA_SANITIZE)
+  target_compile_options(tessera_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(tessera_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# One static library per engine folder.
+function(tessera_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(tessera_${name} STATIC ${M_SOURCES})
+  target_include_directories(tessera_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(tessera_${name} PUBLIC ${M_DEPS} PRIVATE tessera_warnings)
+endfunction()
+
+tessera_module(core SOURCES engine/core/Error.cpp)
+tessera_module(math
+  SOURCES engine/math/Perspective.cpp engine/math/Camera.cpp engine/math/MatrixStack.cpp engine/math/SceneNode.cpp
+  DEPS tessera_core glm::glm)
+tessera_module(terrain
+  SOURCES engine/terrain/TessLevels.cpp engine/terrain/PrimitiveCount.cpp engine/terrain/Heightmap.cpp
+          engine/terrain/PatchGrid.cpp engine/terrain/DistanceLod.cpp engine/terrain/OverviewCamera.cpp
+  DEPS tessera_core tessera_math PkgConfig::OIIO)
+tessera_module(gl
+  SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/HeadlessContext.cpp
+          engine/gl/ShaderSource.cpp engine/gl/Program.cpp engine/gl/OffscreenTarget.cpp engine/gl/PipelineQueries.cpp
+  DEPS tessera_core PkgConfig::EPOXY glm::glm)
+target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+tessera_module(render
+  SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp
+          engine/render/ImageFile.cpp
+  DEPS tessera_gl tessera_terrain tessera_math PkgConfig::OIIO)
+
+add_executable(tessera tessera/main.cpp tessera/CommandOptions.cpp tessera/RenderCommand.cpp)
+target_link_libraries(tessera PRIVATE tessera_render CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)
+
+add_executable(tessera-make-heightmap tools/make_heightmap.cpp)
+target_link_libraries(tessera-make-heightmap PRIVATE PkgConfig::OIIO tessera_warnings)
+
+enable_testing()
+add_subdirectory(tests)

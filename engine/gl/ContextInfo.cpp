@@ -1,0 +1,22 @@
+// Context limits and extensions.
+#include "engine/gl/ContextInfo.h"
+
+#include <epoxy/gl.h>
+
+namespace tessera::gl {
+
+ContextInfo ContextInfo::query() {
+    ContextInfo info;
+    const auto str = [](GLenum name) {
+        const auto* s = reinterpret_cast<const char*>(glGetString(name));
+        return std::string(s ? s : "");
+    };
+    info.renderer = str(GL_RENDERER);
+    info.version = str(GL_VERSION);
+    glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &info.maxTessLevel);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
+    info.pipelineStatistics = epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query") || epoxy_gl_version() >= 46;
+    return info;
+}
+
+}  // namespace tessera::gl

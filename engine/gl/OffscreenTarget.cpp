@@ -1,0 +1,75 @@
+// Offscreen framebuffer set-up and read-back.
+#include "engine/gl/OffscreenTarget.h"
+
+#include <algorithm>
+#include <string>
+
+namespace tessera::gl {
+
+core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int samples) {
+    GLint maxSize = 0, maxSamples = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    if (width < 1 || height < 1 || width > maxSize || height > maxSize)
+        return core::makeError(core::ErrorCode::InvalidValue,
+                               "frame size " + size + " is outside 1.." + std::to_string(maxSize));
+    if (samples < 0 || samples > maxSamples)
+        return core::makeError(core::ErrorCode::InvalidValue, "MSAA samples " + std::to_string(samples) +
+                                                                  " is outside 0.." + std::to_string(maxSamples));
+    OffscreenTarget t;
+    t.mWidth = width;
+    t.mHeight = height;
+    t.mSamples = samples;
+    t.mColor = Texture::create("offscreen colour", GL_TEXTURE_2D);
+    glTextureStorage2D(t.mColor.id(), 1, GL_RGBA16F, width, height);
+    t.mResolve = Framebuffer::create("offscreen resolve");
+    glNamedFramebufferTexture(t.mResolve.id(), GL_COLOR_ATTACHMENT0, t.mColor.id(), 0);
+
+    t.mDepth = Renderbuffer::create("offscreen depth");
+    if (samples > 0) {
+        t.mColorMs = Renderbuffer::create("offscreen colour MSAA");
+        glNamedRenderbufferStorageMultisample(t.mColorMs.id(), samples, GL_RGBA16F, width, height);
+        glNamedRenderbufferStorageMultisample(t.mDepth.id(), samples, GL_DEPTH_COMPONENT24, width, height);
+        t.mDraw = Framebuffer::create("offscreen MSAA");
+        glNamedFramebufferRenderbuffer(t.mDraw.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.mColorMs.id());
+    } else {
+        glNamedRenderbufferStorage(t.mDepth.id(), GL_DEPTH_COMPONENT24, width, height);
+        t.mDraw = Framebuffer::create("offscreen");
+        glNamedFramebufferTexture(t.mDraw.id(), GL_COLOR_ATTACHMENT0, t.mColor.id(), 0);
+    }
+    glNamedFramebufferRenderbuffer(t.mDraw.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.mDepth.id());
+    if (glCheckNamedFramebufferStatus(t.mDraw.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        return core::makeError(core::ErrorCode::InvalidValue, "offscreen framebuffer " + size + " is incomplete");
+    return t;
+}
+
+void OffscreenTarget::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, mDraw.id());
+    glViewport(0, 0, mWidth, mHeight);
+}
+
+void OffscreenTarget::resolve() const {
+    if (mSamples > 0)
+        glBlitNamedFramebuffer(mDraw.id(), mResolve.id(), 0, 0, mWidth, mHeight, 0, 0, mWidth, mHeight,
+                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+template <class T>
+std::vector<T> OffscreenTarget::read(GLenum type) const {
+    resolve();
+    const std::size_t row = static_cast<std::size_t>(mWidth) * 4;
+    std::vector<T> bottomUp(row * mHeight);
+    glGetTextureImage(mColor.id(), 0, GL_RGBA, type, static_cast<GLsizei>(bottomUp.size() * sizeof(T)),
+                      bottomUp.data());
+    std::vector<T> topDown(bottomUp.size());
+    for (int y = 0; y < mHeight; ++y)
+        std::copy_n(bottomUp.begin() + static_cast<std::ptrdiff_t>(row * (mHeight - 1 - y)), row,
+                    topDown.begin() + static_cast<std::ptrdiff_t>(row * y));
+    return topDown;
+}
+
+std::vector<std::uint8_t> OffscreenTarget::readRgba8() const { return read<std::uint8_t>(GL_UNSIGNED_BYTE); }
+std::vector<float> OffscreenTarget::readRgbaFloat() const { return read<float>(GL_FLOAT); }
+
+}  // namespace tessera::gl

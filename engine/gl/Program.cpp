@@ -1,0 +1,102 @@
+// Program compilation, linking and uniforms.
+#include "engine/gl/Program.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "engine/gl/ShaderSource.h"
+
+namespace tessera::gl {
+namespace {
+
+struct StageInfo {
+    GLenum type;
+    const char* define;
+};
+
+StageInfo stageInfo(Stage stage) {
+    switch (stage) {
+        case Stage::Vertex: return {GL_VERTEX_SHADER, "STAGE_VERTEX"};
+        case Stage::TessControl: return {GL_TESS_CONTROL_SHADER, "STAGE_TESS_CONTROL"};
+        case Stage::TessEvaluation: return {GL_TESS_EVALUATION_SHADER, "STAGE_TESS_EVALUATION"};
+        case Stage::Geometry: return {GL_GEOMETRY_SHADER, "STAGE_GEOMETRY"};
+        case Stage::Fragment: return {GL_FRAGMENT_SHADER, "STAGE_FRAGMENT"};
+    }
+    return {GL_VERTEX_SHADER, "STAGE_VERTEX"};
+}
+
+std::string joined(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& d : v) s += (s.empty() ? "" : ", ") + d;
+    return s;
+}
+
+template <class Get, class GetLog>
+std::string infoLog(GLuint id, Get get, GetLog getLog) {
+    GLint length = 0;
+    get(id, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    getLog(id, length, nullptr, log.data());
+    return log.c_str();
+}
+
+}  // namespace
+
+core::Result<Program> Program::build(const ProgramDesc& desc) {
+    Program program;
+    program.mProgram = ProgramObject::create(desc.label);
+    std::vector<Shader> shaders;
+    for (Stage stage : desc.stages) {
+        const StageInfo info = stageInfo(stage);
+        std::vector<std::string> defines{info.define};
+        defines.insert(defines.end(), desc.defines.begin(), desc.defines.end());
+        auto source = loadShaderSource(desc.file, defines);
+        if (!source) return source.error();
+        Shader shader = Shader::create(desc.label + " " + info.define, info.type);
+        const char* text = source.value().text.c_str();
+        glShaderSource(shader.id(), 1, &text, nullptr);
+        glCompileShader(shader.id());
+        GLint ok = GL_FALSE;
+        glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+        if (!ok) {
+            const std::string log = infoLog(shader.id(), glGetShaderiv, glGetShaderInfoLog);
+            return core::makeError(core::ErrorCode::ShaderFailed,
+                                   "program '" + desc.label + "': " + info.define + " failed to compile\ndefines: " +
+                                       joined(defines) + "\n" + source.value().numbered() + "driver log:\n" +
+                                       source.value().annotateLog(log));
+        }
+        glAttachShader(program.id(), shader.id());
+        shaders.push_back(std::move(shader));
+    }
+    glLinkProgram(program.id());
+    GLint linked = GL_FALSE;
+    glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);
+    for (const Shader& s : shaders) glDetachShader(program.id(), s.id());
+    if (!linked)
+        return core::makeError(core::ErrorCode::ShaderFailed,
+                               "program '" + desc.label + "' failed to link (defines: " + joined(desc.defines) +
+                                   ")\n" + infoLog(program.id(), glGetProgramiv, glGetProgramInfoLog));
+    return program;
+}
+
+GLint Program::uniform(const std::string& name) const {
+    auto it = mLocations.find(name);
+    if (it == mLocations.end()) it = mLocations.emplace(name, glGetUniformLocation(id(), name.c_str())).first;
+    return it->second;
+}
+
+void Program::set(const std::string& name, float v) const { glProgramUniform1f(id(), uniform(name), v); }
+void Program::set(const std::string& name, int v) const { glProgramUniform1i(id(), uniform(name), v); }
+void Program::set(const std::string& name, const glm::vec2& v) const {
+    glProgramUniform2fv(id(), uniform(name), 1, glm::value_ptr(v));
+}
+void Program::set(const std::string& name, const glm::vec3& v) const {
+    glProgramUniform3fv(id(), uniform(name), 1, glm::value_ptr(v));
+}
+void Program::set(const std::string& name, const glm::mat3& v) const {
+    glProgramUniformMatrix3fv(id(), uniform(name), 1, GL_FALSE, glm::value_ptr(v));
+}
+void Program::set(const std::string& name, const glm::mat4& v) const {
+    glProgramUniformMatrix4fv(id(), uniform(name), 1, GL_FALSE, glm::value_ptr(v));
+}
+
+}  // namespace tessera::gl

@@ -1,0 +1,48 @@
+// A linked GL program built from one GLSL file per program, all stages in it behind STAGE_* defines
+// (as in Dupuy's demos); uniforms found by name.
+#pragma once
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "engine/core/Result.h"
+#include "engine/gl/GlObject.h"
+
+namespace tessera::gl {
+
+enum class Stage { Vertex, TessControl, TessEvaluation, Geometry, Fragment };
+
+struct ProgramDesc {
+    std::string label;                 // shown in debuggers and error reports (the permutation key)
+    std::string file;                  // relative to the shader root
+    std::vector<std::string> defines;  // the permutation's preamble
+    std::vector<Stage> stages;
+};
+
+class Program {
+public:
+    /// Compiles and links. On failure, ShaderFailed carries the label, defines, numbered source and
+    /// the driver's log with file names.
+    static core::Result<Program> build(const ProgramDesc& desc);
+
+    GLuint id() const { return mProgram.id(); }
+    /// Location of a uniform, -1 when the program does not use it (then setting it does nothing).
+    GLint uniform(const std::string& name) const;
+    void set(const std::string& name, float v) const;
+    void set(const std::string& name, int v) const;
+    void set(const std::string& name, const glm::vec2& v) const;
+    void set(const std::string& name, const glm::vec3& v) const;
+    void set(const std::string& name, const glm::mat3& v) const;
+    void set(const std::string& name, const glm::mat4& v) const;
+
+private:
+    ProgramObject mProgram;
+    mutable std::unordered_map<std::string, GLint> mLocations;
+};
+
+}  // namespace tessera::gl

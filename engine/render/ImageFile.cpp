@@ -1,0 +1,53 @@
+// Image reading and writing.
+#include "engine/render/ImageFile.h"
+
+#include <OpenImageIO/imageio.h>
+
+namespace tessera::render {
+namespace {
+
+core::Status write(const std::filesystem::path& path, int width, int height, OIIO::TypeDesc type, const void* data) {
+    std::error_code ec;
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+    auto out = OIIO::ImageOutput::create(path.string());
+    const auto failed = [&](const std::string& why) {
+        return core::makeError(core::ErrorCode::OutputFailed, "cannot write '" + path.string() + "': " + why);
+    };
+    if (!out) return failed(OIIO::geterror());
+    OIIO::ImageSpec spec(width, height, 4, type);
+    if (!out->open(path.string(), spec) || !out->write_image(type, data) || !out->close())
+        return failed(out->geterror());
+    return core::Ok{};
+}
+
+}  // namespace
+
+core::Status writeRgba8(const std::filesystem::path& path, const Rgba8Image& image) {
+    return write(path, image.width, image.height, OIIO::TypeDesc::UINT8, image.pixels.data());
+}
+
+core::Status writeRgbaFloat(const std::filesystem::path& path, int width, int height, const std::vector<float>& rgba) {
+    return write(path, width, height, OIIO::TypeDesc::FLOAT, rgba.data());
+}
+
+core::Result<Rgba8Image> readRgba8(const std::filesystem::path& path) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in)
+        return core::makeError(core::ErrorCode::FileUnreadable,
+                               "cannot read '" + path.string() + "': " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    const int channels = spec.nchannels;
+    std::vector<std::uint8_t> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data()))
+        return core::makeError(core::ErrorCode::FileCorrupt, "cannot read '" + path.string() + "': " + in->geterror());
+    Rgba8Image image{spec.width, spec.height, std::vector<std::uint8_t>(raw.size() / channels * 4)};
+    for (std::size_t i = 0; i < raw.size() / channels; ++i) {
+        for (int c = 0; c < 4; ++c) {
+            const int from = c < 3 ? std::min(c, std::min(channels - 1, 2)) : 3;
+            image.pixels[i * 4 + c] = (c == 3 && channels < 4) ? 255 : raw[i * channels + from];
+        }
+    }
+    return image;
+}
+
+}  // namespace tessera::render

@@ -1,0 +1,80 @@
+// Draws a heightmap as one glDrawArrays(GL_PATCHES) over its patch grid and reports the counters.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "engine/core/Result.h"
+#include "engine/gl/ContextInfo.h"
+#include "engine/gl/GlObject.h"
+#include "engine/gl/PipelineQueries.h"
+#include "engine/math/Camera.h"
+#include "engine/render/ProgramCache.h"
+#include "engine/render/RenderKey.h"
+#include "engine/terrain/DistanceLod.h"
+#include "engine/terrain/Heightmap.h"
+#include "engine/terrain/PatchGrid.h"
+
+namespace tessera::render {
+
+struct ShadingParams {
+    glm::vec3 lightPosition{0.0f, 1000.0f, 0.0f};  // world space
+    float ambient = 0.25f;
+    float specular = 0.2f;
+    float shininess = 24.0f;
+    // Gooch et al. 1998: k_cool = (0,0,b) + alpha kd, k_warm = (y,y,0) + beta kd.
+    glm::vec3 goochCool{0.0f, 0.0f, 0.4f};
+    glm::vec3 goochWarm{0.4f, 0.4f, 0.0f};
+    float goochAlpha = 0.2f;
+    float goochBeta = 0.6f;
+};
+
+struct TerrainSettings {
+    RenderKey key;
+    float lodScale = 256.0f;
+    glm::mat4 modelToWorld{1.0f};
+    ShadingParams shading;
+};
+
+struct FrameStats {
+    int patches = 0;
+    gl::PipelineCounts counts;
+    /// Triangles predicted from the levels the control shader wrote (level capture only).
+    std::optional<std::int64_t> predictedFromLevels;
+};
+
+class TerrainRenderer {
+public:
+    /// Uploads the heightmap (InvalidValue if it exceeds GL_MAX_TEXTURE_SIZE) and builds the grid.
+    static core::Result<TerrainRenderer> create(const terrain::Heightmap& map, const gl::ContextInfo& info,
+                                                int patchTexels);
+
+    /// Draws into the bound framebuffer (depth test on) and waits for the counters.
+    core::Result<FrameStats> draw(const math::Camera& camera, const TerrainSettings& settings);
+    /// Levels written by the last frame drawn with kEffectLevelCapture, one entry per patch.
+    std::vector<terrain::QuadLevels> capturedLevels() const;
+
+    const terrain::PatchGrid& grid() const { return mGrid; }
+    const terrain::Heightmap& heightmap() const { return *mMap; }
+    int maxLevel() const { return mInfo.maxTessLevel; }
+    terrain::DistanceLodParams lodParams(const TerrainSettings& settings) const {
+        return {settings.lodScale, static_cast<float>(mInfo.maxTessLevel)};
+    }
+    std::size_t compiledPrograms() const { return mPrograms.size(); }
+
+private:
+    const terrain::Heightmap* mMap = nullptr;
+    gl::ContextInfo mInfo;
+    terrain::PatchGrid mGrid;
+    gl::Texture mHeight;
+    gl::Buffer mCorners;
+    gl::VertexArray mVao;
+    gl::Buffer mLevelCapture;  // created on the first frame that asks for it
+    gl::PipelineQueries mQueries;
+    ProgramCache mPrograms;
+};
+
+}  // namespace tessera::render

@@ -1,0 +1,53 @@
+// A heightfield in metres on a regular grid: loaded from PNG/TIFF/EXR through OpenImageIO, checked.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/core/Result.h"
+
+namespace tessera::terrain {
+
+struct HeightmapOptions {
+    double heightScale = 1.0;   // metres per stored unit
+    double heightOffset = 0.0;  // metres added after scaling
+    double texelSize = 1.0;     // horizontal spacing in metres
+    int maxSize = 16384;        // largest width or height accepted (GL_MAX_TEXTURE_SIZE)
+};
+
+class Heightmap {
+public:
+    /// Reads the first channel (warning when there are more), metres = offset + scale * stored.
+    /// Refuses missing, unreadable or truncated files, sizes below 2 or above maxSize (before
+    /// reading any pixel), unsupported sample types and NaN or infinite samples.
+    static core::Result<Heightmap> load(const std::filesystem::path& path, const HeightmapOptions& options);
+    /// Builds from samples already in stored units, with the same checks.
+    static core::Result<Heightmap> fromSamples(int width, int height, std::vector<float> samples,
+                                               const HeightmapOptions& options, const std::string& name);
+
+    int width() const { return mWidth; }
+    int height() const { return mHeight; }
+    float texelSize() const { return mTexelSize; }
+    /// Metres at texel (x, z); row z = 0 is the north edge.
+    float at(int x, int z) const { return mMetres[static_cast<std::size_t>(z) * mWidth + x]; }
+    /// Bilinear height in metres at a texel-space position, clamped to the map.
+    float sample(float x, float z) const;
+    const std::vector<float>& metres() const { return mMetres; }
+    float minHeight() const { return mMin; }
+    float maxHeight() const { return mMax; }
+    const std::string& name() const { return mName; }
+    const std::vector<std::string>& warnings() const { return mWarnings; }
+
+private:
+    int mWidth = 0;
+    int mHeight = 0;
+    float mTexelSize = 1.0f;
+    float mMin = 0.0f;
+    float mMax = 0.0f;
+    std::vector<float> mMetres;
+    std::string mName;
+    std::vector<std::string> mWarnings;
+};
+
+}  // namespace tessera::terrain

@@ -1,0 +1,20 @@
+// Default views of a heightmap: a camera that frames the whole terrain from above one corner, and a
+// light from the north-west (the cartographic hillshade convention).
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "engine/math/Camera.h"
+#include "engine/terrain/Heightmap.h"
+
+namespace tessera::terrain {
+
+/// World extent of the map: x east = column * texel, z south = row * texel, y up in metres.
+glm::dvec3 worldExtent(const Heightmap& map);
+
+/// Eye above the south-west corner, looking at the centre; near/far from the extent.
+math::CameraDesc overviewCamera(const Heightmap& map, double aspect, double fovYDegrees);
+
+glm::vec3 northWestLight(const Heightmap& map);
+
+}  // namespace tessera::terrain

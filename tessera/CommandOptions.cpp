@@ -1,0 +1,67 @@
+// Shared option parsing.
+#include "tessera/CommandOptions.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace tessera::cli {
+namespace {
+
+bool parseDouble(const std::string& s, double& out) {
+    const char* end = s.data() + s.size();
+    auto [ptr, ec] = std::from_chars(s.data(), end, out);
+    return ec == std::errc() && ptr == end && std::isfinite(out);
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+    std::vector<std::string> parts(1);
+    for (char c : text) {
+        if (c == separator) parts.emplace_back();
+        else parts.back() += c;
+    }
+    return parts;
+}
+
+}  // namespace
+
+void addTerrainOptions(CLI::App& app, TerrainOptions& o) {
+    app.add_option("--heightmap", o.heightmap, "heightmap image (PNG 8/16-bit, TIFF 16-bit/float, OpenEXR)")
+        ->required();
+    app.add_option("--height-scale", o.heightScale, "metres per stored unit")->capture_default_str();
+    app.add_option("--height-offset", o.heightOffset, "metres added after scaling")->capture_default_str();
+    app.add_option("--texel-size", o.texelSize, "horizontal metres between texels")->capture_default_str();
+    app.add_option("--patch-texels", o.patchTexels, "patch side in texels (up to 64 segments each)")
+        ->capture_default_str();
+}
+
+terrain::HeightmapOptions heightmapOptions(const TerrainOptions& o, int maxTextureSize) {
+    return {o.heightScale, o.heightOffset, o.texelSize, maxTextureSize};
+}
+
+core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text) {
+    const auto parts = split(text, ',');
+    glm::dvec3 v;
+    if (parts.size() == 3 && parseDouble(parts[0], v.x) && parseDouble(parts[1], v.y) && parseDouble(parts[2], v.z))
+        return v;
+    return core::makeError(core::ErrorCode::InvalidValue,
+                           option + " '" + text + "' is not three finite numbers X,Y,Z");
+}
+
+core::Result<std::pair<int, int>> parseSize(const std::string& option, const std::string& text) {
+    const auto parts = split(text, 'x');
+    double w = 0, h = 0;
+    if (parts.size() == 2 && parseDouble(parts[0], w) && parseDouble(parts[1], h) && w >= 1 && h >= 1 &&
+        w == std::floor(w) && h == std::floor(h) && w <= 1 << 15 && h <= 1 << 15)
+        return std::pair<int, int>(static_cast<int>(w), static_cast<int>(h));
+    return core::makeError(core::ErrorCode::InvalidValue,
+                           option + " '" + text + "' is not WIDTHxHEIGHT in whole pixels from 1 to 32768");
+}
+
+int report(const core::Error& error) {
+    std::fprintf(stderr, "tessera: error: %s\n", error.message.c_str());
+    return core::exitStatus(error.code);
+}
+
+}  // namespace tessera::cli

@@ -1,0 +1,35 @@
+// Command-line options shared by the tessera subcommands, and their parsing into engine types.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <glm/vec3.hpp>
+
+#include "engine/core/Result.h"
+#include "engine/terrain/Heightmap.h"
+
+namespace tessera::cli {
+
+struct TerrainOptions {
+    std::string heightmap;
+    double heightScale = 1.0;
+    double heightOffset = 0.0;
+    double texelSize = 1.0;
+    int patchTexels = 64;
+};
+
+/// --heightmap, --height-scale, --height-offset, --texel-size, --patch-texels.
+void addTerrainOptions(CLI::App& app, TerrainOptions& options);
+terrain::HeightmapOptions heightmapOptions(const TerrainOptions& options, int maxTextureSize);
+
+/// "X,Y,Z" with finite numbers; InvalidValue names the option.
+core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text);
+/// "WxH" with positive integers.
+core::Result<std::pair<int, int>> parseSize(const std::string& option, const std::string& text);
+
+/// Prints the error to standard error and returns its exit status.
+int report(const core::Error& error);
+
+}  // namespace tessera::cli

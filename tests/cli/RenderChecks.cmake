@@ -1,0 +1,58 @@
+# `tessera render` end to end: a frame with statistics, and the exit status and message of each kind
+# of bad input. Run with -DTESSERA=... -DHEIGHTMAPS=... -DWORK=...
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(HILLS ${HEIGHTMAPS}/hills_257.png --height-scale 0.02 --texel-size 30)
+
+function(expect_run status message)
+  execute_process(COMMAND ${TESSERA} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL status)
+    message(FATAL_ERROR "tessera ${ARGN}: exit ${rc}, expected ${status}\nstdout: ${out}\nstderr: ${err}")
+  endif()
+  string(FIND "${out}${err}" "${message}" found)
+  if(found EQUAL -1)
+    message(FATAL_ERROR "tessera ${ARGN}: output lacks '${message}'\nstdout: ${out}\nstderr: ${err}")
+  endif()
+  message(STATUS "ok: exit ${status}, '${message}'")
+endfunction()
+
+# A frame, its statistics with every documented key, and the measured count equal to the prediction.
+expect_run(0 "wrote ${WORK}/frame.png" render --heightmap ${HILLS} --size 160x120 --msaa 0
+           --out ${WORK}/frame.png --exr ${WORK}/frame.exr --stats ${WORK}/frame.json)
+file(READ ${WORK}/frame.json stats)
+foreach(key patches primitives_generated primitives_predicted primitives_predicted_cpu tes_invocations tcs_patches gpu_ms)
+  string(JSON value ERROR_VARIABLE missing GET "${stats}" ${key})
+  if(missing)
+    message(FATAL_ERROR "statistics lack '${key}': ${stats}")
+  endif()
+endforeach()
+string(JSON generated GET "${stats}" primitives_generated)
+string(JSON predicted GET "${stats}" primitives_predicted)
+if(NOT generated EQUAL predicted OR generated LESS 1)
+  message(FATAL_ERROR "primitives_generated ${generated} != primitives_predicted ${predicted}")
+endif()
+if(NOT EXISTS ${WORK}/frame.exr)
+  message(FATAL_ERROR "no EXR written")
+endif()
+
+# Bad input: exit 2 and a message naming the file or value.
+file(WRITE ${WORK}/text.png "not an image\n")
+file(WRITE ${WORK}/empty.png "")
+expect_run(2 "heightmap '${WORK}/missing.png': no such file" render --heightmap ${WORK}/missing.png --out ${WORK}/x.png)
+expect_run(2 "heightmap '${WORK}/text.png': not a readable image" render --heightmap ${WORK}/text.png --out ${WORK}/x.png)
+expect_run(2 "heightmap '${WORK}/empty.png': file is empty" render --heightmap ${WORK}/empty.png --out ${WORK}/x.png)
+expect_run(2 "--size '0x10' is not WIDTHxHEIGHT" render --heightmap ${HILLS} --size 0x10)
+expect_run(2 "--eye '1,2' is not three finite numbers" render --heightmap ${HILLS} --eye 1,2)
+expect_run(2 "--shading 'flat' is not phong, gouraud or gooch" render --heightmap ${HILLS} --shading flat)
+expect_run(2 "--spacing 'pow2' is not equal" render --heightmap ${HILLS} --spacing pow2)
+expect_run(2 "fov 180.000000 is outside (0, 180) degrees" render --heightmap ${HILLS} --fov 180)
+expect_run(2 "up vector is parallel to the view direction" render --heightmap ${HILLS} --eye 100,5000,100 --target 100,0,100)
+expect_run(2 "eye and target are the same point" render --heightmap ${HILLS} --eye 1,2,3 --target 1,2,3)
+expect_run(2 "texel size 0.000000 must be positive" render --heightmap ${HEIGHTMAPS}/hills_257.png --texel-size 0)
+expect_run(2 "--heightmap is required" render)
+expect_run(0 "--spacing" render --help)
+
+# No GL 4 context: exit 3 and a message saying what was found.
+set(ENV{MESA_GL_VERSION_OVERRIDE} 3.3)
+expect_run(3 "no OpenGL 4.5 core context with tessellation" render --heightmap ${HILLS} --out ${WORK}/x.png)
+unset(ENV{MESA_GL_VERSION_OVERRIDE})

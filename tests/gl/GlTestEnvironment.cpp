@@ -1,0 +1,33 @@
+// GL test main: the context is made before any test runs; no context is a failure, not a skip.
+#include "tests/gl/GlTestEnvironment.h"
+
+#include <cstdio>
+#include <optional>
+
+#include "engine/gl/DebugOutput.h"
+#include "engine/gl/HeadlessContext.h"
+
+namespace tessera::test {
+namespace {
+std::optional<gl::HeadlessContext> gContext;
+}
+
+const gl::ContextInfo& contextInfo() { return gContext->info(); }
+
+void GlTest::SetUp() { gl::resetDebugErrorCount(); }
+void GlTest::TearDown() { EXPECT_EQ(gl::debugErrorCount(), 0) << "GL errors were reported (see stderr)"; }
+
+}  // namespace tessera::test
+
+int main(int argc, char** argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    auto context = tessera::gl::HeadlessContext::create({true});
+    if (!context) {
+        std::fprintf(stderr, "%s\n", context.error().message.c_str());
+        return 3;
+    }
+    tessera::test::gContext.emplace(std::move(context).value());
+    const int status = RUN_ALL_TESTS();
+    tessera::test::gContext.reset();
+    return status;
+}

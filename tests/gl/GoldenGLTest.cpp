@@ -1,0 +1,108 @@
+// Reviewed golden frames of the shipped terrain: each shading model, and the other two spacings.
+// TESSERA_UPDATE_GOLDENS=1 rewrites them (then look at every one before committing).
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "engine/gl/OffscreenTarget.h"
+#include "engine/render/TerrainRenderer.h"
+#include "engine/terrain/OverviewCamera.h"
+#include "tests/gl/GlTestEnvironment.h"
+#include "tests/gl/ImageCompare.h"
+
+using namespace tessera;
+using render::Shading;
+using terrain::Spacing;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct GoldenCase {
+    const char* name;
+    render::RenderKey key;
+    // Goldens come from this Mesa llvmpipe; another LLVM may fuse or reorder float operations,
+    // moving silhouette pixels by one and shading by a level or two. So: no channel more than 48
+    // off (a moved silhouette pixel, sky against ground), the mean under 0.5 levels, and at most
+    // 0.5% of pixels (138 of 192x144) more than 8 levels off.
+    int maxDelta;
+    double meanDelta;
+    int maxBadPixels;
+};
+
+const GoldenCase kCases[] = {
+    {"phong_fractional_odd", {Shading::Phong, Spacing::FractionalOdd, 0}, 48, 0.5, 138},
+    {"gouraud_fractional_odd", {Shading::Gouraud, Spacing::FractionalOdd, 0}, 48, 0.5, 138},
+    {"gooch_fractional_odd", {Shading::Gooch, Spacing::FractionalOdd, 0}, 48, 0.5, 138},
+    {"phong_equal", {Shading::Phong, Spacing::Equal, 0}, 48, 0.5, 138},
+    {"phong_fractional_even", {Shading::Phong, Spacing::FractionalEven, 0}, 48, 0.5, 138},
+};
+constexpr int kBadThreshold = 8;
+
+class GoldenGLTest : public test::GlTest, public ::testing::WithParamInterface<GoldenCase> {};
+
+}  // namespace
+
+TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
+    const GoldenCase& c = GetParam();
+    auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", {0.02, 0.0, 30.0, 16384});
+    ASSERT_TRUE(map) << map.error().message;
+    auto renderer = render::TerrainRenderer::create(map.value(), test::contextInfo(), 32);
+    ASSERT_TRUE(renderer) << renderer.error().message;
+    auto target = gl::OffscreenTarget::create(192, 144, 0);
+    ASSERT_TRUE(target);
+    const auto camera = math::Camera::create(terrain::overviewCamera(map.value(), 192.0 / 144.0, 50.0)).value();
+    render::TerrainSettings settings;
+    settings.key = c.key;
+    settings.lodScale = 128.0f;
+    settings.shading.lightPosition = terrain::northWestLight(map.value());
+
+    target.value().bind();
+    glClearColor(0.62f, 0.74f, 0.86f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ASSERT_TRUE(renderer.value().draw(camera, settings));
+    const render::Rgba8Image actual{192, 144, target.value().readRgba8()};
+
+    const fs::path golden = fs::path(TESSERA_GOLDEN_DIR) / "TerrainGolden" / (std::string(c.name) + ".png");
+    if (std::getenv("TESSERA_UPDATE_GOLDENS")) {
+        ASSERT_TRUE(render::writeRgba8(golden, actual));
+        GTEST_SKIP() << "wrote " << golden << ": look at it before committing";
+    }
+    const auto expected = render::readRgba8(golden);
+    ASSERT_TRUE(expected) << expected.error().message;
+    ASSERT_EQ(expected.value().width, actual.width);
+    ASSERT_EQ(expected.value().height, actual.height);
+
+    const auto d = test::compareImages(actual, expected.value(), kBadThreshold);
+    const bool pass = d.maxDelta <= c.maxDelta && d.meanDelta <= c.meanDelta && d.badPixels <= c.maxBadPixels;
+    if (!pass) {
+        const fs::path out = fs::current_path() / "golden-failures";
+        fs::create_directories(out);
+        (void)render::writeRgba8(out / (std::string(c.name) + ".actual.png"), actual);
+        (void)render::writeRgba8(out / (std::string(c.name) + ".diff.png"), test::diffImage(actual, expected.value()));
+        std::string worst;
+        for (const auto& w : d.worst) worst += "\n  " + w;
+        ADD_FAILURE() << c.name << ": max delta " << d.maxDelta << " (allowed " << c.maxDelta << "), mean "
+                      << d.meanDelta << " (allowed " << c.meanDelta << "), " << d.badPixels
+                      << " pixels off by more than " << kBadThreshold << " (allowed " << c.maxBadPixels
+                      << "); actual and diff images in " << out << "; worst pixels:" << worst;
+    }
+}
+
+// A black or empty frame must not pass: the frame shows both terrain and sky.
+TEST_P(GoldenGLTest, GoldenShowsTerrainAndSky) {
+    const auto golden = render::readRgba8(fs::path(TESSERA_GOLDEN_DIR) / "TerrainGolden" / (std::string(GetParam().name) + ".png"));
+    ASSERT_TRUE(golden) << golden.error().message;
+    int sky = 0, ground = 0;
+    for (std::size_t i = 0; i < golden.value().pixels.size(); i += 4) {
+        const auto* p = &golden.value().pixels[i];
+        if (p[0] == 158 && p[1] == 189 && p[2] == 219) ++sky;  // the clear colour 0.62,0.74,0.86
+        else ++ground;
+    }
+    const int total = golden.value().width * golden.value().height;
+    EXPECT_GT(ground, total / 3);
+    EXPECT_GT(sky, total / 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(Frames, GoldenGLTest, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.name); });

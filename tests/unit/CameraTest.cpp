@@ -1,0 +1,91 @@
+// Look-at camera: basis properties and refusal of every invalid value, never NaN.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "engine/math/Camera.h"
+
+using tessera::core::ErrorCode;
+using tessera::math::Camera;
+using tessera::math::CameraDesc;
+
+namespace {
+
+CameraDesc valid() {
+    CameraDesc d;
+    d.eye = {10, 20, 30};
+    d.target = {10, 20, 40};
+    d.fovYDegrees = 60;
+    d.aspect = 1.5;
+    d.near = 0.1;
+    d.far = 100;
+    return d;
+}
+
+glm::vec3 toCamera(const Camera& c, glm::vec3 p) { return glm::vec3(c.worldToCamera() * glm::vec4(p, 1.0f)); }
+
+}  // namespace
+
+TEST(CameraTest, EyeMapsToOriginAndTargetToPlusZ) {
+    const Camera c = Camera::create(valid()).value();
+    const glm::vec3 eye = toCamera(c, {10, 20, 30});
+    EXPECT_NEAR(glm::length(eye), 0.0f, 1e-5f);
+    const glm::vec3 target = toCamera(c, {10, 20, 40});
+    EXPECT_NEAR(target.z, 10.0f, 1e-5f);
+    EXPECT_NEAR(target.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(target.y, 0.0f, 1e-5f);
+}
+
+TEST(CameraTest, WorldRightAndUpStayRightAndUp) {
+    // Looking north (-z) in a right-handed world with y up: east (+x) is to the right on screen.
+    CameraDesc d = valid();
+    d.eye = {0, 0, 0};
+    d.target = {0, 0, -1};
+    const Camera c = Camera::create(d).value();
+    EXPECT_GT(toCamera(c, {1, 0, -1}).x, 0.0f);
+    EXPECT_GT(toCamera(c, {0, 1, -1}).y, 0.0f);
+    EXPECT_GT(toCamera(c, {0, 0, -1}).z, 0.0f);
+}
+
+TEST(CameraTest, RefusesInvalidValuesWithAMessageNamingThem) {
+    struct Case {
+        const char* name;
+        void (*edit)(CameraDesc&);
+        const char* mentions;
+    };
+    const Case cases[] = {
+        {"fov 0", [](CameraDesc& d) { d.fovYDegrees = 0; }, "fov"},
+        {"fov 180", [](CameraDesc& d) { d.fovYDegrees = 180; }, "fov"},
+        {"fov NaN", [](CameraDesc& d) { d.fovYDegrees = std::nan(""); }, "fov"},
+        {"aspect 0", [](CameraDesc& d) { d.aspect = 0; }, "aspect"},
+        {"aspect negative", [](CameraDesc& d) { d.aspect = -1; }, "aspect"},
+        {"near 0", [](CameraDesc& d) { d.near = 0; }, "near"},
+        {"far below near", [](CameraDesc& d) { d.far = 0.05; }, "far"},
+        {"far equals near", [](CameraDesc& d) { d.far = d.near; }, "far"},
+        {"far infinite", [](CameraDesc& d) { d.far = INFINITY; }, "far"},
+        {"eye NaN", [](CameraDesc& d) { d.eye.x = std::nan(""); }, "eye"},
+        {"eye at target", [](CameraDesc& d) { d.target = d.eye; }, "same point"},
+        {"up parallel", [](CameraDesc& d) { d.target = d.eye + glm::dvec3(0, -5, 0); }, "parallel"},
+        {"up zero", [](CameraDesc& d) { d.up = {0, 0, 0}; }, "up"},
+    };
+    for (const Case& c : cases) {
+        CameraDesc d = valid();
+        c.edit(d);
+        const auto result = Camera::create(d);
+        ASSERT_FALSE(result) << c.name;
+        EXPECT_EQ(result.error().code, ErrorCode::InvalidCamera) << c.name;
+        EXPECT_NE(result.error().message.find(c.mentions), std::string::npos) << c.name << ": " << result.error().message;
+        EXPECT_EQ(result.error().message.rfind("Camera::create(): ", 0), 0u) << result.error().message;
+    }
+}
+
+TEST(CameraTest, NearlyStraightDownStaysFinite) {
+    CameraDesc d = valid();
+    d.target = d.eye + glm::dvec3(1e-3, -100.0, 0.0);
+    const Camera c = Camera::create(d).value();
+    for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 4; ++row) {
+            EXPECT_TRUE(std::isfinite(c.worldToCamera()[col][row]));
+            EXPECT_TRUE(std::isfinite(c.cameraToScreen()[col][row]));
+        }
+}

@@ -1,0 +1,205 @@
+// Heightmap loading: every supported format, and a clear refusal of every kind of bad file.
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "engine/terrain/Heightmap.h"
+
+using tessera::core::ErrorCode;
+using tessera::terrain::Heightmap;
+using tessera::terrain::HeightmapOptions;
+namespace fs = std::filesystem;
+
+namespace {
+
+class HeightmapTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        mDir = fs::temp_directory_path() /
+               ("tessera_heightmap_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(mDir);
+    }
+    void TearDown() override { fs::remove_all(mDir); }
+
+    template <class T>
+    fs::path write(const std::string& name, int w, int h, int channels, OIIO::TypeDesc type, const std::vector<T>& data) {
+        const fs::path p = mDir / name;
+        auto out = OIIO::ImageOutput::create(p.string());
+        EXPECT_TRUE(out);
+        OIIO::ImageSpec spec(w, h, channels, type);
+        EXPECT_TRUE(out->open(p.string(), spec));
+        EXPECT_TRUE(out->write_image(type, data.data()));
+        EXPECT_TRUE(out->close());
+        return p;
+    }
+    fs::path writeBytes(const std::string& name, const std::string& bytes) {
+        const fs::path p = mDir / name;
+        std::ofstream(p, std::ios::binary) << bytes;
+        return p;
+    }
+    static std::string readBytes(const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return {std::istreambuf_iterator<char>(in), {}};
+    }
+
+    fs::path mDir;
+};
+
+void expectError(const tessera::core::Result<Heightmap>& r, ErrorCode code, const std::string& file,
+                 const std::string& mentions) {
+    ASSERT_FALSE(r) << "expected " << mentions;
+    EXPECT_EQ(r.error().code, code) << r.error().message;
+    EXPECT_NE(r.error().message.find(file), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find(mentions), std::string::npos) << r.error().message;
+}
+
+std::uint32_t crc32(const std::string& bytes) {
+    std::uint32_t crc = 0xffffffffu;
+    for (unsigned char c : bytes) {
+        crc ^= c;
+        for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+}
+
+void putBigEndian(std::string& s, std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) s[at + i] = static_cast<char>((v >> (24 - 8 * i)) & 0xff);
+}
+
+}  // namespace
+
+TEST_F(HeightmapTest, Png16UsesStoredValuesTimesScalePlusOffset) {
+    const std::vector<std::uint16_t> v{0, 1000, 43798, 65535};
+    const auto map = Heightmap::load(write("a.png", 2, 2, 1, OIIO::TypeDesc::UINT16, v), {0.1, 5.0, 160.0, 4096});
+    ASSERT_TRUE(map) << map.error().message;
+    EXPECT_FLOAT_EQ(map.value().at(0, 0), 5.0f);
+    EXPECT_FLOAT_EQ(map.value().at(1, 0), 105.0f);
+    EXPECT_FLOAT_EQ(map.value().at(0, 1), 4384.8f);
+    EXPECT_FLOAT_EQ(map.value().maxHeight(), 6558.5f);
+    EXPECT_FLOAT_EQ(map.value().texelSize(), 160.0f);
+}
+
+TEST_F(HeightmapTest, Png8AndTiff16AndFloatTiffAndExrLoad) {
+    const std::vector<std::uint8_t> u8{0, 10, 20, 255, 1, 2};
+    auto a = Heightmap::load(write("a.png", 3, 2, 1, OIIO::TypeDesc::UINT8, u8), {});
+    ASSERT_TRUE(a) << a.error().message;
+    EXPECT_EQ(a.value().at(0, 1), 255.0f);
+
+    const std::vector<std::uint16_t> u16{7, 65535, 300, 4};
+    auto b = Heightmap::load(write("b.tif", 2, 2, 1, OIIO::TypeDesc::UINT16, u16), {});
+    ASSERT_TRUE(b) << b.error().message;
+    EXPECT_EQ(b.value().at(1, 0), 65535.0f);
+
+    const std::vector<float> f{-12.5f, 8848.86f, 0.0f, 1e-3f};
+    auto c = Heightmap::load(write("c.tif", 2, 2, 1, OIIO::TypeDesc::FLOAT, f), {});
+    ASSERT_TRUE(c) << c.error().message;
+    EXPECT_EQ(c.value().at(1, 0), 8848.86f);
+    EXPECT_EQ(c.value().minHeight(), -12.5f);
+
+    auto d = Heightmap::load(write("d.exr", 2, 2, 1, OIIO::TypeDesc::FLOAT, f), {});
+    ASSERT_TRUE(d) << d.error().message;
+    EXPECT_EQ(d.value().at(0, 0), -12.5f);
+}
+
+TEST_F(HeightmapTest, TakesTheFirstOfSeveralChannelsWithAWarning) {
+    const std::vector<std::uint8_t> rgb{10, 99, 99, 20, 99, 99, 30, 99, 99, 40, 99, 99};
+    auto map = Heightmap::load(write("rgb.png", 2, 2, 3, OIIO::TypeDesc::UINT8, rgb), {});
+    ASSERT_TRUE(map) << map.error().message;
+    EXPECT_EQ(map.value().at(1, 1), 40.0f);
+    ASSERT_EQ(map.value().warnings().size(), 1u);
+    EXPECT_NE(map.value().warnings()[0].find("3 channels"), std::string::npos) << map.value().warnings()[0];
+}
+
+TEST_F(HeightmapTest, RefusesMissingEmptyAndNonImageFiles) {
+    const fs::path missing = mDir / "missing.png";
+    expectError(Heightmap::load(missing, {}), ErrorCode::FileUnreadable, missing.string(), "no such file");
+    const fs::path empty = writeBytes("empty.png", "");
+    expectError(Heightmap::load(empty, {}), ErrorCode::FileCorrupt, empty.string(), "empty");
+    const fs::path text = writeBytes("text.png", "this is not a picture\n");
+    expectError(Heightmap::load(text, {}), ErrorCode::FileCorrupt, text.string(), "not a readable image");
+    expectError(Heightmap::load(mDir, {}), ErrorCode::FileUnreadable, mDir.string(), "directory");
+}
+
+TEST_F(HeightmapTest, RefusesTruncatedFiles) {
+    std::vector<std::uint16_t> v(64 * 64);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<std::uint16_t>(i * 2654435761u >> 16);
+    for (const char* name : {"t.png", "t.tif", "t.exr"}) {
+        const std::string whole = readBytes(write(name, 64, 64, 1, OIIO::TypeDesc::UINT16, v));
+        const fs::path cut = writeBytes(std::string("cut_") + name, whole.substr(0, whole.size() / 2));
+        const auto r = Heightmap::load(cut, {});
+        ASSERT_FALSE(r) << name;
+        EXPECT_EQ(r.error().code, ErrorCode::FileCorrupt) << r.error().message;
+        EXPECT_NE(r.error().message.find(cut.string()), std::string::npos) << r.error().message;
+    }
+}
+
+TEST_F(HeightmapTest, RefusesTooSmallSizes) {
+    const std::vector<std::uint8_t> one{5};
+    expectError(Heightmap::load(write("one.png", 1, 1, 1, OIIO::TypeDesc::UINT8, one), {}), ErrorCode::ImageTooSmall,
+                "one.png", "1x1");
+    const std::vector<std::uint8_t> row{5, 6, 7};
+    expectError(Heightmap::load(write("row.png", 3, 1, 1, OIIO::TypeDesc::UINT8, row), {}), ErrorCode::ImageTooSmall,
+                "row.png", "3x1");
+}
+
+TEST_F(HeightmapTest, RefusesADeclaredHugeSizeBeforeReadingPixels) {
+    // A real 2x2 PNG whose IHDR is rewritten to 100000x100000 with a valid CRC.
+    const std::vector<std::uint8_t> v{1, 2, 3, 4};
+    std::string png = readBytes(write("small.png", 2, 2, 1, OIIO::TypeDesc::UINT8, v));
+    putBigEndian(png, 16, 100000);
+    putBigEndian(png, 20, 100000);
+    putBigEndian(png, 29, crc32(png.substr(12, 17)));
+    const fs::path huge = writeBytes("huge.png", png);
+    expectError(Heightmap::load(huge, {1, 0, 1, 16384}), ErrorCode::ImageTooLarge, huge.string(),
+                "100000x100000 exceeds the texture limit of 16384");
+}
+
+TEST_F(HeightmapTest, RefusesSizesAboveTheTextureLimit) {
+    const std::vector<std::uint8_t> v(40 * 3, 1);
+    expectError(Heightmap::load(write("wide.png", 40, 3, 1, OIIO::TypeDesc::UINT8, v), {1, 0, 1, 32}),
+                ErrorCode::ImageTooLarge, "wide.png", "exceeds the texture limit of 32");
+}
+
+TEST_F(HeightmapTest, RefusesNaNAndInfiniteSamplesSayingHowManyAndWhere) {
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const std::vector<float> f{1, 2, 3, 4, 5, nan, 7, inf, nan};
+    for (const char* name : {"nan.tif", "nan.exr"}) {
+        expectError(Heightmap::load(write(name, 3, 3, 1, OIIO::TypeDesc::FLOAT, f), {}), ErrorCode::NonFiniteSample,
+                    name, "3 NaN or infinite samples, the first at column 2, row 1");
+    }
+}
+
+TEST_F(HeightmapTest, ScaleThatOverflowsFloatIsRefusedAsNonFinite) {
+    const std::vector<std::uint16_t> v{1, 2, 3, 65535};
+    expectError(Heightmap::load(write("big.png", 2, 2, 1, OIIO::TypeDesc::UINT16, v), {1e36, 0, 1, 4096}),
+                ErrorCode::NonFiniteSample, "big.png", "1 NaN or infinite sample, the first at column 1, row 1");
+}
+
+TEST_F(HeightmapTest, RefusesBadTexelSize) {
+    const std::vector<std::uint8_t> v{1, 2, 3, 4};
+    expectError(Heightmap::load(write("a.png", 2, 2, 1, OIIO::TypeDesc::UINT8, v), {1, 0, 0, 4096}),
+                ErrorCode::InvalidValue, "a.png", "texel size");
+}
+
+TEST(HeightmapSampleTest, BilinearBetweenTexelsExactAtTexels) {
+    const auto map = Heightmap::fromSamples(2, 2, {0, 10, 20, 30}, {}, "quad").value();
+    EXPECT_EQ(map.sample(0, 0), 0.0f);
+    EXPECT_EQ(map.sample(1, 1), 30.0f);
+    EXPECT_FLOAT_EQ(map.sample(0.5f, 0.5f), 15.0f);
+    EXPECT_EQ(map.sample(-3, 9), 20.0f);  // clamped to the border
+}
+
+TEST(ShippedHeightmapTest, LoadsWithItsDocumentedScale) {
+    const auto map = Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", {0.02, 0.0, 30.0, 16384});
+    ASSERT_TRUE(map) << map.error().message;
+    EXPECT_EQ(map.value().width(), 257);
+    EXPECT_EQ(map.value().height(), 257);
+    EXPECT_EQ(map.value().minHeight(), 0.0f);
+    EXPECT_FLOAT_EQ(map.value().maxHeight(), 1200.0f);
+}
