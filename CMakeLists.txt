@@ -11,6 +11,7 @@ option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 find_package(glm REQUIRED)
 # Debian's OpenImageIOConfig.cmake points at packages it does not depend on; its .pc file is sound.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -21,7 +22,9 @@ find_package(GTest REQUIRED)
 add_library(tessera_warnings INTERFACE)
 target_compile_options(tessera_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${TESSERA_WERROR}>:-Werror>)
 if(TESSERA_SANITIZE)
-  target_compile_options(tessera_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++'s <regex> under the sanitizers.
+  target_compile_options(tessera_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -Wno-maybe-uninitialized)
   target_link_options(tessera_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -43,8 +46,8 @@ tessera_module(terrain
   DEPS tessera_core tessera_math PkgConfig::OIIO)
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/HeadlessContext.cpp
-          engine/gl/ShaderSource.cpp engine/gl/Program.cpp engine/gl/OffscreenTarget.cpp engine/gl/PipelineQueries.cpp
-  DEPS tessera_core PkgConfig::EPOXY glm::glm)
+          engine/gl/ShaderSource.cpp engine/gl/Program.cpp engine/gl/OffscreenTarget.cpp engine/gl/PipelineQueries.cpp engine/gl/Window.cpp
+  DEPS tessera_core PkgConfig::EPOXY PkgConfig::GLFW glm::glm)
 target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 tessera_module(render
   SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp

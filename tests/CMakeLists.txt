@@ -20,6 +20,12 @@ target_compile_definitions(tessera_gl_tests PRIVATE
   TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")
 gtest_discover_tests(tessera_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
+# The GLFW window: a real X display from Xvfb.
+add_executable(tessera_window_tests window/WindowTest.cpp)
+target_link_libraries(tessera_window_tests PRIVATE tessera_gl GTest::gtest_main tessera_warnings)
+add_test(NAME window.tests COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tessera_window_tests>)
+set_tests_properties(window.tests PROPERTIES LABELS window)
+
 # The command: exit statuses and messages for bad input, statistics keys.
 add_test(NAME cli.render_checks
   COMMAND ${CMAKE_COMMAND} -DTESSERA=$<TARGET_FILE:tessera> -DHEIGHTMAPS=${PROJECT_SOURCE_DIR}/heightmaps

@@ -19,6 +19,10 @@ void GlTest::TearDown() { EXPECT_EQ(gl::debugErrorCount(), 0) << "GL errors were
 
 }  // namespace tessera::test
 
+namespace tessera::terrain {
+void PrintTo(Spacing spacing, std::ostream* os) { *os << spacingName(spacing); }
+}  // namespace tessera::terrain
+
 int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
     auto context = tessera::gl::HeadlessContext::create({true});

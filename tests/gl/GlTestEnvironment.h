@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/gl/ContextInfo.h"
+#include "engine/terrain/TessLevels.h"
 
 namespace tessera::test {
 
@@ -17,3 +18,8 @@ protected:
 };
 
 }  // namespace tessera::test
+
+namespace tessera::terrain {
+/// Test names show the spacing, not its bytes.
+void PrintTo(Spacing spacing, std::ostream* os);
+}  // namespace tessera::terrain

@@ -39,6 +39,8 @@ const GoldenCase kCases[] = {
 };
 constexpr int kBadThreshold = 8;
 
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
+
 class GoldenGLTest : public test::GlTest, public ::testing::WithParamInterface<GoldenCase> {};
 
 }  // namespace
