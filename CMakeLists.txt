@@ -20,7 +20,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
 
 add_library(tessera_warnings INTERFACE)
-target_compile_options(tessera_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${TESSERA_WERROR}>:-Werror>)
+# -Wno-restrict: GCC 12 reports false overlaps in std::string concatenation at -O3 (GCC bug 105651).
+target_compile_options(tessera_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-restrict
+                       $<$<BOOL:${TESSERA_WERROR}>:-Werror>)
 if(TESSERA_SANITIZE)
   # GCC 12 reports false maybe-uninitialized warnings inside libstdc++'s <regex> under the sanitizers.
   target_compile_options(tessera_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
@@ -42,7 +44,8 @@ tessera_module(math
   DEPS tessera_core glm::glm)
 tessera_module(terrain
   SOURCES engine/terrain/TessLevels.cpp engine/terrain/PrimitiveCount.cpp engine/terrain/Heightmap.cpp
-          engine/terrain/PatchGrid.cpp engine/terrain/DistanceLod.cpp engine/terrain/OverviewCamera.cpp
+          engine/terrain/PatchGrid.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
+          engine/terrain/OverviewCamera.cpp
   DEPS tessera_core tessera_math PkgConfig::OIIO)
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/HeadlessContext.cpp
@@ -51,11 +54,15 @@ tessera_module(gl
 target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 tessera_module(render
   SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp
-          engine/render/ImageFile.cpp
+          engine/render/ImageFile.cpp engine/render/Accuracy.cpp
   DEPS tessera_gl tessera_terrain tessera_math PkgConfig::OIIO)
 
-add_executable(tessera tessera/main.cpp tessera/CommandOptions.cpp tessera/RenderCommand.cpp)
-target_link_libraries(tessera PRIVATE tessera_render CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)
+tessera_module(bench
+  SOURCES engine/bench/FlightPath.cpp engine/bench/Benchmark.cpp engine/bench/Report.cpp
+  DEPS tessera_render nlohmann_json::nlohmann_json)
+
+add_executable(tessera tessera/main.cpp tessera/CommandOptions.cpp tessera/RenderCommand.cpp tessera/BenchCommand.cpp)
+target_link_libraries(tessera PRIVATE tessera_bench CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)
 
 add_executable(tessera-make-heightmap tools/make_heightmap.cpp)
 target_link_libraries(tessera-make-heightmap PRIVATE PkgConfig::OIIO tessera_warnings)

@@ -59,6 +59,17 @@ core::Result<std::pair<int, int>> parseSize(const std::string& option, const std
                            option + " '" + text + "' is not WIDTHxHEIGHT in whole pixels from 1 to 32768");
 }
 
+namespace {
+std::string gCommandLine;
+}
+
+void setCommandLine(int argc, char** argv) {
+    gCommandLine.clear();
+    for (int i = 0; i < argc; ++i) gCommandLine += (i ? " " : "") + std::string(i ? argv[i] : "tessera");
+}
+
+const std::string& commandLine() { return gCommandLine; }
+
 int report(const core::Error& error) {
     std::fprintf(stderr, "tessera: error: %s\n", error.message.c_str());
     return core::exitStatus(error.code);

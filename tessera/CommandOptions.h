@@ -29,6 +29,10 @@ core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string&
 /// "WxH" with positive integers.
 core::Result<std::pair<int, int>> parseSize(const std::string& option, const std::string& text);
 
+/// The command line as typed, for reports.
+void setCommandLine(int argc, char** argv);
+const std::string& commandLine();
+
 /// Prints the error to standard error and returns its exit status.
 int report(const core::Error& error);
 

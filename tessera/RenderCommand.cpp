@@ -25,17 +25,20 @@ struct RenderOptions {
     std::string size = "640x480";
     std::string shading = "phong";
     std::string spacing = "fractional_odd";
-    float lodScale = 256.0f;
+    std::string policy = "distance";
+    float knob = 256.0f;
     int msaa = 4;
     std::string out = "out/render.png";
     std::string exr;
     std::string stats;
     bool glDebug = false;
+    bool wireframe = false;
 };
 
 nlohmann::json statsJson(const render::FrameStats& s, std::int64_t predictedCpu, const gl::ContextInfo& info) {
     nlohmann::json j;
     j["patches"] = s.patches;
+    j["patches_culled"] = s.patchesCulled.value_or(-1);
     j["primitives_generated"] = s.counts.primitivesGenerated;
     j["primitives_predicted"] = s.predictedFromLevels.value_or(-1);
     j["primitives_predicted_cpu"] = predictedCpu;
@@ -56,8 +59,12 @@ int run(const RenderOptions& o) {
     if (!spacing)
         return report({core::ErrorCode::Usage,
                        "--spacing '" + o.spacing + "' is not equal, fractional_even or fractional_odd"});
-    if (!(o.lodScale > 0.0f) || !std::isfinite(o.lodScale))
-        return report({core::ErrorCode::InvalidValue, "--lod-scale must be positive and finite"});
+    const auto policy = terrain::parseLodPolicy(o.policy);
+    if (!policy)
+        return report({core::ErrorCode::Usage,
+                       "--policy '" + o.policy + "' is not uniform, distance, edge-pixels or error-bounded"});
+    if (!(o.knob > 0.0f) || !std::isfinite(o.knob))
+        return report({core::ErrorCode::InvalidValue, "--knob " + std::to_string(o.knob) + " must be positive and finite"});
 
     auto context = gl::HeadlessContext::create({o.glDebug});
     if (!context) return report(context.error());
@@ -88,8 +95,11 @@ int run(const RenderOptions& o) {
     if (!target) return report(target.error());
 
     render::TerrainSettings settings;
-    settings.key = {*shading, *spacing, o.stats.empty() ? 0u : std::uint32_t(render::kEffectLevelCapture)};
-    settings.lodScale = o.lodScale;
+    settings.key = {*shading, *spacing, *policy,
+                    render::kEffectCulling | (o.stats.empty() ? 0u : std::uint32_t(render::kEffectLevelCapture))};
+    settings.knob = o.knob;
+    settings.viewportHeight = size.value().second;
+    settings.wireframeOverlay = o.wireframe;
     settings.shading.lightPosition = terrain::northWestLight(map.value());
 
     target.value().bind();
@@ -108,8 +118,9 @@ int run(const RenderOptions& o) {
     }
     if (!o.stats.empty()) {
         const auto& r = renderer.value();
-        const auto cpuLevels = terrain::distanceLevels(r.grid(), map.value(), settings.modelToWorld,
-                                                       camera.value().position(), r.lodParams(settings));
+        const auto cpuLevels =
+            terrain::computeLevels(r.grid(), map.value(), r.lodParams(camera.value(), settings),
+                                   render::TerrainRenderer::lodView(camera.value(), settings), r.builtErrorBounds());
         const auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, *spacing, r.maxLevel()), info);
         std::ofstream file(o.stats);
         file << json.dump(2) << "\n";
@@ -132,8 +143,12 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     cmd->add_option("--size", o.size, "frame size WxH in pixels")->capture_default_str();
     cmd->add_option("--shading", o.shading, "phong, gouraud or gooch")->capture_default_str();
     cmd->add_option("--spacing", o.spacing, "equal, fractional_even or fractional_odd")->capture_default_str();
-    cmd->add_option("--lod-scale", o.lodScale, "distance LOD: level of an edge seen from its own length away")
+    cmd->add_option("--policy", o.policy, "LOD policy: uniform, distance, edge-pixels or error-bounded")
         ->capture_default_str();
+    cmd->add_option("--knob", o.knob,
+                    "the policy's knob: uniform level, distance scale, pixels per segment, or max error in pixels")
+        ->capture_default_str();
+    cmd->add_flag("--wireframe", o.wireframe, "draw the triangle wireframe over the shaded frame");
     cmd->add_option("--msaa", o.msaa, "MSAA samples, 0 for none")->capture_default_str();
     cmd->add_option("--out", o.out, "PNG to write")->capture_default_str();
     cmd->add_option("--exr", o.exr, "also write the frame as float OpenEXR here");

@@ -1,19 +1,25 @@
-// The tessera command: headless render (and, as they land, bench and fly).
+// The tessera command: headless render and the LOD benchmark.
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
 
+#include "tessera/BenchCommand.h"
+#include "tessera/CommandOptions.h"
 #include "tessera/RenderCommand.h"
 
 int main(int argc, char** argv) {
+    tessera::cli::setCommandLine(argc, argv);
     CLI::App app{"Tessera: terrain LOD on OpenGL 4.5 tessellation shaders"};
     app.require_subcommand(1);
     const auto render = tessera::cli::addRenderCommand(app);
+    const auto bench = tessera::cli::addBenchCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int status = app.exit(e);
         return status == 0 ? 0 : 2;
     }
-    return render();
+    for (const auto& command : {render, bench})
+        if (const int status = command(); status >= 0) return status;
+    return 2;
 }

@@ -3,9 +3,9 @@ include(GoogleTest)
 # Pure tests: no GL context.
 add_executable(tessera_unit_tests
   unit/PerspectiveTest.cpp unit/CameraTest.cpp unit/MatrixStackTest.cpp unit/SceneNodeTest.cpp
-  unit/PrimitiveCountTest.cpp unit/HeightmapTest.cpp unit/PatchGridTest.cpp unit/DistanceLodTest.cpp
+  unit/PrimitiveCountTest.cpp unit/HeightmapTest.cpp unit/PatchGridTest.cpp unit/LodPolicyTest.cpp unit/ErrorBoundsTest.cpp unit/FlightPathTest.cpp
   unit/ShaderSourceTest.cpp unit/RenderKeyTest.cpp)
-target_link_libraries(tessera_unit_tests PRIVATE tessera_render GTest::gtest_main tessera_warnings)
+target_link_libraries(tessera_unit_tests PRIVATE tessera_bench GTest::gtest_main tessera_warnings)
 target_compile_definitions(tessera_unit_tests PRIVATE
   TESSERA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps")
 gtest_discover_tests(tessera_unit_tests PROPERTIES LABELS unit)
@@ -13,8 +13,8 @@ gtest_discover_tests(tessera_unit_tests PROPERTIES LABELS unit)
 # GL tests: a headless EGL context with KHR_debug; each test fails on any GL error.
 add_executable(tessera_gl_tests
   gl/GlTestEnvironment.cpp gl/ContextGLTest.cpp gl/ProgramGLTest.cpp gl/PrimitiveCountGLTest.cpp
-  gl/TerrainFrameGLTest.cpp gl/GoldenGLTest.cpp gl/ImageCompare.cpp)
-target_link_libraries(tessera_gl_tests PRIVATE tessera_render GTest::gtest tessera_warnings)
+  gl/TerrainFrameGLTest.cpp gl/GoldenGLTest.cpp gl/ImageCompare.cpp gl/PolicyGLTest.cpp gl/BenchmarkGLTest.cpp)
+target_link_libraries(tessera_gl_tests PRIVATE tessera_bench GTest::gtest tessera_warnings)
 target_compile_definitions(tessera_gl_tests PRIVATE
   TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps" TESSERA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")

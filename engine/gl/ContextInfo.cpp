@@ -16,6 +16,8 @@ ContextInfo ContextInfo::query() {
     glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &info.maxTessLevel);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
     info.pipelineStatistics = epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query") || epoxy_gl_version() >= 46;
+    if (info.renderer.find("llvmpipe") != std::string::npos || info.renderer.find("softpipe") != std::string::npos)
+        info.tessVerticesPerDraw = 65536;
     return info;
 }
 

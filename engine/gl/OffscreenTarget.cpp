@@ -6,7 +6,7 @@
 
 namespace tessera::gl {
 
-core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int samples) {
+core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int samples, bool worldPosition) {
     GLint maxSize = 0, maxSamples = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -17,6 +17,8 @@ core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int
     if (samples < 0 || samples > maxSamples)
         return core::makeError(core::ErrorCode::InvalidValue, "MSAA samples " + std::to_string(samples) +
                                                                   " is outside 0.." + std::to_string(maxSamples));
+    if (worldPosition && samples > 0)
+        return core::makeError(core::ErrorCode::InvalidValue, "a world-position target must be single-sampled");
     OffscreenTarget t;
     t.mWidth = width;
     t.mHeight = height;
@@ -39,6 +41,13 @@ core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int
         glNamedFramebufferTexture(t.mDraw.id(), GL_COLOR_ATTACHMENT0, t.mColor.id(), 0);
     }
     glNamedFramebufferRenderbuffer(t.mDraw.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.mDepth.id());
+    if (worldPosition) {
+        t.mWorld = Texture::create("offscreen world position", GL_TEXTURE_2D);
+        glTextureStorage2D(t.mWorld.id(), 1, GL_RGBA32F, width, height);
+        glNamedFramebufferTexture(t.mDraw.id(), GL_COLOR_ATTACHMENT1, t.mWorld.id(), 0);
+        const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glNamedFramebufferDrawBuffers(t.mDraw.id(), 2, buffers);
+    }
     if (glCheckNamedFramebufferStatus(t.mDraw.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return core::makeError(core::ErrorCode::InvalidValue, "offscreen framebuffer " + size + " is incomplete");
     return t;
@@ -55,12 +64,19 @@ void OffscreenTarget::resolve() const {
                                GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
+void OffscreenTarget::clear(float r, float g, float b) const {
+    const float colour[] = {r, g, b, 1.0f}, zero[] = {0.0f, 0.0f, 0.0f, 0.0f}, far = 1.0f;
+    glClearNamedFramebufferfv(mDraw.id(), GL_COLOR, 0, colour);
+    if (mWorld) glClearNamedFramebufferfv(mDraw.id(), GL_COLOR, 1, zero);
+    glClearNamedFramebufferfv(mDraw.id(), GL_DEPTH, 0, &far);
+}
+
 template <class T>
-std::vector<T> OffscreenTarget::read(GLenum type) const {
-    resolve();
+std::vector<T> OffscreenTarget::read(const Texture& texture, GLenum type) const {
+    if (&texture == &mColor) resolve();
     const std::size_t row = static_cast<std::size_t>(mWidth) * 4;
     std::vector<T> bottomUp(row * mHeight);
-    glGetTextureImage(mColor.id(), 0, GL_RGBA, type, static_cast<GLsizei>(bottomUp.size() * sizeof(T)),
+    glGetTextureImage(texture.id(), 0, GL_RGBA, type, static_cast<GLsizei>(bottomUp.size() * sizeof(T)),
                       bottomUp.data());
     std::vector<T> topDown(bottomUp.size());
     for (int y = 0; y < mHeight; ++y)
@@ -69,7 +85,10 @@ std::vector<T> OffscreenTarget::read(GLenum type) const {
     return topDown;
 }
 
-std::vector<std::uint8_t> OffscreenTarget::readRgba8() const { return read<std::uint8_t>(GL_UNSIGNED_BYTE); }
-std::vector<float> OffscreenTarget::readRgbaFloat() const { return read<float>(GL_FLOAT); }
+std::vector<std::uint8_t> OffscreenTarget::readRgba8() const { return read<std::uint8_t>(mColor, GL_UNSIGNED_BYTE); }
+std::vector<float> OffscreenTarget::readRgbaFloat() const { return read<float>(mColor, GL_FLOAT); }
+std::vector<float> OffscreenTarget::readWorldPosition() const {
+    return mWorld ? read<float>(mWorld, GL_FLOAT) : std::vector<float>{};
+}
 
 }  // namespace tessera::gl

@@ -1,5 +1,5 @@
 // An offscreen framebuffer: half-float colour and 24-bit depth, optionally multisampled with a
-// resolve target, read back bottom row last (image order).
+// resolve target, optionally a float world-position target; read back top row first.
 #pragma once
 
 #include <cstdint>
@@ -13,10 +13,16 @@ namespace tessera::gl {
 class OffscreenTarget {
 public:
     /// samples 0 renders single-sampled; InvalidValue when the size or sample count is out of range.
-    static core::Result<OffscreenTarget> create(int width, int height, int samples);
+    /// worldPosition adds a RGBA32F target at colour attachment 1 (single-sampled only: resolving
+    /// would average positions).
+    static core::Result<OffscreenTarget> create(int width, int height, int samples, bool worldPosition = false);
 
     /// Binds for drawing and sets the viewport.
     void bind() const;
+    /// Clears colour to `rgba`, world position to zero (uncovered) and depth to far.
+    void clear(float r, float g, float b) const;
+    /// World positions, alpha 1 where the surface covers the pixel; rows top to bottom.
+    std::vector<float> readWorldPosition() const;
     /// RGBA8, rows top to bottom.
     std::vector<std::uint8_t> readRgba8() const;
     /// RGBA32F, rows top to bottom.
@@ -28,13 +34,14 @@ public:
 private:
     void resolve() const;
     template <class T>
-    std::vector<T> read(GLenum type) const;
+    std::vector<T> read(const Texture& texture, GLenum type) const;
 
     int mWidth = 0, mHeight = 0, mSamples = 0;
     Framebuffer mDraw;
     Renderbuffer mColorMs, mDepth;
     Framebuffer mResolve;
     Texture mColor;
+    Texture mWorld;  // only with worldPosition
 };
 
 }  // namespace tessera::gl

@@ -89,6 +89,9 @@ void Program::set(const std::string& name, int v) const { glProgramUniform1i(id(
 void Program::set(const std::string& name, const glm::vec2& v) const {
     glProgramUniform2fv(id(), uniform(name), 1, glm::value_ptr(v));
 }
+void Program::set(const std::string& name, const glm::ivec2& v) const {
+    glProgramUniform2iv(id(), uniform(name), 1, glm::value_ptr(v));
+}
 void Program::set(const std::string& name, const glm::vec3& v) const {
     glProgramUniform3fv(id(), uniform(name), 1, glm::value_ptr(v));
 }

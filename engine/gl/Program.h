@@ -36,6 +36,7 @@ public:
     void set(const std::string& name, float v) const;
     void set(const std::string& name, int v) const;
     void set(const std::string& name, const glm::vec2& v) const;
+    void set(const std::string& name, const glm::ivec2& v) const;
     void set(const std::string& name, const glm::vec3& v) const;
     void set(const std::string& name, const glm::mat3& v) const;
     void set(const std::string& name, const glm::mat4& v) const;

@@ -1,7 +1,13 @@
 // Terrain upload and drawing.
 #include "engine/render/TerrainRenderer.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <string>
+
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "engine/math/Perspective.h"
 #include "engine/terrain/PrimitiveCount.h"
@@ -43,22 +49,93 @@ core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& 
     return r;
 }
 
+namespace {
+
+template <class T>
+gl::Buffer storage(const char* label, const std::vector<T>& data) {
+    gl::Buffer b = gl::Buffer::create(label);
+    glNamedBufferStorage(b.id(), static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(), 0);
+    return b;
+}
+
+}  // namespace
+
+const terrain::ErrorBounds& TerrainRenderer::errorBounds() {
+    if (!mBounds) {
+        mBounds = terrain::ErrorBounds::build(mGrid, *mMap, mInfo.maxTessLevel);
+        mEdgeErrors = storage("edge error table", mBounds->edgeError);
+        mEdgeRanges = storage("edge height ranges", mBounds->edgeMinMax);
+        mInteriorErrors = storage("interior error table", mBounds->interiorError);
+        mPatchBounds = storage("patch bounds", mBounds->patchBounds);
+    }
+    return *mBounds;
+}
+
+terrain::LodParams TerrainRenderer::lodParams(const math::Camera& camera, const TerrainSettings& s) const {
+    terrain::LodParams p;
+    p.policy = s.key.policy;
+    p.knob = s.knob;
+    p.maxLevel = static_cast<float>(mInfo.maxTessLevel);
+    p.focalPx = static_cast<float>(s.viewportHeight / (2.0 * std::tan(glm::radians(camera.desc().fovYDegrees) / 2.0)));
+    p.spacing = s.key.spacing;
+    p.cull = s.key.effects & kEffectCulling;
+    return p;
+}
+
+terrain::LodView TerrainRenderer::lodView(const math::Camera& camera, const TerrainSettings& s) {
+    terrain::LodView v;
+    v.modelToWorld = s.modelToWorld;
+    v.cameraWorld = camera.position();
+    v.cameraModel = glm::vec3(glm::inverse(glm::dmat4(s.modelToWorld)) * glm::dvec4(camera.desc().eye, 1.0));
+    v.worldToClip = camera.cameraToScreen() * camera.worldToCamera();
+    return v;
+}
+
 core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const TerrainSettings& settings) {
+    const auto start = std::chrono::steady_clock::now();
     auto program = mPrograms.get(settings.key);
     if (!program) return program.error();
+    const gl::Program* overlay = nullptr;
+    if (settings.wireframeOverlay) {
+        auto o = mPrograms.get(settings.key.wireframeOverlay());
+        if (!o) return o.error();
+        overlay = o.value();
+    }
     const gl::Program& p = *program.value();
     const bool capture = settings.key.effects & kEffectLevelCapture;
+    const terrain::LodParams lod = lodParams(camera, settings);
+    const terrain::LodView view = lodView(camera, settings);
+    if (lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull) {
+        errorBounds();
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mEdgeErrors.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mEdgeRanges.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, mInteriorErrors.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, mPatchBounds.id());
+    }
 
-    p.set("u_height", 0);
-    p.set("u_mapSize", glm::vec2(mMap->width(), mMap->height()));
-    p.set("u_texelSize", mMap->texelSize());
-    p.set("u_modelToWorld", settings.modelToWorld);
-    p.set("u_worldToCamera", camera.worldToCamera());
-    p.set("u_cameraToScreen", camera.cameraToScreen());
-    p.set("u_normalMatrix", math::normalMatrix(settings.modelToWorld));
-    p.set("u_cameraPosition", camera.position());
-    p.set("u_lodScale", settings.lodScale);
-    p.set("u_maxLevel", static_cast<float>(mInfo.maxTessLevel));
+    const terrain::LevelRange range = terrain::levelRange(settings.key.spacing, mInfo.maxTessLevel);
+    for (const gl::Program* prog : {&p, overlay}) {
+        if (!prog) continue;
+        prog->set("u_height", 0);
+        prog->set("u_mapSize", glm::vec2(mMap->width(), mMap->height()));
+        prog->set("u_texelSize", mMap->texelSize());
+        prog->set("u_modelToWorld", settings.modelToWorld);
+        prog->set("u_worldToCamera", camera.worldToCamera());
+        prog->set("u_cameraToScreen", camera.cameraToScreen());
+        prog->set("u_worldToClip", view.worldToClip);
+        prog->set("u_normalMatrix", math::normalMatrix(settings.modelToWorld));
+        prog->set("u_cameraPosition", view.cameraWorld);
+        prog->set("u_cameraModel", view.cameraModel);
+        prog->set("u_patchCount", glm::ivec2(mGrid.patchesX, mGrid.patchesZ));
+        prog->set("u_lodKnob", lod.knob);
+        prog->set("u_maxLevel", lod.maxLevel);
+        prog->set("u_focalPx", lod.focalPx);
+        prog->set("u_maxSegments", mInfo.maxTessLevel);
+        prog->set("u_patchTexels", mGrid.patchTexels);
+        prog->set("u_levelFirst", range.first);
+        prog->set("u_levelLast", range.last);
+        prog->set("u_levelStep", range.step);
+    }
     p.set("u_heightRange", glm::vec2(mMap->minHeight(), mMap->maxHeight()));
     const ShadingParams& s = settings.shading;
     p.set("u_lightPosition", s.lightPosition);
@@ -87,19 +164,47 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     glBindVertexArray(mVao.id());
     glPatchParameteri(GL_PATCH_VERTICES, 4);
     mQueries.begin();
-    glDrawArrays(GL_PATCHES, 0, static_cast<GLsizei>(mGrid.corners.size()));
+    drawPatches(p);
     mQueries.end();
+    if (overlay) {
+        glUseProgram(overlay->id());
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glEnable(GL_POLYGON_OFFSET_LINE);
+        glPolygonOffset(-1.0f, -1.0f);
+        glDepthFunc(GL_LEQUAL);
+        drawPatches(*overlay);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glDisable(GL_POLYGON_OFFSET_LINE);
+        glDepthFunc(GL_LESS);
+    }
     glBindVertexArray(0);
     glUseProgram(0);
 
     FrameStats stats;
+    stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats.patches = mGrid.patchCount();
     stats.counts = mQueries.read();
     if (capture) {
         glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-        stats.predictedFromLevels = terrain::predictTriangles(capturedLevels(), settings.key.spacing, maxLevel());
+        const auto levels = capturedLevels();
+        stats.predictedFromLevels = terrain::predictTriangles(levels, settings.key.spacing, maxLevel());
+        stats.patchesCulled = static_cast<int>(
+            std::count_if(levels.begin(), levels.end(), [](const terrain::QuadLevels& l) { return !(l.outer[0] > 0.0f); }));
     }
     return stats;
+}
+
+void TerrainRenderer::drawPatches(const gl::Program& program) const {
+    // One draw, unless the driver limits the tessellated vertices per draw: then as many patches
+    // as fit at the maximum level, each draw told where its patches start.
+    const int side = mInfo.maxTessLevel + 1;
+    const int perDraw = mInfo.tessVerticesPerDraw > 0 ? std::max(1, mInfo.tessVerticesPerDraw / (side * side))
+                                                      : mGrid.patchCount();
+    for (int first = 0; first < mGrid.patchCount(); first += perDraw) {
+        program.set("u_firstPatch", first);
+        const int count = std::min(perDraw, mGrid.patchCount() - first);
+        glDrawArrays(GL_PATCHES, first * 4, count * 4);
+    }
 }
 
 std::vector<terrain::QuadLevels> TerrainRenderer::capturedLevels() const {

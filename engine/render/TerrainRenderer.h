@@ -14,7 +14,8 @@
 #include "engine/math/Camera.h"
 #include "engine/render/ProgramCache.h"
 #include "engine/render/RenderKey.h"
-#include "engine/terrain/DistanceLod.h"
+#include "engine/terrain/ErrorBounds.h"
+#include "engine/terrain/LodPolicy.h"
 #include "engine/terrain/Heightmap.h"
 #include "engine/terrain/PatchGrid.h"
 
@@ -34,7 +35,9 @@ struct ShadingParams {
 
 struct TerrainSettings {
     RenderKey key;
-    float lodScale = 256.0f;
+    float knob = 256.0f;  // the policy's knob (terrain::LodParams::knob)
+    int viewportHeight = 480;  // pixels, for the projected-size policies
+    bool wireframeOverlay = false;
     glm::mat4 modelToWorld{1.0f};
     ShadingParams shading;
 };
@@ -44,6 +47,10 @@ struct FrameStats {
     gl::PipelineCounts counts;
     /// Triangles predicted from the levels the control shader wrote (level capture only).
     std::optional<std::int64_t> predictedFromLevels;
+    /// Patches given outer level 0 (level capture only).
+    std::optional<int> patchesCulled;
+    /// CPU time of the frame's API work: uniforms, bindings and the draw calls, not the waiting.
+    double cpuMs = 0.0;
 };
 
 class TerrainRenderer {
@@ -52,7 +59,8 @@ public:
     static core::Result<TerrainRenderer> create(const terrain::Heightmap& map, const gl::ContextInfo& info,
                                                 int patchTexels);
 
-    /// Draws into the bound framebuffer (depth test on) and waits for the counters.
+    /// Draws into the bound framebuffer (depth test on) and waits for the counters; the wireframe
+    /// overlay, when asked, is drawn after the counted pass.
     core::Result<FrameStats> draw(const math::Camera& camera, const TerrainSettings& settings);
     /// Levels written by the last frame drawn with kEffectLevelCapture, one entry per patch.
     std::vector<terrain::QuadLevels> capturedLevels() const;
@@ -60,12 +68,19 @@ public:
     const terrain::PatchGrid& grid() const { return mGrid; }
     const terrain::Heightmap& heightmap() const { return *mMap; }
     int maxLevel() const { return mInfo.maxTessLevel; }
-    terrain::DistanceLodParams lodParams(const TerrainSettings& settings) const {
-        return {settings.lodScale, static_cast<float>(mInfo.maxTessLevel)};
-    }
     std::size_t compiledPrograms() const { return mPrograms.size(); }
 
+    /// The CPU twin's view of a frame: the same parameters the shaders get.
+    terrain::LodParams lodParams(const math::Camera& camera, const TerrainSettings& settings) const;
+    static terrain::LodView lodView(const math::Camera& camera, const TerrainSettings& settings);
+    /// Error tables and patch bounds, built (timed, on all cores) the first time a frame needs them.
+    const terrain::ErrorBounds& errorBounds();
+    /// Null until a frame or a caller asked for them.
+    const terrain::ErrorBounds* builtErrorBounds() const { return mBounds ? &*mBounds : nullptr; }
+
 private:
+    void drawPatches(const gl::Program& program) const;
+
     const terrain::Heightmap* mMap = nullptr;
     gl::ContextInfo mInfo;
     terrain::PatchGrid mGrid;
@@ -73,6 +88,8 @@ private:
     gl::Buffer mCorners;
     gl::VertexArray mVao;
     gl::Buffer mLevelCapture;  // created on the first frame that asks for it
+    std::optional<terrain::ErrorBounds> mBounds;  // likewise, for error-bounded LOD and culling
+    gl::Buffer mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds;
     gl::PipelineQueries mQueries;
     ProgramCache mPrograms;
 };

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 
 #include <OpenImageIO/imageio.h>
 
@@ -137,6 +138,20 @@ core::Result<Heightmap> Heightmap::fromSamples(int width, int height, std::vecto
     map.mMetres = std::move(samples);
     map.mName = name;
     return map;
+}
+
+core::Result<Heightmap> Heightmap::crop(int x, int z, int width, int height) const {
+    char window[96];
+    std::snprintf(window, sizeof window, "[%d,%d %dx%d]", x, z, width, height);
+    if (x < 0 || z < 0 || width < 2 || height < 2 || x + width > mWidth || z + height > mHeight)
+        return fail(ErrorCode::InvalidValue, mName, std::string("crop ") + window + " does not fit in the map");
+    std::vector<float> samples;
+    samples.reserve(static_cast<std::size_t>(width) * height);
+    for (int row = z; row < z + height; ++row)
+        samples.insert(samples.end(), mMetres.begin() + static_cast<std::ptrdiff_t>(row) * mWidth + x,
+                       mMetres.begin() + static_cast<std::ptrdiff_t>(row) * mWidth + x + width);
+    return fromSamples(width, height, std::move(samples), {1.0, 0.0, mTexelSize, std::max(width, height)},
+                       mName + window);
 }
 
 float Heightmap::sample(float x, float z) const {

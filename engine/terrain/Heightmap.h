@@ -26,6 +26,10 @@ public:
     static core::Result<Heightmap> fromSamples(int width, int height, std::vector<float> samples,
                                                const HeightmapOptions& options, const std::string& name);
 
+    /// The window [x, x + width) x [z, z + height) as its own map, named "<name>[x,z wxh]";
+    /// InvalidValue when the window leaves the map or is smaller than 2x2.
+    core::Result<Heightmap> crop(int x, int z, int width, int height) const;
+
     int width() const { return mWidth; }
     int height() const { return mHeight; }
     float texelSize() const { return mTexelSize; }

@@ -4,8 +4,8 @@
 #if !defined(SPACING)
 #error "SPACING must be defined: equal_spacing, fractional_even_spacing or fractional_odd_spacing"
 #endif
-#if !defined(SHADING_PHONG) && !defined(SHADING_GOURAUD) && !defined(SHADING_GOOCH)
-#error "one of SHADING_PHONG, SHADING_GOURAUD, SHADING_GOOCH must be defined"
+#if !defined(SHADING_PHONG) && !defined(SHADING_GOURAUD) && !defined(SHADING_GOOCH) && !defined(EFFECT_WIREFRAME)
+#error "one of SHADING_PHONG, SHADING_GOURAUD, SHADING_GOOCH (or EFFECT_WIREFRAME) must be defined"
 #endif
 
 uniform sampler2D u_height;  // metres; texel (i, j) is the height at texel position (i, j)
@@ -24,54 +24,105 @@ void main() { o_vertex.texel = i_texel; }
 #endif
 
 #ifdef STAGE_TESS_CONTROL
+uniform ivec2 u_patchCount;  // patches along x and z
+uniform int u_firstPatch;    // gl_PrimitiveID restarts at 0 in each draw of a split frame
 #include "terrain/lod.glsl"
+#include "terrain/culling.glsl"
 layout(vertices = 4) out;
 in VertexData { vec2 texel; } i_vertex[];
 out VertexData { vec2 texel; } o_vertex[];
 #ifdef EFFECT_LEVEL_CAPTURE
 layout(std430, binding = 0) writeonly buffer LevelCapture { float levels[]; } u_capture;
 #endif
+#ifdef EFFECT_LOD_COLOUR
+patch out float o_patchLevel;  // the patch's highest level over the maximum, for tinting
+#endif
 
-vec3 cornerWorld(vec2 texel) {
-    float h = texelFetch(u_height, ivec2(texel), 0).r;
-    return (u_modelToWorld * vec4(texel.x * u_texelSize, h, texel.y * u_texelSize, 1.0)).xyz;
+vec3 cornerModel(vec2 texel) {
+    return vec3(texel.x * u_texelSize, texelFetch(u_height, ivec2(texel), 0).r, texel.y * u_texelSize);
 }
 
 void main() {
     o_vertex[gl_InvocationID].texel = i_vertex[gl_InvocationID].texel;
-    if (gl_InvocationID == 0) {
-        vec3 c0 = cornerWorld(i_vertex[0].texel);
-        vec3 c1 = cornerWorld(i_vertex[1].texel);
-        vec3 c2 = cornerWorld(i_vertex[2].texel);
-        vec3 c3 = cornerWorld(i_vertex[3].texel);
-        float outer[4] = float[4](edgeLevel(c0, c3), edgeLevel(c0, c1), edgeLevel(c1, c2), edgeLevel(c3, c2));
-        vec3 centre = (c0 + c1 + c2 + c3) * 0.25;
-        float centreDistance = length(u_cameraPosition - centre);
-        float inner[2] = float[2](lodLevel(length(vec2(c1.x - c0.x, c1.z - c0.z)), centreDistance),
-                                  lodLevel(length(vec2(c3.x - c0.x, c3.z - c0.z)), centreDistance));
-        for (int i = 0; i < 4; ++i) gl_TessLevelOuter[i] = outer[i];
-        gl_TessLevelInner[0] = inner[0];
-        gl_TessLevelInner[1] = inner[1];
-#ifdef EFFECT_LEVEL_CAPTURE
-        int base = gl_PrimitiveID * 6;
-        for (int i = 0; i < 4; ++i) u_capture.levels[base + i] = outer[i];
-        u_capture.levels[base + 4] = inner[0];
-        u_capture.levels[base + 5] = inner[1];
+    if (gl_InvocationID != 0) return;
+    int patchId = u_firstPatch + gl_PrimitiveID;
+    vec3 l[4], c[4];
+    for (int i = 0; i < 4; ++i) {
+        l[i] = cornerModel(i_vertex[i].texel);
+        c[i] = (u_modelToWorld * vec4(l[i], 1.0)).xyz;
+    }
+    float outer[4] = float[4](0.0, 0.0, 0.0, 0.0);
+    float inner[2] = float[2](0.0, 0.0);
+    bool culled = false;
+#ifdef EFFECT_CULLING
+    culled = patchCulled(l[0], l[2], patchId * 8);
+#endif
+    if (!culled) {
+#if defined(LOD_UNIFORM)
+        float level = clampLevel(u_lodKnob);
+        outer = float[4](level, level, level, level);
+        inner = float[2](level, level);
+#elif defined(LOD_DISTANCE)
+        outer = float[4](distanceEdgeLevel(c[0], c[3]), distanceEdgeLevel(c[0], c[1]), distanceEdgeLevel(c[1], c[2]),
+                         distanceEdgeLevel(c[3], c[2]));
+        vec3 centre = (c[0] + c[1] + c[2] + c[3]) * 0.25;
+        float d = max(length(u_cameraPosition - centre), kMinLodDistance);
+        inner = float[2](clampLevel(u_lodKnob * length(vec2(c[1].x - c[0].x, c[1].z - c[0].z)) / d),
+                         clampLevel(u_lodKnob * length(vec2(c[3].x - c[0].x, c[3].z - c[0].z)) / d));
+#elif defined(LOD_EDGE_PIXELS)
+        outer = float[4](edgePixelsLevel(c[0], c[3]), edgePixelsLevel(c[0], c[1]), edgePixelsLevel(c[1], c[2]),
+                         edgePixelsLevel(c[3], c[2]));
+        vec3 centre = (c[0] + c[1] + c[2] + c[3]) * 0.25;
+        float d = max(length(u_cameraPosition - centre), kMinLodDistance);
+        inner = float[2](clampLevel(length(c[1] - c[0]) * u_focalPx / d / u_lodKnob),
+                         clampLevel(length(c[3] - c[0]) * u_focalPx / d / u_lodKnob));
+#elif defined(LOD_ERROR_BOUNDED)
+        // Edge numbering of engine/terrain/ErrorBounds.h (EdgeIds). An edge takes at least the
+        // interior levels on both its sides, so no ring joins a coarse edge to a fine interior.
+        int px = patchId % u_patchCount.x, pz = patchId / u_patchCount.x;
+        int alongZ = u_patchCount.x * (u_patchCount.y + 1) + pz * (u_patchCount.x + 1) + px;
+        int alongX = pz * u_patchCount.x + px;
+        float level = interiorLevel(px, pz);
+        outer = float[4](max(max(errorEdgeLevel(l[0], l[3], alongZ), level), interiorLevel(px - 1, pz)),
+                         max(max(errorEdgeLevel(l[0], l[1], alongX), level), interiorLevel(px, pz - 1)),
+                         max(max(errorEdgeLevel(l[1], l[2], alongZ + 1), level), interiorLevel(px + 1, pz)),
+                         max(max(errorEdgeLevel(l[3], l[2], alongX + u_patchCount.x), level), interiorLevel(px, pz + 1)));
+        inner = float[2](level, level);
 #endif
     }
+    for (int i = 0; i < 4; ++i) gl_TessLevelOuter[i] = outer[i];
+    gl_TessLevelInner[0] = inner[0];
+    gl_TessLevelInner[1] = inner[1];
+#ifdef EFFECT_LOD_COLOUR
+    o_patchLevel = max(max(max(outer[0], outer[1]), max(outer[2], outer[3])), max(inner[0], inner[1])) / u_maxLevel;
+#endif
+#ifdef EFFECT_LEVEL_CAPTURE
+    int base = patchId * 6;
+    for (int i = 0; i < 4; ++i) u_capture.levels[base + i] = outer[i];
+    u_capture.levels[base + 4] = inner[0];
+    u_capture.levels[base + 5] = inner[1];
+#endif
 }
 #endif
 
 #ifdef STAGE_TESS_EVALUATION
+#ifndef EFFECT_WIREFRAME
 #include "render/shading.glsl"
+#endif
 layout(quads, SPACING, ccw) in;
 in VertexData { vec2 texel; } i_vertex[];
+#ifdef EFFECT_LOD_COLOUR
+patch in float o_patchLevel;
+#endif
 out SurfaceData {
     vec3 world;
     vec3 normal;
     float height;
 #ifdef SHADING_GOURAUD
     vec3 colour;
+#endif
+#ifdef EFFECT_LOD_COLOUR
+    flat float lodLevel;
 #endif
 } o_surface;
 
@@ -84,22 +135,31 @@ void main() {
                              mix(i_vertex[3].texel, i_vertex[2].texel, gl_TessCoord.x), gl_TessCoord.y);
     float h = heightAt(texel);
     precise vec4 world = u_modelToWorld * vec4(texel.x * u_texelSize, h, texel.y * u_texelSize, 1.0);
+    o_surface.world = world.xyz;
+    o_surface.height = h;
+#ifndef EFFECT_WIREFRAME
     // Central differences in world units.
     float dx = (heightAt(texel + vec2(1.0, 0.0)) - heightAt(texel - vec2(1.0, 0.0))) / (2.0 * u_texelSize);
     float dz = (heightAt(texel + vec2(0.0, 1.0)) - heightAt(texel - vec2(0.0, 1.0))) / (2.0 * u_texelSize);
     vec3 normal = normalize(u_normalMatrix * vec3(-dx, 1.0, -dz));
-    o_surface.world = world.xyz;
     o_surface.normal = normal;
-    o_surface.height = h;
+#else
+    o_surface.normal = vec3(0.0, 1.0, 0.0);
+#endif
 #ifdef SHADING_GOURAUD
     o_surface.colour = shade(world.xyz, normal, h);
+#endif
+#ifdef EFFECT_LOD_COLOUR
+    o_surface.lodLevel = o_patchLevel;
 #endif
     gl_Position = u_cameraToScreen * (u_worldToCamera * world);
 }
 #endif
 
 #ifdef STAGE_FRAGMENT
+#if !defined(EFFECT_WIREFRAME) && !defined(SHADING_GOURAUD)
 #include "render/shading.glsl"
+#endif
 in SurfaceData {
     vec3 world;
     vec3 normal;
@@ -107,14 +167,36 @@ in SurfaceData {
 #ifdef SHADING_GOURAUD
     vec3 colour;
 #endif
+#ifdef EFFECT_LOD_COLOUR
+    flat float lodLevel;
+#endif
 } i_surface;
 layout(location = 0) out vec4 o_colour;
+#ifdef EFFECT_WORLD_POSITION
+layout(location = 1) out vec4 o_world;  // alpha 1 marks covered pixels
+#endif
+
+#ifdef EFFECT_LOD_COLOUR
+// Blue for level 1 through green to red at the maximum.
+vec3 lodTint(float t) { return clamp(vec3(2.0 * t - 0.5, 1.5 - abs(2.0 * t - 1.0) * 1.5, 1.0 - 2.0 * t), 0.15, 1.0); }
+#endif
 
 void main() {
-#ifdef SHADING_GOURAUD
-    o_colour = vec4(i_surface.colour, 1.0);
+#ifdef EFFECT_WIREFRAME
+    o_colour = vec4(0.04, 0.05, 0.08, 1.0);
 #else
-    o_colour = vec4(shade(i_surface.world, normalize(i_surface.normal), i_surface.height), 1.0);
+#ifdef SHADING_GOURAUD
+    vec3 colour = i_surface.colour;
+#else
+    vec3 colour = shade(i_surface.world, normalize(i_surface.normal), i_surface.height);
+#endif
+#ifdef EFFECT_LOD_COLOUR
+    colour *= lodTint(i_surface.lodLevel);
+#endif
+    o_colour = vec4(colour, 1.0);
+#endif
+#ifdef EFFECT_WORLD_POSITION
+    o_world = vec4(i_surface.world, 1.0);
 #endif
 }
 #endif

@@ -57,6 +57,8 @@ expect_run(2 "eye and target are the same point" render --heightmap ${HILLS} --e
 expect_run(2 "texel size 0.000000 must be positive" render --heightmap ${HEIGHTMAPS}/hills_257.png --texel-size 0)
 expect_run(2 "--heightmap is required" render)
 expect_run(0 "--spacing" render --help)
+expect_run(0 "--error-targets" bench --help)
+expect_run(2 "--policies: 'fast' is not uniform" bench --heightmap ${HILLS} --policies fast)
 
 # No GL 4 context: exit 3 and a message saying what was found.
 set(ENV{MESA_GL_VERSION_OVERRIDE} 3.3)

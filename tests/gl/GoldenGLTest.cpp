@@ -13,6 +13,7 @@
 
 using namespace tessera;
 using render::Shading;
+using terrain::LodPolicy;
 using terrain::Spacing;
 namespace fs = std::filesystem;
 
@@ -31,11 +32,11 @@ struct GoldenCase {
 };
 
 const GoldenCase kCases[] = {
-    {"phong_fractional_odd", {Shading::Phong, Spacing::FractionalOdd, 0}, 48, 0.5, 138},
-    {"gouraud_fractional_odd", {Shading::Gouraud, Spacing::FractionalOdd, 0}, 48, 0.5, 138},
-    {"gooch_fractional_odd", {Shading::Gooch, Spacing::FractionalOdd, 0}, 48, 0.5, 138},
-    {"phong_equal", {Shading::Phong, Spacing::Equal, 0}, 48, 0.5, 138},
-    {"phong_fractional_even", {Shading::Phong, Spacing::FractionalEven, 0}, 48, 0.5, 138},
+    {"phong_fractional_odd", {Shading::Phong, Spacing::FractionalOdd, LodPolicy::Distance, 0}, 48, 0.5, 138},
+    {"gouraud_fractional_odd", {Shading::Gouraud, Spacing::FractionalOdd, LodPolicy::Distance, 0}, 48, 0.5, 138},
+    {"gooch_fractional_odd", {Shading::Gooch, Spacing::FractionalOdd, LodPolicy::Distance, 0}, 48, 0.5, 138},
+    {"phong_equal", {Shading::Phong, Spacing::Equal, LodPolicy::Distance, 0}, 48, 0.5, 138},
+    {"phong_fractional_even", {Shading::Phong, Spacing::FractionalEven, LodPolicy::Distance, 0}, 48, 0.5, 138},
 };
 constexpr int kBadThreshold = 8;
 
@@ -56,7 +57,8 @@ TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
     const auto camera = math::Camera::create(terrain::overviewCamera(map.value(), 192.0 / 144.0, 50.0)).value();
     render::TerrainSettings settings;
     settings.key = c.key;
-    settings.lodScale = 128.0f;
+    settings.knob = 128.0f;
+    settings.viewportHeight = 144;
     settings.shading.lightPosition = terrain::northWestLight(map.value());
 
     target.value().bind();

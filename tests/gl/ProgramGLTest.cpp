@@ -19,7 +19,7 @@ TEST_F(ProgramGLTest, EveryRenderKeyCompilesAndLinks) {
         const auto program = cache.get(key);
         ASSERT_TRUE(program) << key.name() << ": " << program.error().message;
         EXPECT_NE(program.value()->uniform("u_modelToWorld"), -1) << key.name();
-        EXPECT_NE(program.value()->uniform("u_lodScale"), -1) << key.name();
+        EXPECT_NE(program.value()->uniform("u_lodKnob"), -1) << key.name();
     }
     EXPECT_EQ(cache.size(), render::RenderKey::all().size());
     // A second request is served from the cache.

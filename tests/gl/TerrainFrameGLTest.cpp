@@ -52,8 +52,9 @@ protected:
         ASSERT_TRUE(target) << target.error().message;
         mTarget.emplace(std::move(target).value());
         mTarget->bind();
-        mSettings.key = {render::Shading::Phong, GetParam(), render::kEffectLevelCapture};
-        mSettings.lodScale = 128.0f;
+        mSettings.key = {render::Shading::Phong, GetParam(), terrain::LodPolicy::Distance, render::kEffectLevelCapture};
+        mSettings.viewportHeight = 96;
+        mSettings.knob = 128.0f;
     }
 
     math::Camera camera(const View& v) const {
@@ -101,8 +102,9 @@ TEST_P(TerrainFrameGLTest, CpuTwinLevelsMatchTheGpuAndPredictTheTotal) {
             const math::Camera c = camera(v);
             const render::FrameStats s = draw(c);
             const auto gpu = mRenderer->capturedLevels();
-            const auto cpu = terrain::distanceLevels(mRenderer->grid(), *mMap, model, c.position(),
-                                                     mRenderer->lodParams(mSettings));
+            const auto cpu = terrain::computeLevels(mRenderer->grid(), *mMap, mRenderer->lodParams(c, mSettings),
+                                                    render::TerrainRenderer::lodView(c, mSettings),
+                                                    mRenderer->builtErrorBounds());
             ASSERT_EQ(gpu.size(), cpu.size());
             // Same float expressions on both sides; llvmpipe may fuse a multiply-add or round a
             // square root or division differently: a few ulps over a dozen operations, so 1e-5

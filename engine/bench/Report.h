@@ -1,0 +1,39 @@
+// The benchmark's report folder: results.csv, results.json (with the 1 px headline), gnuplot
+// plots of accuracy against time and triangles, and report.md.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/bench/Benchmark.h"
+#include "engine/core/Result.h"
+
+namespace tessera::bench {
+
+/// One policy and knob over the whole flight.
+struct Summary {
+    std::string heightmap;
+    terrain::LodPolicy policy;
+    float knob;
+    double triangles, gpuMs, cpuMs, wallMs;  // means over frames
+    double errMaxPx;                          // max over frames
+    double errP99Px, errMeanPx, psnrDb;       // means over frames
+};
+
+std::vector<Summary> summarize(const HeightmapRun& run);
+
+/// The knob meeting maxErrorPx over the whole flight with the fewest triangles, if any does.
+std::optional<Summary> headline(const std::vector<Summary>& summaries, terrain::LodPolicy policy, double maxErrorPx = 1.0);
+
+struct ReportInfo {
+    std::string device;    // GL_RENDERER
+    std::string command;   // how the run was made
+    BenchConfig config;
+};
+
+/// Writes every file; plots need gnuplot on PATH (a note in report.md says so when it is absent).
+core::Status writeReport(const std::filesystem::path& dir, const std::vector<HeightmapRun>& runs, const ReportInfo& info);
+
+}  // namespace tessera::bench

@@ -1,0 +1,155 @@
+// Error tables. Along an edge both the true surface and the tessellated one are piecewise linear
+// between texels and vertices, so the largest gap lies on a texel: measuring at texels is exact.
+// Inside a patch the tessellator's diagonals are not known, so each texel takes the larger error
+// of the two triangulations of its grid cell.
+#include "engine/terrain/ErrorBounds.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <glm/geometric.hpp>
+
+namespace tessera::terrain {
+namespace {
+
+// Max |h - polyline| for heights h[0..n] approximated by `segments` equal segments (vertices
+// sampled linearly between texels, as the texture filter does).
+float polylineError(const std::vector<float>& h, int segments) {
+    const int n = static_cast<int>(h.size()) - 1;
+    const auto at = [&](float t) {
+        const int i = std::min(static_cast<int>(t), n - 1);
+        return h[i] + (h[i + 1] - h[i]) * (t - i);
+    };
+    float worst = 0.0f;
+    for (int i = 0; i <= n; ++i) {
+        const float t = float(i) * segments / n;
+        const int k = std::min(static_cast<int>(t), segments - 1);
+        const float t0 = float(k) * n / segments, t1 = float(k + 1) * n / segments;
+        const float h0 = at(t0), h1 = at(t1);
+        const float f = (float(i) - t0) / (t1 - t0);
+        worst = std::max(worst, std::fabs(h[i] - (h0 + (h1 - h0) * f)));
+    }
+    return worst;
+}
+
+struct PatchBox {
+    int x0, z0, x1, z1;
+};
+
+PatchBox box(const PatchGrid& g, int p) {
+    const glm::vec2 a = g.corners[static_cast<std::size_t>(p) * 4], b = g.corners[static_cast<std::size_t>(p) * 4 + 2];
+    return {int(a.x), int(a.y), int(b.x), int(b.y)};
+}
+
+float measureInterior(const Heightmap& map, const PatchBox& b, int s) {
+    const float w = float(b.x1 - b.x0), d = float(b.z1 - b.z0);
+    std::vector<float> grid(static_cast<std::size_t>(s + 1) * (s + 1));
+    for (int j = 0; j <= s; ++j)
+        for (int i = 0; i <= s; ++i)
+            grid[static_cast<std::size_t>(j) * (s + 1) + i] = map.sample(b.x0 + w * i / s, b.z0 + d * j / s);
+    float worst = 0.0f;
+    for (int z = b.z0; z <= b.z1; ++z) {
+        for (int x = b.x0; x <= b.x1; ++x) {
+            const float u = (x - b.x0) / w * s, v = (z - b.z0) / d * s;
+            const int i = std::min(static_cast<int>(u), s - 1), j = std::min(static_cast<int>(v), s - 1);
+            const float fu = u - i, fv = v - j;
+            const auto g = [&](int di, int dj) { return grid[static_cast<std::size_t>(j + dj) * (s + 1) + i + di]; };
+            // Diagonal (0,0)-(1,1) and diagonal (1,0)-(0,1).
+            const float a = fu >= fv ? g(0, 0) + (g(1, 0) - g(0, 0)) * fu + (g(1, 1) - g(1, 0)) * fv
+                                     : g(0, 0) + (g(1, 1) - g(0, 1)) * fu + (g(0, 1) - g(0, 0)) * fv;
+            const float c = fu + fv <= 1.0f ? g(0, 0) + (g(1, 0) - g(0, 0)) * fu + (g(0, 1) - g(0, 0)) * fv
+                                            : g(1, 1) + (g(0, 1) - g(1, 1)) * (1 - fu) + (g(1, 0) - g(1, 1)) * (1 - fv);
+            const float h = map.at(x, z);
+            worst = std::max({worst, std::fabs(h - a), std::fabs(h - c)});
+        }
+    }
+    return worst;
+}
+
+glm::vec3 texelNormal(const Heightmap& map, int x, int z) {
+    const int xl = std::max(x - 1, 0), xr = std::min(x + 1, map.width() - 1);
+    const int zu = std::max(z - 1, 0), zd = std::min(z + 1, map.height() - 1);
+    const float dx = (map.at(xr, z) - map.at(xl, z)) / (float(xr - xl) * map.texelSize());
+    const float dz = (map.at(x, zd) - map.at(x, zu)) / (float(zd - zu) * map.texelSize());
+    return glm::normalize(glm::vec3(-dx, 1.0f, -dz));
+}
+
+void measureBounds(const Heightmap& map, const PatchBox& b, float* out) {
+    float lo = map.at(b.x0, b.z0), hi = lo;
+    glm::vec3 sum(0.0f);
+    for (int z = b.z0; z <= b.z1; ++z)
+        for (int x = b.x0; x <= b.x1; ++x) {
+            lo = std::min(lo, map.at(x, z));
+            hi = std::max(hi, map.at(x, z));
+            sum += texelNormal(map, x, z);
+        }
+    const glm::vec3 axis = glm::normalize(sum);
+    float minCos = 1.0f;
+    for (int z = b.z0; z <= b.z1; ++z)
+        for (int x = b.x0; x <= b.x1; ++x) minCos = std::min(minCos, glm::dot(axis, texelNormal(map, x, z)));
+    // The shader's normals come from filtered samples between texels; widen the cone a little.
+    const float alpha = std::acos(std::clamp(minCos, -1.0f, 1.0f)) + 0.05f;
+    const float values[8] = {lo, hi, axis.x, axis.y, axis.z, alpha < 1.5f ? std::sin(alpha) : 2.0f, 0.0f, 0.0f};
+    std::copy(values, values + 8, out);
+}
+
+template <class Work>
+void parallelFor(int count, unsigned threads, Work work) {
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+            for (int i = static_cast<int>(t); i < count; i += static_cast<int>(threads)) work(i);
+        });
+    for (auto& th : pool) th.join();
+}
+
+}  // namespace
+
+ErrorBounds ErrorBounds::build(const PatchGrid& grid, const Heightmap& map, int maxSegments, unsigned threads) {
+    const auto start = std::chrono::steady_clock::now();
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    ErrorBounds e;
+    e.maxSegments = maxSegments;
+    e.edges = {grid.patchesX, grid.patchesZ};
+    const int edgeCount = e.edges.count();
+    e.edgeError.assign(static_cast<std::size_t>(edgeCount) * maxSegments, 0.0f);
+    e.edgeMinMax.assign(static_cast<std::size_t>(edgeCount) * 2, 0.0f);
+    e.interiorError.assign(static_cast<std::size_t>(grid.patchCount()) * maxSegments, 0.0f);
+    e.patchBounds.assign(static_cast<std::size_t>(grid.patchCount()) * 8, 0.0f);
+
+    // Each edge once, from its end points in texels.
+    std::vector<std::array<int, 4>> edgeTexels(static_cast<std::size_t>(edgeCount));
+    for (int p = 0; p < grid.patchCount(); ++p) {
+        const PatchBox b = box(grid, p);
+        const auto ids = e.edges.ofPatch(p % grid.patchesX, p / grid.patchesX);
+        edgeTexels[ids[0]] = {b.x0, b.z0, b.x0, b.z1};
+        edgeTexels[ids[1]] = {b.x0, b.z0, b.x1, b.z0};
+        edgeTexels[ids[2]] = {b.x1, b.z0, b.x1, b.z1};
+        edgeTexels[ids[3]] = {b.x0, b.z1, b.x1, b.z1};
+    }
+    parallelFor(edgeCount, threads, [&](int id) {
+        const auto [xa, za, xb, zb] = edgeTexels[id];
+        std::vector<float> h;
+        for (int x = xa, z = za;; x += (xb > xa), z += (zb > za)) {
+            h.push_back(map.at(x, z));
+            if (x == xb && z == zb) break;
+        }
+        const auto [lo, hi] = std::minmax_element(h.begin(), h.end());
+        e.edgeMinMax[static_cast<std::size_t>(id) * 2] = *lo;
+        e.edgeMinMax[static_cast<std::size_t>(id) * 2 + 1] = *hi;
+        for (int s = 1; s <= maxSegments; ++s)
+            e.edgeError[static_cast<std::size_t>(id) * maxSegments + s - 1] = polylineError(h, s);
+    });
+    parallelFor(grid.patchCount(), threads, [&](int p) {
+        const PatchBox b = box(grid, p);
+        for (int s = 1; s <= maxSegments; ++s)
+            e.interiorError[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureInterior(map, b, s);
+        measureBounds(map, b, &e.patchBounds[static_cast<std::size_t>(p) * 8]);
+    });
+    e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return e;
+}
+
+}  // namespace tessera::terrain

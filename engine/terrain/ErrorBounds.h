@@ -1,0 +1,49 @@
+// Geometric error bounds for the error-bounded LOD policy and the culling bounds of every patch:
+// for each patch edge and patch interior and each segment count 1..max, the largest vertical
+// distance between the surface that count produces and the full-resolution heightmap.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "engine/terrain/Heightmap.h"
+#include "engine/terrain/PatchGrid.h"
+
+namespace tessera::terrain {
+
+/// Edge numbering shared by the CPU and the control shader: first the edges along x (patchesX per
+/// row, patchesZ + 1 rows), then the edges along z (patchesX + 1 per row, patchesZ rows).
+struct EdgeIds {
+    int alongX(int px, int pz) const { return pz * patchesX + px; }
+    int alongZ(int px, int pz) const { return patchesX * (patchesZ + 1) + pz * (patchesX + 1) + px; }
+    int count() const { return patchesX * (patchesZ + 1) + (patchesX + 1) * patchesZ; }
+    /// Edge of each GL outer level of patch (px, pz): [0] u=0, [1] v=0, [2] u=1, [3] v=1.
+    std::array<int, 4> ofPatch(int px, int pz) const {
+        return {alongZ(px, pz), alongX(px, pz), alongZ(px + 1, pz), alongX(px, pz + 1)};
+    }
+    int patchesX = 0, patchesZ = 0;
+};
+
+struct ErrorBounds {
+    int maxSegments = 0;
+    EdgeIds edges;
+    std::vector<float> edgeError;      // [edge * maxSegments + s - 1], metres
+    std::vector<float> edgeMinMax;     // [edge * 2 + 0/1], heights along the edge
+    std::vector<float> interiorError;  // [patch * maxSegments + s - 1], s segments along u and v
+    /// Per patch: min height, max height, normal-cone axis (3), sine of the cone half-angle
+    /// (2 when the cone is wider than a hemisphere: never back-facing), then two unused floats.
+    std::vector<float> patchBounds;
+    double buildMs = 0.0;
+
+    /// Built on `threads` threads (0: hardware concurrency).
+    static ErrorBounds build(const PatchGrid& grid, const Heightmap& map, int maxSegments, unsigned threads = 0);
+
+    float edge(int id, int segments) const { return edgeError[static_cast<std::size_t>(id) * maxSegments + segments - 1]; }
+    float interior(int patch, int segments) const {
+        return interiorError[static_cast<std::size_t>(patch) * maxSegments + segments - 1];
+    }
+};
+
+}  // namespace tessera::terrain

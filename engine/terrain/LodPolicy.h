@@ -1,0 +1,63 @@
+// The LOD policies on the CPU: the twin of shaders/terrain/lod.glsl, expression for expression, so
+// the levels it computes match the GPU's up to float rounding. Outer levels come from each edge
+// alone, in a canonical end-point order, so both patches sharing an edge agree.
+#pragma once
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "engine/terrain/ErrorBounds.h"
+#include "engine/terrain/Heightmap.h"
+#include "engine/terrain/PatchGrid.h"
+#include "engine/terrain/TessLevels.h"
+
+namespace tessera::terrain {
+
+enum class LodPolicy { Uniform, Distance, EdgePixels, ErrorBounded };
+
+/// "uniform", "distance", "edge-pixels", "error-bounded".
+std::string_view lodPolicyName(LodPolicy policy);
+std::optional<LodPolicy> parseLodPolicy(std::string_view name);
+/// What the knob means for each policy, for help texts and reports.
+std::string_view lodKnobName(LodPolicy policy);
+
+struct LodParams {
+    LodPolicy policy = LodPolicy::Distance;
+    /// uniform: the level; distance: level of an edge seen from its own length away;
+    /// edge-pixels: target pixels per segment; error-bounded: target screen-space error in pixels.
+    float knob = 256.0f;
+    float maxLevel = 64.0f;  // GL_MAX_TESS_GEN_LEVEL
+    float focalPx = 1.0f;    // viewport height / (2 tan(fovY / 2)): metres at distance 1 to pixels
+    Spacing spacing = Spacing::FractionalOdd;
+    bool cull = false;  // frustum and back-facing patches get outer level 0
+};
+
+struct LodView {
+    glm::mat4 modelToWorld{1.0f};
+    glm::vec3 cameraWorld{0.0f};
+    glm::vec3 cameraModel{0.0f};  // the camera in model space (error bounds and culling work there)
+    glm::mat4 worldToClip{1.0f};
+};
+
+/// Below this distance (metres) an edge counts as this far: keeps levels finite at the camera.
+inline constexpr float kMinLodDistance = 1e-3f;
+
+/// Integer levels the error-bounded policy picks from, with the spacing's parity, so that every
+/// spacing mode divides the edge into equal segments (which the error table describes).
+struct LevelRange {
+    int first, last, step;
+};
+LevelRange levelRange(Spacing spacing, int maxLevel);
+
+/// The distance policy's level of one edge.
+float distanceEdgeLevel(glm::vec3 a, glm::vec3 b, const glm::vec3& camera, float lodScale, float maxLevel);
+
+/// Levels of every patch; bounds is needed for error-bounded and for culling.
+std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& map, const LodParams& params,
+                                      const LodView& view, const ErrorBounds* bounds);
+
+}  // namespace tessera::terrain

@@ -1,0 +1,136 @@
+// `tessera bench`.
+#include "tessera/BenchCommand.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <unistd.h>
+
+#include "engine/bench/Benchmark.h"
+#include "engine/bench/Report.h"
+#include "engine/gl/HeadlessContext.h"
+#include "tessera/CommandOptions.h"
+
+namespace tessera::cli {
+namespace {
+
+struct BenchOptions {
+    std::vector<std::string> heightmaps;
+    TerrainOptions terrain;
+    std::string flight;
+    int frames = 24;
+    int warmup = 3;
+    std::string size = "320x240";
+    std::string spacing = "equal";
+    int patchTexels = 0;
+    std::vector<std::string> policies{"uniform", "distance", "edge-pixels", "error-bounded"};
+    std::vector<float> uniformLevels, distanceScales, edgePixels, errorTargets;
+    std::string out = "out/bench";
+};
+
+void progressBar(int done, int total, const std::string& what) {
+    if (!isatty(fileno(stderr))) return;
+    const int width = 30, filled = total ? width * done / total : width;
+    std::fprintf(stderr, "\r[%.*s%*s] %d/%d %-40.40s", filled, "##############################", width - filled, "", done,
+                 total, what.c_str());
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+}
+
+int run(BenchOptions& o) {
+    const auto size = parseSize("--size", o.size);
+    if (!size) return report(size.error());
+    const auto spacing = terrain::parseSpacing(o.spacing);
+    if (!spacing) return report({core::ErrorCode::Usage, "--spacing '" + o.spacing + "' is not equal, fractional_even or fractional_odd"});
+    if (o.frames < 1 || o.warmup < 0)
+        return report({core::ErrorCode::InvalidValue, "--frames must be at least 1 and --warmup at least 0"});
+
+    bench::BenchConfig config;
+    config.frames = o.frames;
+    config.warmup = o.warmup;
+    config.width = size.value().first;
+    config.height = size.value().second;
+    config.spacing = *spacing;
+    config.patchTexels = o.patchTexels;
+    const auto defaults = bench::BenchConfig::defaultSweeps();
+    const std::vector<float>* custom[] = {&o.uniformLevels, &o.distanceScales, &o.edgePixels, &o.errorTargets};
+    for (const std::string& name : o.policies) {
+        const auto policy = terrain::parseLodPolicy(name);
+        if (!policy)
+            return report({core::ErrorCode::Usage, "--policies: '" + name + "' is not uniform, distance, edge-pixels or error-bounded"});
+        const auto index = static_cast<std::size_t>(*policy);
+        bench::PolicySweep sweep{*policy, custom[index]->empty() ? defaults[index].knobs : *custom[index]};
+        for (float k : sweep.knobs)
+            if (!(k > 0.0f) || !std::isfinite(k))
+                return report({core::ErrorCode::InvalidValue, "knob " + std::to_string(k) + " for " + name + " must be positive"});
+        config.sweeps.push_back(sweep);
+    }
+
+    auto context = gl::HeadlessContext::create({false});
+    if (!context) return report(context.error());
+    const gl::ContextInfo& info = context.value().info();
+
+    std::vector<bench::HeightmapRun> runs;
+    std::vector<std::pair<terrain::Heightmap, bench::FlightPath>> loaded;
+    for (const std::string& file : o.heightmaps) {
+        TerrainOptions t = o.terrain;
+        t.heightmap = file;
+        auto map = terrain::Heightmap::load(file, heightmapOptions(t, info.maxTextureSize));
+        if (!map) return report(map.error());
+        for (const auto& w : map.value().warnings()) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
+        const double focal = config.height / (2.0 * std::tan(config.fovYDegrees * 3.14159265358979 / 360.0));
+        auto flight = o.flight.empty() ? core::Result<bench::FlightPath>(bench::FlightPath::overview(map.value(), focal))
+                                       : bench::FlightPath::load(o.flight);
+        if (!flight) return report(flight.error());
+        const std::string name = std::filesystem::path(file).stem().string();
+        auto result = bench::runBenchmark(map.value(), name, flight.value(), config, info, progressBar);
+        if (!result) return report(result.error());
+        runs.push_back(std::move(result).value());
+        loaded.emplace_back(std::move(map).value(), std::move(flight).value());
+    }
+    if (auto s = bench::writeReport(o.out, runs, {info.renderer, commandLine(), config}); !s) return report(s.error());
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const auto summaries = bench::summarize(runs[i]);
+        for (const auto& sweep : config.sweeps) {
+            const auto h = bench::headline(summaries, sweep.policy);
+            if (!h) continue;
+            const std::string png = (std::filesystem::path(o.out) /
+                                     (runs[i].name + "_wireframe_" + std::string(terrain::lodPolicyName(sweep.policy)) + ".png"))
+                                        .string();
+            if (auto s = bench::renderWireframeFrame(loaded[i].first, loaded[i].second, config, info, sweep.policy, h->knob, png); !s)
+                return report(s.error());
+        }
+    }
+    std::printf("wrote %s/report.md, results.csv, results.json, plots and wireframe frames\n", o.out.c_str());
+    return 0;
+}
+
+}  // namespace
+
+std::function<int()> addBenchCommand(CLI::App& app) {
+    auto options = std::make_shared<BenchOptions>();
+    BenchOptions& o = *options;
+    CLI::App* cmd = app.add_subcommand("bench", "run the offline LOD benchmark over a flight and write a report");
+    cmd->add_option("--heightmap", o.heightmaps, "heightmap image; repeat for several (same scale options)")->required();
+    cmd->add_option("--height-scale", o.terrain.heightScale, "metres per stored unit")->capture_default_str();
+    cmd->add_option("--height-offset", o.terrain.heightOffset, "metres added after scaling")->capture_default_str();
+    cmd->add_option("--texel-size", o.terrain.texelSize, "horizontal metres between texels")->capture_default_str();
+    cmd->add_option("--patch-texels", o.patchTexels,
+                    "patch side in texels; default: the spacing's largest level, so full resolution is reachable");
+    cmd->add_option("--flight", o.flight, "flight path file (tessera-flight 1); default: a loop derived from the terrain");
+    cmd->add_option("--frames", o.frames, "measured frames along the flight per configuration")->capture_default_str();
+    cmd->add_option("--warmup", o.warmup, "unmeasured frames before each configuration")->capture_default_str();
+    cmd->add_option("--size", o.size, "frame size WxH")->capture_default_str();
+    cmd->add_option("--spacing", o.spacing, "equal, fractional_even or fractional_odd")->capture_default_str();
+    cmd->add_option("--policies", o.policies, "comma-separated policies")->delimiter(',')->capture_default_str();
+    cmd->add_option("--uniform-levels", o.uniformLevels, "uniform levels to sweep (default 4,8,16,32,64)")->delimiter(',');
+    cmd->add_option("--distance-scales", o.distanceScales, "distance scales (default 64..2048)")->delimiter(',');
+    cmd->add_option("--edge-pixels", o.edgePixels, "pixels per segment (default 32,16,8,4,2)")->delimiter(',');
+    cmd->add_option("--error-targets", o.errorTargets, "error-bounded targets in pixels (default 4,2,1,0.5)")->delimiter(',');
+    cmd->add_option("--out", o.out, "report folder")->capture_default_str();
+    return [cmd, options] { return cmd->parsed() ? run(*options) : -1; };
+}
+
+}  // namespace tessera::cli

@@ -1,0 +1,55 @@
+// The benchmark: the same knobs and flight give the same triangle counts on every run, and the
+// report folder holds every file with the documented columns and keys.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/bench/Benchmark.h"
+#include "engine/bench/Report.h"
+#include "tests/gl/GlTestEnvironment.h"
+
+using namespace tessera;
+namespace fs = std::filesystem;
+
+class BenchmarkGLTest : public test::GlTest {};
+
+TEST_F(BenchmarkGLTest, SameKnobsAndFlightGiveTheSameTrianglesAndAFullReport) {
+    const auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", {0.02, 0.0, 30.0, 16384}).value();
+    bench::BenchConfig c;
+    c.frames = 2;
+    c.warmup = 0;
+    c.width = 96;
+    c.height = 72;
+    c.sweeps = {{terrain::LodPolicy::Distance, {128}}, {terrain::LodPolicy::ErrorBounded, {2}}};
+    const auto flight = bench::FlightPath::overview(map, 72 / (2.0 * std::tan(25.0 * 3.14159265358979 / 180.0)));
+    const auto a = bench::runBenchmark(map, "hills", flight, c, test::contextInfo(), {});
+    const auto b = bench::runBenchmark(map, "hills", flight, c, test::contextInfo(), {});
+    ASSERT_TRUE(a) << a.error().message;
+    ASSERT_TRUE(b) << b.error().message;
+    ASSERT_EQ(a.value().frames.size(), 4u);
+    for (std::size_t i = 0; i < a.value().frames.size(); ++i) {
+        EXPECT_EQ(a.value().frames[i].triangles, b.value().frames[i].triangles) << i;
+        EXPECT_GT(a.value().frames[i].triangles, 0) << i;
+    }
+
+    const fs::path dir = fs::temp_directory_path() / "tessera_bench_report_test";
+    fs::remove_all(dir);
+    ASSERT_TRUE(bench::writeReport(dir, {a.value()}, {"test device", "tessera bench (test)", c}));
+    std::ifstream csv(dir / "results.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "heightmap,policy,knob,frame,triangles,patches_culled,gpu_ms,cpu_ms,err_max_px,err_p99_px,"
+                      "err_mean_px,psnr_db");
+    int rows = 0;
+    for (std::string line; std::getline(csv, line);) ++rows;
+    EXPECT_EQ(rows, 4);
+    const auto json = nlohmann::json::parse(std::ifstream(dir / "results.json"));
+    ASSERT_TRUE(json["headline"].contains("hills"));
+    EXPECT_TRUE(json["headline"]["hills"].contains("error-bounded"));
+    EXPECT_TRUE(fs::exists(dir / "report.md"));
+    EXPECT_TRUE(fs::exists(dir / "hills_plots.gnuplot"));
+    fs::remove_all(dir);
+}

@@ -1,0 +1,167 @@
+// LOD policies on the GPU: levels read back equal the CPU twin's; culled patches generate nothing;
+// error-bounded LOD keeps the measured screen-space error within its target.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include <glm/trigonometric.hpp>
+#include <gtest/gtest.h>
+
+#include "engine/gl/OffscreenTarget.h"
+#include "engine/render/Accuracy.h"
+#include "engine/render/TerrainRenderer.h"
+#include "engine/terrain/OverviewCamera.h"
+#include "engine/terrain/PrimitiveCount.h"
+#include "tests/gl/GlTestEnvironment.h"
+
+using namespace tessera;
+using terrain::LodPolicy;
+using terrain::Spacing;
+
+namespace {
+
+constexpr int kWidth = 160, kHeight = 120;
+
+struct Terrain {
+    terrain::Heightmap map;
+    std::string name;
+};
+
+// Real terrain where ../shared has it (a 257 x 257 window of Puget Sound around Mt Rainier, small
+// enough for llvmpipe's full-resolution reference frames), else the shipped one.
+Terrain realOrShipped() {
+    const std::filesystem::path puget = TESSERA_SHARED_HEIGHTMAPS "/puget_sound/ps_height_1k.png";
+    if (std::filesystem::exists(puget)) {
+        auto map = terrain::Heightmap::load(puget, {0.1, 0.0, 160.0, 16384});
+        if (map) return {map.value().crop(672, 400, 257, 257).value(), "puget_sound around Rainier"};
+    }
+    return {terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", {0.02, 0.0, 30.0, 16384}).value(), "hills"};
+}
+
+std::vector<math::Camera> cameras(const terrain::Heightmap& map) {
+    const glm::dvec3 e = terrain::worldExtent(map);
+    const double top = map.maxHeight();
+    std::vector<math::CameraDesc> d(3, terrain::overviewCamera(map, double(kWidth) / kHeight, 50.0));
+    d[1].eye = {e.x * 0.2, top + e.x * 0.08, e.z * 0.9};  // low over the terrain, looking across it
+    d[1].target = {e.x * 0.7, map.minHeight(), e.z * 0.4};
+    d[2].eye = {e.x * 0.5, top + e.x * 0.02, e.z * 0.5};  // close above the highest ground, looking down
+    d[2].target = {e.x * 0.55, map.minHeight(), e.z * 0.6};
+    std::vector<math::Camera> c;
+    for (auto& desc : d) {
+        desc.far = e.x * 20.0;
+        c.push_back(math::Camera::create(desc).value());
+    }
+    return c;
+}
+
+class PolicyGLTest : public test::GlTest {
+protected:
+    void SetUp() override {
+        test::GlTest::SetUp();
+        mTerrain.emplace(realOrShipped());
+        auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), 64);
+        ASSERT_TRUE(r) << r.error().message;
+        mRenderer.emplace(std::move(r).value());
+        auto t = gl::OffscreenTarget::create(kWidth, kHeight, 0, true);
+        ASSERT_TRUE(t) << t.error().message;
+        mTarget.emplace(std::move(t).value());
+        mTarget->bind();
+    }
+
+    render::FrameStats draw(const math::Camera& camera, const render::TerrainSettings& s) {
+        mTarget->clear(0.6f, 0.7f, 0.8f);
+        auto stats = mRenderer->draw(camera, s);
+        EXPECT_TRUE(stats) << stats.error().message;
+        return stats ? stats.value() : render::FrameStats{};
+    }
+
+    render::TerrainSettings settings(LodPolicy policy, float knob, std::uint32_t effects) const {
+        render::TerrainSettings s;
+        s.key = {render::Shading::Phong, Spacing::FractionalOdd, policy, effects};
+        s.knob = knob;
+        s.viewportHeight = kHeight;
+        return s;
+    }
+
+    std::optional<Terrain> mTerrain;
+    std::optional<render::TerrainRenderer> mRenderer;
+    std::optional<gl::OffscreenTarget> mTarget;
+};
+
+}  // namespace
+
+TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
+    const std::pair<LodPolicy, float> policies[] = {
+        {LodPolicy::Uniform, 7.5f}, {LodPolicy::Distance, 300.0f}, {LodPolicy::EdgePixels, 6.0f}, {LodPolicy::ErrorBounded, 1.0f}};
+    for (const auto& [policy, knob] : policies) {
+        for (const math::Camera& c : cameras(mTerrain->map)) {
+            const auto s = settings(policy, knob, render::kEffectLevelCapture | render::kEffectCulling);
+            const render::FrameStats stats = draw(c, s);
+            EXPECT_EQ(stats.counts.primitivesGenerated, stats.predictedFromLevels.value_or(-1)) << terrain::lodPolicyName(policy);
+            const auto gpu = mRenderer->capturedLevels();
+            const auto cpu = terrain::computeLevels(mRenderer->grid(), mTerrain->map, mRenderer->lodParams(c, s),
+                                                    render::TerrainRenderer::lodView(c, s), mRenderer->builtErrorBounds());
+            // The core issue's tolerance: 1e-5 relative for the continuous policies. Error-bounded
+            // picks integers by comparing a product with the target, so a product within rounding
+            // of the target may flip one level: at most 1% of them may differ, by one step.
+            int differing = 0, culledGpu = 0, culledCpu = 0;
+            for (std::size_t p = 0; p < gpu.size(); ++p) {
+                culledGpu += gpu[p].outer[0] == 0.0f;
+                culledCpu += cpu[p].outer[0] == 0.0f;
+                for (int i = 0; i < 6; ++i) {
+                    const float g = i < 4 ? gpu[p].outer[i] : gpu[p].inner[i - 4];
+                    const float k = i < 4 ? cpu[p].outer[i] : cpu[p].inner[i - 4];
+                    if (policy == LodPolicy::ErrorBounded) {
+                        differing += g != k;
+                        EXPECT_LE(std::fabs(g - k), 2.0f);
+                    } else {
+                        EXPECT_LE(std::fabs(g - k), 1e-5f * std::max(1.0f, g)) << terrain::lodPolicyName(policy) << " patch " << p;
+                    }
+                }
+            }
+            EXPECT_LE(differing, static_cast<int>(gpu.size() * 6 / 100)) << terrain::lodPolicyName(policy);
+            EXPECT_EQ(culledGpu, culledCpu) << terrain::lodPolicyName(policy);
+        }
+    }
+}
+
+TEST_F(PolicyGLTest, CulledPatchesGenerateNothing) {
+    const auto c = cameras(mTerrain->map);
+    const auto s = settings(LodPolicy::Uniform, 4.0f, render::kEffectLevelCapture | render::kEffectCulling);
+    // The low camera sees only part of the map: some patches are culled, and the count still
+    // equals the prediction, in which culled patches count zero.
+    const render::FrameStats partial = draw(c[1], s);
+    EXPECT_GT(partial.patchesCulled.value_or(0), 0);
+    EXPECT_LT(partial.patchesCulled.value_or(0), partial.patches);
+    EXPECT_EQ(partial.counts.primitivesGenerated, partial.predictedFromLevels.value_or(-1));
+    const std::int64_t perPatch = terrain::predictQuadTriangles({{4, 4, 4, 4}, {4, 4}}, Spacing::FractionalOdd, 64);
+    EXPECT_LT(partial.counts.primitivesGenerated, perPatch * partial.patches);
+
+    // Looking away from the terrain: everything is culled, nothing is generated.
+    math::CameraDesc away = c[0].desc();
+    away.target = away.eye + (away.eye - away.target);
+    const render::FrameStats none = draw(math::Camera::create(away).value(), s);
+    EXPECT_EQ(none.patchesCulled.value_or(-1), none.patches);
+    EXPECT_EQ(none.counts.primitivesGenerated, 0);
+}
+
+TEST_F(PolicyGLTest, ErrorBoundedKeepsMeasuredErrorWithinItsTarget) {
+    const double focal = kHeight / (2.0 * std::tan(glm::radians(50.0) / 2.0));
+    for (const math::Camera& c : cameras(mTerrain->map)) {
+        // The floor: the full-resolution triangulation's own departure from the bilinear surface,
+        // which no level can remove; the table is exact at texels, the floor covers between them.
+        draw(c, settings(LodPolicy::Uniform, 64.0f, render::kEffectWorldPosition));
+        const auto floor = render::measureScreenError(mTarget->readWorldPosition(), c, mTerrain->map, glm::mat4(1.0f), focal);
+        ASSERT_GT(floor.coveredPixels, kWidth * kHeight / 10) << c.desc().eye.x << "," << c.desc().eye.y;
+        for (float target : {1.0f, 4.0f}) {
+            draw(c, settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling));
+            const auto e = render::measureScreenError(mTarget->readWorldPosition(), c, mTerrain->map, glm::mat4(1.0f), focal);
+            // Rasterization: a pixel centre interpolated on a triangle is exact to float rounding
+            // of world positions (~1e-3 m at 100 km), far below 0.05 px here.
+            EXPECT_LE(e.maxPx, target + floor.maxPx + 0.05)
+                << mTerrain->name << " target " << target << " floor " << floor.maxPx << " p99 " << e.p99Px;
+            EXPECT_GT(e.coveredPixels, kWidth * kHeight / 10);
+        }
+    }
+}

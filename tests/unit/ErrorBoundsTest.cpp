@@ -1,0 +1,56 @@
+// Error tables: exact on hand-made profiles, monotone to zero at full resolution, shared edges once.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "engine/terrain/ErrorBounds.h"
+
+using namespace tessera::terrain;
+
+namespace {
+
+Heightmap fromRows(int w, int h, std::vector<float> v) { return Heightmap::fromSamples(w, h, std::move(v), {}, "t").value(); }
+
+}  // namespace
+
+TEST(ErrorBoundsTest, ASpikeIsMissedByOneSegmentAndCaughtByTwo) {
+    // 3x3 texels with a 10 m spike in the middle of the top edge.
+    const Heightmap map = fromRows(3, 3, {0, 10, 0, 0, 0, 0, 0, 0, 0});
+    const PatchGrid grid = PatchGrid::build(3, 3, 2);
+    const ErrorBounds e = ErrorBounds::build(grid, map, 4, 1);
+    const int top = e.edges.alongX(0, 0);
+    EXPECT_FLOAT_EQ(e.edge(top, 1), 10.0f);
+    EXPECT_FLOAT_EQ(e.edge(top, 2), 0.0f);
+    // Three segments put vertices at 2/3 and 4/3 texels: heights 6.67 there, so the spike is 3.33 off.
+    EXPECT_NEAR(e.edge(top, 3), 10.0f - 20.0f / 3.0f, 1e-5f);
+    EXPECT_FLOAT_EQ(e.edgeMinMax[static_cast<std::size_t>(top) * 2 + 1], 10.0f);
+    EXPECT_FLOAT_EQ(e.interior(0, 1), 10.0f);
+    EXPECT_FLOAT_EQ(e.interior(0, 2), 0.0f);
+    EXPECT_FLOAT_EQ(e.patchBounds[1], 10.0f);
+}
+
+TEST(ErrorBoundsTest, EdgesAreNumberedOncePerSharedEdge) {
+    const EdgeIds ids{3, 2};
+    EXPECT_EQ(ids.count(), 3 * 3 + 4 * 2);
+    // Patch (0,0)'s u=1 edge is patch (1,0)'s u=0 edge; its v=1 edge is patch (0,1)'s v=0 edge.
+    EXPECT_EQ(ids.ofPatch(0, 0)[2], ids.ofPatch(1, 0)[0]);
+    EXPECT_EQ(ids.ofPatch(0, 0)[3], ids.ofPatch(0, 1)[1]);
+}
+
+TEST(ErrorBoundsTest, FlatTerrainHasZeroErrorAndAFullResolutionPatchReachesZero) {
+    std::vector<float> v(17 * 17);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = float((i * 7919) % 13);
+    const Heightmap noisy = fromRows(17, 17, v);
+    const PatchGrid grid = PatchGrid::build(17, 17, 16);
+    const ErrorBounds e = ErrorBounds::build(grid, noisy, 64, 2);
+    for (int id = 0; id < e.edges.count(); ++id) {
+        EXPECT_GT(e.edge(id, 1), 0.0f);
+        EXPECT_EQ(e.edge(id, 16), 0.0f);
+    }
+    EXPECT_EQ(e.interior(0, 16), 0.0f);
+    EXPECT_GE(e.buildMs, 0.0);
+    const ErrorBounds flat = ErrorBounds::build(grid, fromRows(17, 17, std::vector<float>(17 * 17, 5.0f)), 64, 1);
+    for (float x : flat.edgeError) EXPECT_EQ(x, 0.0f);
+    for (float x : flat.interiorError) EXPECT_EQ(x, 0.0f);
+    EXPECT_EQ(flat.patchBounds[5], std::sin(0.05f));  // a flat patch's normals: the cone's margin only
+}
