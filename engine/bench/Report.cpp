@@ -57,7 +57,7 @@ constexpr terrain::LodPolicy kPolicies[] = {terrain::LodPolicy::Uniform, terrain
 std::string plotScript(const std::string& data, const std::string& png, const std::string& xColumn,
                        const std::string& xLabel, bool logX, const std::vector<terrain::LodPolicy>& policies,
                        const std::string& title) {
-    std::string s = "set terminal pngcairo size 900,600 font 'sans,11'\nset output '" + png + "'\n";
+    std::string s = "set terminal pngcairo size 900,600 font 'sans,11' noenhanced\nset output '" + png + "'\n";
     s += "set title '" + title + "'\nset xlabel '" + xLabel + "'\nset ylabel 'max screen-space error over the flight (px)'\n";
     s += "set logscale y\nset grid\nset key top right\n";
     if (logX) s += "set logscale x\n";
