@@ -6,6 +6,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# GL comes from libepoxy: GLFW must not pull in the system GL header.
+add_compile_definitions(GLFW_INCLUDE_NONE)
+
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -61,8 +64,20 @@ tessera_module(bench
   SOURCES engine/bench/FlightPath.cpp engine/bench/Benchmark.cpp engine/bench/Report.cpp
   DEPS tessera_render nlohmann_json::nlohmann_json)
 
-add_executable(tessera tessera/main.cpp tessera/CommandOptions.cpp tessera/RenderCommand.cpp tessera/BenchCommand.cpp)
-target_link_libraries(tessera PRIVATE tessera_bench CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)
+# Dear ImGui from Debian's libimgui-dev: the library, plus the GLFW and OpenGL 3 backends it ships as source.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+add_library(tessera_imgui STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+target_include_directories(tessera_imgui SYSTEM PUBLIC /usr/include/imgui /usr/include/imgui/backends)
+target_link_libraries(tessera_imgui PUBLIC PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
+
+tessera_module(fly
+  SOURCES engine/fly/FlyCamera.cpp engine/fly/FlightRecorder.cpp engine/fly/FlySettings.cpp engine/fly/Hud.cpp
+  DEPS tessera_bench tessera_imgui)
+
+add_executable(tessera tessera/main.cpp tessera/CommandOptions.cpp tessera/RenderCommand.cpp tessera/BenchCommand.cpp
+               tessera/FlyCommand.cpp)
+target_link_libraries(tessera PRIVATE tessera_fly CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)
 
 add_executable(tessera-make-heightmap tools/make_heightmap.cpp)
 target_link_libraries(tessera-make-heightmap PRIVATE PkgConfig::OIIO tessera_warnings)

@@ -1,10 +1,11 @@
-// The tessera command: headless render and the LOD benchmark.
+// The tessera command: headless render, the LOD benchmark, and flying in a window.
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
 
 #include "tessera/BenchCommand.h"
 #include "tessera/CommandOptions.h"
+#include "tessera/FlyCommand.h"
 #include "tessera/RenderCommand.h"
 
 int main(int argc, char** argv) {
@@ -13,13 +14,14 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     const auto render = tessera::cli::addRenderCommand(app);
     const auto bench = tessera::cli::addBenchCommand(app);
+    const auto fly = tessera::cli::addFlyCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int status = app.exit(e);
         return status == 0 ? 0 : 2;
     }
-    for (const auto& command : {render, bench})
+    for (const auto& command : {render, bench, fly})
         if (const int status = command(); status >= 0) return status;
     return 2;
 }

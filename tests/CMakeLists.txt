@@ -26,6 +26,15 @@ target_link_libraries(tessera_window_tests PRIVATE tessera_gl GTest::gtest_main 
 add_test(NAME window.tests COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tessera_window_tests>)
 set_tests_properties(window.tests PROPERTIES LABELS window)
 
+# `tessera fly` in a real window under Xvfb, with scripted input.
+add_executable(tessera_fly_tests window/FlyTest.cpp)
+target_link_libraries(tessera_fly_tests PRIVATE tessera_bench GTest::gtest_main tessera_warnings)
+target_compile_definitions(tessera_fly_tests PRIVATE TESSERA_BINARY="$<TARGET_FILE:tessera>"
+  TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps")
+add_dependencies(tessera_fly_tests tessera)
+add_test(NAME fly.tests COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tessera_fly_tests>)
+set_tests_properties(fly.tests PROPERTIES LABELS window)
+
 # The command: exit statuses and messages for bad input, statistics keys.
 add_test(NAME cli.render_checks
   COMMAND ${CMAKE_COMMAND} -DTESSERA=$<TARGET_FILE:tessera> -DHEIGHTMAPS=${PROJECT_SOURCE_DIR}/heightmaps

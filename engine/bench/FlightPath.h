@@ -35,7 +35,8 @@ public:
     /// A default flight derived from the terrain: a slow loop around the centre, high enough above
     /// the highest ground that the full-resolution surface's own error (its departure from the
     /// bilinear surface, at most |h00 + h11 - h10 - h01| / 4 in a texel cell) stays under 0.45 px
-    /// for a camera of this focal length in pixels.
+    /// for a camera of this focal length in pixels (0: no such bound, only a clearance of 12% of
+    /// the map's size, a lower and more scenic flight).
     static FlightPath overview(const terrain::Heightmap& map, double focalPx);
 
     /// The pose at time t seconds (clamped to the flight).

@@ -1,0 +1,76 @@
+// Fly settings and their keys.
+#include "engine/fly/FlySettings.h"
+
+#include <cstdlib>
+#include <string>
+
+#include <GLFW/glfw3.h>
+
+namespace tessera::fly {
+namespace {
+
+template <class E>
+E next(E value, int count) {
+    return static_cast<E>((static_cast<int>(value) + 1) % count);
+}
+
+}  // namespace
+
+render::TerrainSettings FlySettings::renderSettings(int viewportHeight, const glm::vec3& light) const {
+    render::TerrainSettings s;
+    std::uint32_t effects = render::kEffectLevelCapture | render::kEffectCulling;
+    if (lodColour) effects |= render::kEffectLodColour;
+    s.key = {shading, spacing, policy, effects};
+    s.knob = knobs[static_cast<std::size_t>(policy)];
+    s.viewportHeight = viewportHeight;
+    s.wireframeOverlay = wireframe;
+    s.shading.lightPosition = light;
+    return s;
+}
+
+std::string_view keyHelp() {
+    return "W/A/S/D      fly forward, left, back, right\n"
+           "Q/E          down, up\n"
+           "Shift        four times faster\n"
+           "wheel        change speed\n"
+           "right mouse  hold and move to look around\n"
+           "F1           show or hide this help\n"
+           "F2           next shading model (Phong, Gouraud, Gooch)\n"
+           "F3           next spacing mode\n"
+           "F4           wireframe overlay\n"
+           "F5           LOD colouring (each patch tinted by its level)\n"
+           "F6           next LOD policy\n"
+           "+ / -        raise / lower the policy's knob\n"
+           "F12          save a screenshot PNG\n"
+           "Esc          quit\n";
+}
+
+bool applyKey(FlySettings& s, int key) {
+    switch (key) {
+        case GLFW_KEY_F1: s.showHelp = !s.showHelp; return true;
+        case GLFW_KEY_F2: s.shading = next(s.shading, 3); return true;
+        case GLFW_KEY_F3: s.spacing = next(s.spacing, 3); return true;
+        case GLFW_KEY_F4: s.wireframe = !s.wireframe; return true;
+        case GLFW_KEY_F5: s.lodColour = !s.lodColour; return true;
+        case GLFW_KEY_F6: s.policy = next(s.policy, 4); return true;
+        case GLFW_KEY_EQUAL:
+        case GLFW_KEY_KP_ADD: s.knob() *= 1.25f; return true;
+        case GLFW_KEY_MINUS:
+        case GLFW_KEY_KP_SUBTRACT: s.knob() /= 1.25f; return true;
+        case GLFW_KEY_F12: s.screenshot = true; return true;
+        default: return false;
+    }
+}
+
+std::optional<int> keyCode(std::string_view name) {
+    if (name.size() >= 2 && name[0] == 'F') {
+        const int n = std::atoi(std::string(name.substr(1)).c_str());
+        if (n >= 1 && n <= 12) return GLFW_KEY_F1 + n - 1;
+    }
+    if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return GLFW_KEY_A + (name[0] - 'A');
+    if (name == "EQUAL" || name == "PLUS") return GLFW_KEY_EQUAL;
+    if (name == "MINUS") return GLFW_KEY_MINUS;
+    return std::nullopt;
+}
+
+}  // namespace tessera::fly

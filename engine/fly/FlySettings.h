@@ -1,0 +1,37 @@
+// What the person flying has chosen (policy and knob, spacing, shading, overlays), the keys that
+// change it, and the render settings it makes.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include "engine/render/TerrainRenderer.h"
+
+namespace tessera::fly {
+
+struct FlySettings {
+    terrain::LodPolicy policy = terrain::LodPolicy::ErrorBounded;
+    std::array<float, 4> knobs{16.0f, 256.0f, 4.0f, 1.0f};  // per policy, in LodPolicy order
+    terrain::Spacing spacing = terrain::Spacing::FractionalOdd;
+    render::Shading shading = render::Shading::Phong;
+    bool wireframe = false;
+    bool lodColour = false;
+    bool showHelp = false;
+    bool screenshot = false;  // set by the key, cleared once saved
+
+    float& knob() { return knobs[static_cast<std::size_t>(policy)]; }
+    /// The renderer's settings: level capture for the HUD's counts, culling on.
+    render::TerrainSettings renderSettings(int viewportHeight, const glm::vec3& light) const;
+};
+
+/// The keys, one per line, for --help and the F1 overlay.
+std::string_view keyHelp();
+
+/// Applies one key press (a GLFW key code); returns false for keys that change nothing here.
+bool applyKey(FlySettings& settings, int key);
+
+/// GLFW key code of a name such as "F4", "W" or "EQUAL", for scripted input.
+std::optional<int> keyCode(std::string_view name);
+
+}  // namespace tessera::fly

@@ -1,0 +1,76 @@
+// HUD drawing with Dear ImGui and its GLFW / OpenGL 3 backends (from Debian's libimgui-dev).
+#include "engine/fly/Hud.h"
+
+#include <cmath>
+#include <string>
+
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+namespace tessera::fly {
+namespace {
+
+template <class E, class Name>
+void combo(const char* label, E& value, int count, Name name) {
+    if (ImGui::BeginCombo(label, std::string(name(value)).c_str())) {
+        for (int i = 0; i < count; ++i) {
+            const E e = static_cast<E>(i);
+            if (ImGui::Selectable(std::string(name(e)).c_str(), e == value)) value = e;
+        }
+        ImGui::EndCombo();
+    }
+}
+
+}  // namespace
+
+Hud::Hud(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 450");
+}
+
+Hud::~Hud() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+}
+
+bool Hud::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+
+void Hud::draw(const HudStats& s, FlySettings& settings) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
+    ImGui::Begin("Tessera", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::Text("frame  CPU %.2f ms   GPU %.2f ms", s.cpuMs, s.gpuMs);
+    ImGui::Text("triangles %lld", s.triangles);
+    ImGui::Text("patches drawn %d   culled %d", s.patches - s.culled, s.culled);
+    ImGui::Text("camera %.0f, %.0f, %.0f m", s.position.x, s.position.y, s.position.z);
+    ImGui::Text("altitude %.1f m above ground   speed %.0f m/s", s.altitude, s.speed);
+    ImGui::Separator();
+    combo("LOD policy", settings.policy, 4, terrain::lodPolicyName);
+    const std::string knob(terrain::lodKnobName(settings.policy));
+    float& k = settings.knob();
+    ImGui::SliderFloat(knob.c_str(), &k, 0.05f, 4096.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
+    combo("spacing", settings.spacing, 3, terrain::spacingName);
+    combo("shading", settings.shading, 3, render::shadingName);
+    ImGui::Checkbox("wireframe (F4)", &settings.wireframe);
+    ImGui::Checkbox("LOD colouring (F5)", &settings.lodColour);
+    ImGui::TextDisabled("F1: keys");
+    ImGui::End();
+    if (settings.showHelp) {
+        ImGui::SetNextWindowPos({10, 300}, ImGuiCond_FirstUseEver);
+        ImGui::Begin("Keys", &settings.showHelp, ImGuiWindowFlags_AlwaysAutoResize);
+        ImGui::TextUnformatted(keyHelp().data(), keyHelp().data() + keyHelp().size());
+        ImGui::End();
+    }
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace tessera::fly

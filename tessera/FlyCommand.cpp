@@ -1,0 +1,234 @@
+// `tessera fly`.
+#include "tessera/FlyCommand.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+
+#include "engine/fly/FlightRecorder.h"
+#include "engine/fly/FlyCamera.h"
+#include "engine/fly/Hud.h"
+#include "engine/gl/Window.h"
+#include "engine/render/ImageFile.h"
+#include "engine/terrain/OverviewCamera.h"
+#include "tessera/CommandOptions.h"
+
+namespace tessera::cli {
+namespace {
+
+struct FlyOptions {
+    TerrainOptions terrain;
+    std::string play, record, screenshot, inject;
+    int frames = 0;
+    double fixedStep = 0.0;
+    std::string size = "1280x720";
+    int msaa = 4;
+    bool glDebug = false;
+};
+
+// Keys pressed in the window, consumed once per frame.
+struct KeyQueue {
+    std::vector<int> pressed;
+    double scroll = 0.0;
+};
+
+void onKey(GLFWwindow* w, int key, int, int action, int) {
+    if (action != GLFW_PRESS) return;
+    if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, GLFW_TRUE);
+    static_cast<KeyQueue*>(glfwGetWindowUserPointer(w))->pressed.push_back(key);
+}
+
+void onScroll(GLFWwindow* w, double, double dy) { static_cast<KeyQueue*>(glfwGetWindowUserPointer(w))->scroll += dy; }
+
+// "F4@10,F2@20": key names pressed at frame numbers.
+core::Result<std::multimap<int, int>> parseInjected(const std::string& text) {
+    std::multimap<int, int> keys;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        const std::size_t end = std::min(text.find(',', start), text.size());
+        const std::string item = text.substr(start, end - start);
+        const std::size_t at = item.find('@');
+        const auto code = at == std::string::npos ? std::nullopt : fly::keyCode(item.substr(0, at));
+        char* rest = nullptr;
+        const long frame = at == std::string::npos ? -1 : std::strtol(item.c_str() + at + 1, &rest, 10);
+        if (!code || frame < 0 || (rest && *rest))
+            return core::makeError(core::ErrorCode::Usage, "--inject '" + item + "' is not KEY@FRAME (e.g. F4@10)");
+        keys.emplace(static_cast<int>(frame), *code);
+        start = end + 1;
+    }
+    return keys;
+}
+
+render::Rgba8Image readWindow(int width, int height) {
+    std::vector<std::uint8_t> bottomUp(static_cast<std::size_t>(width) * height * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    render::Rgba8Image image{width, height, std::vector<std::uint8_t>(bottomUp.size())};
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(bottomUp.begin() + static_cast<std::ptrdiff_t>(row * (height - 1 - y)), row,
+                    image.pixels.begin() + static_cast<std::ptrdiff_t>(row * y));
+    for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
+    return image;
+}
+
+int run(const FlyOptions& o) {
+    const auto size = parseSize("--size", o.size);
+    if (!size) return report(size.error());
+    auto injected = parseInjected(o.inject);
+    if (!injected) return report(injected.error());
+    if (o.frames < 0 || o.fixedStep < 0.0 || !std::isfinite(o.fixedStep))
+        return report({core::ErrorCode::InvalidValue, "--frames and --fixed-step must not be negative"});
+
+    auto window = gl::Window::create({size.value().first, size.value().second, "Tessera: fly", o.glDebug, o.msaa});
+    if (!window) return report(window.error());
+    const gl::ContextInfo& info = window.value().info();
+    auto map = terrain::Heightmap::load(o.terrain.heightmap, heightmapOptions(o.terrain, info.maxTextureSize));
+    if (!map) return report(map.error());
+    const terrain::Heightmap& m = map.value();
+    auto renderer = render::TerrainRenderer::create(m, info, o.terrain.patchTexels);
+    if (!renderer) return report(renderer.error());
+
+    std::optional<bench::FlightPath> path;
+    if (!o.play.empty()) {
+        auto p = bench::FlightPath::load(o.play);
+        if (!p) return report(p.error());
+        path = std::move(p).value();
+    } else if (o.frames > 0) {
+        path = bench::FlightPath::overview(m, 0.0);
+    }
+
+    KeyQueue queue;
+    GLFWwindow* w = window.value().handle();
+    glfwSetWindowUserPointer(w, &queue);
+    glfwSetKeyCallback(w, onKey);
+    glfwSetScrollCallback(w, onScroll);
+    fly::Hud hud(w);  // after our callbacks, so ImGui chains to them
+
+    const math::CameraDesc start = terrain::overviewCamera(m, double(size.value().first) / size.value().second, 50.0);
+    fly::FlyCamera camera(start.eye, start.target, std::max(terrain::worldExtent(m).x, terrain::worldExtent(m).z) * 0.05);
+    fly::FlySettings settings;
+    fly::FlightRecorder recorder;
+    const glm::vec3 light = terrain::northWestLight(m);
+
+    const auto began = std::chrono::steady_clock::now();
+    double flightTime = 0.0, lastReal = 0.0;
+    glm::dvec2 lastCursor(0.0);
+    glfwGetCursorPos(w, &lastCursor.x, &lastCursor.y);
+    int screenshots = 0;
+    for (int frame = 0; !window.value().shouldClose(); ++frame) {
+        const auto frameStart = std::chrono::steady_clock::now();
+        glfwPollEvents();
+        const double real = std::chrono::duration<double>(frameStart - began).count();
+        const double dt = o.fixedStep > 0.0 ? o.fixedStep : real - lastReal;
+        lastReal = real;
+        flightTime = o.fixedStep > 0.0 ? frame * o.fixedStep : real;
+
+        for (int key : queue.pressed) fly::applyKey(settings, key);
+        for (auto [it, end] = injected.value().equal_range(frame); it != end; ++it) fly::applyKey(settings, it->second);
+        queue.pressed.clear();
+
+        glm::dvec2 cursor;
+        glfwGetCursorPos(w, &cursor.x, &cursor.y);
+        const bool looking = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS && !hud.wantsMouse();
+        if (path) {
+            const bench::Keyframe k = path->at(path->start() + flightTime);
+            camera.setPose(k.eye, k.target, m);
+        } else {
+            const auto down = [&](int key) { return glfwGetKey(w, key) == GLFW_PRESS; };
+            fly::FlyInput in;
+            in.forward = down(GLFW_KEY_W), in.back = down(GLFW_KEY_S), in.left = down(GLFW_KEY_A);
+            in.right = down(GLFW_KEY_D), in.down = down(GLFW_KEY_Q), in.up = down(GLFW_KEY_E);
+            in.fast = down(GLFW_KEY_LEFT_SHIFT) || down(GLFW_KEY_RIGHT_SHIFT);
+            in.look = looking ? cursor - lastCursor : glm::dvec2(0.0);
+            in.scroll = hud.wantsMouse() ? 0.0 : queue.scroll;
+            camera.update(dt, in, m);
+        }
+        lastCursor = cursor;
+        queue.scroll = 0.0;
+
+        int width = 0, height = 0;
+        window.value().framebufferSize(width, height);
+        if (width < 1 || height < 1) continue;  // minimised
+        math::CameraDesc desc = start;
+        desc.eye = camera.eye();
+        desc.target = camera.target();
+        desc.aspect = double(width) / height;  // a resize keeps the aspect right
+        auto cam = math::Camera::create(desc);
+        if (!cam) return report(cam.error());
+
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, width, height);
+        glClearColor(0.62f, 0.74f, 0.86f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        auto stats = renderer.value().draw(cam.value(), settings.renderSettings(height, light));
+        if (!stats) return report(stats.error());
+        const auto& st = stats.value();
+        fly::HudStats hs;
+        hs.gpuMs = st.counts.gpuMs;
+        hs.triangles = st.counts.primitivesGenerated;
+        hs.patches = st.patches;
+        hs.culled = st.patchesCulled.value_or(0);
+        hs.position = camera.eye();
+        hs.altitude = camera.altitude(m);
+        hs.speed = camera.speed();
+        hs.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+        hud.draw(hs, settings);
+
+        const bool last = (o.frames > 0 && frame + 1 >= o.frames) ||
+                          (!o.play.empty() && o.frames == 0 && flightTime >= path->duration());
+        if (settings.screenshot) {
+            settings.screenshot = false;
+            const std::string file = "tessera-screenshot-" + std::to_string(++screenshots) + ".png";
+            if (auto s = render::writeRgba8(file, readWindow(width, height)); !s) return report(s.error());
+            std::printf("wrote %s\n", file.c_str());
+        }
+        if (last && !o.screenshot.empty()) {
+            if (auto s = render::writeRgba8(o.screenshot, readWindow(width, height)); !s) return report(s.error());
+            std::printf("wrote %s\n", o.screenshot.c_str());
+        }
+        recorder.add(flightTime, camera.eye(), camera.target());
+        window.value().swapBuffers();
+        if (last) break;
+    }
+
+    if (!o.record.empty()) {
+        auto recorded = recorder.path(o.record);
+        if (!recorded) return report(recorded.error());
+        std::ofstream out(o.record);
+        out << recorded.value().serialize();
+        if (!out) return report({core::ErrorCode::OutputFailed, "cannot write '" + o.record + "'"});
+        std::printf("wrote %s (%zu keyframes)\n", o.record.c_str(), recorded.value().keyframes().size());
+    }
+    return 0;
+}
+
+}  // namespace
+
+std::function<int()> addFlyCommand(CLI::App& app) {
+    auto options = std::make_shared<FlyOptions>();
+    FlyOptions& o = *options;
+    CLI::App* cmd = app.add_subcommand("fly", "fly over a heightmap in a window, with a HUD of live LOD statistics");
+    addTerrainOptions(*cmd, o.terrain);
+    cmd->add_option("--play", o.play, "fly this flight path and exit at its end");
+    cmd->add_option("--record", o.record, "record the flight to this file (the format the benchmark reads)");
+    cmd->add_option("--frames", o.frames, "exit after N frames (flying the played path, or the default path)");
+    cmd->add_option("--screenshot", o.screenshot, "save the last frame of the window to this PNG");
+    cmd->add_option("--inject", o.inject, "scripted key presses KEY@FRAME,... (e.g. F4@10,F2@20), as if typed");
+    cmd->add_option("--fixed-step", o.fixedStep, "seconds of flight per frame instead of real time (reproducible runs)");
+    cmd->add_option("--size", o.size, "window size WxH")->capture_default_str();
+    cmd->add_option("--msaa", o.msaa, "MSAA samples of the window")->capture_default_str();
+    cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");
+    cmd->footer("Keys:\n" + std::string(fly::keyHelp()) +
+                "\nWithout a display, run it under xvfb-run, or use the headless commands (render, bench).");
+    return [cmd, options] { return cmd->parsed() ? run(*options) : -1; };
+}
+
+}  // namespace tessera::cli

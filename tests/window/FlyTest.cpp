@@ -1,0 +1,116 @@
+// `tessera fly` driven under Xvfb: a played path and injected key presses, screenshots of the real
+// window checked for terrain and for the toggled settings; recording and playing a flight back;
+// and the message without a display.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/bench/FlightPath.h"
+#include "engine/render/ImageFile.h"
+
+namespace fs = std::filesystem;
+using tessera::render::Rgba8Image;
+
+namespace {
+
+const fs::path kDir = fs::temp_directory_path() / "tessera_fly_test";
+
+int fly(const std::string& args, std::string* output = nullptr) {
+    const fs::path log = kDir / "fly.log";
+    const std::string cmd = std::string(TESSERA_BINARY) + " fly --heightmap " TESSERA_HEIGHTMAPS "/hills_257.png" +
+                            " --height-scale 0.02 --texel-size 30 --size 640x400 --msaa 0 " + args + " > " + log.string() +
+                            " 2>&1";
+    const int status = std::system(cmd.c_str());
+    if (output) {
+        std::ifstream in(log);
+        std::stringstream s;
+        s << in.rdbuf();
+        *output = s.str();
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+Rgba8Image load(const fs::path& p) {
+    auto image = tessera::render::readRgba8(p);
+    EXPECT_TRUE(image) << p;
+    return image ? image.value() : Rgba8Image{};
+}
+
+// The HUD covers the top-left corner: look at the right half only.
+int terrainPixels(const Rgba8Image& im) {
+    int n = 0;
+    for (int y = 0; y < im.height; ++y)
+        for (int x = im.width / 2; x < im.width; ++x) {
+            const auto* p = &im.pixels[(static_cast<std::size_t>(y) * im.width + x) * 4];
+            const bool sky = p[0] == 158 && p[1] == 189 && p[2] == 219;
+            n += !sky;
+        }
+    return n;
+}
+
+class FlyTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        fs::remove_all(kDir);
+        fs::create_directories(kDir);
+    }
+};
+
+}  // namespace
+
+TEST_F(FlyTest, ShowsTerrainAndAToggledSettingChangesTheFrame) {
+    ASSERT_EQ(fly("--frames 8 --fixed-step 0.5 --screenshot " + (kDir / "plain.png").string()), 0);
+    ASSERT_EQ(fly("--frames 8 --fixed-step 0.5 --inject F4@2,F5@3 --screenshot " + (kDir / "toggled.png").string()), 0);
+    const Rgba8Image plain = load(kDir / "plain.png"), toggled = load(kDir / "toggled.png");
+    ASSERT_EQ(plain.width, 640);
+    ASSERT_EQ(plain.height, 400);
+    const int half = plain.width / 2 * plain.height;
+    EXPECT_GT(terrainPixels(plain), half / 5) << "the window shows too little terrain";
+    EXPECT_LT(terrainPixels(plain), half) << "no sky at all: the camera is not where the path says";
+    // The same camera (fixed step), so every difference comes from wireframe and LOD colouring.
+    int differing = 0;
+    for (std::size_t i = 0; i < plain.pixels.size(); i += 4)
+        differing += std::abs(int(plain.pixels[i]) - int(toggled.pixels[i])) + std::abs(int(plain.pixels[i + 1]) - int(toggled.pixels[i + 1])) > 24;
+    EXPECT_GT(differing, half / 20);
+}
+
+TEST_F(FlyTest, RecordsAFlightThatPlaysBack) {
+    const fs::path flight = kDir / "recorded.flight";
+    ASSERT_EQ(fly("--frames 10 --fixed-step 0.5 --record " + flight.string()), 0);
+    const auto path = tessera::bench::FlightPath::load(flight);
+    ASSERT_TRUE(path) << path.error().message;
+    EXPECT_GE(path.value().keyframes().size(), 8u);
+    std::string out;
+    ASSERT_EQ(fly("--play " + flight.string() + " --fixed-step 0.5 --screenshot " + (kDir / "played.png").string(), &out), 0)
+        << out;
+    EXPECT_GT(terrainPixels(load(kDir / "played.png")), 0);
+}
+
+TEST_F(FlyTest, BadInputAndNoDisplayAreRefusedWithAClearMessage) {
+    std::string out;
+    EXPECT_EQ(fly("--frames 2 --inject F4", &out), 2);
+    EXPECT_NE(out.find("--inject 'F4' is not KEY@FRAME"), std::string::npos) << out;
+    std::ofstream(kDir / "bad.flight") << "tessera-flight 1\n0 1 2 3\n";
+    EXPECT_EQ(fly("--play " + (kDir / "bad.flight").string(), &out), 2);
+    EXPECT_NE(out.find("bad.flight':2: expected 7 finite numbers"), std::string::npos) << out;
+    const std::string display = std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "";
+    unsetenv("DISPLAY");
+    EXPECT_EQ(fly("--frames 2", &out), 3);
+    if (!display.empty()) setenv("DISPLAY", display.c_str(), 1);
+    EXPECT_NE(out.find("xvfb-run"), std::string::npos) << out;
+}
+
+TEST_F(FlyTest, HelpListsTheKeys) {
+    std::string out;
+    const std::string cmd = std::string(TESSERA_BINARY) + " fly --help > " + (kDir / "help.txt").string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    std::ifstream in(kDir / "help.txt");
+    std::stringstream s;
+    s << in.rdbuf();
+    for (const char* key : {"F1", "F4", "F5", "F12", "W/A/S/D", "--play", "--record", "--screenshot"})
+        EXPECT_NE(s.str().find(key), std::string::npos) << key;
+}
