@@ -3,11 +3,11 @@ include(GoogleTest)
 # Pure tests: no GL context.
 add_executable(tessera_unit_tests
   unit/PerspectiveTest.cpp unit/CameraTest.cpp unit/MatrixStackTest.cpp unit/SceneNodeTest.cpp
-  unit/PrimitiveCountTest.cpp unit/HeightmapTest.cpp unit/PatchGridTest.cpp unit/LodPolicyTest.cpp unit/ErrorBoundsTest.cpp unit/FlightPathTest.cpp
-  unit/ShaderSourceTest.cpp unit/RenderKeyTest.cpp)
-target_link_libraries(tessera_unit_tests PRIVATE tessera_bench GTest::gtest_main tessera_warnings)
-target_compile_definitions(tessera_unit_tests PRIVATE
-  TESSERA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps")
+  unit/PrimitiveCountTest.cpp unit/HeightmapTest.cpp unit/PatchGridTest.cpp unit/LodPolicyTest.cpp
+  unit/ErrorBoundsTest.cpp unit/FlightPathTest.cpp unit/FlyCameraTest.cpp unit/ShaderSourceTest.cpp
+  unit/RenderKeyTest.cpp)
+target_link_libraries(tessera_unit_tests PRIVATE tessera_fly GTest::gtest_main tessera_warnings)
+target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps")
 gtest_discover_tests(tessera_unit_tests PROPERTIES LABELS unit)
 
 # GL tests: a headless EGL context with KHR_debug; each test fails on any GL error.
@@ -38,6 +38,6 @@ set_tests_properties(fly.tests PROPERTIES LABELS window)
 # The command: exit statuses and messages for bad input, statistics keys.
 add_test(NAME cli.render_checks
   COMMAND ${CMAKE_COMMAND} -DTESSERA=$<TARGET_FILE:tessera> -DHEIGHTMAPS=${PROJECT_SOURCE_DIR}/heightmaps
-          -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RenderChecks.cmake)
 set_tests_properties(cli.render_checks PROPERTIES LABELS cli)

@@ -115,15 +115,7 @@ in VertexData { vec2 texel; } i_vertex[];
 patch in float o_patchLevel;
 #endif
 out SurfaceData {
-    vec3 world;
-    vec3 normal;
-    float height;
-#ifdef SHADING_GOURAUD
-    vec3 colour;
-#endif
-#ifdef EFFECT_LOD_COLOUR
-    flat float lodLevel;
-#endif
+#include "terrain/surface_data.glsl"
 } o_surface;
 
 float heightAt(vec2 texel) { return textureLod(u_height, (texel + 0.5) / u_mapSize, 0.0).r; }
@@ -161,15 +153,7 @@ void main() {
 #include "render/shading.glsl"
 #endif
 in SurfaceData {
-    vec3 world;
-    vec3 normal;
-    float height;
-#ifdef SHADING_GOURAUD
-    vec3 colour;
-#endif
-#ifdef EFFECT_LOD_COLOUR
-    flat float lodLevel;
-#endif
+#include "terrain/surface_data.glsl"
 } i_surface;
 layout(location = 0) out vec4 o_colour;
 #ifdef EFFECT_WORLD_POSITION
