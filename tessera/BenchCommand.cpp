@@ -128,7 +128,7 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     cmd->add_option("--uniform-levels", o.uniformLevels, "uniform levels to sweep (default 4,8,16,32,64)")->delimiter(',');
     cmd->add_option("--distance-scales", o.distanceScales, "distance scales (default 64..2048)")->delimiter(',');
     cmd->add_option("--edge-pixels", o.edgePixels, "pixels per segment (default 32,16,8,4,2)")->delimiter(',');
-    cmd->add_option("--error-targets", o.errorTargets, "error-bounded targets in pixels (default 4,2,1,0.5)")->delimiter(',');
+    cmd->add_option("--error-targets", o.errorTargets, "error-bounded targets in pixels (default 8,4,3,2,1.5,1,0.5)")->delimiter(',');
     cmd->add_option("--out", o.out, "report folder")->capture_default_str();
     return [cmd, options] { return cmd->parsed() ? run(*options) : -1; };
 }

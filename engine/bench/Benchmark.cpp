@@ -45,7 +45,7 @@ std::vector<PolicySweep> BenchConfig::defaultSweeps() {
     return {{terrain::LodPolicy::Uniform, {4, 8, 16, 32, 64}},
             {terrain::LodPolicy::Distance, {64, 128, 256, 512, 1024, 2048}},
             {terrain::LodPolicy::EdgePixels, {32, 16, 8, 4, 2}},
-            {terrain::LodPolicy::ErrorBounded, {4, 2, 1, 0.5f}}};
+            {terrain::LodPolicy::ErrorBounded, {8, 4, 3, 2, 1.5f, 1, 0.5f}}};
 }
 
 core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std::string& name, const FlightPath& flight,

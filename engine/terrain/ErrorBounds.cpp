@@ -1,7 +1,8 @@
 // Error tables. Along an edge both the true surface and the tessellated one are piecewise linear
 // between texels and vertices, so the largest gap lies on a texel: measuring at texels is exact.
 // Inside a patch the tessellator's diagonals are not known, so each texel takes the larger error
-// of the two triangulations of its grid cell.
+// of the two triangulations of its grid cell; the transition rings next to the edges are bounded
+// separately (measureRing), and the interior entry is the larger of the two.
 #include "engine/terrain/ErrorBounds.h"
 
 #include <algorithm>
@@ -64,6 +65,76 @@ float measureInterior(const Heightmap& map, const PatchBox& b, int s) {
             const float h = map.at(x, z);
             worst = std::max({worst, std::fabs(h - a), std::fabs(h - c)});
         }
+    }
+    return worst;
+}
+
+// A window of texels [x0,x1] x [z0,z1] beside an edge, with its least-squares plane: the largest
+// distance of any texel from the plane, and of the texels on the rows (or columns) where ring
+// vertices can sit, the edge's own line and the two lines around the first inner ring.
+struct Residual {
+    float all = 0.0f, vertexLines = 0.0f;
+};
+
+Residual planeResidual(const Heightmap& map, int x0, int z0, int x1, int z1, bool alongX, int edgeLine, int ringLine) {
+    double n = 0, sx = 0, sz = 0, sh = 0, sxx = 0, sxz = 0, szz = 0, sxh = 0, szh = 0;
+    for (int z = z0; z <= z1; ++z)
+        for (int x = x0; x <= x1; ++x) {
+            const double h = map.at(x, z), u = x - x0, v = z - z0;
+            n += 1, sx += u, sz += v, sh += h, sxx += u * u, sxz += u * v, szz += v * v, sxh += u * h, szh += v * h;
+        }
+    // Normal equations for h = a + b u + c v by Cramer's rule; a window one texel thin falls back to
+    // the mean, which only loosens the bound.
+    const double m[3][3] = {{n, sx, sz}, {sx, sxx, sxz}, {sz, sxz, szz}}, r[3] = {sh, sxh, szh};
+    const auto det = [](const double a[3][3]) {
+        return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+               a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    const double d = det(m);
+    double coef[3] = {sh / n, 0.0, 0.0};
+    if (std::fabs(d) > 1e-9) {
+        for (int k = 0; k < 3; ++k) {
+            double mk[3][3];
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) mk[i][j] = j == k ? r[i] : m[i][j];
+            coef[k] = det(mk) / d;
+        }
+    }
+    Residual res;
+    for (int z = z0; z <= z1; ++z)
+        for (int x = x0; x <= x1; ++x) {
+            const float e = static_cast<float>(std::fabs(map.at(x, z) - (coef[0] + coef[1] * (x - x0) + coef[2] * (z - z0))));
+            res.all = std::max(res.all, e);
+            const int line = alongX ? z : x;
+            if (line == edgeLine || line == ringLine || line == ringLine + 1) res.vertexLines = std::max(res.vertexLines, e);
+        }
+    return res;
+}
+
+// The transition ring between each edge and an interior of s segments (the edge having at least
+// s): its triangles join points on the edge to the first inner ring, 1/s in, and span at most
+// 3/s along the edge. Every such triangle lies in one of these windows, 1/s deep and 4/s long,
+// stepped by 1/s (an assumption on the D3D11 stitching that the benchmark's measurements check).
+// Against the window's plane P the surface is within r and the triangle's
+// vertices within r_v, so the triangle (linear between its vertices) departs from the surface by
+// at most r + r_v.
+float measureRing(const Heightmap& map, const PatchBox& b, int s) {
+    const int w = b.x1 - b.x0, d = b.z1 - b.z0;
+    // At a segment per texel or finer the ring lies in the first row of texel cells, where the
+    // surface departs from any triangulation by the full-resolution floor alone.
+    if (s >= std::max(w, d)) return 0.0f;
+    const int depthX = std::max(1, (w + s - 1) / s), depthZ = std::max(1, (d + s - 1) / s);
+    const int ringX = w / s, ringZ = d / s;  // the inner ring lies between this line and the next
+    float worst = 0.0f;
+    const auto bound = [](const Residual& r) { return r.all + r.vertexLines; };
+    for (int k = -1; k < s; ++k) {
+        const int xa = std::clamp(b.x0 + k * w / s, b.x0, b.x1), xb = std::clamp(b.x0 + (k + 4) * w / s + 1, b.x0, b.x1);
+        const int za = std::clamp(b.z0 + k * d / s, b.z0, b.z1), zb = std::clamp(b.z0 + (k + 4) * d / s + 1, b.z0, b.z1);
+        worst = std::max({worst,
+                          bound(planeResidual(map, xa, b.z0, xb, std::min(b.z1, b.z0 + depthZ), true, b.z0, b.z0 + ringZ)),
+                          bound(planeResidual(map, xa, std::max(b.z0, b.z1 - depthZ), xb, b.z1, true, b.z1, b.z1 - ringZ - 1)),
+                          bound(planeResidual(map, b.x0, za, std::min(b.x1, b.x0 + depthX), zb, false, b.x0, b.x0 + ringX)),
+                          bound(planeResidual(map, std::max(b.x0, b.x1 - depthX), za, b.x1, zb, false, b.x1, b.x1 - ringX - 1))});
     }
     return worst;
 }
@@ -145,7 +216,8 @@ ErrorBounds ErrorBounds::build(const PatchGrid& grid, const Heightmap& map, int 
     parallelFor(grid.patchCount(), threads, [&](int p) {
         const PatchBox b = box(grid, p);
         for (int s = 1; s <= maxSegments; ++s)
-            e.interiorError[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureInterior(map, b, s);
+            e.interiorError[static_cast<std::size_t>(p) * maxSegments + s - 1] =
+                std::max(measureInterior(map, b, s), measureRing(map, b, s));
         measureBounds(map, b, &e.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -24,9 +24,26 @@ TEST(ErrorBoundsTest, ASpikeIsMissedByOneSegmentAndCaughtByTwo) {
     // Three segments put vertices at 2/3 and 4/3 texels: heights 6.67 there, so the spike is 3.33 off.
     EXPECT_NEAR(e.edge(top, 3), 10.0f - 20.0f / 3.0f, 1e-5f);
     EXPECT_FLOAT_EQ(e.edgeMinMax[static_cast<std::size_t>(top) * 2 + 1], 10.0f);
-    EXPECT_FLOAT_EQ(e.interior(0, 1), 10.0f);
+    // One segment: the grid misses the spike by 10 m and the ring bound is looser still.
+    EXPECT_GE(e.interior(0, 1), 10.0f);
     EXPECT_FLOAT_EQ(e.interior(0, 2), 0.0f);
     EXPECT_FLOAT_EQ(e.patchBounds[1], 10.0f);
+}
+
+TEST(ErrorBoundsTest, TheRingBoundCoversASpikeBesideAnEdge) {
+    // 9x9 texels, one patch; a spike one texel inside the top edge. With 2 segments the grid's
+    // vertices sit at texels 0, 4 and 8 and miss it; the ring next to the edge covers it too.
+    std::vector<float> v(81, 0.0f);
+    v[1 * 9 + 3] = 20.0f;
+    const ErrorBounds e = ErrorBounds::build(PatchGrid::build(9, 9, 8), fromRows(9, 9, v), 8, 1);
+    EXPECT_GE(e.interior(0, 2), 20.0f * 0.5f);
+    EXPECT_EQ(e.interior(0, 8), 0.0f);
+    // Plane terrain: a sloped plane has no ring error at any level.
+    std::vector<float> plane(81);
+    for (int z = 0; z < 9; ++z)
+        for (int x = 0; x < 9; ++x) plane[static_cast<std::size_t>(z) * 9 + x] = 3.0f * x - 2.0f * z;
+    const ErrorBounds p = ErrorBounds::build(PatchGrid::build(9, 9, 8), fromRows(9, 9, plane), 8, 1);
+    for (int s = 1; s <= 8; ++s) EXPECT_NEAR(p.interior(0, s), 0.0f, 1e-4f) << s;
 }
 
 TEST(ErrorBoundsTest, EdgesAreNumberedOncePerSharedEdge) {
