@@ -126,8 +126,10 @@ core::Status renderWireframeFrame(const terrain::Heightmap& map, const FlightPat
                                   const std::string& path) {
     auto renderer = render::TerrainRenderer::create(map, info, patchTexelsFor(c, info));
     if (!renderer) return renderer.error();
-    // The benchmark's own size, so the projected-size policies pick the levels that were measured.
-    auto target = gl::OffscreenTarget::create(c.width, c.height, 4);
+    // Three times the benchmark's size so the lines can be told apart; the levels still come from
+    // the benchmark's viewport height, so the triangles are the ones that were measured.
+    constexpr int kScale = 3;
+    auto target = gl::OffscreenTarget::create(c.width * kScale, c.height * kScale, 4);
     if (!target) return target.error();
     auto camera = cameraAt(flight, 0, c, map);
     if (!camera) return camera.error();
@@ -136,7 +138,7 @@ core::Status renderWireframeFrame(const terrain::Heightmap& map, const FlightPat
     auto s = settingsFor(c, map, policy, knob, render::kEffectCulling);
     s.wireframeOverlay = true;
     if (auto st = renderer.value().draw(camera.value(), s); !st) return st.error();
-    return render::writeRgba8(path, {c.width, c.height, target.value().readRgba8()});
+    return render::writeRgba8(path, {c.width * kScale, c.height * kScale, target.value().readRgba8()});
 }
 
 }  // namespace tessera::bench
