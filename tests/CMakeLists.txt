@@ -20,6 +20,12 @@ target_compile_definitions(tessera_gl_tests PRIVATE
   TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")
 gtest_discover_tests(tessera_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
+# Hard cases that must stay exact (ctest -L stability).
+add_executable(tessera_stability_tests gl/GlTestEnvironment.cpp stability/SharedEdgeGLTest.cpp)
+target_link_libraries(tessera_stability_tests PRIVATE tessera_render GTest::gtest tessera_warnings)
+target_compile_definitions(tessera_stability_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps")
+gtest_discover_tests(tessera_stability_tests PROPERTIES LABELS stability DISCOVERY_TIMEOUT 60)
+
 # The GLFW window: a real X display from Xvfb.
 add_executable(tessera_window_tests window/WindowTest.cpp)
 target_link_libraries(tessera_window_tests PRIVATE tessera_gl GTest::gtest_main tessera_warnings)

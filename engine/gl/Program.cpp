@@ -67,6 +67,11 @@ core::Result<Program> Program::build(const ProgramDesc& desc) {
         glAttachShader(program.id(), shader.id());
         shaders.push_back(std::move(shader));
     }
+    if (!desc.feedbackVaryings.empty()) {
+        std::vector<const char*> names;
+        for (const std::string& v : desc.feedbackVaryings) names.push_back(v.c_str());
+        glTransformFeedbackVaryings(program.id(), static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
+    }
     glLinkProgram(program.id());
     GLint linked = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);

@@ -22,6 +22,8 @@ struct ProgramDesc {
     std::string file;                  // relative to the shader root
     std::vector<std::string> defines;  // the permutation's preamble
     std::vector<Stage> stages;
+    /// Outputs of the last vertex-processing stage captured by transform feedback, interleaved.
+    std::vector<std::string> feedbackVaryings;
 };
 
 class Program {

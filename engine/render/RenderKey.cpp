@@ -21,6 +21,7 @@ constexpr EffectInfo kEffects[] = {
     {kEffectWorldPosition, "EFFECT_WORLD_POSITION", "world"},
     {kEffectLodColour, "EFFECT_LOD_COLOUR", "lodcolour"},
     {kEffectWireframe, "EFFECT_WIREFRAME", "wireframe"},
+    {kEffectVertexCapture, "EFFECT_VERTEX_CAPTURE", "vertices"},
 };
 
 std::string upper(std::string_view s) {
@@ -81,6 +82,7 @@ std::vector<RenderKey> RenderKey::all() {
                 for (std::uint32_t e = 0; e < kEffectWireframe; ++e) keys.push_back({s, sp, p, e});
             for (std::uint32_t cull : {0u, std::uint32_t(kEffectCulling)})
                 keys.push_back({Shading::Phong, sp, p, kEffectWireframe | cull});
+            keys.push_back({Shading::Phong, sp, p, kEffectVertexCapture | kEffectLevelCapture});
         }
     return keys;
 }

@@ -25,7 +25,8 @@ enum Effect : std::uint32_t {
     kEffectWorldPosition = 1u << 2,  // a second colour target receives the surface's world position
     kEffectLodColour = 1u << 3,      // each patch tinted by its level
     kEffectWireframe = 1u << 4,      // the overlay pass: flat line colour, no lighting
-    kEffectCount = 5,
+    kEffectVertexCapture = 1u << 5,  // transform feedback keeps every tessellated vertex's world position
+    kEffectCount = 6,
 };
 
 struct RenderKey {
@@ -42,7 +43,8 @@ struct RenderKey {
     std::vector<std::string> defines() const;
     /// The key of the wireframe overlay pass drawn over a frame of this key.
     RenderKey wireframeOverlay() const;
-    /// Every valid key (the overlay pass takes no shading and no other effect but culling).
+    /// Every valid key (the overlay pass takes no shading and no other effect but culling; vertex
+    /// capture goes with level capture and Phong, for the shared-edge tests).
     static std::vector<RenderKey> all();
 };
 

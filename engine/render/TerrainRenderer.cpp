@@ -157,6 +157,15 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mLevelCapture.id());
     }
 
+    const bool vertices = settings.key.effects & kEffectVertexCapture;
+    if (vertices) {
+        if (!mVertexCapture) {
+            const auto perPatch = static_cast<GLsizeiptr>(2 * mInfo.maxTessLevel * mInfo.maxTessLevel * 3 * sizeof(glm::vec3));
+            mVertexCapture = gl::Buffer::create("tessellated vertex capture");
+            glNamedBufferStorage(mVertexCapture.id(), perPatch * mGrid.patchCount(), nullptr, 0);
+        }
+        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, mVertexCapture.id());
+    }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glUseProgram(p.id());
@@ -164,7 +173,9 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     glBindVertexArray(mVao.id());
     glPatchParameteri(GL_PATCH_VERTICES, 4);
     mQueries.begin();
+    if (vertices) glBeginTransformFeedback(GL_TRIANGLES);
     drawPatches(p);
+    if (vertices) glEndTransformFeedback();
     mQueries.end();
     if (overlay) {
         glUseProgram(overlay->id());
@@ -205,6 +216,13 @@ void TerrainRenderer::drawPatches(const gl::Program& program) const {
         const int count = std::min(perDraw, mGrid.patchCount() - first);
         glDrawArrays(GL_PATCHES, first * 4, count * 4);
     }
+}
+
+std::vector<glm::vec3> TerrainRenderer::capturedVertices(std::int64_t triangles) const {
+    std::vector<glm::vec3> v(static_cast<std::size_t>(triangles) * 3);
+    if (mVertexCapture && !v.empty())
+        glGetNamedBufferSubData(mVertexCapture.id(), 0, static_cast<GLsizeiptr>(v.size() * sizeof(glm::vec3)), v.data());
+    return v;
 }
 
 std::vector<terrain::QuadLevels> TerrainRenderer::capturedLevels() const {

@@ -64,6 +64,9 @@ public:
     core::Result<FrameStats> draw(const math::Camera& camera, const TerrainSettings& settings);
     /// Levels written by the last frame drawn with kEffectLevelCapture, one entry per patch.
     std::vector<terrain::QuadLevels> capturedLevels() const;
+    /// World positions of the triangles' vertices of the last frame drawn with kEffectVertexCapture,
+    /// three per triangle, patch after patch in draw order.
+    std::vector<glm::vec3> capturedVertices(std::int64_t triangles) const;
 
     const terrain::PatchGrid& grid() const { return mGrid; }
     const terrain::Heightmap& heightmap() const { return *mMap; }
@@ -88,6 +91,7 @@ private:
     gl::Buffer mCorners;
     gl::VertexArray mVao;
     gl::Buffer mLevelCapture;  // created on the first frame that asks for it
+    gl::Buffer mVertexCapture;  // likewise, sized for every patch at the maximum level
     std::optional<terrain::ErrorBounds> mBounds;  // likewise, for error-bounded LOD and culling
     gl::Buffer mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds;
     gl::PipelineQueries mQueries;

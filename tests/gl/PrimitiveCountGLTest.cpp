@@ -72,7 +72,7 @@ TEST_P(PrimitiveCountGLTest, DriverCountEqualsPredictionForEveryLevelSet) {
     auto program = gl::Program::build(
         {"levels test " + std::string(terrain::spacingName(spacing)), "test/levels.glsl",
          {"SPACING " + std::string(terrain::spacingName(spacing)) + "_spacing"},
-         {gl::Stage::Vertex, gl::Stage::TessControl, gl::Stage::TessEvaluation, gl::Stage::Fragment}});
+         {gl::Stage::Vertex, gl::Stage::TessControl, gl::Stage::TessEvaluation, gl::Stage::Fragment}, {}});
     ASSERT_TRUE(program) << program.error().message;
 
     // 700 per spacing (2,100 in all), fixed seed per spacing so a failure reproduces.

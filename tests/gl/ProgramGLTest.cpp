@@ -35,7 +35,7 @@ TEST_F(ProgramGLTest, ACompileErrorNamesTheFileAndLine) {
     std::ofstream(dir / "bad.glsl") << "#include \"inc.glsl\"\nvoid main() {\n  gl_Position = vec4(undefinedThing);\n}\n";
     std::ofstream(dir / "inc.glsl") << "// nothing here\n";
     setenv("TESSERA_SHADER_DIR", dir.c_str(), 1);
-    const auto p = gl::Program::build({"broken test", "bad.glsl", {"MY_DEFINE 1"}, {gl::Stage::Vertex}});
+    const auto p = gl::Program::build({"broken test", "bad.glsl", {"MY_DEFINE 1"}, {gl::Stage::Vertex}, {}});
     unsetenv("TESSERA_SHADER_DIR");
     fs::remove_all(dir);
     ASSERT_FALSE(p);
