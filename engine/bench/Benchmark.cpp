@@ -2,12 +2,10 @@
 #include "engine/bench/Benchmark.h"
 
 #include <chrono>
-#include <cmath>
 #include <limits>
 
-#include <glm/trigonometric.hpp>
-
 #include "engine/gl/OffscreenTarget.h"
+#include "engine/math/Perspective.h"
 #include "engine/render/Accuracy.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/terrain/OverviewCamera.h"
@@ -62,7 +60,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     auto& r = renderer.value();
     auto& t = target.value();
     t.bind();
-    const double focal = c.height / (2.0 * std::tan(glm::radians(c.fovYDegrees) / 2.0));
+    const double focal = math::focalPixels(c.height, c.fovYDegrees);
     const auto effects = render::kEffectLevelCapture | render::kEffectCulling | render::kEffectWorldPosition;
 
     int configs = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 
 namespace tessera::math {
 
@@ -16,6 +17,10 @@ glm::mat4 perspective(float fovY, float aspect, float near, float far) {
     m[3][2] = 2.0f * far * near / (near - far);
     m[2][3] = 1.0f;
     return m;
+}
+
+double focalPixels(double viewportHeight, double fovYDegrees) {
+    return viewportHeight / (2.0 * std::tan(glm::radians(fovYDegrees) / 2.0));
 }
 
 glm::mat3 normalMatrix(const glm::mat4& modelToWorld) {

@@ -10,6 +10,10 @@ namespace tessera::math {
 /// fovY in radians. Inputs must be valid (see Camera::create, which checks them).
 glm::mat4 perspective(float fovY, float aspect, float near, float far);
 
+/// Pixels per metre at distance 1 for a viewport this many pixels high: height / (2 tan(fovY/2)).
+/// Projects a length to pixels at a distance (the projected-size LOD policies and error measures).
+double focalPixels(double viewportHeight, double fovYDegrees);
+
 /// Inverse transpose of the upper 3x3: carries normals through a non-uniform scale.
 glm::mat3 normalMatrix(const glm::mat4& modelToWorld);
 

@@ -3,11 +3,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <string>
 
 #include <glm/matrix.hpp>
-#include <glm/trigonometric.hpp>
 
 #include "engine/math/Perspective.h"
 #include "engine/terrain/PrimitiveCount.h"
@@ -76,7 +74,7 @@ terrain::LodParams TerrainRenderer::lodParams(const math::Camera& camera, const 
     p.policy = s.key.policy;
     p.knob = s.knob;
     p.maxLevel = static_cast<float>(mInfo.maxTessLevel);
-    p.focalPx = static_cast<float>(s.viewportHeight / (2.0 * std::tan(glm::radians(camera.desc().fovYDegrees) / 2.0)));
+    p.focalPx = static_cast<float>(math::focalPixels(s.viewportHeight, camera.desc().fovYDegrees));
     p.spacing = s.key.spacing;
     p.cull = s.key.effects & kEffectCulling;
     return p;

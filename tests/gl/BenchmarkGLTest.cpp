@@ -1,6 +1,5 @@
 // The benchmark: the same knobs and flight give the same triangle counts on every run, and the
 // report folder holds every file with the documented columns and keys.
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +8,7 @@
 
 #include "engine/bench/Benchmark.h"
 #include "engine/bench/Report.h"
+#include "engine/math/Perspective.h"
 #include "tests/gl/GlTestEnvironment.h"
 
 using namespace tessera;
@@ -24,7 +24,7 @@ TEST_F(BenchmarkGLTest, SameKnobsAndFlightGiveTheSameTrianglesAndAFullReport) {
     c.width = 96;
     c.height = 72;
     c.sweeps = {{terrain::LodPolicy::Distance, {128}}, {terrain::LodPolicy::ErrorBounded, {2}}};
-    const auto flight = bench::FlightPath::overview(map, 72 / (2.0 * std::tan(25.0 * 3.14159265358979 / 180.0)));
+    const auto flight = bench::FlightPath::overview(map, math::focalPixels(72, 50.0));
     const auto a = bench::runBenchmark(map, "hills", flight, c, test::contextInfo(), {});
     const auto b = bench::runBenchmark(map, "hills", flight, c, test::contextInfo(), {});
     ASSERT_TRUE(a) << a.error().message;

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <optional>
 
-#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
 #include "engine/gl/OffscreenTarget.h"
+#include "engine/math/Perspective.h"
 #include "engine/render/Accuracy.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/terrain/OverviewCamera.h"
@@ -147,7 +147,7 @@ TEST_F(PolicyGLTest, CulledPatchesGenerateNothing) {
 }
 
 TEST_F(PolicyGLTest, ErrorBoundedKeepsMeasuredErrorWithinItsTarget) {
-    const double focal = kHeight / (2.0 * std::tan(glm::radians(50.0) / 2.0));
+    const double focal = math::focalPixels(kHeight, 50.0);
     for (const math::Camera& c : cameras(mTerrain->map)) {
         // The floor: the full-resolution triangulation's own departure from the bilinear surface,
         // which no level can remove; the table is exact at texels, the floor covers between them.
