@@ -11,6 +11,7 @@
 #include "engine/bench/Benchmark.h"
 #include "engine/bench/Report.h"
 #include "engine/gl/HeadlessContext.h"
+#include "engine/math/Perspective.h"
 #include "tessera/CommandOptions.h"
 
 namespace tessera::cli {
@@ -75,12 +76,10 @@ int run(BenchOptions& o) {
     std::vector<bench::HeightmapRun> runs;
     std::vector<std::pair<terrain::Heightmap, bench::FlightPath>> loaded;
     for (const std::string& file : o.heightmaps) {
-        TerrainOptions t = o.terrain;
-        t.heightmap = file;
-        auto map = terrain::Heightmap::load(file, heightmapOptions(t, info.maxTextureSize));
+        auto map = terrain::Heightmap::load(file, heightmapOptions(o.terrain, info.maxTextureSize));
         if (!map) return report(map.error());
         for (const auto& w : map.value().warnings()) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
-        const double focal = config.height / (2.0 * std::tan(config.fovYDegrees * 3.14159265358979 / 360.0));
+        const double focal = math::focalPixels(config.height, config.fovYDegrees);
         auto flight = o.flight.empty() ? core::Result<bench::FlightPath>(bench::FlightPath::overview(map.value(), focal))
                                        : bench::FlightPath::load(o.flight);
         if (!flight) return report(flight.error());
@@ -114,9 +113,7 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     BenchOptions& o = *options;
     CLI::App* cmd = app.add_subcommand("bench", "run the offline LOD benchmark over a flight and write a report");
     cmd->add_option("--heightmap", o.heightmaps, "heightmap image; repeat for several (same scale options)")->required();
-    cmd->add_option("--height-scale", o.terrain.heightScale, "metres per stored unit")->capture_default_str();
-    cmd->add_option("--height-offset", o.terrain.heightOffset, "metres added after scaling")->capture_default_str();
-    cmd->add_option("--texel-size", o.terrain.texelSize, "horizontal metres between texels")->capture_default_str();
+    addHeightScaleOptions(*cmd, o.terrain);
     cmd->add_option("--patch-texels", o.patchTexels,
                     "patch side in texels; default: the spacing's largest level, so full resolution is reachable");
     cmd->add_option("--flight", o.flight, "flight path file (tessera-flight 1); default: a loop derived from the terrain");

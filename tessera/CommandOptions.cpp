@@ -29,11 +29,15 @@ std::vector<std::string> split(const std::string& text, char separator) {
 void addTerrainOptions(CLI::App& app, TerrainOptions& o) {
     app.add_option("--heightmap", o.heightmap, "heightmap image (PNG 8/16-bit, TIFF 16-bit/float, OpenEXR)")
         ->required();
+    addHeightScaleOptions(app, o);
+    app.add_option("--patch-texels", o.patchTexels, "patch side in texels (up to 64 segments each)")
+        ->capture_default_str();
+}
+
+void addHeightScaleOptions(CLI::App& app, TerrainOptions& o) {
     app.add_option("--height-scale", o.heightScale, "metres per stored unit")->capture_default_str();
     app.add_option("--height-offset", o.heightOffset, "metres added after scaling")->capture_default_str();
     app.add_option("--texel-size", o.texelSize, "horizontal metres between texels")->capture_default_str();
-    app.add_option("--patch-texels", o.patchTexels, "patch side in texels (up to 64 segments each)")
-        ->capture_default_str();
 }
 
 terrain::HeightmapOptions heightmapOptions(const TerrainOptions& o, int maxTextureSize) {

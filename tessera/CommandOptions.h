@@ -22,6 +22,8 @@ struct TerrainOptions {
 
 /// --heightmap, --height-scale, --height-offset, --texel-size, --patch-texels.
 void addTerrainOptions(CLI::App& app, TerrainOptions& options);
+/// --height-scale, --height-offset, --texel-size alone (for commands that take several heightmaps).
+void addHeightScaleOptions(CLI::App& app, TerrainOptions& options);
 terrain::HeightmapOptions heightmapOptions(const TerrainOptions& options, int maxTextureSize);
 
 /// "X,Y,Z" with finite numbers; InvalidValue names the option.

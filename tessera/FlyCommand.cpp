@@ -13,6 +13,7 @@
 #include "engine/fly/FlightRecorder.h"
 #include "engine/fly/FlyCamera.h"
 #include "engine/fly/Hud.h"
+#include "engine/gl/TopDownRows.h"
 #include "engine/gl/Window.h"
 #include "engine/render/ImageFile.h"
 #include "engine/terrain/OverviewCamera.h"
@@ -70,11 +71,7 @@ render::Rgba8Image readWindow(int width, int height) {
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
-    render::Rgba8Image image{width, height, std::vector<std::uint8_t>(bottomUp.size())};
-    const std::size_t row = static_cast<std::size_t>(width) * 4;
-    for (int y = 0; y < height; ++y)
-        std::copy_n(bottomUp.begin() + static_cast<std::ptrdiff_t>(row * (height - 1 - y)), row,
-                    image.pixels.begin() + static_cast<std::ptrdiff_t>(row * y));
+    render::Rgba8Image image{width, height, gl::topDownRows(bottomUp, width, height)};
     for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
     return image;
 }

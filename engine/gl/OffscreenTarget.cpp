@@ -1,8 +1,9 @@
 // Offscreen framebuffer set-up and read-back.
 #include "engine/gl/OffscreenTarget.h"
 
-#include <algorithm>
 #include <string>
+
+#include "engine/gl/TopDownRows.h"
 
 namespace tessera::gl {
 
@@ -74,15 +75,10 @@ void OffscreenTarget::clear(float r, float g, float b) const {
 template <class T>
 std::vector<T> OffscreenTarget::read(const Texture& texture, GLenum type) const {
     if (&texture == &mColor) resolve();
-    const std::size_t row = static_cast<std::size_t>(mWidth) * 4;
-    std::vector<T> bottomUp(row * mHeight);
+    std::vector<T> bottomUp(static_cast<std::size_t>(mWidth) * mHeight * 4);
     glGetTextureImage(texture.id(), 0, GL_RGBA, type, static_cast<GLsizei>(bottomUp.size() * sizeof(T)),
                       bottomUp.data());
-    std::vector<T> topDown(bottomUp.size());
-    for (int y = 0; y < mHeight; ++y)
-        std::copy_n(bottomUp.begin() + static_cast<std::ptrdiff_t>(row * (mHeight - 1 - y)), row,
-                    topDown.begin() + static_cast<std::ptrdiff_t>(row * y));
-    return topDown;
+    return topDownRows(bottomUp, mWidth, mHeight);
 }
 
 std::vector<std::uint8_t> OffscreenTarget::readRgba8() const { return read<std::uint8_t>(mColor, GL_UNSIGNED_BYTE); }
