@@ -21,6 +21,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
 add_library(tessera_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false overlaps in std::string concatenation at -O3 (GCC bug 105651).
@@ -64,6 +65,8 @@ tessera_module(bench
   SOURCES engine/bench/FlightPath.cpp engine/bench/Benchmark.cpp engine/bench/Report.cpp
   DEPS tessera_render nlohmann_json::nlohmann_json)
 
+tessera_module(scene SOURCES engine/scene/Scene.cpp DEPS tessera_render PkgConfig::TOMLPP)
+
 # Dear ImGui from Debian's libimgui-dev: the library, plus the GLFW and OpenGL 3 backends it ships as source.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
@@ -77,7 +80,7 @@ tessera_module(fly
 
 add_executable(tessera tessera/main.cpp tessera/CommandOptions.cpp tessera/RenderCommand.cpp tessera/BenchCommand.cpp
                tessera/FlyCommand.cpp)
-target_link_libraries(tessera PRIVATE tessera_fly CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)
+target_link_libraries(tessera PRIVATE tessera_fly tessera_scene CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)
 
 add_executable(tessera-make-heightmap tools/make_heightmap.cpp)
 target_link_libraries(tessera-make-heightmap PRIVATE PkgConfig::OIIO tessera_warnings)

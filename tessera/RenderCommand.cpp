@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <tuple>
+
+#include <glm/ext/matrix_transform.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +14,7 @@
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/render/ImageFile.h"
 #include "engine/render/TerrainRenderer.h"
+#include "engine/scene/Scene.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "engine/terrain/PrimitiveCount.h"
 #include "tessera/CommandOptions.h"
@@ -19,7 +23,10 @@ namespace tessera::cli {
 namespace {
 
 struct RenderOptions {
+    std::string scene;
     TerrainOptions terrain;
+    std::string worldOffset;
+    bool reversedZ = false;
     std::string eye, target;
     double fov = 50.0;
     std::string size = "640x480";
@@ -50,61 +57,94 @@ nlohmann::json statsJson(const render::FrameStats& s, std::int64_t predictedCpu,
     return j;
 }
 
-int run(const RenderOptions& o) {
+// The command line as a scene, so both paths render through renderScene().
+core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
+    scene::Scene sc;
+    if (o.terrain.heightmap.empty()) return core::Error{core::ErrorCode::Usage, "render: --heightmap or --scene is required"};
     const auto size = parseSize("--size", o.size);
-    if (!size) return report(size.error());
+    if (!size) return size.error();
+    std::tie(sc.width, sc.height) = size.value();
     const auto shading = render::parseShading(o.shading);
-    if (!shading) return report({core::ErrorCode::Usage, "--shading '" + o.shading + "' is not phong, gouraud or gooch"});
+    if (!shading) return core::Error{core::ErrorCode::Usage, "--shading '" + o.shading + "' is not phong, gouraud or gooch"};
     const auto spacing = terrain::parseSpacing(o.spacing);
     if (!spacing)
-        return report({core::ErrorCode::Usage,
-                       "--spacing '" + o.spacing + "' is not equal, fractional_even or fractional_odd"});
+        return core::Error{core::ErrorCode::Usage, "--spacing '" + o.spacing + "' is not equal, fractional_even or fractional_odd"};
     const auto policy = terrain::parseLodPolicy(o.policy);
     if (!policy)
-        return report({core::ErrorCode::Usage,
-                       "--policy '" + o.policy + "' is not uniform, distance, edge-pixels or error-bounded"});
+        return core::Error{core::ErrorCode::Usage,
+                           "--policy '" + o.policy + "' is not uniform, distance, edge-pixels or error-bounded"};
     if (!(o.knob > 0.0f) || !std::isfinite(o.knob))
-        return report({core::ErrorCode::InvalidValue, "--knob " + std::to_string(o.knob) + " must be positive and finite"});
+        return core::makeError(core::ErrorCode::InvalidValue, "--knob " + std::to_string(o.knob) + " must be positive and finite");
+    sc.key = {*shading, *spacing, *policy, render::kEffectCulling};
+    sc.knob = o.knob;
+    sc.msaa = o.msaa;
+    sc.wireframe = o.wireframe;
+    sc.heightmap = o.terrain.heightmap;
+    sc.heightmapOptions = heightmapOptions(o.terrain, 16384);
+    sc.patchTexels = o.terrain.patchTexels;
+    sc.camera.fovYDegrees = o.fov;
+    if (o.reversedZ) sc.camera.depth = math::DepthMode::ReversedZ;
+    if (!o.eye.empty()) {
+        auto eye = parseVec3("--eye", o.eye);
+        if (!eye) return eye.error();
+        sc.eye = eye.value();
+    }
+    if (!o.target.empty()) {
+        auto target = parseVec3("--target", o.target);
+        if (!target) return target.error();
+        sc.target = target.value();
+    }
+    if (!o.worldOffset.empty()) {
+        auto offset = parseVec3("--world-offset", o.worldOffset);
+        if (!offset) return offset.error();
+        sc.worldOffset = offset.value();
+    }
+    return sc;
+}
 
+int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto context = gl::HeadlessContext::create({o.glDebug});
     if (!context) return report(context.error());
     const gl::ContextInfo& info = context.value().info();
 
-    auto map = terrain::Heightmap::load(o.terrain.heightmap, heightmapOptions(o.terrain, info.maxTextureSize));
+    terrain::HeightmapOptions mapOptions = sc.heightmapOptions;
+    mapOptions.maxSize = info.maxTextureSize;
+    auto map = terrain::Heightmap::load(sc.heightmap, mapOptions);
     if (!map) return report(map.error());
     for (const auto& w : map.value().warnings()) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
 
-    const double aspect = double(size.value().first) / size.value().second;
-    math::CameraDesc desc = terrain::overviewCamera(map.value(), aspect, o.fov);
-    if (!o.eye.empty()) {
-        auto eye = parseVec3("--eye", o.eye);
-        if (!eye) return report(eye.error());
-        desc.eye = eye.value();
+    // The overview camera in model space, then everything moved by the world offset.
+    math::CameraDesc desc = terrain::overviewCamera(map.value(), double(sc.width) / sc.height, sc.camera.fovYDegrees);
+    if (sc.eye) desc.eye = *sc.eye;
+    if (sc.target) desc.target = *sc.target;
+    desc.up = sc.camera.up;
+    desc.depth = sc.camera.depth;
+    if (sc.nearFarSet) {
+        desc.near = sc.camera.near;
+        desc.far = sc.camera.far;
     }
-    if (!o.target.empty()) {
-        auto target = parseVec3("--target", o.target);
-        if (!target) return report(target.error());
-        desc.target = target.value();
-    }
+    desc.eye += sc.worldOffset;
+    desc.target += sc.worldOffset;
     auto camera = math::Camera::create(desc);
     if (!camera) return report(camera.error());
 
-    auto renderer = render::TerrainRenderer::create(map.value(), info, o.terrain.patchTexels);
+    auto renderer = render::TerrainRenderer::create(map.value(), info, sc.patchTexels);
     if (!renderer) return report(renderer.error());
-    auto target = gl::OffscreenTarget::create(size.value().first, size.value().second, o.msaa);
+    const bool reversed = desc.depth == math::DepthMode::ReversedZ;
+    auto target = gl::OffscreenTarget::create(sc.width, sc.height, sc.msaa, false, reversed);
     if (!target) return report(target.error());
 
     render::TerrainSettings settings;
-    settings.key = {*shading, *spacing, *policy,
-                    render::kEffectCulling | (o.stats.empty() ? 0u : std::uint32_t(render::kEffectLevelCapture))};
-    settings.knob = o.knob;
-    settings.viewportHeight = size.value().second;
-    settings.wireframeOverlay = o.wireframe;
-    settings.shading.lightPosition = terrain::northWestLight(map.value());
+    settings.key = sc.key;
+    if (!o.stats.empty()) settings.key.effects |= render::kEffectLevelCapture;
+    settings.knob = sc.knob;
+    settings.viewportHeight = sc.height;
+    settings.wireframeOverlay = sc.wireframe;
+    settings.modelToWorld = glm::translate(glm::dmat4(1.0), sc.worldOffset);
+    settings.shading.lightPosition = glm::dvec3(terrain::northWestLight(map.value())) + sc.worldOffset;
 
     target.value().bind();
-    glClearColor(0.62f, 0.74f, 0.86f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    target.value().clear(0.62f, 0.74f, 0.86f, math::farDepth(desc.depth));
     auto stats = renderer.value().draw(camera.value(), settings);
     if (!stats) return report(stats.error());
 
@@ -121,7 +161,7 @@ int run(const RenderOptions& o) {
         const auto cpuLevels =
             terrain::computeLevels(r.grid(), map.value(), r.lodParams(camera.value(), settings),
                                    render::TerrainRenderer::lodView(camera.value(), settings), r.builtErrorBounds());
-        const auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, *spacing, r.maxLevel()), info);
+        const auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
         std::ofstream file(o.stats);
         file << json.dump(2) << "\n";
         if (!file) return report({core::ErrorCode::OutputFailed, "cannot write '" + o.stats + "'"});
@@ -130,13 +170,22 @@ int run(const RenderOptions& o) {
     return 0;
 }
 
+int run(const RenderOptions& o) {
+    auto sc = o.scene.empty() ? sceneFromOptions(o) : scene::loadScene(o.scene);
+    if (!sc) return report(sc.error());
+    return renderScene(sc.value(), o);
+}
+
 }  // namespace
 
 std::function<int()> addRenderCommand(CLI::App& app) {
     auto options = std::make_shared<RenderOptions>();
     RenderOptions& o = *options;
     CLI::App* cmd = app.add_subcommand("render", "render one headless frame of a heightmap to PNG");
+    CLI::Option* sceneOption =
+        cmd->add_option("--scene", o.scene, "a scene file (TOML, tessera_scene = 1) instead of the terrain, camera and look options");
     addTerrainOptions(*cmd, o.terrain);
+    cmd->get_option("--heightmap")->required(false);  // unless --scene: checked in sceneFromOptions()
     cmd->add_option("--eye", o.eye, "camera position X,Y,Z in world metres (default: above the south-west corner)");
     cmd->add_option("--target", o.target, "point looked at X,Y,Z (default: the terrain's centre)");
     cmd->add_option("--fov", o.fov, "vertical field of view in degrees, in (0, 180)")->capture_default_str();
@@ -149,11 +198,18 @@ std::function<int()> addRenderCommand(CLI::App& app) {
                     "the policy's knob: uniform level, distance scale, pixels per segment, or max error in pixels")
         ->capture_default_str();
     cmd->add_flag("--wireframe", o.wireframe, "draw the triangle wireframe over the shaded frame");
+    cmd->add_option("--world-offset", o.worldOffset,
+                    "place the terrain at X,Y,Z in the world (eye and target move with it); drawn camera-relative");
+    cmd->add_flag("--reversed-z", o.reversedZ, "reversed-Z depth: [0, 1] clip range, 32-bit float depth, GL_GREATER");
     cmd->add_option("--msaa", o.msaa, "MSAA samples, 0 for none")->capture_default_str();
     cmd->add_option("--out", o.out, "PNG to write")->capture_default_str();
     cmd->add_option("--exr", o.exr, "also write the frame as float OpenEXR here");
     cmd->add_option("--stats", o.stats, "write JSON statistics here (turns on level capture)");
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");
+    for (CLI::Option* opt : cmd->get_options())
+        if (opt != sceneOption && opt->get_name() != "--help" && opt->get_name() != "--out" && opt->get_name() != "--exr" &&
+            opt->get_name() != "--stats" && opt->get_name() != "--gl-debug")
+            sceneOption->excludes(opt);
     return [cmd, options] { return cmd->parsed() ? run(*options) : -1; };
 }
 

@@ -1,3 +1,6 @@
+# Test files keep their fixtures in anonymous namespaces, which unity builds would merge.
+set(CMAKE_UNITY_BUILD OFF)
+
 include(GoogleTest)
 
 # Pure tests: no GL context.
@@ -13,7 +16,8 @@ gtest_discover_tests(tessera_unit_tests PROPERTIES LABELS unit)
 # GL tests: a headless EGL context with KHR_debug; each test fails on any GL error.
 add_executable(tessera_gl_tests
   gl/GlTestEnvironment.cpp gl/ContextGLTest.cpp gl/ProgramGLTest.cpp gl/PrimitiveCountGLTest.cpp
-  gl/TerrainFrameGLTest.cpp gl/GoldenGLTest.cpp gl/ImageCompare.cpp gl/PolicyGLTest.cpp gl/BenchmarkGLTest.cpp)
+  gl/TerrainFrameGLTest.cpp gl/GoldenGLTest.cpp gl/ImageCompare.cpp gl/PolicyGLTest.cpp gl/BenchmarkGLTest.cpp
+  gl/TestTerrain.cpp)
 target_link_libraries(tessera_gl_tests PRIVATE tessera_bench GTest::gtest tessera_warnings)
 target_compile_definitions(tessera_gl_tests PRIVATE
   TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps" TESSERA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -21,9 +25,12 @@ target_compile_definitions(tessera_gl_tests PRIVATE
 gtest_discover_tests(tessera_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
 # Hard cases that must stay exact (ctest -L stability).
-add_executable(tessera_stability_tests gl/GlTestEnvironment.cpp stability/SharedEdgeGLTest.cpp)
-target_link_libraries(tessera_stability_tests PRIVATE tessera_render GTest::gtest tessera_warnings)
-target_compile_definitions(tessera_stability_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps")
+add_executable(tessera_stability_tests gl/GlTestEnvironment.cpp gl/TestTerrain.cpp gl/ImageCompare.cpp
+  stability/Watertight.cpp stability/SharedEdgeGLTest.cpp stability/CommonEdgeGLTest.cpp stability/CameraGLTest.cpp
+  stability/TerrainCasesGLTest.cpp)
+target_link_libraries(tessera_stability_tests PRIVATE tessera_bench GTest::gtest tessera_warnings)
+target_compile_definitions(tessera_stability_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps"
+  TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")
 gtest_discover_tests(tessera_stability_tests PROPERTIES LABELS stability DISCOVERY_TIMEOUT 60)
 
 # The GLFW window: a real X display from Xvfb.

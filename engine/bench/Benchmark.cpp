@@ -91,7 +91,8 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         full.key.spacing = terrain::Spacing::Equal;
         if (auto s = r.draw(camera.value(), full); !s) return s.error();
         const render::Rgba8Image reference{c.width, c.height, t.readRgba8()};
-        const auto floor = render::measureScreenError(t.readWorldPosition(), camera.value(), map, glm::mat4(1.0f), focal);
+        const auto floor = render::measureScreenError(t.readWorldPosition(),
+                                                      render::TerrainRenderer::lodView(camera.value(), full), map, focal);
         run.floorMaxPx = std::max(run.floorMaxPx, floor.maxPx);
         if (progress) progress(++done, total, name + " reference");
 
@@ -99,12 +100,14 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             for (float knob : sweep.knobs) {
                 t.clear(0.62f, 0.74f, 0.86f);
                 const auto wallStart = std::chrono::steady_clock::now();
-                auto stats = r.draw(camera.value(), settingsFor(c, map, sweep.policy, knob, effects));
+                const auto settings = settingsFor(c, map, sweep.policy, knob, effects);
+                auto stats = r.draw(camera.value(), settings);
                 if (!stats) return stats.error();
                 glFinish();
                 const double wallMs =
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart).count();
-                const auto err = render::measureScreenError(t.readWorldPosition(), camera.value(), map, glm::mat4(1.0f), focal);
+                const auto err = render::measureScreenError(
+                    t.readWorldPosition(), render::TerrainRenderer::lodView(camera.value(), settings), map, focal);
                 const double quality = render::psnr({c.width, c.height, t.readRgba8()}, reference);
                 const auto& st = stats.value();
                 run.frames.push_back({name, sweep.policy, knob, frame, st.counts.primitivesGenerated,

@@ -7,7 +7,8 @@
 
 namespace tessera::gl {
 
-core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int samples, bool worldPosition) {
+core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int samples, bool worldPosition,
+                                                        bool floatDepth) {
     GLint maxSize = 0, maxSamples = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -30,14 +31,15 @@ core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int
     glNamedFramebufferTexture(t.mResolve.id(), GL_COLOR_ATTACHMENT0, t.mColor.id(), 0);
 
     t.mDepth = Renderbuffer::create("offscreen depth");
+    const GLenum depthFormat = floatDepth ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
     if (samples > 0) {
         t.mColorMs = Renderbuffer::create("offscreen colour MSAA");
         glNamedRenderbufferStorageMultisample(t.mColorMs.id(), samples, GL_RGBA16F, width, height);
-        glNamedRenderbufferStorageMultisample(t.mDepth.id(), samples, GL_DEPTH_COMPONENT24, width, height);
+        glNamedRenderbufferStorageMultisample(t.mDepth.id(), samples, depthFormat, width, height);
         t.mDraw = Framebuffer::create("offscreen MSAA");
         glNamedFramebufferRenderbuffer(t.mDraw.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.mColorMs.id());
     } else {
-        glNamedRenderbufferStorage(t.mDepth.id(), GL_DEPTH_COMPONENT24, width, height);
+        glNamedRenderbufferStorage(t.mDepth.id(), depthFormat, width, height);
         t.mDraw = Framebuffer::create("offscreen");
         glNamedFramebufferTexture(t.mDraw.id(), GL_COLOR_ATTACHMENT0, t.mColor.id(), 0);
     }
@@ -65,11 +67,11 @@ void OffscreenTarget::resolve() const {
                                GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
-void OffscreenTarget::clear(float r, float g, float b) const {
-    const float colour[] = {r, g, b, 1.0f}, zero[] = {0.0f, 0.0f, 0.0f, 0.0f}, far = 1.0f;
+void OffscreenTarget::clear(float r, float g, float b, float depth) const {
+    const float colour[] = {r, g, b, 1.0f}, zero[] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearNamedFramebufferfv(mDraw.id(), GL_COLOR, 0, colour);
     if (mWorld) glClearNamedFramebufferfv(mDraw.id(), GL_COLOR, 1, zero);
-    glClearNamedFramebufferfv(mDraw.id(), GL_DEPTH, 0, &far);
+    glClearNamedFramebufferfv(mDraw.id(), GL_DEPTH, 0, &depth);
 }
 
 template <class T>

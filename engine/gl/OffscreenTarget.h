@@ -1,4 +1,4 @@
-// An offscreen framebuffer: half-float colour and 24-bit depth, optionally multisampled with a
+// An offscreen framebuffer: half-float colour and 24-bit or float depth, optionally multisampled with a
 // resolve target, optionally a float world-position target; read back top row first.
 #pragma once
 
@@ -15,12 +15,15 @@ public:
     /// samples 0 renders single-sampled; InvalidValue when the size or sample count is out of range.
     /// worldPosition adds a RGBA32F target at colour attachment 1 (single-sampled only: resolving
     /// would average positions).
-    static core::Result<OffscreenTarget> create(int width, int height, int samples, bool worldPosition = false);
+    /// floatDepth: a 32-bit float depth buffer (reversed-Z) instead of 24-bit fixed point.
+    static core::Result<OffscreenTarget> create(int width, int height, int samples, bool worldPosition = false,
+                                                bool floatDepth = false);
 
     /// Binds for drawing and sets the viewport.
     void bind() const;
-    /// Clears colour to `rgba`, world position to zero (uncovered) and depth to far.
-    void clear(float r, float g, float b) const;
+    /// Clears colour to `rgb`, world position to zero (uncovered) and depth to `depth` (the far
+    /// plane's: math::farDepth()).
+    void clear(float r, float g, float b, float depth = 1.0f) const;
     /// World positions, alpha 1 where the surface covers the pixel; rows top to bottom.
     std::vector<float> readWorldPosition() const;
     /// RGBA8, rows top to bottom.

@@ -52,17 +52,35 @@ core::Result<Camera> Camera::create(const CameraDesc& d) {
     const glm::dvec3 view = d.target - d.eye;
     const double viewLength = glm::length(view);
     if (!(viewLength > 0.0)) return invalid("eye and target are the same point");
-    // sin of the angle between up and view below 1e-6: the right vector would be noise.
-    const double sinAngle = glm::length(glm::cross(view / viewLength, glm::normalize(d.up)));
-    if (!(sinAngle > 1e-6)) return invalid("up vector is parallel to the view direction");
-
     Camera camera;
     camera.mDesc = d;
-    camera.mWorldToCamera = glm::mat4(lookAt(d.eye, d.target, d.up));
-    camera.mCameraToScreen = perspective(static_cast<float>(glm::radians(d.fovYDegrees)),
-                                         static_cast<float>(d.aspect), static_cast<float>(d.near),
-                                         static_cast<float>(d.far));
+    // sin of the angle between up and view below 1e-6: the right vector would be noise, so take
+    // the world axis along which the view has the smallest component (z when looking straight down).
+    const glm::dvec3 f = view / viewLength;
+    if (!(glm::length(glm::cross(f, glm::normalize(d.up))) > 1e-6)) {
+        const glm::dvec3 a = glm::abs(f);
+        camera.mDesc.up = a.z <= a.x && a.z <= a.y ? glm::dvec3(0, 0, 1)
+                          : a.x <= a.y            ? glm::dvec3(1, 0, 0)
+                                                  : glm::dvec3(0, 1, 0);
+    }
+    camera.mWorldToCameraD = lookAt(d.eye, d.target, camera.mDesc.up);
+    camera.mWorldToCamera = glm::mat4(camera.mWorldToCameraD);
+    const auto fov = static_cast<float>(glm::radians(d.fovYDegrees));
+    const auto aspect = static_cast<float>(d.aspect), near = static_cast<float>(d.near), far = static_cast<float>(d.far);
+    camera.mCameraToScreen = d.depth == DepthMode::ReversedZ ? perspectiveReversedZ(fov, aspect, near, far)
+                                                              : perspective(fov, aspect, near, far);
     return camera;
+}
+
+glm::mat4 Camera::eyeToCamera() const {
+    glm::dmat4 r = mWorldToCameraD;
+    r[3] = glm::dvec4(0.0, 0.0, 0.0, 1.0);
+    return glm::mat4(r);
+}
+
+glm::mat4 Camera::cameraToClassicClip() const {
+    return perspective(static_cast<float>(glm::radians(mDesc.fovYDegrees)), static_cast<float>(mDesc.aspect),
+                       static_cast<float>(mDesc.near), static_cast<float>(mDesc.far));
 }
 
 }  // namespace tessera::math

@@ -19,6 +19,13 @@ glm::mat4 perspective(float fovY, float aspect, float near, float far) {
     return m;
 }
 
+glm::mat4 perspectiveReversedZ(float fovY, float aspect, float near, float far) {
+    glm::mat4 m = perspective(fovY, aspect, near, far);
+    m[2][2] = near / (near - far);
+    m[3][2] = far * near / (far - near);
+    return m;
+}
+
 double focalPixels(double viewportHeight, double fovYDegrees) {
     return viewportHeight / (2.0 * std::tan(glm::radians(fovYDegrees) / 2.0));
 }

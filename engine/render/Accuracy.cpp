@@ -12,10 +12,10 @@
 
 namespace tessera::render {
 
-ScreenError measureScreenError(const std::vector<float>& world, const math::Camera& camera,
-                               const terrain::Heightmap& map, const glm::mat4& modelToWorld, double focalPx) {
-    const glm::dmat4 worldToModel = glm::inverse(glm::dmat4(modelToWorld));
-    const glm::dvec3 eye = camera.desc().eye;
+ScreenError measureScreenError(const std::vector<float>& world, const terrain::LodView& view,
+                               const terrain::Heightmap& map, double focalPx) {
+    const glm::dmat4 worldToModel = glm::inverse(glm::dmat4(view.modelToWorld));
+    const glm::dvec3 eye = view.cameraWorld;
     std::vector<double> errors;
     errors.reserve(world.size() / 4);
     for (std::size_t i = 0; i + 3 < world.size(); i += 4) {

@@ -7,7 +7,7 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "engine/math/Camera.h"
+#include "engine/terrain/LodPolicy.h"
 #include "engine/render/ImageFile.h"
 #include "engine/terrain/Heightmap.h"
 
@@ -20,10 +20,11 @@ struct ScreenError {
     int coveredPixels = 0;
 };
 
-/// worldRgba: OffscreenTarget::readWorldPosition() of a frame drawn with kEffectWorldPosition.
+/// worldRgba: OffscreenTarget::readWorldPosition() of a frame drawn with kEffectWorldPosition, in
+/// the frame's shader world (view: TerrainRenderer::lodView() of that frame).
 /// focalPx = viewport height / (2 tan(fovY / 2)).
-ScreenError measureScreenError(const std::vector<float>& worldRgba, const math::Camera& camera,
-                               const terrain::Heightmap& map, const glm::mat4& modelToWorld, double focalPx);
+ScreenError measureScreenError(const std::vector<float>& worldRgba, const terrain::LodView& view,
+                               const terrain::Heightmap& map, double focalPx);
 
 /// 10 log10(255^2 / MSE) over RGB; +infinity for identical images. Sizes must match.
 double psnr(const Rgba8Image& image, const Rgba8Image& reference);

@@ -7,7 +7,7 @@ core::Result<const gl::Program*> ProgramCache::get(const RenderKey& key) {
     if (auto it = mPrograms.find(key.bits()); it != mPrograms.end()) return it->second.get();
     using gl::Stage;
     std::vector<std::string> feedback;
-    if (key.effects & kEffectVertexCapture) feedback.emplace_back("SurfaceData.world");
+    if (key.effects & kEffectVertexCapture) feedback = {"SurfaceData.world", "SurfaceData.normal"};
     auto program = gl::Program::build({"terrain " + key.name(), "terrain/terrain.glsl", key.defines(),
                                        {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Fragment},
                                        feedback});

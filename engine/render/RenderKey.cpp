@@ -22,6 +22,7 @@ constexpr EffectInfo kEffects[] = {
     {kEffectLodColour, "EFFECT_LOD_COLOUR", "lodcolour"},
     {kEffectWireframe, "EFFECT_WIREFRAME", "wireframe"},
     {kEffectVertexCapture, "EFFECT_VERTEX_CAPTURE", "vertices"},
+    {kEffectEdgeNudge, "EFFECT_EDGE_NUDGE", "nudge"},
 };
 
 std::string upper(std::string_view s) {
@@ -83,6 +84,8 @@ std::vector<RenderKey> RenderKey::all() {
             for (std::uint32_t cull : {0u, std::uint32_t(kEffectCulling)})
                 keys.push_back({Shading::Phong, sp, p, kEffectWireframe | cull});
             keys.push_back({Shading::Phong, sp, p, kEffectVertexCapture | kEffectLevelCapture});
+            for (std::uint32_t cull : {0u, std::uint32_t(kEffectCulling)})
+                keys.push_back({Shading::Phong, sp, p, kEffectEdgeNudge | cull});
         }
     return keys;
 }

@@ -26,7 +26,8 @@ enum Effect : std::uint32_t {
     kEffectLodColour = 1u << 3,      // each patch tinted by its level
     kEffectWireframe = 1u << 4,      // the overlay pass: flat line colour, no lighting
     kEffectVertexCapture = 1u << 5,  // transform feedback keeps every tessellated vertex's world position
-    kEffectCount = 6,
+    kEffectEdgeNudge = 1u << 6,      // the common-edge test: vertices nudged by the parity of their bits
+    kEffectCount = 7,
 };
 
 struct RenderKey {
@@ -44,7 +45,8 @@ struct RenderKey {
     /// The key of the wireframe overlay pass drawn over a frame of this key.
     RenderKey wireframeOverlay() const;
     /// Every valid key (the overlay pass takes no shading and no other effect but culling; vertex
-    /// capture goes with level capture and Phong, for the shared-edge tests).
+    /// capture goes with level capture and Phong, and the edge nudge with Phong and optionally
+    /// culling, for the shared-edge tests).
     static std::vector<RenderKey> all();
 };
 

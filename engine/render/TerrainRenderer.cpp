@@ -5,6 +5,7 @@
 #include <chrono>
 #include <string>
 
+#include <glm/ext/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
 #include "engine/math/Perspective.h"
@@ -81,11 +82,19 @@ terrain::LodParams TerrainRenderer::lodParams(const math::Camera& camera, const 
 }
 
 terrain::LodView TerrainRenderer::lodView(const math::Camera& camera, const TerrainSettings& s) {
+    const glm::dvec3 eye = camera.desc().eye;
     terrain::LodView v;
-    v.modelToWorld = s.modelToWorld;
-    v.cameraWorld = camera.position();
-    v.cameraModel = glm::vec3(glm::inverse(glm::dmat4(s.modelToWorld)) * glm::dvec4(camera.desc().eye, 1.0));
-    v.worldToClip = camera.cameraToScreen() * camera.worldToCamera();
+    if (s.cameraRelative) {
+        v.origin = eye;
+        v.modelToWorld = glm::mat4(glm::translate(glm::dmat4(1.0), -eye) * s.modelToWorld);
+        v.worldToCamera = camera.eyeToCamera();
+    } else {
+        v.modelToWorld = glm::mat4(s.modelToWorld);
+        v.cameraWorld = glm::vec3(eye);
+        v.worldToCamera = camera.worldToCamera();
+    }
+    v.cameraModel = glm::vec3(glm::inverse(s.modelToWorld) * glm::dvec4(eye, 1.0));
+    v.worldToClip = camera.cameraToClassicClip() * v.worldToCamera;
     return v;
 }
 
@@ -117,11 +126,11 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         prog->set("u_height", 0);
         prog->set("u_mapSize", glm::vec2(mMap->width(), mMap->height()));
         prog->set("u_texelSize", mMap->texelSize());
-        prog->set("u_modelToWorld", settings.modelToWorld);
-        prog->set("u_worldToCamera", camera.worldToCamera());
+        prog->set("u_modelToWorld", view.modelToWorld);
+        prog->set("u_worldToCamera", view.worldToCamera);
         prog->set("u_cameraToScreen", camera.cameraToScreen());
         prog->set("u_worldToClip", view.worldToClip);
-        prog->set("u_normalMatrix", math::normalMatrix(settings.modelToWorld));
+        prog->set("u_normalMatrix", math::normalMatrix(view.modelToWorld));
         prog->set("u_cameraPosition", view.cameraWorld);
         prog->set("u_cameraModel", view.cameraModel);
         prog->set("u_patchCount", glm::ivec2(mGrid.patchesX, mGrid.patchesZ));
@@ -135,8 +144,12 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         prog->set("u_levelStep", range.step);
     }
     p.set("u_heightRange", glm::vec2(mMap->minHeight(), mMap->maxHeight()));
+    if (settings.key.effects & kEffectEdgeNudge) {
+        p.set("u_nudgeTexels", settings.edgeNudge.texels);
+        p.set("u_nudgeBreak", settings.edgeNudge.breakLowestBit ? 1 : 0);
+    }
     const ShadingParams& s = settings.shading;
-    p.set("u_lightPosition", s.lightPosition);
+    p.set("u_lightPosition", glm::vec3(s.lightPosition - view.origin));
     p.set("u_ambient", s.ambient);
     p.set("u_specular", s.specular);
     p.set("u_shininess", s.shininess);
@@ -158,14 +171,16 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     const bool vertices = settings.key.effects & kEffectVertexCapture;
     if (vertices) {
         if (!mVertexCapture) {
-            const auto perPatch = static_cast<GLsizeiptr>(2 * mInfo.maxTessLevel * mInfo.maxTessLevel * 3 * sizeof(glm::vec3));
+            const auto perPatch = static_cast<GLsizeiptr>(2 * mInfo.maxTessLevel * mInfo.maxTessLevel * 3 * sizeof(CapturedVertex));
             mVertexCapture = gl::Buffer::create("tessellated vertex capture");
             glNamedBufferStorage(mVertexCapture.id(), perPatch * mGrid.patchCount(), nullptr, 0);
         }
         glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, mVertexCapture.id());
     }
+    const bool reversed = camera.desc().depth == math::DepthMode::ReversedZ;
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
+    glDepthFunc(reversed ? GL_GREATER : GL_LESS);
     glUseProgram(p.id());
     glBindTextureUnit(0, mHeight.id());
     glBindVertexArray(mVao.id());
@@ -179,13 +194,15 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         glUseProgram(overlay->id());
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
         glEnable(GL_POLYGON_OFFSET_LINE);
-        glPolygonOffset(-1.0f, -1.0f);
-        glDepthFunc(GL_LEQUAL);
+        // Pulled towards the camera: smaller depth, or larger with reversed-Z.
+        glPolygonOffset(reversed ? 1.0f : -1.0f, reversed ? 1.0f : -1.0f);
+        glDepthFunc(reversed ? GL_GEQUAL : GL_LEQUAL);
         drawPatches(*overlay);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         glDisable(GL_POLYGON_OFFSET_LINE);
-        glDepthFunc(GL_LESS);
     }
+    glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    glDepthFunc(GL_LESS);
     glBindVertexArray(0);
     glUseProgram(0);
 
@@ -216,10 +233,10 @@ void TerrainRenderer::drawPatches(const gl::Program& program) const {
     }
 }
 
-std::vector<glm::vec3> TerrainRenderer::capturedVertices(std::int64_t triangles) const {
-    std::vector<glm::vec3> v(static_cast<std::size_t>(triangles) * 3);
+std::vector<CapturedVertex> TerrainRenderer::capturedVertices(std::int64_t triangles) const {
+    std::vector<CapturedVertex> v(static_cast<std::size_t>(triangles) * 3);
     if (mVertexCapture && !v.empty())
-        glGetNamedBufferSubData(mVertexCapture.id(), 0, static_cast<GLsizeiptr>(v.size() * sizeof(glm::vec3)), v.data());
+        glGetNamedBufferSubData(mVertexCapture.id(), 0, static_cast<GLsizeiptr>(v.size() * sizeof(CapturedVertex)), v.data());
     return v;
 }
 

@@ -22,7 +22,7 @@
 namespace tessera::render {
 
 struct ShadingParams {
-    glm::vec3 lightPosition{0.0f, 1000.0f, 0.0f};  // world space
+    glm::dvec3 lightPosition{0.0, 1000.0, 0.0};  // world space
     float ambient = 0.25f;
     float specular = 0.2f;
     float shininess = 24.0f;
@@ -38,8 +38,24 @@ struct TerrainSettings {
     float knob = 256.0f;  // the policy's knob (terrain::LodParams::knob)
     int viewportHeight = 480;  // pixels, for the projected-size policies
     bool wireframeOverlay = false;
-    glm::mat4 modelToWorld{1.0f};
+    /// Where the terrain lies in the world, in double: it may be millions of metres out.
+    glm::dmat4 modelToWorld{1.0};
+    /// Camera-relative transforms (true): model to eye-centred world is composed in double on the
+    /// CPU and only then rounded to float. False is the naive float path (float world matrices
+    /// multiplied on the GPU), kept so tests can show what it loses far from the origin.
+    bool cameraRelative = true;
     ShadingParams shading;
+    /// kEffectEdgeNudge only: the nudge in texels, and the deliberate one-bit break (a negative control).
+    struct EdgeNudge {
+        float texels = 1.0f;
+        bool breakLowestBit = false;
+    } edgeNudge;
+};
+
+/// A tessellated vertex as the evaluation shader wrote it (the frame's shader world, see lodView()).
+struct CapturedVertex {
+    glm::vec3 world;
+    glm::vec3 normal;
 };
 
 struct FrameStats {
@@ -59,21 +75,22 @@ public:
     static core::Result<TerrainRenderer> create(const terrain::Heightmap& map, const gl::ContextInfo& info,
                                                 int patchTexels);
 
-    /// Draws into the bound framebuffer (depth test on) and waits for the counters; the wireframe
-    /// overlay, when asked, is drawn after the counted pass.
+    /// Draws into the bound framebuffer (depth test on, clip control and depth function from the
+    /// camera's depth mode) and waits for the counters; the wireframe overlay, when asked, is drawn
+    /// after the counted pass.
     core::Result<FrameStats> draw(const math::Camera& camera, const TerrainSettings& settings);
     /// Levels written by the last frame drawn with kEffectLevelCapture, one entry per patch.
     std::vector<terrain::QuadLevels> capturedLevels() const;
-    /// World positions of the triangles' vertices of the last frame drawn with kEffectVertexCapture,
-    /// three per triangle, patch after patch in draw order.
-    std::vector<glm::vec3> capturedVertices(std::int64_t triangles) const;
+    /// The triangles' vertices of the last frame drawn with kEffectVertexCapture, three per
+    /// triangle, patch after patch in draw order.
+    std::vector<CapturedVertex> capturedVertices(std::int64_t triangles) const;
 
     const terrain::PatchGrid& grid() const { return mGrid; }
     const terrain::Heightmap& heightmap() const { return *mMap; }
     int maxLevel() const { return mInfo.maxTessLevel; }
     std::size_t compiledPrograms() const { return mPrograms.size(); }
 
-    /// The CPU twin's view of a frame: the same parameters the shaders get.
+    /// The CPU twin's view of a frame: the same parameters and spaces the shaders get.
     terrain::LodParams lodParams(const math::Camera& camera, const TerrainSettings& settings) const;
     static terrain::LodView lodView(const math::Camera& camera, const TerrainSettings& settings);
     /// Error tables and patch bounds, built (timed, on all cores) the first time a frame needs them.

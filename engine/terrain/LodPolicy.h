@@ -36,11 +36,16 @@ struct LodParams {
     bool cull = false;  // frustum and back-facing patches get outer level 0
 };
 
+/// The spaces a frame is drawn in. "World" here is the shaders' world: camera-relative (origin at
+/// the eye, so float keeps its precision at any distance from the true origin) unless the frame
+/// asked for the naive float path, where it is the true world and origin is zero.
 struct LodView {
     glm::mat4 modelToWorld{1.0f};
     glm::vec3 cameraWorld{0.0f};
     glm::vec3 cameraModel{0.0f};  // the camera in model space (error bounds and culling work there)
-    glm::mat4 worldToClip{1.0f};
+    glm::mat4 worldToCamera{1.0f};
+    glm::mat4 worldToClip{1.0f};  // with the classic [-1, 1] depth range whatever the depth mode
+    glm::dvec3 origin{0.0};       // where the shaders' world origin lies in the true world
 };
 
 /// Below this distance (metres) an edge counts as this far: keeps levels finite at the camera.

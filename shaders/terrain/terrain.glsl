@@ -120,13 +120,40 @@ out SurfaceData {
 
 float heightAt(vec2 texel) { return textureLod(u_height, (texel + 0.5) / u_mapSize, 0.0).r; }
 
+#ifdef EFFECT_EDGE_NUDGE
+// As in the conformance suites' common_edge tests: every vertex on a patch edge (and off the map's
+// border) moves sideways by +-u_nudgeTexels, by the parity of its texel coordinates' bits, with its
+// height kept, so a shared vertex that differs in one bit between its two patches opens a gap the
+// background shows through. Interior vertices stay, so no patch spills over its neighbour and
+// hides the gap. u_nudgeBreak flips the lowest bit of x in the black squares of a checkerboard of
+// patches: the negative control that proves the test can see such a gap.
+uniform float u_nudgeTexels;
+uniform bool u_nudgeBreak;
+uniform int u_firstPatch;
+uniform ivec2 u_patchCount;
+vec2 edgeNudge(vec2 t) {
+    bool onEdge = gl_TessCoord.x == 0.0 || gl_TessCoord.x == 1.0 || gl_TessCoord.y == 0.0 || gl_TessCoord.y == 1.0;
+    if (!onEdge || t.x <= 0.0 || t.y <= 0.0 || t.x >= u_mapSize.x - 1.0 || t.y >= u_mapSize.y - 1.0) return t;
+    int patchId = u_firstPatch + gl_PrimitiveID;
+    if (u_nudgeBreak && ((patchId % u_patchCount.x + patchId / u_patchCount.x) & 1) == 1)
+        t.x = uintBitsToFloat(floatBitsToUint(t.x) ^ 1u);
+    uvec2 b = floatBitsToUint(t);
+    return t + (((bitCount(b.x) + bitCount(b.y)) & 1) == 1 ? u_nudgeTexels : -u_nudgeTexels);
+}
+#endif
+
 void main() {
     // Corners hold integer texel positions, so mix() at u or v of exactly 0 or 1 is exact and a
     // shared edge is the same expression of the same values in both patches.
     precise vec2 texel = mix(mix(i_vertex[0].texel, i_vertex[1].texel, gl_TessCoord.x),
                              mix(i_vertex[3].texel, i_vertex[2].texel, gl_TessCoord.x), gl_TessCoord.y);
     float h = heightAt(texel);
-    precise vec4 world = u_modelToWorld * vec4(texel.x * u_texelSize, h, texel.y * u_texelSize, 1.0);
+#ifdef EFFECT_EDGE_NUDGE
+    vec2 placed = edgeNudge(texel);
+#else
+    vec2 placed = texel;
+#endif
+    precise vec4 world = u_modelToWorld * vec4(placed.x * u_texelSize, h, placed.y * u_texelSize, 1.0);
     o_surface.world = world.xyz;
     o_surface.height = h;
 #ifndef EFFECT_WIREFRAME

@@ -2,7 +2,6 @@
 // error-bounded LOD keeps the measured screen-space error within its target.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -14,6 +13,7 @@
 #include "engine/terrain/OverviewCamera.h"
 #include "engine/terrain/PrimitiveCount.h"
 #include "tests/gl/GlTestEnvironment.h"
+#include "tests/gl/TestTerrain.h"
 
 using namespace tessera;
 using terrain::LodPolicy;
@@ -22,22 +22,6 @@ using terrain::Spacing;
 namespace {
 
 constexpr int kWidth = 160, kHeight = 120;
-
-struct Terrain {
-    terrain::Heightmap map;
-    std::string name;
-};
-
-// Real terrain where ../shared has it (a 257 x 257 window of Puget Sound around Mt Rainier, small
-// enough for llvmpipe's full-resolution reference frames), else the shipped one.
-Terrain realOrShipped() {
-    const std::filesystem::path puget = TESSERA_SHARED_HEIGHTMAPS "/puget_sound/ps_height_1k.png";
-    if (std::filesystem::exists(puget)) {
-        auto map = terrain::Heightmap::load(puget, {0.1, 0.0, 160.0, 16384});
-        if (map) return {map.value().crop(672, 400, 257, 257).value(), "puget_sound around Rainier"};
-    }
-    return {terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", {0.02, 0.0, 30.0, 16384}).value(), "hills"};
-}
 
 std::vector<math::Camera> cameras(const terrain::Heightmap& map) {
     const glm::dvec3 e = terrain::worldExtent(map);
@@ -59,7 +43,7 @@ class PolicyGLTest : public test::GlTest {
 protected:
     void SetUp() override {
         test::GlTest::SetUp();
-        mTerrain.emplace(realOrShipped());
+        mTerrain.emplace(test::realOrShipped());
         auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), 64);
         ASSERT_TRUE(r) << r.error().message;
         mRenderer.emplace(std::move(r).value());
@@ -84,7 +68,7 @@ protected:
         return s;
     }
 
-    std::optional<Terrain> mTerrain;
+    std::optional<test::TestTerrain> mTerrain;
     std::optional<render::TerrainRenderer> mRenderer;
     std::optional<gl::OffscreenTarget> mTarget;
 };
@@ -151,12 +135,16 @@ TEST_F(PolicyGLTest, ErrorBoundedKeepsMeasuredErrorWithinItsTarget) {
     for (const math::Camera& c : cameras(mTerrain->map)) {
         // The floor: the full-resolution triangulation's own departure from the bilinear surface,
         // which no level can remove; the table is exact at texels, the floor covers between them.
-        draw(c, settings(LodPolicy::Uniform, 64.0f, render::kEffectWorldPosition));
-        const auto floor = render::measureScreenError(mTarget->readWorldPosition(), c, mTerrain->map, glm::mat4(1.0f), focal);
+        const auto full = settings(LodPolicy::Uniform, 64.0f, render::kEffectWorldPosition);
+        draw(c, full);
+        const auto floor = render::measureScreenError(mTarget->readWorldPosition(),
+                                                      render::TerrainRenderer::lodView(c, full), mTerrain->map, focal);
         ASSERT_GT(floor.coveredPixels, kWidth * kHeight / 10) << c.desc().eye.x << "," << c.desc().eye.y;
         for (float target : {1.0f, 4.0f}) {
-            draw(c, settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling));
-            const auto e = render::measureScreenError(mTarget->readWorldPosition(), c, mTerrain->map, glm::mat4(1.0f), focal);
+            const auto bounded = settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling);
+            draw(c, bounded);
+            const auto e = render::measureScreenError(mTarget->readWorldPosition(),
+                                                      render::TerrainRenderer::lodView(c, bounded), mTerrain->map, focal);
             // Rasterization: a pixel centre interpolated on a triangle is exact to float rounding
             // of world positions (~1e-3 m at 100 km), far below 0.05 px here.
             EXPECT_LE(e.maxPx, target + floor.maxPx + 0.05)

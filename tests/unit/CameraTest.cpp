@@ -1,6 +1,7 @@
 // Look-at camera: basis properties and refusal of every invalid value, never NaN.
 #include <cmath>
 
+#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
 #include "engine/math/Camera.h"
@@ -8,6 +9,8 @@
 using tessera::core::ErrorCode;
 using tessera::math::Camera;
 using tessera::math::CameraDesc;
+using tessera::math::perspective;
+using tessera::math::perspectiveReversedZ;
 
 namespace {
 
@@ -65,7 +68,6 @@ TEST(CameraTest, RefusesInvalidValuesWithAMessageNamingThem) {
         {"far infinite", [](CameraDesc& d) { d.far = INFINITY; }, "far"},
         {"eye NaN", [](CameraDesc& d) { d.eye.x = std::nan(""); }, "eye"},
         {"eye at target", [](CameraDesc& d) { d.target = d.eye; }, "same point"},
-        {"up parallel", [](CameraDesc& d) { d.target = d.eye + glm::dvec3(0, -5, 0); }, "parallel"},
         {"up zero", [](CameraDesc& d) { d.up = {0, 0, 0}; }, "up"},
     };
     for (const Case& c : cases) {
@@ -88,4 +90,37 @@ TEST(CameraTest, NearlyStraightDownStaysFinite) {
             EXPECT_TRUE(std::isfinite(c.worldToCamera()[col][row]));
             EXPECT_TRUE(std::isfinite(c.cameraToScreen()[col][row]));
         }
+}
+
+TEST(Camera, StraightDownTakesAnAxisForUp) {
+    CameraDesc d;
+    d.eye = {100.0, 500.0, 100.0};
+    d.target = {100.0, 0.0, 100.0};
+    const auto camera = Camera::create(d);
+    ASSERT_TRUE(camera) << camera.error().message;
+    const glm::mat4& m = camera.value().worldToCamera();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(m[c][r])) << c << "," << r;
+    // The view is -y, so world z becomes screen up and the target lies straight ahead.
+    EXPECT_EQ(camera.value().desc().up, glm::dvec3(0, 0, 1));
+    const glm::vec4 ahead = m * glm::vec4(100.0f, 0.0f, 100.0f, 1.0f);
+    EXPECT_NEAR(ahead.x, 0.0f, 1e-4f);
+    EXPECT_NEAR(ahead.y, 0.0f, 1e-4f);
+    EXPECT_NEAR(ahead.z, 500.0f, 1e-3f);
+}
+
+TEST(Perspective, ReversedZMapsNearToOneAndFarToZero) {
+    const float n = 0.1f, f = 20000.0f;
+    const glm::mat4 m = perspectiveReversedZ(glm::radians(60.0f), 1.5f, n, f);
+    const glm::mat4 classic = perspective(glm::radians(60.0f), 1.5f, n, f);
+    const auto ndcZ = [&](float z) {
+        const glm::vec4 c = m * glm::vec4(0.0f, 0.0f, z, 1.0f);
+        return c.z / c.w;
+    };
+    // 1e-6: float rounding of N/(N-F) and FN/(F-N) at a 2e5 far/near ratio.
+    EXPECT_NEAR(ndcZ(n), 1.0f, 1e-6f);
+    EXPECT_NEAR(ndcZ(f), 0.0f, 1e-6f);
+    EXPECT_GT(ndcZ(1000.0f), ndcZ(1001.0f));
+    for (int c : {0, 1}) EXPECT_EQ(m[c], classic[c]);
+    EXPECT_EQ(m[2][3], 1.0f);
 }

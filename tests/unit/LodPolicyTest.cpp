@@ -33,7 +33,7 @@ LodView viewFrom(const glm::vec3& eye, const glm::vec3& target) {
     d.near = 1.0;
     d.far = 1e5;
     const auto c = tessera::math::Camera::create(d).value();
-    return {glm::mat4(1.0f), eye, eye, c.cameraToScreen() * c.worldToCamera()};
+    return {glm::mat4(1.0f), eye, eye, c.worldToCamera(), c.cameraToScreen() * c.worldToCamera()};
 }
 
 constexpr LodPolicy kAll[] = {LodPolicy::Uniform, LodPolicy::Distance, LodPolicy::EdgePixels, LodPolicy::ErrorBounded};

@@ -12,7 +12,7 @@ using tessera::terrain::Spacing;
 TEST(RenderKeyTest, AllKeysHaveDistinctBitsAndNames) {
     const auto keys = RenderKey::all();
     // 3 spacings x 4 policies x (3 shadings x 16 effect sets + 2 wireframe overlays + vertex capture).
-    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 3u));
+    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 5u));
     std::set<std::uint32_t> bits;
     std::set<std::string> names;
     for (const auto& k : keys) {

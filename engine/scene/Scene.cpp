@@ -1,0 +1,224 @@
+// Scene files through toml++: every table and key checked, errors name the file, key and value.
+#include "engine/scene/Scene.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <type_traits>
+
+#include <toml++/toml.h>
+
+namespace tessera::scene {
+namespace {
+
+class Reader {
+public:
+    Reader(std::string source) : mSource(std::move(source)) {}
+
+    core::Error error(const std::string& what) const {
+        return core::makeError(core::ErrorCode::InvalidValue, "scene '" + mSource + "': " + what);
+    }
+
+    /// Refuses keys outside `known`, so a misspelt key is not silently ignored.
+    core::Status keys(const toml::table& table, const std::string& where, const std::set<std::string>& known) const {
+        for (const auto& [key, node] : table)
+            if (!known.count(std::string(key.str())))
+                return error("unknown key '" + std::string(key.str()) + "' in " + where);
+        return core::Ok{};
+    }
+
+    core::Result<const toml::table*> table(const toml::table& root, const char* name, bool required) const {
+        const toml::node* node = root.get(name);
+        if (!node) {
+            if (required) return error("missing table [" + std::string(name) + "]");
+            return static_cast<const toml::table*>(nullptr);
+        }
+        if (!node->is_table()) return error("'" + std::string(name) + "' must be a table");
+        return node->as_table();
+    }
+
+    template <class T>
+    core::Status number(const toml::table& t, const std::string& where, const char* key, T& out) const {
+        const toml::node* node = t.get(key);
+        if (!node) return core::Ok{};
+        std::optional<double> v = node->is_integer() ? std::optional<double>(double(*node->value<std::int64_t>()))
+                                                     : node->value<double>();
+        if (!v || !node->is_number()) return error("[" + where + "] " + key + " must be a number");
+        if (!std::isfinite(*v)) return error("[" + where + "] " + key + " is not finite");
+        if constexpr (std::is_integral_v<T>) {
+            if (*v != std::floor(*v) || std::fabs(*v) > 1e9) return error("[" + where + "] " + key + " must be an integer");
+        }
+        out = static_cast<T>(*v);
+        return core::Ok{};
+    }
+
+    core::Result<std::optional<std::string>> text(const toml::table& t, const std::string& where, const char* key) const {
+        const toml::node* node = t.get(key);
+        if (!node) return std::optional<std::string>();
+        if (!node->is_string()) return error("[" + where + "] " + key + " must be a string");
+        return std::optional<std::string>(*node->value<std::string>());
+    }
+
+    core::Result<std::optional<glm::dvec3>> vec3(const toml::table& t, const std::string& where, const char* key) const {
+        const toml::node* node = t.get(key);
+        if (!node) return std::optional<glm::dvec3>();
+        const toml::array* a = node->as_array();
+        if (!a || a->size() != 3) return error("[" + where + "] " + key + " must be an array of 3 numbers");
+        glm::dvec3 v(0.0);
+        for (int i = 0; i < 3; ++i) {
+            const toml::node& e = *a->get(static_cast<std::size_t>(i));
+            if (!e.is_number()) return error("[" + where + "] " + key + " must be an array of 3 numbers");
+            v[i] = e.is_integer() ? double(*e.value<std::int64_t>()) : *e.value<double>();
+            if (!std::isfinite(v[i])) return error("[" + where + "] " + key + " is not finite");
+        }
+        return std::optional<glm::dvec3>(v);
+    }
+
+private:
+    std::string mSource;
+};
+
+#define TESSERA_TRY(expr)              \
+    if (auto s_ = (expr); !s_) return s_.error()
+
+core::Status readTerrain(const Reader& r, const toml::table& t, const std::filesystem::path& baseDir, Scene& s) {
+    TESSERA_TRY(r.keys(t, "[terrain]", {"heightmap", "height_scale", "height_offset", "texel_size", "patch_texels", "world_offset"}));
+    auto path = r.text(t, "terrain", "heightmap");
+    if (!path) return path.error();
+    if (!path.value() || path.value()->empty()) return r.error("[terrain] heightmap is missing");
+    s.heightmap = std::filesystem::path(*path.value());
+    if (s.heightmap.is_relative()) s.heightmap = baseDir / s.heightmap;
+    TESSERA_TRY(r.number(t, "terrain", "height_scale", s.heightmapOptions.heightScale));
+    TESSERA_TRY(r.number(t, "terrain", "height_offset", s.heightmapOptions.heightOffset));
+    TESSERA_TRY(r.number(t, "terrain", "texel_size", s.heightmapOptions.texelSize));
+    TESSERA_TRY(r.number(t, "terrain", "patch_texels", s.patchTexels));
+    if (!(s.heightmapOptions.texelSize > 0.0))
+        return r.error("[terrain] texel_size " + std::to_string(s.heightmapOptions.texelSize) + " must be positive");
+    if (s.patchTexels < 1 || s.patchTexels > 4096)
+        return r.error("[terrain] patch_texels " + std::to_string(s.patchTexels) + " is outside 1..4096");
+    auto offset = r.vec3(t, "terrain", "world_offset");
+    if (!offset) return offset.error();
+    if (offset.value()) s.worldOffset = *offset.value();
+    return core::Ok{};
+}
+
+core::Status readCamera(const Reader& r, const toml::table& t, Scene& s) {
+    TESSERA_TRY(r.keys(t, "[camera]", {"eye", "target", "up", "fov", "near", "far", "depth"}));
+    auto eye = r.vec3(t, "camera", "eye");
+    if (!eye) return eye.error();
+    auto target = r.vec3(t, "camera", "target");
+    if (!target) return target.error();
+    auto up = r.vec3(t, "camera", "up");
+    if (!up) return up.error();
+    s.eye = eye.value();
+    s.target = target.value();
+    if (up.value()) s.camera.up = *up.value();
+    TESSERA_TRY(r.number(t, "camera", "fov", s.camera.fovYDegrees));
+    if (!(s.camera.fovYDegrees > 0.0 && s.camera.fovYDegrees < 180.0))
+        return r.error("[camera] fov " + std::to_string(s.camera.fovYDegrees) + " is outside (0, 180) degrees");
+    s.nearFarSet = t.contains("near") || t.contains("far");
+    if (s.nearFarSet && !(t.contains("near") && t.contains("far"))) return r.error("[camera] near and far go together");
+    TESSERA_TRY(r.number(t, "camera", "near", s.camera.near));
+    TESSERA_TRY(r.number(t, "camera", "far", s.camera.far));
+    if (s.nearFarSet && !(s.camera.near > 0.0 && s.camera.far > s.camera.near))
+        return r.error("[camera] near " + std::to_string(s.camera.near) + " and far " + std::to_string(s.camera.far) +
+                       " must satisfy 0 < near < far");
+    auto depth = r.text(t, "camera", "depth");
+    if (!depth) return depth.error();
+    if (depth.value()) {
+        if (*depth.value() == "classic") s.camera.depth = math::DepthMode::Classic;
+        else if (*depth.value() == "reversed-z") s.camera.depth = math::DepthMode::ReversedZ;
+        else return r.error("[camera] depth '" + *depth.value() + "' is not classic or reversed-z");
+    }
+    return core::Ok{};
+}
+
+core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
+    TESSERA_TRY(r.keys(t, "[render]", {"width", "height", "msaa", "shading", "spacing", "policy", "knob", "effects", "wireframe"}));
+    TESSERA_TRY(r.number(t, "render", "width", s.width));
+    TESSERA_TRY(r.number(t, "render", "height", s.height));
+    TESSERA_TRY(r.number(t, "render", "msaa", s.msaa));
+    if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
+        return r.error("[render] size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is outside 1..16384");
+    if (s.msaa < 0 || s.msaa > 64) return r.error("[render] msaa " + std::to_string(s.msaa) + " is outside 0..64");
+    auto shading = r.text(t, "render", "shading");
+    if (!shading) return shading.error();
+    if (shading.value()) {
+        auto v = render::parseShading(*shading.value());
+        if (!v) return r.error("[render] shading '" + *shading.value() + "' is not phong, gouraud or gooch");
+        s.key.shading = *v;
+    }
+    auto spacing = r.text(t, "render", "spacing");
+    if (!spacing) return spacing.error();
+    if (spacing.value()) {
+        auto v = terrain::parseSpacing(*spacing.value());
+        if (!v) return r.error("[render] spacing '" + *spacing.value() + "' is not equal, fractional_even or fractional_odd");
+        s.key.spacing = *v;
+    }
+    auto policy = r.text(t, "render", "policy");
+    if (!policy) return policy.error();
+    if (policy.value()) {
+        auto v = terrain::parseLodPolicy(*policy.value());
+        if (!v) return r.error("[render] policy '" + *policy.value() + "' is not uniform, distance, edge-pixels or error-bounded");
+        s.key.policy = *v;
+    }
+    TESSERA_TRY(r.number(t, "render", "knob", s.knob));
+    if (!(s.knob > 0.0f)) return r.error("[render] knob " + std::to_string(s.knob) + " must be positive");
+    if (const toml::node* w = t.get("wireframe")) {
+        if (!w->is_boolean()) return r.error("[render] wireframe must be true or false");
+        s.wireframe = *w->value<bool>();
+    }
+    if (const toml::node* e = t.get("effects")) {
+        const toml::array* a = e->as_array();
+        if (!a) return r.error("[render] effects must be an array of names");
+        for (const toml::node& n : *a) {
+            const auto name = n.value<std::string>();
+            if (!name) return r.error("[render] effects must be an array of names");
+            if (*name == "culling") s.key.effects |= render::kEffectCulling;
+            else if (*name == "lod-colour") s.key.effects |= render::kEffectLodColour;
+            else return r.error("[render] effect '" + *name + "' is not culling or lod-colour");
+        }
+    }
+    return core::Ok{};
+}
+
+}  // namespace
+
+core::Result<Scene> parseScene(std::string_view text, const std::string& source, const std::filesystem::path& baseDir) {
+    const Reader r(source);
+    toml::table root;
+    try {
+        root = toml::parse(text, source);
+    } catch (const toml::parse_error& e) {
+        const auto& at = e.source().begin;
+        return r.error("line " + std::to_string(at.line) + ", column " + std::to_string(at.column) + ": " +
+                       std::string(e.description()));
+    }
+    TESSERA_TRY(r.keys(root, "the file", {"tessera_scene", "terrain", "camera", "render"}));
+    const toml::node* version = root.get("tessera_scene");
+    if (!version || version->value<std::int64_t>() != std::optional<std::int64_t>(1))
+        return r.error("the first key must be 'tessera_scene = 1' (the format version)");
+    Scene s;
+    auto terrain = r.table(root, "terrain", true);
+    if (!terrain) return terrain.error();
+    TESSERA_TRY(readTerrain(r, *terrain.value(), baseDir, s));
+    auto camera = r.table(root, "camera", false);
+    if (!camera) return camera.error();
+    if (camera.value()) TESSERA_TRY(readCamera(r, *camera.value(), s));
+    auto render = r.table(root, "render", false);
+    if (!render) return render.error();
+    if (render.value()) TESSERA_TRY(readRender(r, *render.value(), s));
+    return s;
+}
+
+core::Result<Scene> loadScene(const std::filesystem::path& path) {
+    std::ifstream file(path, std::ios::binary);
+    std::ostringstream text;
+    if (file) text << file.rdbuf();
+    if (!file || std::filesystem::is_directory(path))
+        return core::makeError(core::ErrorCode::FileUnreadable, "scene '" + path.string() + "': cannot be read");
+    return parseScene(text.str(), path.string(), path.parent_path());
+}
+
+}  // namespace tessera::scene

@@ -1,0 +1,41 @@
+// A scene file (TOML): the terrain, the camera and what the frame asks for, so a frame can be
+// described once and rendered again. Every key is checked; an unknown key or a bad value is an
+// error naming the file, the key and the value.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <glm/vec3.hpp>
+
+#include "engine/core/Result.h"
+#include "engine/math/Camera.h"
+#include "engine/render/RenderKey.h"
+#include "engine/terrain/Heightmap.h"
+
+namespace tessera::scene {
+
+struct Scene {
+    std::filesystem::path heightmap;  // resolved against the scene file's folder
+    terrain::HeightmapOptions heightmapOptions;
+    int patchTexels = 64;
+    glm::dvec3 worldOffset{0.0};  // where the terrain's model origin lies in the world
+    /// Eye and target in the terrain's model space (the world offset is added); unset: the overview.
+    std::optional<glm::dvec3> eye, target;
+    math::CameraDesc camera;  // fov, near, far, up and depth mode; aspect comes from the size
+    bool nearFarSet = false;  // near/far given in the file, else taken from the overview camera
+    int width = 640, height = 480, msaa = 4;
+    render::RenderKey key;  // shading, spacing, policy, effects: culling, lod-colour
+    float knob = 256.0f;
+    bool wireframe = false;
+};
+
+/// Parses TOML text; `source` names it in errors, relative heightmap paths resolve against `baseDir`.
+core::Result<Scene> parseScene(std::string_view text, const std::string& source, const std::filesystem::path& baseDir);
+/// Reads and parses a file (FileUnreadable when it cannot be read).
+core::Result<Scene> loadScene(const std::filesystem::path& path);
+
+}  // namespace tessera::scene

@@ -1,0 +1,21 @@
+// Terrain for GL tests: real elevation data where ../shared has it, else the shipped map.
+#pragma once
+
+#include <string>
+
+#include "engine/terrain/Heightmap.h"
+
+namespace tessera::test {
+
+struct TestTerrain {
+    terrain::Heightmap map;
+    std::string name;
+};
+
+/// heightmaps/hills_257.png at its documented scale (0.02 m per unit, 30 m texels).
+terrain::Heightmap shippedHills();
+/// A 257 x 257 window of Puget Sound around Mt Rainier (small enough for llvmpipe's
+/// full-resolution reference frames) when ../shared has it, else the shipped hills.
+TestTerrain realOrShipped();
+
+}  // namespace tessera::test

@@ -1,0 +1,115 @@
+// Hard terrain: flat, a 1,000 m cliff, a single-texel spike, texel-scale noise, 2 x 2, non-square,
+// and the longest maps the texture limit allows. For each: no cracks and unit normals (captured
+// vertices, every spacing and policy), and error-bounded LOD within its target.
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "engine/gl/OffscreenTarget.h"
+#include "engine/math/Perspective.h"
+#include "engine/render/Accuracy.h"
+#include "engine/render/TerrainRenderer.h"
+#include "engine/terrain/OverviewCamera.h"
+#include "tests/gl/GlTestEnvironment.h"
+#include "tests/stability/Watertight.h"
+
+using namespace tessera;
+using terrain::LodPolicy;
+using terrain::Spacing;
+
+namespace {
+
+constexpr int kWidth = 128, kHeight = 96;
+
+struct Case {
+    std::string name;
+    int width, height;
+    std::function<float(int x, int z)> metres;
+};
+
+terrain::Heightmap build(const Case& c) {
+    std::vector<float> samples(static_cast<std::size_t>(c.width) * c.height);
+    for (int z = 0; z < c.height; ++z)
+        for (int x = 0; x < c.width; ++x) samples[static_cast<std::size_t>(z) * c.width + x] = c.metres(x, z);
+    return terrain::Heightmap::fromSamples(c.width, c.height, std::move(samples), {1.0, 0.0, 30.0, 16384}, c.name).value();
+}
+
+std::vector<Case> cases(int maxTextureSize) {
+    auto noise = std::make_shared<std::mt19937>(7);
+    return {
+        {"flat", 65, 65, [](int, int) { return 0.0f; }},
+        {"1000 m cliff", 65, 65, [](int x, int) { return x < 32 ? 0.0f : 1000.0f; }},
+        {"single-texel spike", 65, 65, [](int x, int z) { return x == 40 && z == 23 ? 1000.0f : 0.0f; }},
+        {"texel noise", 65, 65, [noise](int, int) { return float((*noise)() % 5000) * 0.01f; }},
+        {"2x2", 2, 2, [](int x, int z) { return float(10 * x + 20 * z); }},
+        {"97x33", 97, 33, [](int x, int z) { return float(200.0 * std::sin(x * 0.2) + 3.0 * z); }},
+        {"widest", maxTextureSize, 2, [](int x, int z) { return float(x % 97) * 4.0f + float(z); }},
+        {"tallest", 2, maxTextureSize, [](int x, int z) { return float(z % 89) * 4.0f + float(x); }},
+    };
+}
+
+class TerrainCasesGLTest : public test::GlTest {};
+
+TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErrorBound) {
+    auto target = gl::OffscreenTarget::create(kWidth, kHeight, 0, true);
+    ASSERT_TRUE(target);
+    target.value().bind();
+    const double focal = math::focalPixels(kHeight, 50.0);
+    for (const Case& c : cases(test::contextInfo().maxTextureSize)) {
+        const terrain::Heightmap map = build(c);
+        auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 16);
+        ASSERT_TRUE(renderer) << c.name << ": " << renderer.error().message;
+        auto& r = renderer.value();
+        math::CameraDesc d = terrain::overviewCamera(map, double(kWidth) / kHeight, 50.0);
+        const glm::dvec3 ext = terrain::worldExtent(map);
+        if (std::max(ext.x, ext.z) > 100 * std::min(ext.x, ext.z)) {
+            // A strip 30 m wide: seen from the overview it is under a pixel, so look along it from close by.
+            const glm::dvec3 along = ext.x > ext.z ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 0, 1);
+            const glm::dvec3 across = glm::dvec3(1, 0, 1) - along;
+            d.eye = along * (ext.x > ext.z ? ext.x : ext.z) * 0.5 - across * 40.0 + glm::dvec3(0, map.maxHeight() + 60.0, 0);
+            d.target = d.eye + along * 300.0 + across * 60.0 - glm::dvec3(0, map.maxHeight() + 60.0, 0);
+            d.near = 1.0;
+        }
+        const auto camera = math::Camera::create(d);
+        ASSERT_TRUE(camera) << c.name << ": " << camera.error().message;
+
+        for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd})
+            for (auto [policy, knob] : {std::pair{LodPolicy::Uniform, 7.4f}, {LodPolicy::Distance, 300.0f},
+                                        {LodPolicy::EdgePixels, 3.0f}, {LodPolicy::ErrorBounded, 1.0f}}) {
+                render::TerrainSettings s;
+                s.key = {render::Shading::Phong, spacing, policy, 0};
+                s.knob = knob;
+                s.viewportHeight = kHeight;
+                test::expectWatertight(r, camera.value(), s,
+                                       c.name + " " + std::string(terrain::spacingName(spacing)) + " " +
+                                           std::string(terrain::lodPolicyName(policy)));
+            }
+
+        // Error-bounded within 1 px of the full-resolution floor (one segment per texel: what no
+        // level can improve on, the triangles' own departure from the bilinear surface), the
+        // 0.05 px as in PolicyGLTest: float rounding.
+        render::TerrainSettings full;
+        full.key = {render::Shading::Phong, Spacing::Equal, LodPolicy::Uniform, render::kEffectWorldPosition};
+        full.knob = float(r.grid().patchTexels);
+        full.viewportHeight = kHeight;
+        target.value().clear(0.0f, 0.0f, 0.0f);
+        ASSERT_TRUE(r.draw(camera.value(), full));
+        const auto floor = render::measureScreenError(target.value().readWorldPosition(),
+                                                      render::TerrainRenderer::lodView(camera.value(), full), map, focal);
+        auto bounded = full;
+        bounded.key.policy = LodPolicy::ErrorBounded;
+        bounded.key.effects |= render::kEffectCulling;
+        bounded.knob = 1.0f;
+        target.value().clear(0.0f, 0.0f, 0.0f);
+        ASSERT_TRUE(r.draw(camera.value(), bounded));
+        const auto e = render::measureScreenError(target.value().readWorldPosition(),
+                                                  render::TerrainRenderer::lodView(camera.value(), bounded), map, focal);
+        EXPECT_GT(e.coveredPixels, 0) << c.name;
+        EXPECT_LE(e.maxPx, 1.0 + floor.maxPx + 0.05) << c.name << ": floor " << floor.maxPx << " px";
+    }
+}
+
+}  // namespace
