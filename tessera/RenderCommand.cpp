@@ -103,6 +103,11 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
 }
 
 int renderScene(const scene::Scene& sc, const RenderOptions& o) {
+    // Errors found after parsing still name the scene file they came from.
+    const auto fail = [&](core::Error e) {
+        if (!sc.source.empty()) e.message = "scene '" + sc.source + "': " + e.message;
+        return report(e);
+    };
     auto context = gl::HeadlessContext::create({o.glDebug});
     if (!context) return report(context.error());
     const gl::ContextInfo& info = context.value().info();
@@ -110,7 +115,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     terrain::HeightmapOptions mapOptions = sc.heightmapOptions;
     mapOptions.maxSize = info.maxTextureSize;
     auto map = terrain::Heightmap::load(sc.heightmap, mapOptions);
-    if (!map) return report(map.error());
+    if (!map) return fail(map.error());
     for (const auto& w : map.value().warnings()) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
 
     // The overview camera in model space, then everything moved by the world offset.
@@ -126,10 +131,10 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     desc.eye += sc.worldOffset;
     desc.target += sc.worldOffset;
     auto camera = math::Camera::create(desc);
-    if (!camera) return report(camera.error());
+    if (!camera) return fail(camera.error());
 
     auto renderer = render::TerrainRenderer::create(map.value(), info, sc.patchTexels);
-    if (!renderer) return report(renderer.error());
+    if (!renderer) return fail(renderer.error());
     const bool reversed = desc.depth == math::DepthMode::ReversedZ;
     auto target = gl::OffscreenTarget::create(sc.width, sc.height, sc.msaa, false, reversed);
     if (!target) return report(target.error());

@@ -33,6 +33,14 @@ target_compile_definitions(tessera_stability_tests PRIVATE TESSERA_HEIGHTMAPS="$
   TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")
 gtest_discover_tests(tessera_stability_tests PROPERTIES LABELS stability DISCOVERY_TIMEOUT 60)
 
+# The bad-input corpus through the command (ctest -L stability).
+add_executable(tessera_bad_input_tests stability/BadInputTest.cpp)
+target_link_libraries(tessera_bad_input_tests PRIVATE GTest::gtest_main tessera_warnings)
+target_compile_definitions(tessera_bad_input_tests PRIVATE TESSERA_BINARY="$<TARGET_FILE:tessera>"
+  TESSERA_BAD_INPUT="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
+add_dependencies(tessera_bad_input_tests tessera)
+gtest_discover_tests(tessera_bad_input_tests PROPERTIES LABELS stability)
+
 # The GLFW window: a real X display from Xvfb.
 add_executable(tessera_window_tests window/WindowTest.cpp)
 target_link_libraries(tessera_window_tests PRIVATE tessera_gl GTest::gtest_main tessera_warnings)

@@ -200,6 +200,7 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
     if (!version || version->value<std::int64_t>() != std::optional<std::int64_t>(1))
         return r.error("the first key must be 'tessera_scene = 1' (the format version)");
     Scene s;
+    s.source = source;
     auto terrain = r.table(root, "terrain", true);
     if (!terrain) return terrain.error();
     TESSERA_TRY(readTerrain(r, *terrain.value(), baseDir, s));

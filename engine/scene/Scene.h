@@ -19,6 +19,7 @@
 namespace tessera::scene {
 
 struct Scene {
+    std::string source;  // the file it came from, for errors found later (heightmap, camera)
     std::filesystem::path heightmap;  // resolved against the scene file's folder
     terrain::HeightmapOptions heightmapOptions;
     int patchTexels = 64;

@@ -18,8 +18,10 @@ core::Error fail(ErrorCode code, const std::string& name, const std::string& rea
     return makeError(code, "heightmap '" + name + "': " + reason);
 }
 
+// Library error text on one line: trailing newlines dropped, inner ones joined with "; ".
 std::string trimmed(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    for (std::size_t at; (at = s.find('\n')) != std::string::npos;) s.replace(at, 1, "; ");
     return s;
 }
 
@@ -84,11 +86,16 @@ core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const
     if (!supportedType(spec.format))
         return fail(ErrorCode::UnsupportedFormat, name, "sample type " + std::string(spec.format.c_str()) +
                                                             " is not supported");
+    // Grey and alpha is a greyscale heightmap; three or more channels are colour, often elevation
+    // encoded across the channels (Terrarium, Mapbox), which one channel alone would turn to garbage.
+    if (spec.nchannels > 2)
+        return fail(ErrorCode::UnsupportedFormat, name,
+                    "has " + std::to_string(spec.nchannels) +
+                        " channels: a heightmap has one (or grey and alpha); colour-encoded elevation is not decoded");
     std::vector<std::string> warnings;
-    if (spec.nchannels > 1)
-        warnings.push_back("heightmap '" + name + "': has " + std::to_string(spec.nchannels) +
-                           " channels; using the first ('" +
-                           (spec.channelnames.empty() ? std::string("0") : spec.channelnames[0]) + "')");
+    if (spec.nchannels == 2)
+        warnings.push_back("heightmap '" + name + "': has 2 channels; using the first ('" +
+                           (spec.channelnames.empty() ? std::string("0") : spec.channelnames[0]) + "') as height");
 
     // The TIFF reader reports a truncated strip only in its error text, still returning success.
     std::vector<float> samples;

@@ -107,13 +107,19 @@ TEST_F(HeightmapTest, Png8AndTiff16AndFloatTiffAndExrLoad) {
     EXPECT_EQ(d.value().at(0, 0), -12.5f);
 }
 
-TEST_F(HeightmapTest, TakesTheFirstOfSeveralChannelsWithAWarning) {
-    const std::vector<std::uint8_t> rgb{10, 99, 99, 20, 99, 99, 30, 99, 99, 40, 99, 99};
-    auto map = Heightmap::load(write("rgb.png", 2, 2, 3, OIIO::TypeDesc::UINT8, rgb), {});
+TEST_F(HeightmapTest, TakesGreyOfGreyAndAlphaWithAWarningAndRefusesColour) {
+    const std::vector<std::uint8_t> greyAlpha{10, 255, 20, 255, 30, 255, 40, 255};
+    auto map = Heightmap::load(write("ga.png", 2, 2, 2, OIIO::TypeDesc::UINT8, greyAlpha), {});
     ASSERT_TRUE(map) << map.error().message;
     EXPECT_EQ(map.value().at(1, 1), 40.0f);
     ASSERT_EQ(map.value().warnings().size(), 1u);
-    EXPECT_NE(map.value().warnings()[0].find("3 channels"), std::string::npos) << map.value().warnings()[0];
+    EXPECT_NE(map.value().warnings()[0].find("2 channels"), std::string::npos) << map.value().warnings()[0];
+
+    const std::vector<std::uint8_t> rgb{10, 99, 99, 20, 99, 99, 30, 99, 99, 40, 99, 99};
+    auto colour = Heightmap::load(write("rgb.png", 2, 2, 3, OIIO::TypeDesc::UINT8, rgb), {});
+    ASSERT_FALSE(colour);
+    EXPECT_EQ(colour.error().code, ErrorCode::UnsupportedFormat);
+    EXPECT_NE(colour.error().message.find("3 channels"), std::string::npos) << colour.error().message;
 }
 
 TEST_F(HeightmapTest, RefusesMissingEmptyAndNonImageFiles) {
