@@ -11,6 +11,7 @@ add_compile_definitions(GLFW_INCLUDE_NONE)
 
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TESSERA_FUZZ "Build the libFuzzer targets (clang) instead of the tests" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -25,12 +26,17 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
 add_library(tessera_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false overlaps in std::string concatenation at -O3 (GCC bug 105651).
-target_compile_options(tessera_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-restrict
+target_compile_options(tessera_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        $<$<BOOL:${TESSERA_WERROR}>:-Werror>)
 if(TESSERA_SANITIZE)
   # GCC 12 reports false maybe-uninitialized warnings inside libstdc++'s <regex> under the sanitizers.
   target_compile_options(tessera_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -Wno-maybe-uninitialized)
+  target_link_options(tessera_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(TESSERA_FUZZ)
+  # Coverage for libFuzzer in every module; the fuzz targets themselves link -fsanitize=fuzzer.
+  target_compile_options(tessera_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   target_link_options(tessera_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -62,7 +68,7 @@ tessera_module(render
   DEPS tessera_gl tessera_terrain tessera_math PkgConfig::OIIO)
 
 tessera_module(bench
-  SOURCES engine/bench/FlightPath.cpp engine/bench/Benchmark.cpp engine/bench/Report.cpp
+  SOURCES engine/bench/FlightPath.cpp engine/bench/Benchmark.cpp engine/bench/Popping.cpp engine/bench/Report.cpp
   DEPS tessera_render nlohmann_json::nlohmann_json)
 
 tessera_module(scene SOURCES engine/scene/Scene.cpp DEPS tessera_render PkgConfig::TOMLPP)
@@ -85,5 +91,9 @@ target_link_libraries(tessera PRIVATE tessera_fly tessera_scene CLI11::CLI11 nlo
 add_executable(tessera-make-heightmap tools/make_heightmap.cpp)
 target_link_libraries(tessera-make-heightmap PRIVATE PkgConfig::OIIO tessera_warnings)
 
-enable_testing()
-add_subdirectory(tests)
+if(TESSERA_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "engine/bench/Benchmark.h"
+#include "engine/bench/Popping.h"
 #include "engine/bench/Report.h"
 #include "engine/gl/HeadlessContext.h"
 #include "engine/math/Perspective.h"
@@ -28,6 +29,7 @@ struct BenchOptions {
     int patchTexels = 0;
     std::vector<std::string> policies{"uniform", "distance", "edge-pixels", "error-bounded"};
     std::vector<float> uniformLevels, distanceScales, edgePixels, errorTargets;
+    int poppingSteps = 12;
     std::string out = "out/bench";
 };
 
@@ -86,6 +88,16 @@ int run(BenchOptions& o) {
         const std::string name = std::filesystem::path(file).stem().string();
         auto result = bench::runBenchmark(map.value(), name, flight.value(), config, info, progressBar);
         if (!result) return report(result.error());
+        for (terrain::Spacing spacing : {terrain::Spacing::Equal, terrain::Spacing::FractionalEven, terrain::Spacing::FractionalOdd}) {
+            if (o.poppingSteps < 1) break;
+            bench::BenchConfig popping = config;
+            popping.spacing = spacing;
+            // One patch size for all three, so only the spacing differs (fractional odd's largest level).
+            popping.patchTexels = config.patchTexels > 0 ? config.patchTexels : terrain::levelRange(terrain::Spacing::FractionalOdd, info.maxTessLevel).last;
+            auto p = bench::measurePopping(map.value(), flight.value(), popping, info, terrain::LodPolicy::Distance, 256.0f, o.poppingSteps);
+            if (!p) return report(p.error());
+            result.value().popping.push_back(p.value());
+        }
         runs.push_back(std::move(result).value());
         loaded.emplace_back(std::move(map).value(), std::move(flight).value());
     }
@@ -126,6 +138,8 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     cmd->add_option("--distance-scales", o.distanceScales, "distance scales (default 64..2048)")->delimiter(',');
     cmd->add_option("--edge-pixels", o.edgePixels, "pixels per segment (default 32,16,8,4,2)")->delimiter(',');
     cmd->add_option("--error-targets", o.errorTargets, "error-bounded targets in pixels (default 8,4,3,2,1.5,1,0.5)")->delimiter(',');
+    cmd->add_option("--popping-frames", o.poppingSteps,
+                    "frames of the popping measure per spacing mode (0: skip it)")->capture_default_str();
     cmd->add_option("--out", o.out, "report folder")->capture_default_str();
     return [cmd, options] { return cmd->parsed() ? run(*options) : -1; };
 }

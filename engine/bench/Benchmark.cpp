@@ -15,7 +15,13 @@ namespace {
 
 core::Result<math::Camera> cameraAt(const FlightPath& flight, int frame, const BenchConfig& c,
                                     const terrain::Heightmap& map) {
-    const double t = flight.start() + (c.frames > 1 ? flight.duration() * frame / (c.frames - 1) : 0.0);
+    return flightCamera(flight, flight.start() + (c.frames > 1 ? flight.duration() * frame / (c.frames - 1) : 0.0), c, map);
+}
+
+}  // namespace
+
+core::Result<math::Camera> flightCamera(const FlightPath& flight, double t, const BenchConfig& c,
+                                        const terrain::Heightmap& map) {
     const Keyframe k = flight.at(t);
     math::CameraDesc d = terrain::overviewCamera(map, double(c.width) / c.height, c.fovYDegrees);
     d.eye = k.eye;
@@ -36,8 +42,6 @@ render::TerrainSettings settingsFor(const BenchConfig& c, const terrain::Heightm
 int patchTexelsFor(const BenchConfig& c, const gl::ContextInfo& info) {
     return c.patchTexels > 0 ? c.patchTexels : terrain::levelRange(c.spacing, info.maxTessLevel).last;
 }
-
-}  // namespace
 
 std::vector<PolicySweep> BenchConfig::defaultSweeps() {
     return {{terrain::LodPolicy::Uniform, {4, 8, 16, 32, 64}},

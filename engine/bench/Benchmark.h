@@ -10,7 +10,9 @@
 #include "engine/bench/FlightPath.h"
 #include "engine/core/Result.h"
 #include "engine/gl/ContextInfo.h"
+#include "engine/math/Camera.h"
 #include "engine/render/RenderKey.h"
+#include "engine/render/TerrainRenderer.h"
 #include "engine/terrain/Heightmap.h"
 
 namespace tessera::bench {
@@ -47,8 +49,17 @@ struct FrameRecord {
     double psnrDb;
 };
 
+/// Frame-to-frame popping of one spacing mode (measurePopping() in Popping.h).
+struct PoppingResult {
+    terrain::Spacing spacing;
+    double maxPx = 0.0;   // the largest jump of any pixel over the flight
+    double meanPx = 0.0;  // the mean over frames of each frame's largest jump
+    int frames = 0;
+};
+
 struct HeightmapRun {
     std::string name;
+    std::vector<PoppingResult> popping;  // distance LOD, per spacing mode, when measured
     std::vector<FrameRecord> frames;
     double floorMaxPx = 0.0;     // the full-resolution reference's own max error over the flight
     double boundsBuildMs = 0.0;  // building the error tables
@@ -62,6 +73,15 @@ using Progress = std::function<void(int, int, const std::string&)>;
 /// spacing at one segment per texel, every texel a vertex.
 core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std::string& name, const FlightPath& flight,
                                         const BenchConfig& config, const gl::ContextInfo& info, const Progress& progress);
+
+/// The flight's camera at time t, with the benchmark's frame size and field of view.
+core::Result<math::Camera> flightCamera(const FlightPath& flight, double t, const BenchConfig& config,
+                                        const terrain::Heightmap& map);
+/// Settings for one configuration: the benchmark's shading, spacing and viewport, the map's light.
+render::TerrainSettings settingsFor(const BenchConfig& config, const terrain::Heightmap& map, terrain::LodPolicy policy,
+                                    float knob, std::uint32_t effects);
+/// Patch size in texels: the configured one, or the spacing's largest level.
+int patchTexelsFor(const BenchConfig& config, const gl::ContextInfo& info);
 
 /// Renders the flight's first frame with a wireframe overlay under one policy and knob.
 core::Status renderWireframeFrame(const terrain::Heightmap& map, const FlightPath& flight, const BenchConfig& config,

@@ -2,6 +2,7 @@
 #include "engine/bench/FlightPath.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -19,7 +20,21 @@ core::Error bad(const std::string& name, int line, const std::string& why) {
                            "flight '" + name + "'" + (line > 0 ? ":" + std::to_string(line) : "") + ": " + why);
 }
 
-bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+// A million kilometres and some thirty years: beyond these no flight over terrain is meant, and
+// a camera built from such values would overflow in its own arithmetic.
+constexpr double kMaxCoordinate = 1e9, kMaxTime = 1e9;
+
+bool inRange(double v, double limit) { return std::isfinite(v) && std::fabs(v) <= limit; }
+bool inRange(const glm::dvec3& v) {
+    return inRange(v.x, kMaxCoordinate) && inRange(v.y, kMaxCoordinate) && inRange(v.z, kMaxCoordinate);
+}
+
+// Shortest text that reads back as the same double.
+std::string exact(double v) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+    return std::string(buffer, end);
+}
 
 // Cubic Hermite with Catmull-Rom tangents scaled for uneven key spacing.
 glm::dvec3 hermite(const std::vector<Keyframe>& k, std::size_t i, double u, glm::dvec3 Keyframe::*field) {
@@ -38,8 +53,8 @@ glm::dvec3 hermite(const std::vector<Keyframe>& k, std::size_t i, double u, glm:
 core::Result<FlightPath> FlightPath::fromKeyframes(std::vector<Keyframe> keys, const std::string& name) {
     if (keys.size() < 2) return bad(name, 0, "needs at least two keyframes, has " + std::to_string(keys.size()));
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        if (!std::isfinite(keys[i].time) || !finite(keys[i].eye) || !finite(keys[i].target))
-            return bad(name, 0, "keyframe " + std::to_string(i + 1) + " has a value that is not finite");
+        if (!inRange(keys[i].time, kMaxTime) || !inRange(keys[i].eye) || !inRange(keys[i].target))
+            return bad(name, 0, "keyframe " + std::to_string(i + 1) + " has a value that is not finite or beyond 1e9");
         if (i > 0 && !(keys[i].time > keys[i - 1].time))
             return bad(name, 0, "keyframe " + std::to_string(i + 1) + " is not later than the one before");
         if (keys[i].eye == keys[i].target)
@@ -75,6 +90,8 @@ core::Result<FlightPath> FlightPath::parse(std::string_view text, const std::str
             return bad(name, number, "expected 7 finite numbers: time, eye x y z, target x y z");
         std::string extra;
         if (values >> extra) return bad(name, number, "unexpected '" + extra + "' after the 7 numbers");
+        if (!inRange(k.time, kMaxTime) || !inRange(k.eye) || !inRange(k.target))
+            return bad(name, number, "a value is not finite or beyond 1e9 (metres or seconds)");
         if (!keys.empty() && !(k.time > keys.back().time))
             return bad(name, number, "time " + std::to_string(k.time) + " is not later than the keyframe before");
         if (k.eye == k.target) return bad(name, number, "eye and target are the same point");
@@ -125,12 +142,9 @@ Keyframe FlightPath::at(double t) const {
 
 std::string FlightPath::serialize() const {
     std::string out = "tessera-flight 1\n# seconds  eye x y z  target x y z\n";
-    char line[256];
-    for (const Keyframe& k : mKeys) {
-        std::snprintf(line, sizeof line, "%.4f  %.3f %.3f %.3f  %.3f %.3f %.3f\n", k.time, k.eye.x, k.eye.y, k.eye.z,
-                      k.target.x, k.target.y, k.target.z);
-        out += line;
-    }
+    for (const Keyframe& k : mKeys)
+        out += exact(k.time) + "  " + exact(k.eye.x) + " " + exact(k.eye.y) + " " + exact(k.eye.z) + "  " +
+               exact(k.target.x) + " " + exact(k.target.y) + " " + exact(k.target.z) + "\n";
     return out;
 }
 

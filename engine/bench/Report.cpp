@@ -208,6 +208,16 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
         } else {
             md += "\n(gnuplot is not installed: run `gnuplot " + stem + "_plots.gnuplot` here for the plots.)\n";
         }
+        if (!run.popping.empty()) {
+            md += "\n### Popping\n\nThe largest frame-to-frame jump of the surface caused by the levels changing (distance "
+                  "LOD, knob 256, a slow flight: 1/600 of it per frame; each frame drawn with the previous frame's "
+                  "levels and its own):\n\n| spacing | frames | largest jump px | mean per frame px |\n|---|---|---|---|\n";
+            for (const PoppingResult& p : run.popping) {
+                const std::string spacing(terrain::spacingName(p.spacing));
+                json["popping"][run.name][spacing] = {{"max_px", p.maxPx}, {"mean_px", p.meanPx}, {"frames", p.frames}};
+                md += "| " + spacing + " | " + std::to_string(p.frames) + " | " + num(p.maxPx, 3) + " | " + num(p.meanPx, 3) + " |\n";
+            }
+        }
         md += "\nWireframe frames (first frame of the flight, each policy at its headline knob): ";
         for (terrain::LodPolicy p : kPolicies)
             if (headline(summaries, p)) md += "[" + policyName(p) + "](" + stem + "_wireframe_" + policyName(p) + ".png) ";

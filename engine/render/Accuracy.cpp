@@ -12,12 +12,11 @@
 
 namespace tessera::render {
 
-ScreenError measureScreenError(const std::vector<float>& world, const terrain::LodView& view,
-                               const terrain::Heightmap& map, double focalPx) {
+std::vector<float> signedScreenError(const std::vector<float>& world, const terrain::LodView& view,
+                                     const terrain::Heightmap& map, double focalPx) {
     const glm::dmat4 worldToModel = glm::inverse(glm::dmat4(view.modelToWorld));
-    const glm::dvec3 eye = view.cameraWorld;
-    std::vector<double> errors;
-    errors.reserve(world.size() / 4);
+    const glm::dvec3 eye = view.drawEye;
+    std::vector<float> out(world.size() / 4, std::numeric_limits<float>::quiet_NaN());
     for (std::size_t i = 0; i + 3 < world.size(); i += 4) {
         if (world[i + 3] != 1.0f) continue;
         const glm::dvec3 p(world[i], world[i + 1], world[i + 2]);
@@ -25,8 +24,16 @@ ScreenError measureScreenError(const std::vector<float>& world, const terrain::L
         const double truth = map.sample(static_cast<float>(local.x / map.texelSize()),
                                         static_cast<float>(local.z / map.texelSize()));
         const double distance = std::max(glm::length(p - eye), 1e-6);
-        errors.push_back(std::fabs(local.y - truth) * focalPx / distance);
+        out[i / 4] = static_cast<float>((local.y - truth) * focalPx / distance);
     }
+    return out;
+}
+
+ScreenError measureScreenError(const std::vector<float>& world, const terrain::LodView& view,
+                               const terrain::Heightmap& map, double focalPx) {
+    std::vector<double> errors;
+    for (float e : signedScreenError(world, view, map, focalPx))
+        if (!std::isnan(e)) errors.push_back(std::fabs(e));
     ScreenError e;
     e.coveredPixels = static_cast<int>(errors.size());
     if (errors.empty()) return e;

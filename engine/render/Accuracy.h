@@ -26,6 +26,10 @@ struct ScreenError {
 ScreenError measureScreenError(const std::vector<float>& worldRgba, const terrain::LodView& view,
                                const terrain::Heightmap& map, double focalPx);
 
+/// The same per pixel and signed (surface above the truth positive), NaN where nothing is drawn.
+std::vector<float> signedScreenError(const std::vector<float>& worldRgba, const terrain::LodView& view,
+                                     const terrain::Heightmap& map, double focalPx);
+
 /// 10 log10(255^2 / MSE) over RGB; +infinity for identical images. Sizes must match.
 double psnr(const Rgba8Image& image, const Rgba8Image& reference);
 

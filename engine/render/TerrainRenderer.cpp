@@ -75,26 +75,32 @@ terrain::LodParams TerrainRenderer::lodParams(const math::Camera& camera, const 
     p.policy = s.key.policy;
     p.knob = s.knob;
     p.maxLevel = static_cast<float>(mInfo.maxTessLevel);
-    p.focalPx = static_cast<float>(math::focalPixels(s.viewportHeight, camera.desc().fovYDegrees));
+    const math::Camera& lod = s.lodCamera ? *s.lodCamera : camera;
+    p.focalPx = static_cast<float>(math::focalPixels(s.viewportHeight, lod.desc().fovYDegrees));
     p.spacing = s.key.spacing;
     p.cull = s.key.effects & kEffectCulling;
     return p;
 }
 
 terrain::LodView TerrainRenderer::lodView(const math::Camera& camera, const TerrainSettings& s) {
-    const glm::dvec3 eye = camera.desc().eye;
+    const math::Camera& lod = s.lodCamera ? *s.lodCamera : camera;
+    const glm::dvec3 eye = camera.desc().eye, lodEye = lod.desc().eye;
     terrain::LodView v;
     if (s.cameraRelative) {
+        // Composed in double, rounded to float last: magnitudes are those of the view, not the world.
         v.origin = eye;
         v.modelToWorld = glm::mat4(glm::translate(glm::dmat4(1.0), -eye) * s.modelToWorld);
         v.worldToCamera = camera.eyeToCamera();
+        v.worldToClip = glm::mat4(glm::dmat4(lod.cameraToClassicClip()) * lod.worldToCameraD() *
+                                  glm::translate(glm::dmat4(1.0), eye));
     } else {
         v.modelToWorld = glm::mat4(s.modelToWorld);
-        v.cameraWorld = glm::vec3(eye);
         v.worldToCamera = camera.worldToCamera();
+        v.worldToClip = lod.cameraToClassicClip() * lod.worldToCamera();
     }
-    v.cameraModel = glm::vec3(glm::inverse(s.modelToWorld) * glm::dvec4(eye, 1.0));
-    v.worldToClip = camera.cameraToClassicClip() * v.worldToCamera;
+    v.drawEye = glm::vec3(eye - v.origin);
+    v.cameraWorld = glm::vec3(lodEye - v.origin);
+    v.cameraModel = glm::vec3(glm::inverse(s.modelToWorld) * glm::dvec4(lodEye, 1.0));
     return v;
 }
 
@@ -131,7 +137,8 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         prog->set("u_cameraToScreen", camera.cameraToScreen());
         prog->set("u_worldToClip", view.worldToClip);
         prog->set("u_normalMatrix", math::normalMatrix(view.modelToWorld));
-        prog->set("u_cameraPosition", view.cameraWorld);
+        prog->set("u_cameraPosition", view.drawEye);
+        prog->set("u_lodEye", view.cameraWorld);
         prog->set("u_cameraModel", view.cameraModel);
         prog->set("u_patchCount", glm::ivec2(mGrid.patchesX, mGrid.patchesZ));
         prog->set("u_lodKnob", lod.knob);

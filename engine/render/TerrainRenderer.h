@@ -44,6 +44,9 @@ struct TerrainSettings {
     /// CPU and only then rounded to float. False is the naive float path (float world matrices
     /// multiplied on the GPU), kept so tests can show what it loses far from the origin.
     bool cameraRelative = true;
+    /// Levels chosen (and patches culled) as if seen from this camera instead of the drawing one:
+    /// the popping measure draws this frame's view with the previous frame's levels.
+    std::optional<math::Camera> lodCamera;
     ShadingParams shading;
     /// kEffectEdgeNudge only: the nudge in texels, and the deliberate one-bit break (a negative control).
     struct EdgeNudge {

@@ -41,11 +41,12 @@ struct LodParams {
 /// asked for the naive float path, where it is the true world and origin is zero.
 struct LodView {
     glm::mat4 modelToWorld{1.0f};
-    glm::vec3 cameraWorld{0.0f};
-    glm::vec3 cameraModel{0.0f};  // the camera in model space (error bounds and culling work there)
-    glm::mat4 worldToCamera{1.0f};
-    glm::mat4 worldToClip{1.0f};  // with the classic [-1, 1] depth range whatever the depth mode
+    glm::vec3 cameraWorld{0.0f};  // the camera levels are chosen for (usually the drawing camera)
+    glm::vec3 cameraModel{0.0f};  // that camera in model space (error bounds and culling work there)
+    glm::mat4 worldToCamera{1.0f};  // the drawing camera's
+    glm::mat4 worldToClip{1.0f};  // the LOD camera's, with the classic [-1, 1] depth range whatever the depth mode
     glm::dvec3 origin{0.0};       // where the shaders' world origin lies in the true world
+    glm::vec3 drawEye{0.0f};      // the drawing camera in the shaders' world (shading)
 };
 
 /// Below this distance (metres) an edge counts as this far: keeps levels finite at the camera.

@@ -1,7 +1,7 @@
 // Patch culling (EFFECT_CULLING): outside the view frustum by the patch's height bounds, or
 // back-facing by its cone of normals. CPU twin: culled() in engine/terrain/LodPolicy.cpp.
 #ifdef EFFECT_CULLING
-uniform mat4 u_worldToClip;  // cameraToScreen * worldToCamera, multiplied once on the CPU
+uniform mat4 u_worldToClip;  // the LOD camera's world to [-1, 1] clip space, multiplied on the CPU
 
 bool patchCulled(vec3 cornerLo, vec3 cornerHi, int pb) {
     vec3 lo = vec3(cornerLo.x, u_patchBounds.patchBounds[pb], cornerLo.z);

@@ -7,7 +7,8 @@
 uniform float u_lodKnob;   // see LodParams::knob
 uniform float u_maxLevel;  // GL_MAX_TESS_GEN_LEVEL
 uniform float u_focalPx;   // viewport height / (2 tan(fovY / 2))
-uniform vec3 u_cameraModel;  // the camera in model space
+uniform vec3 u_lodEye;       // the camera levels are chosen for, in the shaders' world space
+uniform vec3 u_cameraModel;  // that camera in model space
 
 const float kMinLodDistance = 1e-3;
 
@@ -37,7 +38,7 @@ float distanceEdgeLevel(vec3 a, vec3 b) {
     canonical(a, b);
     vec3 mid = (a + b) * 0.5;
     float len = length(vec2(b.x - a.x, b.z - a.z));
-    return clampLevel(u_lodKnob * len / max(length(u_cameraPosition - mid), kMinLodDistance));
+    return clampLevel(u_lodKnob * len / max(length(u_lodEye - mid), kMinLodDistance));
 }
 #endif
 
@@ -47,7 +48,7 @@ float edgePixelsLevel(vec3 a, vec3 b) {
     canonical(a, b);
     vec3 mid = (a + b) * 0.5;
     float diameter = length(b - a);
-    float d = max(length(u_cameraPosition - mid), kMinLodDistance);
+    float d = max(length(u_lodEye - mid), kMinLodDistance);
     return clampLevel(diameter * u_focalPx / d / u_lodKnob);
 }
 #endif

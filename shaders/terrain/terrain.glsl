@@ -15,7 +15,7 @@ uniform mat4 u_modelToWorld;
 uniform mat4 u_worldToCamera;
 uniform mat4 u_cameraToScreen;
 uniform mat3 u_normalMatrix;
-uniform vec3 u_cameraPosition;  // world space
+uniform vec3 u_cameraPosition;  // the drawing camera in the shaders' world space (shading)
 
 #ifdef STAGE_VERTEX
 layout(location = 0) in vec2 i_texel;
@@ -66,14 +66,14 @@ void main() {
         outer = float[4](distanceEdgeLevel(c[0], c[3]), distanceEdgeLevel(c[0], c[1]), distanceEdgeLevel(c[1], c[2]),
                          distanceEdgeLevel(c[3], c[2]));
         vec3 centre = (c[0] + c[1] + c[2] + c[3]) * 0.25;
-        float d = max(length(u_cameraPosition - centre), kMinLodDistance);
+        float d = max(length(u_lodEye - centre), kMinLodDistance);
         inner = float[2](clampLevel(u_lodKnob * length(vec2(c[1].x - c[0].x, c[1].z - c[0].z)) / d),
                          clampLevel(u_lodKnob * length(vec2(c[3].x - c[0].x, c[3].z - c[0].z)) / d));
 #elif defined(LOD_EDGE_PIXELS)
         outer = float[4](edgePixelsLevel(c[0], c[3]), edgePixelsLevel(c[0], c[1]), edgePixelsLevel(c[1], c[2]),
                          edgePixelsLevel(c[3], c[2]));
         vec3 centre = (c[0] + c[1] + c[2] + c[3]) * 0.25;
-        float d = max(length(u_cameraPosition - centre), kMinLodDistance);
+        float d = max(length(u_lodEye - centre), kMinLodDistance);
         inner = float[2](clampLevel(length(c[1] - c[0]) * u_focalPx / d / u_lodKnob),
                          clampLevel(length(c[3] - c[0]) * u_focalPx / d / u_lodKnob));
 #elif defined(LOD_ERROR_BOUNDED)

@@ -1,0 +1,55 @@
+// Frame-to-frame popping.
+#include "engine/bench/Popping.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/gl/OffscreenTarget.h"
+#include "engine/math/Perspective.h"
+#include "engine/render/Accuracy.h"
+
+namespace tessera::bench {
+
+core::Result<PoppingResult> measurePopping(const terrain::Heightmap& map, const FlightPath& flight,
+                                           const BenchConfig& c, const gl::ContextInfo& info, terrain::LodPolicy policy,
+                                           float knob, int steps) {
+    auto renderer = render::TerrainRenderer::create(map, info, patchTexelsFor(c, info));
+    if (!renderer) return renderer.error();
+    auto target = gl::OffscreenTarget::create(c.width, c.height, 0, true);
+    if (!target) return target.error();
+    auto& r = renderer.value();
+    auto& t = target.value();
+    t.bind();
+    const double focal = math::focalPixels(c.height, c.fovYDegrees);
+    const double dt = flight.duration() / 600.0;
+    const auto deviation = [&](const math::Camera& camera, const render::TerrainSettings& s) -> core::Result<std::vector<float>> {
+        t.clear(0.0f, 0.0f, 0.0f);
+        if (auto st = r.draw(camera, s); !st) return st.error();
+        return render::signedScreenError(t.readWorldPosition(), render::TerrainRenderer::lodView(camera, s), map, focal);
+    };
+
+    PoppingResult result{c.spacing};
+    auto previous = flightCamera(flight, flight.start(), c, map);
+    if (!previous) return previous.error();
+    for (int step = 1; step <= steps; ++step) {
+        auto camera = flightCamera(flight, flight.start() + dt * step, c, map);
+        if (!camera) return camera.error();
+        auto s = settingsFor(c, map, policy, knob, render::kEffectWorldPosition);
+        auto now = deviation(camera.value(), s);
+        if (!now) return now.error();
+        s.lodCamera = previous.value();
+        auto before = deviation(camera.value(), s);
+        if (!before) return before.error();
+        double frameMax = 0.0;
+        for (std::size_t i = 0; i < now.value().size(); ++i)
+            if (!std::isnan(now.value()[i]) && !std::isnan(before.value()[i]))
+                frameMax = std::max(frameMax, double(std::fabs(now.value()[i] - before.value()[i])));
+        result.maxPx = std::max(result.maxPx, frameMax);
+        result.meanPx += frameMax / steps;
+        ++result.frames;
+        previous = std::move(camera);
+    }
+    return result;
+}
+
+}  // namespace tessera::bench

@@ -1,0 +1,83 @@
+// Soak: 5,000 small headless frames with the settings changing every frame and the renderer and
+// its target rebuilt every 500; resident memory and the live GL object count must stay flat.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "engine/gl/GlObject.h"
+#include "engine/gl/OffscreenTarget.h"
+#include "engine/render/TerrainRenderer.h"
+#include "engine/terrain/OverviewCamera.h"
+#include "tests/gl/GlTestEnvironment.h"
+#include "tests/gl/TestTerrain.h"
+
+using namespace tessera;
+
+namespace {
+
+double residentMiB() {
+    std::ifstream statm("/proc/self/statm");
+    long pages = 0, resident = 0;
+    statm >> pages >> resident;
+    return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+class SoakGLTest : public test::GlTest {};
+
+TEST_F(SoakGLTest, FiveThousandFramesKeepMemoryAndGlObjectsFlat) {
+    const auto map = test::shippedHills().crop(96, 96, 33, 33).value();
+    const auto baseCamera = terrain::overviewCamera(map, 1.0, 50.0);
+    const terrain::Spacing spacings[] = {terrain::Spacing::Equal, terrain::Spacing::FractionalEven, terrain::Spacing::FractionalOdd};
+    const terrain::LodPolicy policies[] = {terrain::LodPolicy::Uniform, terrain::LodPolicy::Distance,
+                                           terrain::LodPolicy::EdgePixels, terrain::LodPolicy::ErrorBounded};
+    const int before = gl::liveObjectCount();
+    int afterFirstCycle = -1;
+    double warmMiB = 0.0;
+    for (int cycle = 0; cycle < 10; ++cycle) {
+        {
+            auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 16);
+            ASSERT_TRUE(renderer);
+            auto target = gl::OffscreenTarget::create(32, 32, 0, cycle % 2 == 1, cycle % 3 == 1);
+            ASSERT_TRUE(target);
+            target.value().bind();
+            for (int i = 0; i < 500; ++i) {
+                const int frame = cycle * 500 + i;
+                math::CameraDesc d = baseCamera;
+                d.eye.x += 40.0 * std::sin(frame * 0.01);
+                d.depth = frame % 5 == 0 ? math::DepthMode::ReversedZ : math::DepthMode::Classic;
+                const auto camera = math::Camera::create(d).value();
+                render::TerrainSettings s;
+                s.key = {static_cast<render::Shading>(frame % 3), spacings[frame % 3], policies[(frame / 3) % 4],
+                         (frame % 2 ? render::kEffectCulling : 0u) | (frame % 7 == 0 ? render::kEffectLevelCapture : 0u)};
+                s.knob = s.key.policy == terrain::LodPolicy::Uniform ? 1.0f + float(frame % 17) : 2.0f + float(frame % 5);
+                s.viewportHeight = 32;
+                s.wireframeOverlay = frame % 11 == 0;
+                target.value().clear(0.5f, 0.6f, 0.7f, math::farDepth(d.depth));
+                const auto stats = renderer.value().draw(camera, s);
+                ASSERT_TRUE(stats) << "frame " << frame << ": " << stats.error().message;
+                if (frame % 7 == 0) {
+                    ASSERT_EQ(stats.value().predictedFromLevels, stats.value().counts.primitivesGenerated) << "frame " << frame;
+                }
+            }
+        }
+        // Everything the cycle made is gone with it.
+        const int live = gl::liveObjectCount();
+        EXPECT_EQ(live, before) << "cycle " << cycle;
+        if (cycle == 0) afterFirstCycle = live;
+        // Memory after the first two cycles, once every program and driver cache exists.
+        if (cycle == 1) warmMiB = residentMiB();
+    }
+    EXPECT_EQ(afterFirstCycle, before);
+    const double endMiB = residentMiB();
+    std::printf("resident memory: %.1f MiB after 1,000 frames, %.1f MiB after 5,000\n", warmMiB, endMiB);
+    // 16 MiB: allocator high-water marks and the driver's per-thread scratch may grow a little; a
+    // leak of one small buffer or texture per frame would add far more over 4,000 frames.
+    EXPECT_LT(endMiB - warmMiB, 16.0);
+}
+
+}  // namespace
