@@ -60,7 +60,7 @@ tessera_module(terrain
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/HeadlessContext.cpp
           engine/gl/ShaderSource.cpp engine/gl/Program.cpp engine/gl/OffscreenTarget.cpp engine/gl/PipelineQueries.cpp engine/gl/Window.cpp
-  DEPS tessera_core PkgConfig::EPOXY PkgConfig::GLFW glm::glm)
+  DEPS tessera_core PkgConfig::EPOXY PkgConfig::GLFW glm::glm ${CMAKE_DL_LIBS})
 target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 tessera_module(render
   SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp

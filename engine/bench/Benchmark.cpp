@@ -39,6 +39,16 @@ render::TerrainSettings settingsFor(const BenchConfig& c, const terrain::Heightm
     return s;
 }
 
+core::Result<MeasuringRig> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& c,
+                                            const gl::ContextInfo& info, int patchTexels) {
+    auto renderer = render::TerrainRenderer::create(map, info, patchTexels);
+    if (!renderer) return renderer.error();
+    auto target = gl::OffscreenTarget::create(c.width, c.height, 0, true);
+    if (!target) return target.error();
+    target.value().bind();
+    return MeasuringRig{std::move(renderer).value(), std::move(target).value()};
+}
+
 int patchTexelsFor(const BenchConfig& c, const gl::ContextInfo& info) {
     return c.patchTexels > 0 ? c.patchTexels : terrain::levelRange(c.spacing, info.maxTessLevel).last;
 }
@@ -57,13 +67,10 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         return core::makeError(core::ErrorCode::InvalidValue,
                                "patch size " + std::to_string(patchTexels) + " texels exceeds GL_MAX_TESS_GEN_LEVEL " +
                                    std::to_string(info.maxTessLevel) + ": full resolution would be out of reach");
-    auto renderer = render::TerrainRenderer::create(map, info, patchTexels);
-    if (!renderer) return renderer.error();
-    auto target = gl::OffscreenTarget::create(c.width, c.height, 0, true);
-    if (!target) return target.error();
-    auto& r = renderer.value();
-    auto& t = target.value();
-    t.bind();
+    auto rig = makeMeasuringRig(map, c, info, patchTexels);
+    if (!rig) return rig.error();
+    auto& r = rig.value().renderer;
+    auto& t = rig.value().target;
     const double focal = math::focalPixels(c.height, c.fovYDegrees);
     const auto effects = render::kEffectLevelCapture | render::kEffectCulling | render::kEffectWorldPosition;
 

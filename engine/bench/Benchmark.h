@@ -10,6 +10,7 @@
 #include "engine/bench/FlightPath.h"
 #include "engine/core/Result.h"
 #include "engine/gl/ContextInfo.h"
+#include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Camera.h"
 #include "engine/render/RenderKey.h"
 #include "engine/render/TerrainRenderer.h"
@@ -82,6 +83,14 @@ render::TerrainSettings settingsFor(const BenchConfig& config, const terrain::He
                                     float knob, std::uint32_t effects);
 /// Patch size in texels: the configured one, or the spacing's largest level.
 int patchTexelsFor(const BenchConfig& config, const gl::ContextInfo& info);
+
+/// A renderer and, bound, a single-sampled target with world positions at the benchmark's size.
+struct MeasuringRig {
+    render::TerrainRenderer renderer;
+    gl::OffscreenTarget target;
+};
+core::Result<MeasuringRig> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& config,
+                                            const gl::ContextInfo& info, int patchTexels);
 
 /// Renders the flight's first frame with a wireframe overlay under one policy and knob.
 core::Status renderWireframeFrame(const terrain::Heightmap& map, const FlightPath& flight, const BenchConfig& config,

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Perspective.h"
 #include "engine/render/Accuracy.h"
 
@@ -13,13 +12,10 @@ namespace tessera::bench {
 core::Result<PoppingResult> measurePopping(const terrain::Heightmap& map, const FlightPath& flight,
                                            const BenchConfig& c, const gl::ContextInfo& info, terrain::LodPolicy policy,
                                            float knob, int steps) {
-    auto renderer = render::TerrainRenderer::create(map, info, patchTexelsFor(c, info));
-    if (!renderer) return renderer.error();
-    auto target = gl::OffscreenTarget::create(c.width, c.height, 0, true);
-    if (!target) return target.error();
-    auto& r = renderer.value();
-    auto& t = target.value();
-    t.bind();
+    auto rig = makeMeasuringRig(map, c, info, patchTexelsFor(c, info));
+    if (!rig) return rig.error();
+    auto& r = rig.value().renderer;
+    auto& t = rig.value().target;
     const double focal = math::focalPixels(c.height, c.fovYDegrees);
     const double dt = flight.duration() / 600.0;
     const auto deviation = [&](const math::Camera& camera, const render::TerrainSettings& s) -> core::Result<std::vector<float>> {

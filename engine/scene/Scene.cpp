@@ -60,6 +60,19 @@ public:
         return std::optional<std::string>(*node->value<std::string>());
     }
 
+    /// A name from a fixed set: `parse` gives std::optional<T>, `choices` lists them for the error.
+    template <class T, class Parse>
+    core::Status named(const toml::table& t, const std::string& where, const char* key, Parse parse,
+                       const char* choices, T& out) const {
+        auto name = text(t, where, key);
+        if (!name) return name.error();
+        if (!name.value()) return core::Ok{};
+        const std::optional<T> v = parse(*name.value());
+        if (!v) return error("[" + where + "] " + key + " '" + *name.value() + "' is not " + choices);
+        out = *v;
+        return core::Ok{};
+    }
+
     core::Result<std::optional<glm::dvec3>> vec3(const toml::table& t, const std::string& where, const char* key) const {
         const toml::node* node = t.get(key);
         if (!node) return std::optional<glm::dvec3>();
@@ -124,14 +137,12 @@ core::Status readCamera(const Reader& r, const toml::table& t, Scene& s) {
     if (s.nearFarSet && !(s.camera.near > 0.0 && s.camera.far > s.camera.near))
         return r.error("[camera] near " + std::to_string(s.camera.near) + " and far " + std::to_string(s.camera.far) +
                        " must satisfy 0 < near < far");
-    auto depth = r.text(t, "camera", "depth");
-    if (!depth) return depth.error();
-    if (depth.value()) {
-        if (*depth.value() == "classic") s.camera.depth = math::DepthMode::Classic;
-        else if (*depth.value() == "reversed-z") s.camera.depth = math::DepthMode::ReversedZ;
-        else return r.error("[camera] depth '" + *depth.value() + "' is not classic or reversed-z");
-    }
-    return core::Ok{};
+    const auto parseDepth = [](const std::string& name) -> std::optional<math::DepthMode> {
+        if (name == "classic") return math::DepthMode::Classic;
+        if (name == "reversed-z") return math::DepthMode::ReversedZ;
+        return std::nullopt;
+    };
+    return r.named(t, "camera", "depth", parseDepth, "classic or reversed-z", s.camera.depth);
 }
 
 core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
@@ -142,27 +153,11 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
         return r.error("[render] size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is outside 1..16384");
     if (s.msaa < 0 || s.msaa > 64) return r.error("[render] msaa " + std::to_string(s.msaa) + " is outside 0..64");
-    auto shading = r.text(t, "render", "shading");
-    if (!shading) return shading.error();
-    if (shading.value()) {
-        auto v = render::parseShading(*shading.value());
-        if (!v) return r.error("[render] shading '" + *shading.value() + "' is not phong, gouraud or gooch");
-        s.key.shading = *v;
-    }
-    auto spacing = r.text(t, "render", "spacing");
-    if (!spacing) return spacing.error();
-    if (spacing.value()) {
-        auto v = terrain::parseSpacing(*spacing.value());
-        if (!v) return r.error("[render] spacing '" + *spacing.value() + "' is not equal, fractional_even or fractional_odd");
-        s.key.spacing = *v;
-    }
-    auto policy = r.text(t, "render", "policy");
-    if (!policy) return policy.error();
-    if (policy.value()) {
-        auto v = terrain::parseLodPolicy(*policy.value());
-        if (!v) return r.error("[render] policy '" + *policy.value() + "' is not uniform, distance, edge-pixels or error-bounded");
-        s.key.policy = *v;
-    }
+    TESSERA_TRY(r.named(t, "render", "shading", render::parseShading, "phong, gouraud or gooch", s.key.shading));
+    TESSERA_TRY(r.named(t, "render", "spacing", terrain::parseSpacing, "equal, fractional_even or fractional_odd",
+                        s.key.spacing));
+    TESSERA_TRY(r.named(t, "render", "policy", terrain::parseLodPolicy,
+                        "uniform, distance, edge-pixels or error-bounded", s.key.policy));
     TESSERA_TRY(r.number(t, "render", "knob", s.knob));
     if (!(s.knob > 0.0f)) return r.error("[render] knob " + std::to_string(s.knob) + " must be positive");
     if (const toml::node* w = t.get("wireframe")) {

@@ -215,7 +215,8 @@ TEST_F(CameraGLTest, ExtremeCamerasGiveFiniteLevelsAndPixelsAndCullingHidesNothi
     pose("straight down", centre + glm::dvec3(0, 3000, 0), centre, none);
     pose("grazing the horizon", centre + glm::dvec3(-e.x * 0.45, mMap->maxHeight() + 2, 0),
          centre + glm::dvec3(e.x, mMap->maxHeight() + 2, 10), none);
-    pose("far above", centre + glm::dvec3(0, 2e6, 1), centre, [](math::CameraDesc& d) { d.far = 3e6; });
+    // 200 km up: the 7.7 km map is about 4 pixels wide.
+    pose("far above", centre + glm::dvec3(0, 2e5, 1), centre, [](math::CameraDesc& d) { d.far = 3e5; });
     pose("fov 1", oblique(*mMap).eye, oblique(*mMap).target, [](math::CameraDesc& d) { d.fovYDegrees = 1.0; });
     pose("fov 170", oblique(*mMap).eye, oblique(*mMap).target, [](math::CameraDesc& d) { d.fovYDegrees = 170.0; });
     pose("aspect 0.1", oblique(*mMap).eye, oblique(*mMap).target, [](math::CameraDesc& d) { d.aspect = 0.1; });
@@ -234,6 +235,14 @@ TEST_F(CameraGLTest, ExtremeCamerasGiveFiniteLevelsAndPixelsAndCullingHidesNothi
                 const std::string where = std::string(p.name) + " " + std::string(terrain::lodPolicyName(policy)) +
                                           (mode == math::DepthMode::ReversedZ ? " reversed-Z" : "");
                 const auto seen = frame(camera.value(), settings(policy, render::kEffectLevelCapture));
+                // Every pose but the one under the ground sees some terrain, 4 pixels of it from 200 km.
+                int terrainPixels = 0;
+                for (std::size_t i = 0; i < seen.pixels.size(); i += 4)
+                    terrainPixels += seen.pixels[i] != seen.pixels[0] || seen.pixels[i + 1] != seen.pixels[1] ||
+                                     seen.pixels[i + 2] != seen.pixels[2];
+                if (std::string(p.name) != "under the terrain") {
+                    EXPECT_GT(terrainPixels, 0) << where << ": no terrain drawn";
+                }
                 for (const terrain::QuadLevels& l : mRenderer->capturedLevels()) {
                     for (float v : l.outer) ASSERT_TRUE(v >= 1.0f && v <= maxLevel) << where << ": outer level " << v;
                     for (float v : l.inner) ASSERT_TRUE(v >= 1.0f && v <= maxLevel) << where << ": inner level " << v;
