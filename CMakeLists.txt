@@ -58,7 +58,7 @@ tessera_module(terrain
           engine/terrain/OverviewCamera.cpp
   DEPS tessera_core tessera_math PkgConfig::OIIO)
 tessera_module(gl
-  SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/HeadlessContext.cpp
+  SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/DriverResidency.cpp engine/gl/HeadlessContext.cpp
           engine/gl/ShaderSource.cpp engine/gl/Program.cpp engine/gl/OffscreenTarget.cpp engine/gl/PipelineQueries.cpp engine/gl/Window.cpp
   DEPS tessera_core PkgConfig::EPOXY PkgConfig::GLFW glm::glm ${CMAKE_DL_LIBS})
 target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
@@ -86,6 +86,8 @@ tessera_module(fly
 
 add_executable(tessera tessera/main.cpp tessera/CommandOptions.cpp tessera/RenderCommand.cpp tessera/BenchCommand.cpp
                tessera/FlyCommand.cpp)
+# Each command keeps its options and run() in an anonymous namespace: no unity build here.
+set_target_properties(tessera PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(tessera PRIVATE tessera_fly tessera_scene CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)
 
 add_executable(tessera-make-heightmap tools/make_heightmap.cpp)

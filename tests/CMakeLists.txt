@@ -1,4 +1,5 @@
-# Test files keep their fixtures in anonymous namespaces, which unity builds would merge.
+# Unity builds (the presets' default, for the engine) stay off here: test files keep their fixtures
+# in anonymous namespaces, which one merged file would clash.
 set(CMAKE_UNITY_BUILD OFF)
 
 include(GoogleTest)

@@ -2,48 +2,16 @@
 #include "engine/gl/HeadlessContext.h"
 
 #include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
-
-#include <dlfcn.h>
-#include <link.h>
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
 #include "engine/gl/DebugOutput.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define TESSERA_LEAK_CHECKED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TESSERA_LEAK_CHECKED 1
-#endif
-#endif
+#include "engine/gl/DriverResidency.h"
 
 namespace tessera::gl {
-namespace {
-
-#ifdef TESSERA_LEAK_CHECKED
-// Mesa unloads its DRI driver at eglTerminate; the driver's never-freed allocations then lose the
-// globals that reach them and LeakSanitizer reports them as leaks of an unknown module. Under the
-// sanitizers, loaded drivers are made resident first, so what they hold stays reachable.
-void keepDriversResident() {
-    dl_iterate_phdr(
-        [](dl_phdr_info* info, std::size_t, void*) {
-            const char* name = info->dlpi_name;
-            const std::size_t n = name ? std::strlen(name) : 0;
-            if (n > 7 && std::strcmp(name + n - 7, "_dri.so") == 0) dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
-            return 0;
-        },
-        nullptr);
-}
-#else
-void keepDriversResident() {}
-#endif
-
-}  // namespace
 
 struct HeadlessContext::State {
     EGLDisplay display = EGL_NO_DISPLAY;

@@ -1,6 +1,8 @@
 // GLFW window and context creation.
 #include "engine/gl/Window.h"
 
+#include "engine/gl/DriverResidency.h"
+
 #include <utility>
 
 #include <epoxy/gl.h>
@@ -62,6 +64,7 @@ Window& Window::operator=(Window&& other) noexcept {
 Window::~Window() {
     if (!mWindow) return;
     glfwDestroyWindow(mWindow);
+    keepDriversResident();
     glfwTerminate();
 }
 

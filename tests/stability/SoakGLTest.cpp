@@ -76,8 +76,15 @@ TEST_F(SoakGLTest, FiveThousandFramesKeepMemoryAndGlObjectsFlat) {
     const double endMiB = residentMiB();
     std::printf("resident memory: %.1f MiB after 1,000 frames, %.1f MiB after 5,000\n", warmMiB, endMiB);
     // 16 MiB: allocator high-water marks and the driver's per-thread scratch may grow a little; a
-    // leak of one small buffer or texture per frame would add far more over 4,000 frames.
-    EXPECT_LT(endMiB - warmMiB, 16.0);
+    // leak of one small buffer or texture per frame would add far more over 4,000 frames. Under
+    // AddressSanitizer freed memory waits in its quarantine (256 MiB by default), so resident memory
+    // grows by up to that much without a leak; there LeakSanitizer at exit is the leak check.
+#if defined(__SANITIZE_ADDRESS__)
+    constexpr double kAllowanceMiB = 16.0 + 256.0;
+#else
+    constexpr double kAllowanceMiB = 16.0;
+#endif
+    EXPECT_LT(endMiB - warmMiB, kAllowanceMiB);
 }
 
 }  // namespace
