@@ -127,6 +127,8 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     if (sc.nearFarSet) {
         desc.near = sc.camera.near;
         desc.far = sc.camera.far;
+    } else {
+        terrain::reachWholeTerrain(desc, map.value());
     }
     desc.eye += sc.worldOffset;
     desc.target += sc.worldOffset;

@@ -9,8 +9,8 @@ add_executable(tessera_unit_tests
   unit/PerspectiveTest.cpp unit/CameraTest.cpp unit/MatrixStackTest.cpp unit/SceneNodeTest.cpp
   unit/PrimitiveCountTest.cpp unit/HeightmapTest.cpp unit/PatchGridTest.cpp unit/LodPolicyTest.cpp
   unit/ErrorBoundsTest.cpp unit/FlightPathTest.cpp unit/FlyCameraTest.cpp unit/ShaderSourceTest.cpp
-  unit/RenderKeyTest.cpp)
-target_link_libraries(tessera_unit_tests PRIVATE tessera_fly GTest::gtest_main tessera_warnings)
+  unit/RenderKeyTest.cpp unit/SceneTest.cpp)
+target_link_libraries(tessera_unit_tests PRIVATE tessera_fly tessera_scene GTest::gtest_main tessera_warnings)
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps")
 gtest_discover_tests(tessera_unit_tests PROPERTIES LABELS unit)
 

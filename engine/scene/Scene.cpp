@@ -192,7 +192,8 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
     }
     TESSERA_TRY(r.keys(root, "the file", {"tessera_scene", "terrain", "camera", "render"}));
     const toml::node* version = root.get("tessera_scene");
-    if (!version || version->value<std::int64_t>() != std::optional<std::int64_t>(1))
+    // is_integer() first: toml++ 3.3 converts a float to int64 without a range check (UB at 1e300).
+    if (!version || !version->is_integer() || version->value<std::int64_t>() != std::optional<std::int64_t>(1))
         return r.error("the first key must be 'tessera_scene = 1' (the format version)");
     Scene s;
     s.source = source;

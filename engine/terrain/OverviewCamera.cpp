@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include <glm/geometric.hpp>
+
 namespace tessera::terrain {
 
 glm::dvec3 worldExtent(const Heightmap& map) {
@@ -22,6 +24,17 @@ math::CameraDesc overviewCamera(const Heightmap& map, double aspect, double fovY
     d.near = size * 1e-3;
     d.far = size * 10.0 + e.y * 4.0;
     return d;
+}
+
+void reachWholeTerrain(math::CameraDesc& d, const Heightmap& map) {
+    const glm::dvec3 e = worldExtent(map);
+    double farthest = 0.0;
+    for (int i = 0; i < 8; ++i) {
+        const glm::dvec3 corner((i & 1) ? e.x : 0.0, (i & 2) ? double(map.maxHeight()) : double(map.minHeight()),
+                                (i & 4) ? e.z : 0.0);
+        farthest = std::max(farthest, glm::length(corner - d.eye));
+    }
+    d.far = std::max(d.far, farthest * 1.5);
 }
 
 glm::vec3 northWestLight(const Heightmap& map) {

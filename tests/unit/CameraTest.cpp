@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/math/Camera.h"
+#include "engine/terrain/OverviewCamera.h"
 
 using tessera::core::ErrorCode;
 using tessera::math::Camera;
@@ -123,4 +124,18 @@ TEST(Perspective, ReversedZMapsNearToOneAndFarToZero) {
     EXPECT_GT(ndcZ(1000.0f), ndcZ(1001.0f));
     for (int c : {0, 1}) EXPECT_EQ(m[c], classic[c]);
     EXPECT_EQ(m[2][3], 1.0f);
+}
+
+TEST(OverviewCamera, FarPlaneReachesTheTerrainFromFarAway) {
+    const auto map = tessera::terrain::Heightmap::fromSamples(3, 3, std::vector<float>(9, 100.0f), {1.0, 0.0, 1000.0, 16384}, "m");
+    ASSERT_TRUE(map);
+    CameraDesc d = tessera::terrain::overviewCamera(map.value(), 1.0, 50.0);
+    const double near = d.near, far = d.far;
+    tessera::terrain::reachWholeTerrain(d, map.value());
+    EXPECT_EQ(d.far, far);  // the overview already sees all of it
+    d.eye = {1000.0, 2e5, 1000.0};
+    tessera::terrain::reachWholeTerrain(d, map.value());
+    // The farthest corner: 1000 m across in x and z, 2e5 - 100 m down; half as far again.
+    EXPECT_NEAR(d.far, 1.5 * std::sqrt(1000.0 * 1000.0 * 2 + (2e5 - 100.0) * (2e5 - 100.0)), 1e-6);
+    EXPECT_EQ(d.near, near);
 }
