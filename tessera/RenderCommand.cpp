@@ -84,21 +84,17 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
     sc.patchTexels = o.terrain.patchTexels;
     sc.camera.fovYDegrees = o.fov;
     if (o.reversedZ) sc.camera.depth = math::DepthMode::ReversedZ;
-    if (!o.eye.empty()) {
-        auto eye = parseVec3("--eye", o.eye);
-        if (!eye) return eye.error();
-        sc.eye = eye.value();
-    }
-    if (!o.target.empty()) {
-        auto target = parseVec3("--target", o.target);
-        if (!target) return target.error();
-        sc.target = target.value();
-    }
-    if (!o.worldOffset.empty()) {
-        auto offset = parseVec3("--world-offset", o.worldOffset);
-        if (!offset) return offset.error();
-        sc.worldOffset = offset.value();
-    }
+    // Each given vector option, parsed into its place; one not given leaves the default.
+    const auto vec3 = [](const char* option, const std::string& text, auto& out) -> core::Status {
+        if (text.empty()) return core::Ok{};
+        auto v = parseVec3(option, text);
+        if (!v) return v.error();
+        out = v.value();
+        return core::Ok{};
+    };
+    if (auto s = vec3("--eye", o.eye, sc.eye); !s) return s.error();
+    if (auto s = vec3("--target", o.target, sc.target); !s) return s.error();
+    if (auto s = vec3("--world-offset", o.worldOffset, sc.worldOffset); !s) return s.error();
     return sc;
 }
 

@@ -73,9 +73,11 @@ public:
         return core::Ok{};
     }
 
-    core::Result<std::optional<glm::dvec3>> vec3(const toml::table& t, const std::string& where, const char* key) const {
+    /// Like number(): `out` (a dvec3 or an optional one) is left as it is when the key is absent.
+    template <class Out>
+    core::Status vec3(const toml::table& t, const std::string& where, const char* key, Out& out) const {
         const toml::node* node = t.get(key);
-        if (!node) return std::optional<glm::dvec3>();
+        if (!node) return core::Ok{};
         const toml::array* a = node->as_array();
         if (!a || a->size() != 3) return error("[" + where + "] " + key + " must be an array of 3 numbers");
         glm::dvec3 v(0.0);
@@ -85,7 +87,8 @@ public:
             v[i] = e.is_integer() ? double(*e.value<std::int64_t>()) : *e.value<double>();
             if (!std::isfinite(v[i])) return error("[" + where + "] " + key + " is not finite");
         }
-        return std::optional<glm::dvec3>(v);
+        out = v;
+        return core::Ok{};
     }
 
 private:
@@ -110,23 +113,14 @@ core::Status readTerrain(const Reader& r, const toml::table& t, const std::files
         return r.error("[terrain] texel_size " + std::to_string(s.heightmapOptions.texelSize) + " must be positive");
     if (s.patchTexels < 1 || s.patchTexels > 4096)
         return r.error("[terrain] patch_texels " + std::to_string(s.patchTexels) + " is outside 1..4096");
-    auto offset = r.vec3(t, "terrain", "world_offset");
-    if (!offset) return offset.error();
-    if (offset.value()) s.worldOffset = *offset.value();
-    return core::Ok{};
+    return r.vec3(t, "terrain", "world_offset", s.worldOffset);
 }
 
 core::Status readCamera(const Reader& r, const toml::table& t, Scene& s) {
     TESSERA_TRY(r.keys(t, "[camera]", {"eye", "target", "up", "fov", "near", "far", "depth"}));
-    auto eye = r.vec3(t, "camera", "eye");
-    if (!eye) return eye.error();
-    auto target = r.vec3(t, "camera", "target");
-    if (!target) return target.error();
-    auto up = r.vec3(t, "camera", "up");
-    if (!up) return up.error();
-    s.eye = eye.value();
-    s.target = target.value();
-    if (up.value()) s.camera.up = *up.value();
+    TESSERA_TRY(r.vec3(t, "camera", "eye", s.eye));
+    TESSERA_TRY(r.vec3(t, "camera", "target", s.target));
+    TESSERA_TRY(r.vec3(t, "camera", "up", s.camera.up));
     TESSERA_TRY(r.number(t, "camera", "fov", s.camera.fovYDegrees));
     if (!(s.camera.fovYDegrees > 0.0 && s.camera.fovYDegrees < 180.0))
         return r.error("[camera] fov " + std::to_string(s.camera.fovYDegrees) + " is outside (0, 180) degrees");

@@ -62,14 +62,12 @@ protected:
         mTarget->clear(0.6f, 0.7f, 0.9f, math::farDepth(camera.desc().depth));
         const auto stats = mRenderer->draw(camera, s);
         EXPECT_TRUE(stats) << stats.error().message;
-        if (stats) mLastStats = stats.value();
         return {kWidth, kHeight, mTarget->readRgba8()};
     }
 
     std::optional<terrain::Heightmap> mMap;
     std::optional<render::TerrainRenderer> mRenderer;
     std::optional<gl::OffscreenTarget> mTarget;
-    render::FrameStats mLastStats;
 };
 
 // 25 m above the ground looking 150 m ahead: close enough that 1 m of float rounding is pixels.
