@@ -54,6 +54,7 @@ tessera_module(math
   DEPS tessera_core glm::glm)
 tessera_module(terrain
   SOURCES engine/terrain/TessLevels.cpp engine/terrain/PrimitiveCount.cpp engine/terrain/Heightmap.cpp
+          engine/terrain/ContainerCheck.cpp
           engine/terrain/PatchGrid.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
           engine/terrain/OverviewCamera.cpp
   DEPS tessera_core tessera_math PkgConfig::OIIO)

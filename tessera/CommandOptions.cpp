@@ -75,7 +75,10 @@ void setCommandLine(int argc, char** argv) {
 const std::string& commandLine() { return gCommandLine; }
 
 int report(const core::Error& error) {
-    std::fprintf(stderr, "tessera: error: %s\n", error.message.c_str());
+    // The code's name first (as sokol's logs do): what tests and scripts match, whatever a
+    // library's own words after it say.
+    std::fprintf(stderr, "tessera: error [%s]: %s\n", std::string(core::errorName(error.code)).c_str(),
+                 error.message.c_str());
     return core::exitStatus(error.code);
 }
 

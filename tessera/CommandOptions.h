@@ -35,7 +35,7 @@ core::Result<std::pair<int, int>> parseSize(const std::string& option, const std
 void setCommandLine(int argc, char** argv);
 const std::string& commandLine();
 
-/// Prints the error to standard error and returns its exit status.
+/// Prints "tessera: error [Code]: message" to standard error and returns the code's exit status.
 int report(const core::Error& error);
 
 }  // namespace tessera::cli

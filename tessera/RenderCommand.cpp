@@ -28,13 +28,13 @@ struct RenderOptions {
     std::string worldOffset;
     bool reversedZ = false;
     std::string eye, target;
-    double fov = 50.0;
+    double fov = scene::Scene{}.camera.fovYDegrees;
     std::string size = "640x480";
     std::string shading = "phong";
     std::string spacing = "fractional_odd";
     std::string policy = "distance";
-    float knob = 256.0f;
-    int msaa = 4;
+    float knob = scene::Scene{}.knob;
+    int msaa = scene::Scene{}.msaa;
     std::string out = "out/render.png";
     std::string exr;
     std::string stats;
@@ -75,7 +75,7 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
                            "--policy '" + o.policy + "' is not uniform, distance, edge-pixels or error-bounded"};
     if (!(o.knob > 0.0f) || !std::isfinite(o.knob))
         return core::makeError(core::ErrorCode::InvalidValue, "--knob " + std::to_string(o.knob) + " must be positive and finite");
-    sc.key = {*shading, *spacing, *policy, render::kEffectCulling};
+    sc.key = {*shading, *spacing, *policy, sc.key.effects};  // the scene's default effects
     sc.knob = o.knob;
     sc.msaa = o.msaa;
     sc.wireframe = o.wireframe;

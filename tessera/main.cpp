@@ -18,8 +18,9 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int status = app.exit(e);
-        return status == 0 ? 0 : 2;
+        // --help and --version print through CLI11; a usage error is reported like any other.
+        if (e.get_exit_code() == 0) return app.exit(e);
+        return tessera::cli::report({tessera::core::ErrorCode::Usage, std::string(e.what()) + " (see --help)"});
     }
     for (const auto& command : {render, bench, fly})
         if (const int status = command(); status >= 0) return status;

@@ -1,15 +1,21 @@
-// Report files. Plots are drawn by gnuplot (Debian's gnuplot-nox) from data files written here.
+// Report files. Plots are drawn by gnuplot (Debian's gnuplot-nox) from data files written here;
+// gnuplot is started without a shell, so no path or name is ever parsed as a command.
 #include "engine/bench/Report.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <cerrno>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <nlohmann/json.hpp>
+
+extern char** environ;
 
 namespace tessera::bench {
 namespace {
@@ -50,6 +56,30 @@ std::string csv(const std::vector<HeightmapRun>& runs) {
     return out;
 }
 
+// A gnuplot single-quoted string: a quote inside is written twice.
+std::string quoted(const std::string& text) {
+    std::string out = "'";
+    for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+    return out + "'";
+}
+
+// `gnuplot script` run in `dir`, no shell between: its exit status, or -1 when gnuplot is not on PATH.
+int runGnuplot(const fs::path& dir, const std::string& script) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+    std::string program = "gnuplot", file = script;
+    char* argv[] = {program.data(), file.data(), nullptr};
+    pid_t pid = 0;
+    const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0) return -1;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
 constexpr terrain::LodPolicy kPolicies[] = {terrain::LodPolicy::Uniform, terrain::LodPolicy::Distance,
                                             terrain::LodPolicy::EdgePixels, terrain::LodPolicy::ErrorBounded};
 
@@ -57,15 +87,16 @@ constexpr terrain::LodPolicy kPolicies[] = {terrain::LodPolicy::Uniform, terrain
 std::string plotScript(const std::string& data, const std::string& png, const std::string& xColumn,
                        const std::string& xLabel, bool logX, const std::vector<terrain::LodPolicy>& policies,
                        const std::string& title) {
-    std::string s = "set terminal pngcairo size 900,600 font 'sans,11' noenhanced\nset output '" + png + "'\n";
-    s += "set title '" + title + "'\nset xlabel '" + xLabel + "'\nset ylabel 'max screen-space error over the flight (px)'\n";
+    std::string s = "set terminal pngcairo size 900,600 font 'sans,11' noenhanced\nset output " + quoted(png) + "\n";
+    s += "set title " + quoted(title) + "\nset xlabel " + quoted(xLabel) +
+         "\nset ylabel 'max screen-space error over the flight (px)'\n";
     s += "set logscale y\nset grid\nset key top right\n";
     if (logX) s += "set logscale x\n";
     s += "set arrow from graph 0, first 1 to graph 1, first 1 nohead dashtype 2 lc rgb '#888888'\nplot ";
     for (std::size_t i = 0; i < policies.size(); ++i) {
         if (i) s += ", ";
-        s += "'" + data + "' index " + std::to_string(i) + " using " + xColumn + ":6 with linespoints lw 2 title '" +
-             policyName(policies[i]) + "'";
+        s += quoted(data) + " index " + std::to_string(i) + " using " + xColumn + ":6 with linespoints lw 2 title " +
+             quoted(policyName(policies[i]));
     }
     return s + "\n";
 }
@@ -130,7 +161,6 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
           "`gpu_ms` is GL_TIME_ELAPSED; on llvmpipe it does not include the deferred rasterization, so `wall ms` "
           "(until glFinish returns) is also given.\n\n";
 
-    const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
     for (const HeightmapRun& run : runs) {
         const auto summaries = summarize(run);
         md += "## " + run.name + "\n\n" + std::to_string(run.patches) + " patches; error tables built in " +
@@ -199,10 +229,11 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
                                             "mean triangles per frame", true, plotted,
                                             run.name + ": accuracy against triangles");
         if (auto s = writeText(dir / (stem + "_plots.gnuplot"), time + tris); !s) return s;
-        if (gnuplot) {
-            const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + stem + "_plots.gnuplot' 2>&1";
-            if (std::system(cmd.c_str()) != 0)
-                return core::makeError(core::ErrorCode::OutputFailed, "gnuplot failed on " + (dir / (stem + "_plots.gnuplot")).string());
+        const int gnuplotStatus = runGnuplot(dir, stem + "_plots.gnuplot");
+        if (gnuplotStatus > 0)
+            return core::makeError(core::ErrorCode::OutputFailed, "gnuplot failed (exit " + std::to_string(gnuplotStatus) +
+                                                                      ") on " + (dir / (stem + "_plots.gnuplot")).string());
+        if (gnuplotStatus == 0) {
             md += "\n![accuracy against time](" + stem + "_accuracy_vs_time.png)\n![accuracy against triangles](" + stem +
                   "_accuracy_vs_triangles.png)\n";
         } else {

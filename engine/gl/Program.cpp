@@ -1,6 +1,8 @@
 // Program compilation, linking and uniforms.
 #include "engine/gl/Program.h"
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "engine/gl/ShaderSource.h"
@@ -43,6 +45,7 @@ std::string infoLog(GLuint id, Get get, GetLog getLog) {
 
 core::Result<Program> Program::build(const ProgramDesc& desc) {
     Program program;
+    program.mLabel = desc.label;
     program.mProgram = ProgramObject::create(desc.label);
     std::vector<Shader> shaders;
     for (Stage stage : desc.stages) {
@@ -89,22 +92,56 @@ GLint Program::uniform(const std::string& name) const {
     return it->second;
 }
 
-void Program::set(const std::string& name, float v) const { glProgramUniform1f(id(), uniform(name), v); }
-void Program::set(const std::string& name, int v) const { glProgramUniform1i(id(), uniform(name), v); }
+GLint Program::settable(const std::string& name) const {
+    const GLint location = uniform(name);
+#ifndef NDEBUG
+    TESSERA_CHECK(location != -1, "program '%s' has no active uniform '%s'", mLabel.c_str(), name.c_str());
+#endif
+    return location;
+}
+
+void Program::set(const std::string& name, float v) const { glProgramUniform1f(id(), settable(name), v); }
+void Program::set(const std::string& name, int v) const { glProgramUniform1i(id(), settable(name), v); }
 void Program::set(const std::string& name, const glm::vec2& v) const {
-    glProgramUniform2fv(id(), uniform(name), 1, glm::value_ptr(v));
+    glProgramUniform2fv(id(), settable(name), 1, glm::value_ptr(v));
 }
 void Program::set(const std::string& name, const glm::ivec2& v) const {
-    glProgramUniform2iv(id(), uniform(name), 1, glm::value_ptr(v));
+    glProgramUniform2iv(id(), settable(name), 1, glm::value_ptr(v));
 }
 void Program::set(const std::string& name, const glm::vec3& v) const {
-    glProgramUniform3fv(id(), uniform(name), 1, glm::value_ptr(v));
+    glProgramUniform3fv(id(), settable(name), 1, glm::value_ptr(v));
 }
 void Program::set(const std::string& name, const glm::mat3& v) const {
-    glProgramUniformMatrix3fv(id(), uniform(name), 1, GL_FALSE, glm::value_ptr(v));
+    glProgramUniformMatrix3fv(id(), settable(name), 1, GL_FALSE, glm::value_ptr(v));
 }
 void Program::set(const std::string& name, const glm::mat4& v) const {
-    glProgramUniformMatrix4fv(id(), uniform(name), 1, GL_FALSE, glm::value_ptr(v));
+    glProgramUniformMatrix4fv(id(), settable(name), 1, GL_FALSE, glm::value_ptr(v));
+}
+
+std::vector<std::string> Program::requestedUniforms() const {
+    std::vector<std::string> names;
+    for (const auto& [name, location] : mLocations) names.push_back(name);
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::vector<std::string> Program::activeUniforms() const {
+    GLint count = 0, longest = 0;
+    glGetProgramInterfaceiv(id(), GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
+    glGetProgramInterfaceiv(id(), GL_UNIFORM, GL_MAX_NAME_LENGTH, &longest);
+    std::vector<std::string> names;
+    std::string name(static_cast<std::size_t>(std::max(longest, 1)), '\0');
+    for (GLint i = 0; i < count; ++i) {
+        const GLenum property = GL_BLOCK_INDEX;
+        GLint block = -1;
+        glGetProgramResourceiv(id(), GL_UNIFORM, static_cast<GLuint>(i), 1, &property, 1, nullptr, &block);
+        if (block != -1) continue;  // a member of a uniform or storage block, not set by name
+        GLsizei length = 0;
+        glGetProgramResourceName(id(), GL_UNIFORM, static_cast<GLuint>(i), longest, &length, name.data());
+        names.emplace_back(name.data(), static_cast<std::size_t>(length));
+    }
+    std::sort(names.begin(), names.end());
+    return names;
 }
 
 }  // namespace tessera::gl

@@ -33,8 +33,11 @@ public:
     static core::Result<Program> build(const ProgramDesc& desc);
 
     GLuint id() const { return mProgram.id(); }
-    /// Location of a uniform, -1 when the program does not use it (then setting it does nothing).
+    /// Location of a uniform, -1 when the program does not use it.
     GLint uniform(const std::string& name) const;
+    /// Setting a uniform the program does not use is a programming error (a renamed or misspelt
+    /// name): debug builds abort naming it; elsewhere the GL ignores it and tests compare
+    /// requestedUniforms() with activeUniforms().
     void set(const std::string& name, float v) const;
     void set(const std::string& name, int v) const;
     void set(const std::string& name, const glm::vec2& v) const;
@@ -42,8 +45,15 @@ public:
     void set(const std::string& name, const glm::vec3& v) const;
     void set(const std::string& name, const glm::mat3& v) const;
     void set(const std::string& name, const glm::mat4& v) const;
+    /// Every name asked for through uniform() or set() so far, sorted.
+    std::vector<std::string> requestedUniforms() const;
+    /// The program's active uniforms in the default block, sorted, by GL introspection.
+    std::vector<std::string> activeUniforms() const;
 
 private:
+    GLint settable(const std::string& name) const;
+
+    std::string mLabel;
     ProgramObject mProgram;
     mutable std::unordered_map<std::string, GLint> mLocations;
 };

@@ -19,7 +19,8 @@ struct Rgba8Image {
 core::Status writeRgba8(const std::filesystem::path& path, const Rgba8Image& image);
 /// Float RGBA, e.g. OpenEXR.
 core::Status writeRgbaFloat(const std::filesystem::path& path, int width, int height, const std::vector<float>& rgba);
-/// Reads an image as RGBA8 (grey or RGB images expanded), for golden comparisons.
+/// Reads an image as RGBA8, for golden comparisons: grey (and grey + alpha) spread over RGB, alpha
+/// kept where the image has it and 255 where it has none.
 core::Result<Rgba8Image> readRgba8(const std::filesystem::path& path);
 
 }  // namespace tessera::render

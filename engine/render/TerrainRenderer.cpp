@@ -50,6 +50,12 @@ core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& 
 
 namespace {
 
+// Programs that need each patch's index (gl_PrimitiveID restarts at 0 in every draw of a split frame).
+bool patchIndexed(const RenderKey& key) {
+    return key.policy == terrain::LodPolicy::ErrorBounded ||
+           key.effects & (kEffectCulling | kEffectLevelCapture | kEffectEdgeNudge);
+}
+
 template <class T>
 gl::Buffer storage(const char* label, const std::vector<T>& data) {
     gl::Buffer b = gl::Buffer::create(label);
@@ -117,7 +123,6 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     const gl::Program& p = *program.value();
     const bool capture = settings.key.effects & kEffectLevelCapture;
     const terrain::LodParams lod = lodParams(camera, settings);
-    const terrain::LodView view = lodView(camera, settings);
     if (lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull) {
         errorBounds();
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mEdgeErrors.id());
@@ -126,44 +131,8 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, mPatchBounds.id());
     }
 
-    const terrain::LevelRange range = terrain::levelRange(settings.key.spacing, mInfo.maxTessLevel);
-    for (const gl::Program* prog : {&p, overlay}) {
-        if (!prog) continue;
-        prog->set("u_height", 0);
-        prog->set("u_mapSize", glm::vec2(mMap->width(), mMap->height()));
-        prog->set("u_texelSize", mMap->texelSize());
-        prog->set("u_modelToWorld", view.modelToWorld);
-        prog->set("u_worldToCamera", view.worldToCamera);
-        prog->set("u_cameraToScreen", camera.cameraToScreen());
-        prog->set("u_worldToClip", view.worldToClip);
-        prog->set("u_normalMatrix", math::normalMatrix(view.modelToWorld));
-        prog->set("u_cameraPosition", view.drawEye);
-        prog->set("u_lodEye", view.cameraWorld);
-        prog->set("u_cameraModel", view.cameraModel);
-        prog->set("u_patchCount", glm::ivec2(mGrid.patchesX, mGrid.patchesZ));
-        prog->set("u_lodKnob", lod.knob);
-        prog->set("u_maxLevel", lod.maxLevel);
-        prog->set("u_focalPx", lod.focalPx);
-        prog->set("u_maxSegments", mInfo.maxTessLevel);
-        prog->set("u_patchTexels", mGrid.patchTexels);
-        prog->set("u_levelFirst", range.first);
-        prog->set("u_levelLast", range.last);
-        prog->set("u_levelStep", range.step);
-    }
-    p.set("u_heightRange", glm::vec2(mMap->minHeight(), mMap->maxHeight()));
-    if (settings.key.effects & kEffectEdgeNudge) {
-        p.set("u_nudgeTexels", settings.edgeNudge.texels);
-        p.set("u_nudgeBreak", settings.edgeNudge.breakLowestBit ? 1 : 0);
-    }
-    const ShadingParams& s = settings.shading;
-    p.set("u_lightPosition", glm::vec3(s.lightPosition - view.origin));
-    p.set("u_ambient", s.ambient);
-    p.set("u_specular", s.specular);
-    p.set("u_shininess", s.shininess);
-    p.set("u_goochCool", s.goochCool);
-    p.set("u_goochWarm", s.goochWarm);
-    p.set("u_goochAlpha", s.goochAlpha);
-    p.set("u_goochBeta", s.goochBeta);
+    setUniforms(p, settings.key, camera, settings);
+    if (overlay) setUniforms(*overlay, settings.key.wireframeOverlay(), camera, settings);
 
     if (capture) {
         if (!mLevelCapture) {
@@ -194,7 +163,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     glPatchParameteri(GL_PATCH_VERTICES, 4);
     mQueries.begin();
     if (vertices) glBeginTransformFeedback(GL_TRIANGLES);
-    drawPatches(p);
+    drawPatches(p, settings.key);
     if (vertices) glEndTransformFeedback();
     mQueries.end();
     if (overlay) {
@@ -204,7 +173,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         // Pulled towards the camera: smaller depth, or larger with reversed-Z.
         glPolygonOffset(reversed ? 1.0f : -1.0f, reversed ? 1.0f : -1.0f);
         glDepthFunc(reversed ? GL_GEQUAL : GL_LEQUAL);
-        drawPatches(*overlay);
+        drawPatches(*overlay, settings.key.wireframeOverlay());
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         glDisable(GL_POLYGON_OFFSET_LINE);
     }
@@ -227,14 +196,66 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     return stats;
 }
 
-void TerrainRenderer::drawPatches(const gl::Program& program) const {
+void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, const math::Camera& camera,
+                                  const TerrainSettings& settings) const {
+    using terrain::LodPolicy;
+    const terrain::LodParams lod = lodParams(camera, settings);
+    const terrain::LodView view = lodView(camera, settings);
+    const bool errorBounded = key.policy == LodPolicy::ErrorBounded;
+    const bool culling = key.effects & kEffectCulling, nudge = key.effects & kEffectEdgeNudge;
+    p.set("u_height", 0);
+    p.set("u_mapSize", glm::vec2(mMap->width(), mMap->height()));
+    p.set("u_texelSize", mMap->texelSize());
+    p.set("u_modelToWorld", view.modelToWorld);
+    p.set("u_worldToCamera", view.worldToCamera);
+    p.set("u_cameraToScreen", camera.cameraToScreen());
+    p.set("u_lodKnob", lod.knob);
+    if (patchIndexed(key)) p.set("u_firstPatch", 0);  // drawPatches() moves it on per split draw
+    // Error-bounded levels are table entries, not clamped products.
+    if (!errorBounded || key.effects & kEffectLodColour) p.set("u_maxLevel", lod.maxLevel);
+    if (key.policy == LodPolicy::Distance || key.policy == LodPolicy::EdgePixels) p.set("u_lodEye", view.cameraWorld);
+    if (key.policy == LodPolicy::EdgePixels || errorBounded) p.set("u_focalPx", lod.focalPx);
+    if (errorBounded || culling) p.set("u_cameraModel", view.cameraModel);
+    if (culling) p.set("u_worldToClip", view.worldToClip);
+    if (errorBounded || nudge) p.set("u_patchCount", glm::ivec2(mGrid.patchesX, mGrid.patchesZ));
+    if (errorBounded) {
+        const terrain::LevelRange range = terrain::levelRange(key.spacing, mInfo.maxTessLevel);
+        p.set("u_maxSegments", mInfo.maxTessLevel);
+        p.set("u_patchTexels", mGrid.patchTexels);
+        p.set("u_levelFirst", range.first);
+        p.set("u_levelLast", range.last);
+        p.set("u_levelStep", range.step);
+    }
+    if (nudge) {
+        p.set("u_nudgeTexels", settings.edgeNudge.texels);
+        p.set("u_nudgeBreak", settings.edgeNudge.breakLowestBit ? 1 : 0);
+    }
+    if (key.effects & kEffectWireframe) return;  // flat line colour: no lighting
+    const ShadingParams& s = settings.shading;
+    p.set("u_normalMatrix", math::normalMatrix(view.modelToWorld));
+    p.set("u_heightRange", glm::vec2(mMap->minHeight(), mMap->maxHeight()));
+    p.set("u_lightPosition", glm::vec3(s.lightPosition - view.origin));
+    if (key.shading == Shading::Gooch) {
+        p.set("u_goochCool", s.goochCool);
+        p.set("u_goochWarm", s.goochWarm);
+        p.set("u_goochAlpha", s.goochAlpha);
+        p.set("u_goochBeta", s.goochBeta);
+    } else {
+        p.set("u_cameraPosition", view.drawEye);
+        p.set("u_ambient", s.ambient);
+        p.set("u_specular", s.specular);
+        p.set("u_shininess", s.shininess);
+    }
+}
+
+void TerrainRenderer::drawPatches(const gl::Program& program, const RenderKey& key) const {
     // One draw, unless the driver limits the tessellated vertices per draw: then as many patches
     // as fit at the maximum level, each draw told where its patches start.
     const int side = mInfo.maxTessLevel + 1;
     const int perDraw = mInfo.tessVerticesPerDraw > 0 ? std::max(1, mInfo.tessVerticesPerDraw / (side * side))
                                                       : mGrid.patchCount();
     for (int first = 0; first < mGrid.patchCount(); first += perDraw) {
-        program.set("u_firstPatch", first);
+        if (patchIndexed(key)) program.set("u_firstPatch", first);
         const int count = std::min(perDraw, mGrid.patchCount() - first);
         glDrawArrays(GL_PATCHES, first * 4, count * 4);
     }

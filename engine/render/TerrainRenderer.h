@@ -101,8 +101,16 @@ public:
     /// Null until a frame or a caller asked for them.
     const terrain::ErrorBounds* builtErrorBounds() const { return mBounds ? &*mBounds : nullptr; }
 
+    /// The compiled program of a key (compiled on first use), for tests that inspect it.
+    core::Result<const gl::Program*> program(const RenderKey& key) { return mPrograms.get(key); }
+    /// Sets every uniform a frame of `camera` and `settings` gives the program of `key` (draw()
+    /// sets all of them through here): exactly those the program uses, each named under the same
+    /// conditions as its declaration in the shaders (ProgramGLTest compares the two for every key).
+    void setUniforms(const gl::Program& p, const RenderKey& key, const math::Camera& camera,
+                     const TerrainSettings& settings) const;
+
 private:
-    void drawPatches(const gl::Program& program) const;
+    void drawPatches(const gl::Program& program, const RenderKey& key) const;
 
     const terrain::Heightmap* mMap = nullptr;
     gl::ContextInfo mInfo;

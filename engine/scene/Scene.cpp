@@ -16,8 +16,9 @@ class Reader {
 public:
     Reader(std::string source) : mSource(std::move(source)) {}
 
-    core::Error error(const std::string& what) const {
-        return core::makeError(core::ErrorCode::InvalidValue, "scene '" + mSource + "': " + what);
+    core::Error error(const std::string& what) const { return error(core::ErrorCode::InvalidValue, what); }
+    core::Error error(core::ErrorCode code, const std::string& what) const {
+        return core::makeError(code, "scene '" + mSource + "': " + what);
     }
 
     /// Refuses keys outside `known`, so a misspelt key is not silently ignored.
@@ -161,6 +162,7 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     if (const toml::node* e = t.get("effects")) {
         const toml::array* a = e->as_array();
         if (!a) return r.error("[render] effects must be an array of names");
+        s.key.effects = 0;  // the list replaces the default
         for (const toml::node& n : *a) {
             const auto name = n.value<std::string>();
             if (!name) return r.error("[render] effects must be an array of names");
@@ -181,7 +183,7 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
         root = toml::parse(text, source);
     } catch (const toml::parse_error& e) {
         const auto& at = e.source().begin;
-        return r.error("line " + std::to_string(at.line) + ", column " + std::to_string(at.column) + ": " +
+        return r.error(core::ErrorCode::FileCorrupt, "line " + std::to_string(at.line) + ", column " + std::to_string(at.column) + ": " +
                        std::string(e.description()));
     }
     TESSERA_TRY(r.keys(root, "the file", {"tessera_scene", "terrain", "camera", "render"}));

@@ -26,10 +26,16 @@ struct Scene {
     glm::dvec3 worldOffset{0.0};  // where the terrain's model origin lies in the world
     /// Eye and target in the terrain's model space (the world offset is added); unset: the overview.
     std::optional<glm::dvec3> eye, target;
-    math::CameraDesc camera;  // fov, near, far, up and depth mode; aspect comes from the size
+    /// Fov, near, far, up and depth mode; aspect comes from the size. The command line's defaults
+    /// are these (RenderCommand reads them from here).
+    math::CameraDesc camera{.fovYDegrees = 50.0};
     bool nearFarSet = false;  // near/far given in the file, else taken from the overview camera
     int width = 640, height = 480, msaa = 4;
-    render::RenderKey key;  // shading, spacing, policy, effects: culling, lod-colour
+    /// Shading, spacing, policy, effects (culling, lod-colour). Culling is on unless the file's
+    /// `effects` list leaves it out: the same default as the command line, so a frame is the same
+    /// whichever way it was described.
+    render::RenderKey key{render::Shading::Phong, terrain::Spacing::FractionalOdd, terrain::LodPolicy::Distance,
+                          render::kEffectCulling};
     float knob = 256.0f;
     bool wireframe = false;
 };

@@ -139,14 +139,6 @@ float measureRing(const Heightmap& map, const PatchBox& b, int s) {
     return worst;
 }
 
-glm::vec3 texelNormal(const Heightmap& map, int x, int z) {
-    const int xl = std::max(x - 1, 0), xr = std::min(x + 1, map.width() - 1);
-    const int zu = std::max(z - 1, 0), zd = std::min(z + 1, map.height() - 1);
-    const float dx = (map.at(xr, z) - map.at(xl, z)) / (float(xr - xl) * map.texelSize());
-    const float dz = (map.at(x, zd) - map.at(x, zu)) / (float(zd - zu) * map.texelSize());
-    return glm::normalize(glm::vec3(-dx, 1.0f, -dz));
-}
-
 void measureBounds(const Heightmap& map, const PatchBox& b, float* out) {
     float lo = map.at(b.x0, b.z0), hi = lo;
     glm::vec3 sum(0.0f);
@@ -154,12 +146,12 @@ void measureBounds(const Heightmap& map, const PatchBox& b, float* out) {
         for (int x = b.x0; x <= b.x1; ++x) {
             lo = std::min(lo, map.at(x, z));
             hi = std::max(hi, map.at(x, z));
-            sum += texelNormal(map, x, z);
+            sum += map.normalAt(x, z);
         }
     const glm::vec3 axis = glm::normalize(sum);
     float minCos = 1.0f;
     for (int z = b.z0; z <= b.z1; ++z)
-        for (int x = b.x0; x <= b.x1; ++x) minCos = std::min(minCos, glm::dot(axis, texelNormal(map, x, z)));
+        for (int x = b.x0; x <= b.x1; ++x) minCos = std::min(minCos, glm::dot(axis, map.normalAt(x, z)));
     // The shader's normals come from filtered samples between texels; widen the cone a little.
     const float alpha = std::acos(std::clamp(minCos, -1.0f, 1.0f)) + 0.05f;
     const float values[8] = {lo, hi, axis.x, axis.y, axis.z, alpha < 1.5f ? std::sin(alpha) : 2.0f, 0.0f, 0.0f};

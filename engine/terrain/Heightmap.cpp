@@ -2,11 +2,20 @@
 #include "engine/terrain/Heightmap.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <glm/geometric.hpp>
+
+#include "engine/terrain/ContainerCheck.h"
 
 namespace tessera::terrain {
 namespace {
@@ -25,7 +34,7 @@ std::string trimmed(std::string s) {
     return s;
 }
 
-core::Status checkSize(int width, int height, const HeightmapOptions& options, const std::string& name) {
+core::Status checkSize(std::int64_t width, std::int64_t height, const HeightmapOptions& options, const std::string& name) {
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     if (width < 2 || height < 2)
         return fail(ErrorCode::ImageTooSmall, name, "size " + size + " is too small (at least 2x2 texels)");
@@ -35,26 +44,38 @@ core::Status checkSize(int width, int height, const HeightmapOptions& options, c
     return core::Ok{};
 }
 
-// Stored integer values are read in their own type: OpenImageIO would normalise them to [0,1].
+// Stored integer values are taken in their own type: OpenImageIO would normalise them to [0,1].
+// Every channel is read in the file's own types, so OpenImageIO reads straight into this buffer:
+// asking for one channel, or for a conversion, stages each read through a 64 MB buffer of its own.
 bool readFirstChannel(OIIO::ImageInput& in, std::vector<float>& out) {
     const OIIO::ImageSpec& spec = in.spec();
-    const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height;
+    const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height, stride = spec.pixel_bytes(true);
+    std::vector<unsigned char> raw(spec.image_bytes(true));
+    if (!in.read_image(0, 0, 0, spec.nchannels, OIIO::TypeUnknown, raw.data())) return false;
     out.resize(count);
-    const auto readAs = [&](auto tag, OIIO::TypeDesc type) {
+    const OIIO::TypeDesc type = spec.channelformat(0);
+    const auto take = [&](auto tag) {
         using T = decltype(tag);
-        std::vector<T> raw(count);
-        if (!in.read_image(0, 0, 0, 1, type, raw.data())) return false;
-        std::transform(raw.begin(), raw.end(), out.begin(), [](T v) { return static_cast<float>(v); });
+        for (std::size_t i = 0; i < count; ++i) {
+            T v;
+            std::memcpy(&v, &raw[i * stride], sizeof v);
+            out[i] = static_cast<float>(v);
+        }
         return true;
     };
-    switch (spec.format.basetype) {
-        case OIIO::TypeDesc::UINT8: return readAs(std::uint8_t{}, OIIO::TypeDesc::UINT8);
-        case OIIO::TypeDesc::INT8: return readAs(std::int8_t{}, OIIO::TypeDesc::INT8);
-        case OIIO::TypeDesc::UINT16: return readAs(std::uint16_t{}, OIIO::TypeDesc::UINT16);
-        case OIIO::TypeDesc::INT16: return readAs(std::int16_t{}, OIIO::TypeDesc::INT16);
-        case OIIO::TypeDesc::UINT32: return readAs(std::uint32_t{}, OIIO::TypeDesc::UINT32);
-        case OIIO::TypeDesc::INT32: return readAs(std::int32_t{}, OIIO::TypeDesc::INT32);
-        default: return in.read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, out.data());
+    switch (type.basetype) {
+        case OIIO::TypeDesc::UINT8: return take(std::uint8_t{});
+        case OIIO::TypeDesc::INT8: return take(std::int8_t{});
+        case OIIO::TypeDesc::UINT16: return take(std::uint16_t{});
+        case OIIO::TypeDesc::INT16: return take(std::int16_t{});
+        case OIIO::TypeDesc::UINT32: return take(std::uint32_t{});
+        case OIIO::TypeDesc::INT32: return take(std::int32_t{});
+        case OIIO::TypeDesc::FLOAT: return take(float{});
+        case OIIO::TypeDesc::DOUBLE: return take(double{});
+        default:  // half
+            for (std::size_t i = 0; i < count; ++i)
+                if (!OIIO::convert_pixel_values(type, &raw[i * stride], OIIO::TypeFloat, &out[i])) return false;
+            return true;
     }
 }
 
@@ -69,22 +90,53 @@ bool supportedType(OIIO::TypeDesc format) {
     }
 }
 
-}  // namespace
+// The container's declared sizes, before any decoder allocates for them: chunks and attributes
+// inside the file, and the image within the texture limit (a declared 0 is the decoder's to judge).
+core::Status checkDeclared(const ReadAt& read, std::uint64_t size, const std::string& name, const HeightmapOptions& options) {
+    const auto declared = checkDeclaredSizes(read, size, name);
+    if (!declared) return declared.error();
+    const DeclaredSize d = declared.value();
+    if (d.width > options.maxSize || d.height > options.maxSize) return checkSize(d.width, d.height, options, name);
+    return core::Ok{};
+}
 
-core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const HeightmapOptions& options) {
-    const std::string name = path.string();
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) return fail(ErrorCode::FileUnreadable, name, "no such file");
-    if (std::filesystem::is_directory(path, ec)) return fail(ErrorCode::FileUnreadable, name, "is a directory");
-    if (std::filesystem::file_size(path, ec) == 0) return fail(ErrorCode::FileCorrupt, name, "file is empty");
+// The readers a heightmap comes through (README: PNG, TIFF, OpenEXR), the extension's first, so a
+// misnamed file still loads while no other OpenImageIO plugin (camera raw, video, ...) is tried
+// on bytes that are none of these. `why` gets the first reader's complaint.
+std::unique_ptr<OIIO::ImageInput> openReader(const std::string& name, OIIO::Filesystem::IOProxy* proxy, std::string& why) {
+    std::string extension = std::filesystem::path(name).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::vector<std::string> formats{"png", "tiff", "openexr"};
+    const std::string own = extension == ".tif" || extension == ".tiff" ? "tiff" : extension == ".exr" ? "openexr" : "png";
+    std::stable_partition(formats.begin(), formats.end(), [&](const std::string& f) { return f == own; });
+    // Heights as stored: with alpha, OpenImageIO would otherwise premultiply them by it.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    if (proxy) config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);  // each reader takes it from here
+    for (const std::string& format : formats) {
+        auto in = OIIO::ImageInput::create(format);
+        if (!in) continue;
+        if (proxy) proxy->seek(0);
+        OIIO::ImageSpec spec;
+        if (in->open(name, spec, config)) return in;
+        if (why.empty()) why = trimmed(in->geterror());
+    }
+    (void)OIIO::geterror();  // what create() left behind
+    return nullptr;
+}
 
-    auto in = OIIO::ImageInput::open(name);
-    if (!in) return fail(ErrorCode::FileCorrupt, name, "not a readable image: " + trimmed(OIIO::geterror()));
+// Everything after the file is found: the reader (through `proxy` when given), the header's
+// checks before any pixel is read, then the samples.
+core::Result<Heightmap> readImage(const std::string& name, const HeightmapOptions& options,
+                                  OIIO::Filesystem::IOProxy* proxy) {
+    std::string why;
+    auto in = openReader(name, proxy, why);
+    if (!in) return fail(ErrorCode::FileCorrupt, name, "not a readable image: " + why);
     const OIIO::ImageSpec spec = in->spec();
     if (auto size = checkSize(spec.width, spec.height, options, name); !size) return size.error();
     if (spec.depth > 1) return fail(ErrorCode::UnsupportedFormat, name, "volume images are not heightmaps");
-    if (!supportedType(spec.format))
-        return fail(ErrorCode::UnsupportedFormat, name, "sample type " + std::string(spec.format.c_str()) +
+    if (!supportedType(spec.channelformat(0)))
+        return fail(ErrorCode::UnsupportedFormat, name, "sample type " + std::string(spec.channelformat(0).c_str()) +
                                                             " is not supported");
     // Grey and alpha is a greyscale heightmap; three or more channels are colour, often elevation
     // encoded across the channels (Terrarium, Mapbox), which one channel alone would turn to garbage.
@@ -105,9 +157,39 @@ core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const
         return fail(ErrorCode::FileCorrupt, name, "truncated or corrupt pixel data: " + readError);
     if (!in->close()) return fail(ErrorCode::FileCorrupt, name, "truncated or corrupt: " + trimmed(in->geterror()));
 
-    auto result = fromSamples(spec.width, spec.height, std::move(samples), options, name);
-    if (result) result.value().mWarnings = std::move(warnings);
+    auto result = Heightmap::fromSamples(spec.width, spec.height, std::move(samples), options, name);
+    if (result) result.value().setWarnings(std::move(warnings));
     return result;
+}
+
+}  // namespace
+
+core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const HeightmapOptions& options) {
+    const std::string name = path.string();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return fail(ErrorCode::FileUnreadable, name, "no such file");
+    if (std::filesystem::is_directory(path, ec)) return fail(ErrorCode::FileUnreadable, name, "is a directory");
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    if (size == 0) return fail(ErrorCode::FileCorrupt, name, "file is empty");
+    std::ifstream file(path, std::ios::binary);
+    const ReadAt read = [&](std::uint64_t offset, void* out, std::size_t n) {
+        file.clear();
+        return bool(file.seekg(static_cast<std::streamoff>(offset)).read(static_cast<char*>(out), static_cast<std::streamsize>(n)));
+    };
+    if (auto s = checkDeclared(read, size, name, options); !s) return s.error();
+    return readImage(name, options, nullptr);
+}
+
+core::Result<Heightmap> Heightmap::decode(std::string_view bytes, const std::string& name, const HeightmapOptions& options) {
+    if (bytes.empty()) return fail(ErrorCode::FileCorrupt, name, "file is empty");
+    const ReadAt read = [&](std::uint64_t offset, void* out, std::size_t n) {
+        if (offset > bytes.size() || n > bytes.size() - offset) return false;
+        std::memcpy(out, bytes.data() + offset, n);
+        return true;
+    };
+    if (auto s = checkDeclared(read, bytes.size(), name, options); !s) return s.error();
+    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    return readImage(name, options, &memory);
 }
 
 core::Result<Heightmap> Heightmap::fromSamples(int width, int height, std::vector<float> samples,
@@ -170,6 +252,14 @@ float Heightmap::sample(float x, float z) const {
     const float top = at(x0, z0) + (at(x0 + 1, z0) - at(x0, z0)) * fx;
     const float bottom = at(x0, z0 + 1) + (at(x0 + 1, z0 + 1) - at(x0, z0 + 1)) * fx;
     return top + (bottom - top) * fz;
+}
+
+glm::vec3 Heightmap::normalAt(int x, int z) const {
+    const int xl = std::max(x - 1, 0), xr = std::min(x + 1, mWidth - 1);
+    const int zu = std::max(z - 1, 0), zd = std::min(z + 1, mHeight - 1);
+    const float dx = (at(xr, z) - at(xl, z)) / (float(xr - xl) * mTexelSize);
+    const float dz = (at(x, zd) - at(x, zu)) / (float(zd - zu) * mTexelSize);
+    return glm::normalize(glm::vec3(-dx, 1.0f, -dz));
 }
 
 }  // namespace tessera::terrain

@@ -3,7 +3,10 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "engine/core/Result.h"
 
@@ -22,6 +25,9 @@ public:
     /// Refuses missing, unreadable or truncated files, sizes below 2 or above maxSize (before
     /// reading any pixel), unsupported sample types and NaN or infinite samples.
     static core::Result<Heightmap> load(const std::filesystem::path& path, const HeightmapOptions& options);
+    /// The same from an encoded image already in memory (no file is touched); `name` names it in
+    /// errors, and its extension picks the reader tried first.
+    static core::Result<Heightmap> decode(std::string_view bytes, const std::string& name, const HeightmapOptions& options);
     /// Builds from samples already in stored units, with the same checks.
     static core::Result<Heightmap> fromSamples(int width, int height, std::vector<float> samples,
                                                const HeightmapOptions& options, const std::string& name);
@@ -37,11 +43,16 @@ public:
     float at(int x, int z) const { return mMetres[static_cast<std::size_t>(z) * mWidth + x]; }
     /// Bilinear height in metres at a texel-space position, clamped to the map.
     float sample(float x, float z) const;
+    /// Unit surface normal at texel (x, z) in model space: central differences inside, one-sided
+    /// at the border (over the one texel there is, not half the gradient). The evaluation shader
+    /// computes the same at every vertex.
+    glm::vec3 normalAt(int x, int z) const;
     const std::vector<float>& metres() const { return mMetres; }
     float minHeight() const { return mMin; }
     float maxHeight() const { return mMax; }
     const std::string& name() const { return mName; }
     const std::vector<std::string>& warnings() const { return mWarnings; }
+    void setWarnings(std::vector<std::string> warnings) { mWarnings = std::move(warnings); }
 
 private:
     int mWidth = 0;

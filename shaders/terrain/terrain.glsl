@@ -157,9 +157,11 @@ void main() {
     o_surface.world = world.xyz;
     o_surface.height = h;
 #ifndef EFFECT_WIREFRAME
-    // Central differences in world units.
-    float dx = (heightAt(texel + vec2(1.0, 0.0)) - heightAt(texel - vec2(1.0, 0.0))) / (2.0 * u_texelSize);
-    float dz = (heightAt(texel + vec2(0.0, 1.0)) - heightAt(texel - vec2(0.0, 1.0))) / (2.0 * u_texelSize);
+    // Central differences in world units, one-sided at the map's border over the distance there
+    // is (clamped samples over the full 2 texels would halve the gradient): Heightmap::normalAt().
+    vec2 lo = max(texel - 1.0, vec2(0.0)), hi = min(texel + 1.0, u_mapSize - 1.0);
+    float dx = (heightAt(vec2(hi.x, texel.y)) - heightAt(vec2(lo.x, texel.y))) / ((hi.x - lo.x) * u_texelSize);
+    float dz = (heightAt(vec2(texel.x, hi.y)) - heightAt(vec2(texel.x, lo.y))) / ((hi.y - lo.y) * u_texelSize);
     vec3 normal = normalize(u_normalMatrix * vec3(-dx, 1.0, -dz));
     o_surface.normal = normal;
 #else

@@ -1,17 +1,25 @@
-# `tessera render` end to end: a frame with statistics, and the exit status and message of each kind
-# of bad input. Run with -DTESSERA=... -DHEIGHTMAPS=... -DWORK=...
-file(REMOVE_RECURSE ${WORK})
+# `tessera render` end to end: a frame with statistics, the same frame from options and from a
+# scene file, and the exit status and message of each kind of bad input.
+# Run with -DTESSERA=... -DHEIGHTMAPS=... -DSCRATCH=... ; the work folder is this run's own (ctest
+# may run two builds' checks at once), removed on success and kept, with its path printed, on failure.
+string(TIMESTAMP stamp "%Y%m%d%H%M%S%f")
+string(RANDOM LENGTH 6 salt)
+set(WORK ${SCRATCH}/cli.render_checks-${stamp}-${salt})
 file(MAKE_DIRECTORY ${WORK})
 set(HILLS ${HEIGHTMAPS}/hills_257.png --height-scale 0.02 --texel-size 30)
+
+macro(fail text)
+  message(FATAL_ERROR "${text}\nscratch directory kept: ${WORK}")
+endmacro()
 
 function(expect_run status message)
   execute_process(COMMAND ${TESSERA} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL status)
-    message(FATAL_ERROR "tessera ${ARGN}: exit ${rc}, expected ${status}\nstdout: ${out}\nstderr: ${err}")
+    fail("tessera ${ARGN}: exit ${rc}, expected ${status}\nstdout: ${out}\nstderr: ${err}")
   endif()
   string(FIND "${out}${err}" "${message}" found)
   if(found EQUAL -1)
-    message(FATAL_ERROR "tessera ${ARGN}: output lacks '${message}'\nstdout: ${out}\nstderr: ${err}")
+    fail("tessera ${ARGN}: output lacks '${message}'\nstdout: ${out}\nstderr: ${err}")
   endif()
   message(STATUS "ok: exit ${status}, '${message}'")
 endfunction()
@@ -23,16 +31,39 @@ file(READ ${WORK}/frame.json stats)
 foreach(key patches primitives_generated primitives_predicted primitives_predicted_cpu tes_invocations tcs_patches gpu_ms)
   string(JSON value ERROR_VARIABLE missing GET "${stats}" ${key})
   if(missing)
-    message(FATAL_ERROR "statistics lack '${key}': ${stats}")
+    fail("statistics lack '${key}': ${stats}")
   endif()
 endforeach()
 string(JSON generated GET "${stats}" primitives_generated)
 string(JSON predicted GET "${stats}" primitives_predicted)
 if(NOT generated EQUAL predicted OR generated LESS 1)
-  message(FATAL_ERROR "primitives_generated ${generated} != primitives_predicted ${predicted}")
+  fail("primitives_generated ${generated} != primitives_predicted ${predicted}")
 endif()
 if(NOT EXISTS ${WORK}/frame.exr)
-  message(FATAL_ERROR "no EXR written")
+  fail("no EXR written")
+endif()
+
+# The same frame from the options and from a scene file that names only what the options name:
+# the two paths share every default (fov and culling included), so the files are byte-identical.
+# Low over the map, looking across it, so that culling removes the patches behind the camera.
+expect_run(0 "wrote ${WORK}/options_same.png" render --heightmap ${HILLS} --size 160x120 --msaa 0
+           --eye 1000,800,1000 --target 7000,300,7000 --out ${WORK}/options_same.png --stats ${WORK}/options_same.json)
+file(WRITE ${WORK}/same.toml "tessera_scene = 1\n[terrain]\nheightmap = '${HEIGHTMAPS}/hills_257.png'\n"
+     "height_scale = 0.02\ntexel_size = 30.0\n[camera]\neye = [1000, 800, 1000]\ntarget = [7000, 300, 7000]\n"
+     "[render]\nwidth = 160\nheight = 120\nmsaa = 0\n")
+expect_run(0 "wrote ${WORK}/scene_same.png" render --scene ${WORK}/same.toml --out ${WORK}/scene_same.png
+           --stats ${WORK}/scene_same.json)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/options_same.png ${WORK}/scene_same.png
+                RESULT_VARIABLE differ)
+if(differ)
+  fail("the scene file and the options with the same values render different frames")
+endif()
+file(READ ${WORK}/options_same.json stats)
+file(READ ${WORK}/scene_same.json scene_stats)
+string(JSON culled_options GET "${stats}" patches_culled)
+string(JSON culled_scene GET "${scene_stats}" patches_culled)
+if(NOT culled_options EQUAL culled_scene OR culled_options LESS 1)
+  fail("patches culled: ${culled_options} from the options, ${culled_scene} from the scene (both should cull)")
 endif()
 
 # Bad input: exit 2 and a message naming the file or value.
@@ -44,7 +75,7 @@ expect_run(2 "heightmap '${WORK}/empty.png': file is empty" render --heightmap $
 execute_process(COMMAND head -c 20000 ${HEIGHTMAPS}/hills_257.png OUTPUT_FILE ${WORK}/truncated.png)
 execute_process(COMMAND oiiotool --pattern constant:color=nan 4x3 1 -d float -o ${WORK}/nan.tif)
 execute_process(COMMAND oiiotool --pattern constant:color=0.5 1x1 1 -d uint16 -o ${WORK}/one.png)
-expect_run(2 "heightmap '${WORK}/truncated.png': truncated or corrupt pixel data" render --heightmap ${WORK}/truncated.png)
+expect_run(2 "heightmap '${WORK}/truncated.png': truncated or corrupt" render --heightmap ${WORK}/truncated.png)
 expect_run(2 "heightmap '${WORK}/nan.tif': 12 NaN or infinite samples, the first at column 0, row 0" render --heightmap ${WORK}/nan.tif)
 expect_run(2 "heightmap '${WORK}/one.png': size 1x1 is too small" render --heightmap ${WORK}/one.png)
 expect_run(2 "--size '0x10' is not WIDTHxHEIGHT" render --heightmap ${HILLS} --size 0x10)
@@ -55,7 +86,8 @@ expect_run(2 "fov 180.000000 is outside (0, 180) degrees" render --heightmap ${H
 expect_run(0 "wrote ${WORK}/down.png" render --heightmap ${HILLS} --eye 100,5000,100 --target 100,0,100 --size 64x48 --out ${WORK}/down.png)
 expect_run(2 "eye and target are the same point" render --heightmap ${HILLS} --eye 1,2,3 --target 1,2,3)
 expect_run(2 "texel size 0.000000 must be positive" render --heightmap ${HEIGHTMAPS}/hills_257.png --texel-size 0)
-expect_run(2 "--heightmap or --scene is required" render)
+expect_run(2 "tessera: error [Usage]: render: --heightmap or --scene is required" render)
+expect_run(2 "tessera: error [Usage]: " render --size)
 expect_run(0 "wrote ${WORK}/scene.png" render --scene ${HEIGHTMAPS}/hills_257.toml --out ${WORK}/scene.png)
 expect_run(0 "wrote ${WORK}/far.png" render --heightmap ${HILLS} --world-offset 1e7,0,1e7 --reversed-z --size 64x48 --out ${WORK}/far.png)
 expect_run(0 "--spacing" render --help)
@@ -64,5 +96,7 @@ expect_run(2 "--policies: 'fast' is not uniform" bench --heightmap ${HILLS} --po
 
 # No GL 4 context: exit 3 and a message saying what was found.
 set(ENV{MESA_GL_VERSION_OVERRIDE} 3.3)
-expect_run(3 "no OpenGL 4.5 core context with tessellation" render --heightmap ${HILLS} --out ${WORK}/x.png)
+expect_run(3 "tessera: error [ContextUnavailable]: no OpenGL 4.5 core context with tessellation" render --heightmap ${HILLS} --out ${WORK}/x.png)
 unset(ENV{MESA_GL_VERSION_OVERRIDE})
+
+file(REMOVE_RECURSE ${WORK})

@@ -10,6 +10,7 @@
 #include "engine/bench/Report.h"
 #include "engine/math/Perspective.h"
 #include "tests/gl/GlTestEnvironment.h"
+#include "tests/support/Scratch.h"
 
 using namespace tessera;
 namespace fs = std::filesystem;
@@ -35,8 +36,7 @@ TEST_F(BenchmarkGLTest, SameKnobsAndFlightGiveTheSameTrianglesAndAFullReport) {
         EXPECT_GT(a.value().frames[i].triangles, 0) << i;
     }
 
-    const fs::path dir = fs::temp_directory_path() / "tessera_bench_report_test";
-    fs::remove_all(dir);
+    const fs::path dir = test::scratchDir() / "report";
     ASSERT_TRUE(bench::writeReport(dir, {a.value()}, {"test device", "tessera bench (test)", c}));
     std::ifstream csv(dir / "results.csv");
     std::string header;
@@ -51,5 +51,4 @@ TEST_F(BenchmarkGLTest, SameKnobsAndFlightGiveTheSameTrianglesAndAFullReport) {
     EXPECT_TRUE(json["headline"]["hills"].contains("error-bounded"));
     EXPECT_TRUE(fs::exists(dir / "report.md"));
     EXPECT_TRUE(fs::exists(dir / "hills_plots.gnuplot"));
-    fs::remove_all(dir);
 }

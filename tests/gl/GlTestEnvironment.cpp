@@ -6,6 +6,7 @@
 
 #include "engine/gl/DebugOutput.h"
 #include "engine/gl/HeadlessContext.h"
+#include "tests/support/Scratch.h"
 
 namespace tessera::test {
 namespace {
@@ -25,6 +26,7 @@ void PrintTo(Spacing spacing, std::ostream* os) { *os << spacingName(spacing); }
 
 int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
+    tessera::test::installScratchListener();
     auto context = tessera::gl::HeadlessContext::create({true});
     if (!context) {
         std::fprintf(stderr, "%s\n", context.error().message.c_str());

@@ -10,6 +10,7 @@
 #include "engine/terrain/OverviewCamera.h"
 #include "tests/gl/GlTestEnvironment.h"
 #include "tests/gl/ImageCompare.h"
+#include "tests/support/Scratch.h"
 
 using namespace tessera;
 using render::Shading;
@@ -66,9 +67,18 @@ TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     ASSERT_TRUE(renderer.value().draw(camera, settings));
     const render::Rgba8Image actual{192, 144, target.value().readRgba8()};
+    // A frame of sky alone, or of nothing, must neither pass nor become a golden: this render
+    // shows both terrain and sky (the clear colour 0.62, 0.74, 0.86 is 158, 189, 219).
+    int sky = 0;
+    for (std::size_t i = 0; i < actual.pixels.size(); i += 4)
+        sky += actual.pixels[i] == 158 && actual.pixels[i + 1] == 189 && actual.pixels[i + 2] == 219;
+    const int total = actual.width * actual.height;
+    EXPECT_GT(total - sky, total / 3) << c.name << ": too little terrain";
+    EXPECT_GT(sky, total / 50) << c.name << ": no sky: the camera is not where the overview puts it";
 
     const fs::path golden = fs::path(TESSERA_GOLDEN_DIR) / "TerrainGolden" / (std::string(c.name) + ".png");
     if (std::getenv("TESSERA_UPDATE_GOLDENS")) {
+        ASSERT_FALSE(HasFailure()) << "not writing a frame that fails the checks above";
         ASSERT_TRUE(render::writeRgba8(golden, actual));
         GTEST_SKIP() << "wrote " << golden << ": look at it before committing";
     }
@@ -80,32 +90,16 @@ TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
     const auto d = test::compareImages(actual, expected.value(), kBadThreshold);
     const bool pass = d.maxDelta <= c.maxDelta && d.meanDelta <= c.meanDelta && d.badPixels <= c.maxBadPixels;
     if (!pass) {
-        const fs::path out = fs::current_path() / "golden-failures";
-        fs::create_directories(out);
-        (void)render::writeRgba8(out / (std::string(c.name) + ".actual.png"), actual);
-        (void)render::writeRgba8(out / (std::string(c.name) + ".diff.png"), test::diffImage(actual, expected.value()));
+        const fs::path actualPath = test::artefact("actual.png"), diffPath = test::artefact("diff.png");
+        (void)render::writeRgba8(actualPath, actual);
+        (void)render::writeRgba8(diffPath, test::diffImage(actual, expected.value()));
         std::string worst;
         for (const auto& w : d.worst) worst += "\n  " + w;
         ADD_FAILURE() << c.name << ": max delta " << d.maxDelta << " (allowed " << c.maxDelta << "), mean "
                       << d.meanDelta << " (allowed " << c.meanDelta << "), " << d.badPixels
                       << " pixels off by more than " << kBadThreshold << " (allowed " << c.maxBadPixels
-                      << "); actual and diff images in " << out << "; worst pixels:" << worst;
+                      << "); actual " << actualPath.string() << ", diff " << diffPath.string() << "; worst pixels:" << worst;
     }
-}
-
-// A black or empty frame must not pass: the frame shows both terrain and sky.
-TEST_P(GoldenGLTest, GoldenShowsTerrainAndSky) {
-    const auto golden = render::readRgba8(fs::path(TESSERA_GOLDEN_DIR) / "TerrainGolden" / (std::string(GetParam().name) + ".png"));
-    ASSERT_TRUE(golden) << golden.error().message;
-    int sky = 0, ground = 0;
-    for (std::size_t i = 0; i < golden.value().pixels.size(); i += 4) {
-        const auto* p = &golden.value().pixels[i];
-        if (p[0] == 158 && p[1] == 189 && p[2] == 219) ++sky;  // the clear colour 0.62,0.74,0.86
-        else ++ground;
-    }
-    const int total = golden.value().width * golden.value().height;
-    EXPECT_GT(ground, total / 3);
-    EXPECT_GT(sky, total / 50);
 }
 
 INSTANTIATE_TEST_SUITE_P(Frames, GoldenGLTest, ::testing::ValuesIn(kCases),

@@ -78,6 +78,7 @@ protected:
 TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
     const std::pair<LodPolicy, float> policies[] = {
         {LodPolicy::Uniform, 7.5f}, {LodPolicy::Distance, 300.0f}, {LodPolicy::EdgePixels, 6.0f}, {LodPolicy::ErrorBounded, 1.0f}};
+    int totalCulled = 0;
     for (const auto& [policy, knob] : policies) {
         for (const math::Camera& c : cameras(mTerrain->map)) {
             const auto s = settings(policy, knob, render::kEffectLevelCapture | render::kEffectCulling);
@@ -89,10 +90,11 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
             // The core issue's tolerance: 1e-5 relative for the continuous policies. Error-bounded
             // picks integers by comparing a product with the target, so a product within rounding
             // of the target may flip one level: at most 1% of them may differ, by one step.
-            int differing = 0, culledGpu = 0, culledCpu = 0;
+            int differing = 0, culled = 0;
             for (std::size_t p = 0; p < gpu.size(); ++p) {
-                culledGpu += gpu[p].outer[0] == 0.0f;
-                culledCpu += cpu[p].outer[0] == 0.0f;
+                // The same patches culled, patch by patch, under every policy.
+                EXPECT_EQ(gpu[p].outer[0] == 0.0f, cpu[p].outer[0] == 0.0f) << terrain::lodPolicyName(policy) << " patch " << p;
+                culled += cpu[p].outer[0] == 0.0f;
                 for (int i = 0; i < 6; ++i) {
                     const float g = i < 4 ? gpu[p].outer[i] : gpu[p].inner[i - 4];
                     const float k = i < 4 ? cpu[p].outer[i] : cpu[p].inner[i - 4];
@@ -105,9 +107,10 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
                 }
             }
             EXPECT_LE(differing, static_cast<int>(gpu.size() * 6 / 100)) << terrain::lodPolicyName(policy);
-            EXPECT_EQ(culledGpu, culledCpu) << terrain::lodPolicyName(policy);
+            totalCulled += culled;
         }
     }
+    EXPECT_GT(totalCulled, 0) << "no pose culls anything: the per-patch comparison compares nothing";
 }
 
 TEST_F(PolicyGLTest, CulledPatchesGenerateNothing) {
@@ -135,7 +138,9 @@ TEST_F(PolicyGLTest, ErrorBoundedKeepsMeasuredErrorWithinItsTarget) {
     for (const math::Camera& c : cameras(mTerrain->map)) {
         // The floor: the full-resolution triangulation's own departure from the bilinear surface,
         // which no level can remove; the table is exact at texels, the floor covers between them.
-        const auto full = settings(LodPolicy::Uniform, 64.0f, render::kEffectWorldPosition);
+        // Equal spacing at one segment per texel of the 64-texel patches: every texel a vertex.
+        auto full = settings(LodPolicy::Uniform, float(mRenderer->grid().patchTexels), render::kEffectWorldPosition);
+        full.key.spacing = Spacing::Equal;
         draw(c, full);
         const auto floor = render::measureScreenError(mTarget->readWorldPosition(),
                                                       render::TerrainRenderer::lodView(c, full), mTerrain->map, focal);

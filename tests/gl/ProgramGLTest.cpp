@@ -1,13 +1,19 @@
 // Every render key compiles; a broken shader reports its file and line.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "engine/gl/Program.h"
 #include "engine/render/ProgramCache.h"
+#include "engine/render/TerrainRenderer.h"
+#include "engine/terrain/OverviewCamera.h"
 #include "tests/gl/GlTestEnvironment.h"
+#include "tests/support/Scratch.h"
 
 using namespace tessera;
 
@@ -28,16 +34,43 @@ TEST_F(ProgramGLTest, EveryRenderKeyCompilesAndLinks) {
     EXPECT_EQ(cache.size(), render::RenderKey::all().size());
 }
 
+// A renamed uniform must not fail silently: for every key, the names the renderer sets for a frame
+// are exactly the program's active uniforms (none set that the program lacks, none left unset).
+// setUniforms() is where draw() sets them; calling it without drawing spares llvmpipe compiling
+// 636 variants to machine code (0.1 s each at the first draw).
+TEST_F(ProgramGLTest, TheRendererSetsExactlyEachProgramsActiveUniforms) {
+    std::vector<float> heights(17 * 17);
+    for (std::size_t i = 0; i < heights.size(); ++i) heights[i] = float((i * 37) % 11);
+    const auto map = terrain::Heightmap::fromSamples(17, 17, heights, {1.0, 0.0, 10.0, 16384}, "small").value();
+    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 8);
+    ASSERT_TRUE(renderer) << renderer.error().message;
+    const auto camera = math::Camera::create(terrain::overviewCamera(map, 1.0, 50.0)).value();
+    for (const render::RenderKey& key : render::RenderKey::all()) {
+        render::TerrainSettings s;
+        s.key = key;
+        s.knob = 4.0f;
+        s.viewportHeight = 16;
+        const auto program = renderer.value().program(key);
+        ASSERT_TRUE(program) << program.error().message;
+        renderer.value().setUniforms(*program.value(), key, camera, s);
+        const auto set = program.value()->requestedUniforms(), active = program.value()->activeUniforms();
+        std::vector<std::string> unused, unset;
+        std::set_difference(set.begin(), set.end(), active.begin(), active.end(), std::back_inserter(unused));
+        std::set_difference(active.begin(), active.end(), set.begin(), set.end(), std::back_inserter(unset));
+        EXPECT_TRUE(unused.empty() && unset.empty())
+            << key.name() << ": set but not active: " << testing::PrintToString(unused)
+            << "; active but not set: " << testing::PrintToString(unset);
+    }
+}
+
 TEST_F(ProgramGLTest, ACompileErrorNamesTheFileAndLine) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / "tessera_program_gl_test";
-    fs::create_directories(dir);
+    const fs::path& dir = test::scratchDir();
     std::ofstream(dir / "bad.glsl") << "#include \"inc.glsl\"\nvoid main() {\n  gl_Position = vec4(undefinedThing);\n}\n";
     std::ofstream(dir / "inc.glsl") << "// nothing here\n";
     setenv("TESSERA_SHADER_DIR", dir.c_str(), 1);
     const auto p = gl::Program::build({"broken test", "bad.glsl", {"MY_DEFINE 1"}, {gl::Stage::Vertex}, {}});
     unsetenv("TESSERA_SHADER_DIR");
-    fs::remove_all(dir);
     ASSERT_FALSE(p);
     EXPECT_EQ(p.error().code, core::ErrorCode::ShaderFailed);
     const std::string& m = p.error().message;

@@ -129,3 +129,46 @@ TEST_P(TerrainFrameGLTest, CpuTwinLevelsMatchTheGpuAndPredictTheTotal) {
 INSTANTIATE_TEST_SUITE_P(AllSpacings, TerrainFrameGLTest,
                          ::testing::Values(Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd),
                          [](const auto& info) { return std::string(terrain::spacingName(info.param)); });
+
+// The evaluation shader's normals equal Heightmap::normalAt() at every texel, the border included:
+// one segment per texel puts a vertex on each, and a surface that slopes and curves at every
+// border makes a halved border gradient (clamped samples) show. 1e-5: the GPU's bilinear
+// lookups at texel centres are exact, so only normalize() rounds.
+class TerrainNormalGLTest : public test::GlTest {};
+
+TEST_F(TerrainNormalGLTest, VertexNormalsEqualTheCpuNormalsAtEveryTexelBorderIncluded) {
+    constexpr int kSize = 17;
+    std::vector<float> heights;
+    for (int z = 0; z < kSize; ++z)
+        for (int x = 0; x < kSize; ++x) heights.push_back(0.5f * float(x * x) + 3.0f * float(z) - 0.2f * float(z * z));
+    const auto map = terrain::Heightmap::fromSamples(kSize, kSize, heights, {1.0, 0.0, 10.0, 16384}, "bowl").value();
+    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 8);
+    ASSERT_TRUE(renderer) << renderer.error().message;
+    auto target = gl::OffscreenTarget::create(32, 32, 0);
+    ASSERT_TRUE(target);
+    target.value().bind();
+    render::TerrainSettings s;
+    s.key = {render::Shading::Phong, Spacing::Equal, terrain::LodPolicy::Uniform,
+             render::kEffectVertexCapture | render::kEffectLevelCapture};
+    s.knob = 8.0f;
+    s.viewportHeight = 32;
+    s.cameraRelative = false;  // captured positions in model space: texel = position / texel size
+    const auto camera = math::Camera::create(terrain::overviewCamera(map, 1.0, 50.0)).value();
+    const auto stats = renderer.value().draw(camera, s);
+    ASSERT_TRUE(stats) << stats.error().message;
+    const auto vertices = renderer.value().capturedVertices(stats.value().counts.primitivesGenerated);
+    ASSERT_EQ(vertices.size(), std::size_t(2 * 2 * 8 * 8 * 2 * 3));
+    int border = 0;
+    for (const render::CapturedVertex& v : vertices) {
+        const float fx = v.world.x / 10.0f, fz = v.world.z / 10.0f;
+        const int x = static_cast<int>(std::lround(fx)), z = static_cast<int>(std::lround(fz));
+        ASSERT_EQ(float(x), fx) << "a vertex off the texel grid";
+        ASSERT_EQ(float(z), fz);
+        const glm::vec3 cpu = map.normalAt(x, z);
+        EXPECT_NEAR(v.normal.x, cpu.x, 1e-5f) << x << "," << z;
+        EXPECT_NEAR(v.normal.y, cpu.y, 1e-5f) << x << "," << z;
+        EXPECT_NEAR(v.normal.z, cpu.z, 1e-5f) << x << "," << z;
+        border += x == 0 || z == 0 || x == kSize - 1 || z == kSize - 1;
+    }
+    EXPECT_GT(border, 0);
+}

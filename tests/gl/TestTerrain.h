@@ -15,7 +15,8 @@ struct TestTerrain {
 /// heightmaps/hills_257.png at its documented scale (0.02 m per unit, 30 m texels).
 terrain::Heightmap shippedHills();
 /// A 257 x 257 window of Puget Sound around Mt Rainier (small enough for llvmpipe's
-/// full-resolution reference frames) when ../shared has it, else the shipped hills.
+/// full-resolution reference frames) when ../shared has it, else the shipped hills. A shared file
+/// that exists but fails to load adds a test failure.
 TestTerrain realOrShipped();
 
 }  // namespace tessera::test

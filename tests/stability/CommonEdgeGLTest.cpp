@@ -16,6 +16,7 @@
 #include "engine/terrain/OverviewCamera.h"
 #include "tests/gl/GlTestEnvironment.h"
 #include "tests/gl/TestTerrain.h"
+#include "tests/support/Scratch.h"
 
 using namespace tessera;
 using terrain::LodPolicy;
@@ -63,7 +64,7 @@ protected:
     }
 
     // Pixels left at the background colour, which no shading produces. A frame that shows any
-    // where it should not is written beside the test binary, and the first such pixel is named.
+    // where it should not is kept in the test's scratch directory, and the first such pixel is named.
     int backgroundPixels(const math::Camera& camera, const render::TerrainSettings& s, bool expectNone = true) {
         mTarget->clear(1.0f, 0.0f, 1.0f);
         const auto stats = mRenderer->draw(camera, s);
@@ -73,9 +74,9 @@ protected:
         for (std::size_t i = 0; i < rgba.size(); i += 4)
             if (rgba[i] == 255 && rgba[i + 1] == 0 && rgba[i + 2] == 255 && n++ == 0) first = static_cast<int>(i / 4);
         if (n > 0 && expectNone) {
-            const std::string path = "common_edge_failure_" + std::to_string(mFailures++) + ".png";
+            const auto path = test::artefact("frame" + std::to_string(mFailures++) + ".png");
             ADD_FAILURE() << s.key.name() << ": " << n << " background pixels, the first at (" << first % kWidth << ", "
-                          << first / kWidth << "); frame written to " << path;
+                          << first / kWidth << "); frame written to " << path.string();
             (void)render::writeRgba8(path, {kWidth, kHeight, rgba});
         }
         return n;

@@ -1,9 +1,13 @@
 // Soak: 5,000 small headless frames with the settings changing every frame and the renderer and
-// its target rebuilt every 500; resident memory and the live GL object count must stay flat.
+// its target rebuilt every 500; resident memory and the live GL object count must stay flat, and a
+// probe frame drawn after every cycle must equal the one drawn before the first, bit for bit (state
+// one frame leaves behind, such as a depth mode or polygon mode, shows up there).
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <optional>
+#include <vector>
 
 #include <unistd.h>
 
@@ -29,6 +33,25 @@ double residentMiB() {
 
 class SoakGLTest : public test::GlTest {};
 
+// One fixed frame from a fresh renderer and target: Gooch with the wireframe overlay, so both
+// passes and the GL state they set are in it; triangles several pixels wide, so that a pass drawn
+// in a leaked polygon mode or depth state shows.
+std::vector<std::uint8_t> probeFrame(const terrain::Heightmap& map, const math::CameraDesc& camera) {
+    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 16);
+    auto target = gl::OffscreenTarget::create(96, 96, 0);
+    EXPECT_TRUE(renderer && target);
+    if (!renderer || !target) return {};
+    target.value().bind();
+    target.value().clear(0.5f, 0.6f, 0.7f);
+    render::TerrainSettings s;
+    s.key = {render::Shading::Gooch, terrain::Spacing::FractionalOdd, terrain::LodPolicy::Distance, render::kEffectCulling};
+    s.knob = 20.0f;
+    s.viewportHeight = 96;
+    s.wireframeOverlay = true;
+    EXPECT_TRUE(renderer.value().draw(math::Camera::create(camera).value(), s));
+    return target.value().readRgba8();
+}
+
 TEST_F(SoakGLTest, FiveThousandFramesKeepMemoryAndGlObjectsFlat) {
     const auto map = test::shippedHills().crop(96, 96, 33, 33).value();
     const auto baseCamera = terrain::overviewCamera(map, 1.0, 50.0);
@@ -36,7 +59,8 @@ TEST_F(SoakGLTest, FiveThousandFramesKeepMemoryAndGlObjectsFlat) {
     const terrain::LodPolicy policies[] = {terrain::LodPolicy::Uniform, terrain::LodPolicy::Distance,
                                            terrain::LodPolicy::EdgePixels, terrain::LodPolicy::ErrorBounded};
     const int before = gl::liveObjectCount();
-    int afterFirstCycle = -1;
+    const std::vector<std::uint8_t> probe = probeFrame(map, baseCamera);
+    ASSERT_EQ(gl::liveObjectCount(), before) << "the probe frame leaves GL objects behind";
     double warmMiB = 0.0;
     for (int cycle = 0; cycle < 10; ++cycle) {
         {
@@ -65,14 +89,12 @@ TEST_F(SoakGLTest, FiveThousandFramesKeepMemoryAndGlObjectsFlat) {
                 }
             }
         }
-        // Everything the cycle made is gone with it.
-        const int live = gl::liveObjectCount();
-        EXPECT_EQ(live, before) << "cycle " << cycle;
-        if (cycle == 0) afterFirstCycle = live;
+        // Everything the cycle made is gone with it, and it left no state behind.
+        EXPECT_EQ(gl::liveObjectCount(), before) << "cycle " << cycle;
+        EXPECT_TRUE(probeFrame(map, baseCamera) == probe) << "cycle " << cycle << " changed the probe frame";
         // Memory after the first two cycles, once every program and driver cache exists.
         if (cycle == 1) warmMiB = residentMiB();
     }
-    EXPECT_EQ(afterFirstCycle, before);
     const double endMiB = residentMiB();
     std::printf("resident memory: %.1f MiB after 1,000 frames, %.1f MiB after 5,000\n", warmMiB, endMiB);
     // 16 MiB: allocator high-water marks and the driver's per-thread scratch may grow a little; a

@@ -107,7 +107,13 @@ TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErro
         ASSERT_TRUE(r.draw(camera.value(), bounded));
         const auto e = render::measureScreenError(target.value().readWorldPosition(),
                                                   render::TerrainRenderer::lodView(camera.value(), bounded), map, focal);
-        EXPECT_GT(e.coveredPixels, 0) << c.name;
+        // The measure must see the terrain: the reference covers a twentieth of the frame or more
+        // (the 30 m strips, seen along their length, cover 5 to 8%; the others over half), and the
+        // bounded frame the same pixels but for its silhouette (a pixel row along the horizon or
+        // the border, under 2% of the frame).
+        EXPECT_GT(floor.coveredPixels, kWidth * kHeight / 20) << c.name;
+        EXPECT_LE(std::abs(e.coveredPixels - floor.coveredPixels), kWidth * kHeight / 50)
+            << c.name << ": " << e.coveredPixels << " covered pixels against the reference's " << floor.coveredPixels;
         EXPECT_LE(e.maxPx, 1.0 + floor.maxPx + 0.05) << c.name << ": floor " << floor.maxPx << " px";
     }
 }

@@ -30,15 +30,24 @@ TEST(ErrorBoundsTest, ASpikeIsMissedByOneSegmentAndCaughtByTwo) {
     EXPECT_FLOAT_EQ(e.patchBounds[1], 10.0f);
 }
 
-TEST(ErrorBoundsTest, TheRingBoundCoversASpikeBesideAnEdge) {
-    // 9x9 texels, one patch; a spike one texel inside the top edge. With 2 segments the grid's
-    // vertices sit at texels 0, 4 and 8 and miss it; the ring next to the edge covers it too.
-    std::vector<float> v(81, 0.0f);
-    v[1 * 9 + 3] = 20.0f;
+TEST(ErrorBoundsTest, OnlyTheRingBoundCatchesAValleyCrossedByTheTransitionRing) {
+    // 9x9 texels, one patch: a V-shaped valley h = 10 |x - 4| whose floor runs along x = 4, the
+    // middle line of the 2-segment grid. At 2 segments the grid's vertices sit at x = 0, 4, 8 and
+    // the surface is planar in each grid cell, so the grid measure is exactly 0: what the table
+    // holds at 2 comes from the transition ring alone.
+    //
+    // The ring does err there. An outer level of 3 on the top edge (vertices at x = 0, 8/3, 16/3,
+    // 8) joined to an inner level of 2 (its inner ring the single centre vertex (4, 4)) makes the
+    // triangle (8/3, 0), (16/3, 0), (4, 4): 13.33 m at its base, 0 at its apex. At texel (4, 1),
+    // a quarter of the way up, it is 10 m above the valley floor, which lies at 0.
+    std::vector<float> v(81);
+    for (int z = 0; z < 9; ++z)
+        for (int x = 0; x < 9; ++x) v[static_cast<std::size_t>(z) * 9 + x] = 10.0f * std::fabs(float(x - 4));
     const ErrorBounds e = ErrorBounds::build(PatchGrid::build(9, 9, 8), fromRows(9, 9, v), 8, 1);
-    EXPECT_GE(e.interior(0, 2), 20.0f * 0.5f);
+    EXPECT_GE(e.interior(0, 2), 10.0f);
+    // One segment per texel leaves no ring to bound: the floor is exact.
     EXPECT_EQ(e.interior(0, 8), 0.0f);
-    // Plane terrain: a sloped plane has no ring error at any level.
+    // A sloped plane has no ring error at any level.
     std::vector<float> plane(81);
     for (int z = 0; z < 9; ++z)
         for (int x = 0; x < 9; ++x) plane[static_cast<std::size_t>(z) * 9 + x] = 3.0f * x - 2.0f * z;

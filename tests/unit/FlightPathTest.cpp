@@ -1,5 +1,9 @@
 // Flight paths: parsing with file:line errors, smooth interpolation through the keyframes,
 // round trip through the text format, and the default flight's clearance.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "engine/bench/FlightPath.h"
@@ -44,12 +48,26 @@ TEST(FlightPathTest, ParsesAndPassesThroughEveryKeyframe) {
     EXPECT_EQ(f.value().at(99).eye, f.value().keyframes().back().eye);
 }
 
-TEST(FlightPathTest, RoundTripsThroughItsTextFormat) {
-    const auto f = FlightPath::parse(kFlight, "f.flight").value();
-    const auto g = FlightPath::parse(f.serialize(), "again");
+TEST(FlightPathTest, RoundTripsThroughItsTextFormatExactly) {
+    // Values with no short decimal form: serialisation writes the shortest text that reads back
+    // as the same double, so every number must come back bit for bit.
+    std::vector<tessera::bench::Keyframe> keys{
+        {0.1 + 0.2, {1.0 / 3.0, 2.0 / 3.0, -1e-300}, {123456.789012345678, 1e9, -0.0}},
+        {7.0 / 3.0, {std::nextafter(1.0, 2.0), 4.9e-324, 6378137.000000001}, {-1e9, 0.1, 299792458.5}}};
+    const auto f = FlightPath::fromKeyframes(keys, "awkward");
+    ASSERT_TRUE(f) << f.error().message;
+    const auto g = FlightPath::parse(f.value().serialize(), "again");
     ASSERT_TRUE(g) << g.error().message;
-    ASSERT_EQ(g.value().keyframes().size(), f.keyframes().size());
-    for (std::size_t i = 0; i < f.keyframes().size(); ++i) EXPECT_NEAR(g.value().keyframes()[i].eye.y, f.keyframes()[i].eye.y, 1e-3);
+    ASSERT_EQ(g.value().keyframes().size(), keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const auto& k = g.value().keyframes()[i];
+        EXPECT_EQ(k.time, keys[i].time) << i;
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(k.eye[c], keys[i].eye[c]) << i << " eye " << c;
+            EXPECT_EQ(k.target[c], keys[i].target[c]) << i << " target " << c;
+        }
+    }
+    EXPECT_EQ(g.value().serialize(), f.value().serialize());
 }
 
 TEST(FlightPathTest, RefusesBrokenFilesNamingTheLine) {
@@ -65,17 +83,31 @@ TEST(FlightPathTest, RefusesBrokenFilesNamingTheLine) {
     expectError("tessera-flight 1\nzero 1 2 3 4 5 6\n", "flight 'f.flight':2: expected 7 finite numbers: time, eye x y z, target x y z");
 }
 
-TEST(FlightPathTest, DefaultFlightStaysAboveTheTerrainWithItsClearance) {
+TEST(FlightPathTest, DefaultFlightKeepsTheFullResolutionFloorUnderItsPixelBound) {
     std::vector<float> h(33 * 33);
     for (std::size_t i = 0; i < h.size(); ++i) h[i] = float((i * 7919) % 97);
     const auto map = tessera::terrain::Heightmap::fromSamples(33, 33, h, {1.0, 0.0, 10.0, 4096}, "noise").value();
+    // The full-resolution surface's own error: the largest twist |h00 + h11 - h10 - h01| / 4 of a
+    // texel cell (computed here, not taken from the code under test).
+    double floorMetres = 0.0;
+    for (int z = 0; z + 1 < 33; ++z)
+        for (int x = 0; x + 1 < 33; ++x)
+            floorMetres = std::max(floorMetres, std::fabs(double(map.at(x, z)) + map.at(x + 1, z + 1) - map.at(x + 1, z) -
+                                                          map.at(x, z + 1)) / 4.0);
+    ASSERT_GT(floorMetres, 10.0);  // noisy enough that the bound, not the 12% clearance, sets the height
     const double focal = 257.0;
     const FlightPath f = FlightPath::overview(map, focal);
-    // The worst texel twist of this map is at most 97 * 2 / 4 m; 0.45 px at that distance.
+    // No point of the terrain is nearer the eye than its height above the highest ground, so the
+    // floor seen from anywhere on the flight projects to at most floor * focal / that height.
+    // 1e-9 relative: the interpolated height is the keyframes' height up to rounding.
     for (double t = f.start(); t <= f.start() + f.duration(); t += 0.25) {
         const auto k = f.at(t);
-        EXPECT_GT(k.eye.y - map.maxHeight(), 0.0);
+        const double above = k.eye.y - map.maxHeight();
+        ASSERT_GT(above, 0.0) << t;
+        EXPECT_LE(floorMetres * focal / above, 0.45 * (1.0 + 1e-9)) << "t " << t << ": " << above << " m above";
         EXPECT_NE(k.eye, k.target);
     }
-    EXPECT_GE(f.keyframes().front().eye.y - map.maxHeight(), 0.1);
+    // Without a focal length only the scenic clearance applies: 12% of the map's size (320 m).
+    const FlightPath low = FlightPath::overview(map, 0.0);
+    for (const auto& k : low.keyframes()) EXPECT_NEAR(k.eye.y - map.maxHeight(), 0.12 * 320.0, 1e-6);
 }

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/terrain/Heightmap.h"
+#include "tests/support/Scratch.h"
 
 using tessera::core::ErrorCode;
 using tessera::terrain::Heightmap;
@@ -19,13 +20,7 @@ namespace {
 
 class HeightmapTest : public ::testing::Test {
 protected:
-    void SetUp() override {
-        mDir = fs::temp_directory_path() /
-               ("tessera_heightmap_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(mDir);
-    }
-    void TearDown() override { fs::remove_all(mDir); }
+    void SetUp() override { mDir = tessera::test::scratchDir(); }
 
     template <class T>
     fs::path write(const std::string& name, int w, int h, int channels, OIIO::TypeDesc type, const std::vector<T>& data) {
@@ -33,6 +28,7 @@ protected:
         auto out = OIIO::ImageOutput::create(p.string());
         EXPECT_TRUE(out);
         OIIO::ImageSpec spec(w, h, channels, type);
+        spec.attribute("oiio:UnassociatedAlpha", 1);  // the samples as given, alpha straight
         EXPECT_TRUE(out->open(p.string(), spec));
         EXPECT_TRUE(out->write_image(type, data.data()));
         EXPECT_TRUE(out->close());
@@ -85,7 +81,7 @@ TEST_F(HeightmapTest, Png16UsesStoredValuesTimesScalePlusOffset) {
     EXPECT_FLOAT_EQ(map.value().texelSize(), 160.0f);
 }
 
-TEST_F(HeightmapTest, Png8AndTiff16AndFloatTiffAndExrLoad) {
+TEST_F(HeightmapTest, Png8AndTiff16AndFloatTiffAndFloatAndHalfExrLoad) {
     const std::vector<std::uint8_t> u8{0, 10, 20, 255, 1, 2};
     auto a = Heightmap::load(write("a.png", 3, 2, 1, OIIO::TypeDesc::UINT8, u8), {});
     ASSERT_TRUE(a) << a.error().message;
@@ -105,13 +101,24 @@ TEST_F(HeightmapTest, Png8AndTiff16AndFloatTiffAndExrLoad) {
     auto d = Heightmap::load(write("d.exr", 2, 2, 1, OIIO::TypeDesc::FLOAT, f), {});
     ASSERT_TRUE(d) << d.error().message;
     EXPECT_EQ(d.value().at(0, 0), -12.5f);
+
+    // Half floats, written from float samples that half holds exactly.
+    const fs::path half = mDir / "h.exr";
+    auto out = OIIO::ImageOutput::create(half.string());
+    ASSERT_TRUE(out && out->open(half.string(), OIIO::ImageSpec(2, 2, 1, OIIO::TypeDesc::HALF)));
+    const std::vector<float> exact{-12.5f, 2048.0f, 0.25f, 65504.0f};
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, exact.data()) && out->close());
+    auto e = Heightmap::load(half, {});
+    ASSERT_TRUE(e) << e.error().message;
+    EXPECT_EQ(e.value().metres(), exact);
 }
 
 TEST_F(HeightmapTest, TakesGreyOfGreyAndAlphaWithAWarningAndRefusesColour) {
-    const std::vector<std::uint8_t> greyAlpha{10, 255, 20, 255, 30, 255, 40, 255};
+    // Alpha below 255 too: the heights are the grey as stored, not premultiplied by alpha.
+    const std::vector<std::uint8_t> greyAlpha{10, 255, 20, 0, 30, 128, 40, 255};
     auto map = Heightmap::load(write("ga.png", 2, 2, 2, OIIO::TypeDesc::UINT8, greyAlpha), {});
     ASSERT_TRUE(map) << map.error().message;
-    EXPECT_EQ(map.value().at(1, 1), 40.0f);
+    EXPECT_EQ(map.value().metres(), (std::vector<float>{10.0f, 20.0f, 30.0f, 40.0f}));
     ASSERT_EQ(map.value().warnings().size(), 1u);
     EXPECT_NE(map.value().warnings()[0].find("2 channels"), std::string::npos) << map.value().warnings()[0];
 
@@ -143,6 +150,47 @@ TEST_F(HeightmapTest, RefusesTruncatedFiles) {
         EXPECT_EQ(r.error().code, ErrorCode::FileCorrupt) << r.error().message;
         EXPECT_NE(r.error().message.find(cut.string()), std::string::npos) << r.error().message;
     }
+}
+
+TEST_F(HeightmapTest, DecodesFromMemoryAsFromTheFile) {
+    const std::vector<std::uint16_t> v{0, 1000, 43798, 65535, 7, 9};
+    for (const std::string extension : {".png", ".tif", ".exr"}) {
+        const fs::path file = write("m" + extension, 3, 2, 1, OIIO::TypeDesc::UINT16, v);
+        const auto fromFile = Heightmap::load(file, {0.1, 5.0, 160.0, 4096});
+        const auto fromMemory = Heightmap::decode(readBytes(file), "in-memory" + extension, {0.1, 5.0, 160.0, 4096});
+        ASSERT_TRUE(fromFile && fromMemory) << extension << ": " << (fromMemory ? "" : fromMemory.error().message);
+        EXPECT_EQ(fromMemory.value().metres(), fromFile.value().metres()) << extension;
+        EXPECT_EQ(fromMemory.value().name(), "in-memory" + extension);
+    }
+    // A wrong extension only changes which reader is tried first.
+    EXPECT_TRUE(Heightmap::decode(readBytes(mDir / "m.png"), "in-memory.exr", {}));
+    expectError(Heightmap::decode("", "e.png", {}), ErrorCode::FileCorrupt, "e.png", "file is empty");
+    expectError(Heightmap::decode("not a picture", "t.png", {}), ErrorCode::FileCorrupt, "t.png", "not a readable image");
+}
+
+// A decoder would allocate what a chunk or attribute declares before finding the file short
+// (OpenEXR clears up to 2 GiB for a string attribute): such files are refused first, by name.
+TEST_F(HeightmapTest, RefusesChunksAndAttributesReachingPastTheEndOfTheFile) {
+    const std::vector<std::uint8_t> v{1, 2, 3, 4};
+    std::string png = readBytes(write("p.png", 2, 2, 1, OIIO::TypeDesc::UINT8, v));
+    const std::size_t idat = png.find("IDAT") - 4;
+    putBigEndian(png, idat, 0x7ffffff0u);
+    expectError(Heightmap::decode(png, "p.png", {}), ErrorCode::FileCorrupt, "p.png",
+                "chunk 'IDAT' declares 2147483632 bytes at offset " + std::to_string(idat + 8) + ", past the end of the file (" +
+                    std::to_string(png.size()) + " bytes)");
+    // OpenEXR: magic, version 2, then one string attribute declaring 2^31 - 1 bytes.
+    std::string exr("\x76\x2f\x31\x01\x02\0\0\0comments\0string\0\xff\xff\xff\x7f" "abc", 31);
+    expectError(Heightmap::decode(exr, "e.exr", {}), ErrorCode::FileCorrupt, "e.exr",
+                "attribute 'comments' declares 2147483647 bytes at offset 28, past the end of the file (31 bytes)");
+    // A declared size is refused before the decoder allocates for it: a dataWindow 100000 wide.
+    std::string wide("\x76\x2f\x31\x01\x02\0\0\0dataWindow\0box2i\0\x10\0\0\0", 29);
+    for (std::int32_t v : {0, 0, 99999, 1}) wide.append(reinterpret_cast<const char*>(&v), 4);  // little-endian x86
+    wide += '\0';
+    expectError(Heightmap::decode(wide, "w.exr", {1, 0, 1, 16384}), ErrorCode::ImageTooLarge, "w.exr",
+                "size 100000x2 exceeds the texture limit of 16384");
+    // The same through a file.
+    const fs::path file = writeBytes("e.exr", exr);
+    expectError(Heightmap::load(file, {}), ErrorCode::FileCorrupt, file.string(), "attribute 'comments' declares");
 }
 
 TEST_F(HeightmapTest, RefusesTooSmallSizes) {

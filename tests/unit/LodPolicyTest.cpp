@@ -1,9 +1,12 @@
 // The CPU LOD policies: shared edges agree bit for bit, levels stay in range, each policy responds
 // to its knob, error-bounded meets its target on the tabulated error, culling removes what is
 // out of view.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
@@ -101,23 +104,95 @@ TEST_F(LodPolicyTest, EdgePixelsUsesTheBoundingSphereSoAnEndOnEdgeKeepsItsLength
     EXPECT_NEAR(levels[0].outer[1], 160.0f * 500.0f / 2080.0f / 4.0f, 0.6f);
 }
 
-TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
-    const LodView v = viewFrom({320, 200, -100}, {320, 0, 320});
-    for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd}) {
-        LodParams p{LodPolicy::ErrorBounded, 1.0f, 64.0f, 500.0f, spacing, false};
-        const auto levels = computeLevels(mGrid, mMap, p, v, &mBounds);
-        const LevelRange r = levelRange(spacing, 64);
-        for (int patch = 0; patch < mGrid.patchCount(); ++patch) {
-            const auto ids = mBounds.edges.ofPatch(patch % mGrid.patchesX, patch / mGrid.patchesX);
-            for (int e = 0; e < 4; ++e) {
-                const int s = static_cast<int>(levels[static_cast<std::size_t>(patch)].outer[e]);
-                EXPECT_EQ(float(s), levels[static_cast<std::size_t>(patch)].outer[e]);  // an integer level
-                EXPECT_EQ((s - r.first) % r.step, 0) << spacingName(spacing);
-                // Every smaller candidate level would have a larger tabulated error than this one.
-                EXPECT_LE(mBounds.edge(ids[e], s), mBounds.edge(ids[e], r.first) + 1e-6f);
-            }
-        }
+namespace {
+
+// The smallest candidate level of `errors` (a table row) whose error, projected from `distance`,
+// meets the target: checked from its definition, so a policy that picked a finer (or the top)
+// level fails. 1e-5 relative: within that of the target the test's double and the policy's float
+// may round a product to opposite sides.
+void expectCheapestMeetingTarget(const float* errors, double distance, const LodParams& p, float chosen,
+                                 const std::string& what) {
+    const LevelRange r = levelRange(p.spacing, static_cast<int>(p.maxLevel));
+    const double scale = p.focalPx / std::max(distance, double(kMinLodDistance));
+    const auto projected = [&](int s) { return double(errors[s - 1]) * scale; };
+    const int s = static_cast<int>(chosen);
+    ASSERT_EQ(float(s), chosen) << what << ": not an integer level";
+    ASSERT_EQ((s - r.first) % r.step, 0) << what << ": level " << s << " lacks the spacing's parity";
+    ASSERT_TRUE(s >= r.first && s <= r.last) << what << ": level " << s;
+    if (s < r.last) {
+        EXPECT_LE(projected(s), p.knob * (1.0 + 1e-5)) << what << ": level " << s << " misses the target";
     }
+    for (int cheaper = r.first; cheaper < s; cheaper += r.step)
+        EXPECT_GT(projected(cheaper), p.knob * (1.0 - 1e-5))
+            << what << ": level " << cheaper << " already meets the target, " << s << " was chosen";
+}
+
+double boxDistance(glm::dvec3 lo, glm::dvec3 hi, glm::dvec3 p) {
+    return glm::length(glm::max(glm::max(lo - p, glm::dvec3(0.0)), p - hi));
+}
+
+}  // namespace
+
+TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
+    const glm::vec3 eye(320, 200, -100);
+    const LodView v = viewFrom(eye, {320, 0, 320});
+    const double texel = mMap.texelSize();
+    int belowTop = 0;  // levels that were not simply the top one: the cases must exercise the choice
+    for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd}) {
+        const LodParams p{LodPolicy::ErrorBounded, 1.0f, 64.0f, 500.0f, spacing, false};
+        const auto levels = computeLevels(mGrid, mMap, p, v, &mBounds);
+        const int top = levelRange(spacing, 64).last;
+        // Each interior level from the patch's box (texel corners, tabulated height range) ...
+        std::vector<float> interior(levels.size());
+        for (int patch = 0; patch < mGrid.patchCount(); ++patch) {
+            const glm::vec2 lo = mGrid.corners[static_cast<std::size_t>(patch) * 4];
+            const glm::vec2 hi = mGrid.corners[static_cast<std::size_t>(patch) * 4 + 2];
+            const float* b = &mBounds.patchBounds[static_cast<std::size_t>(patch) * 8];
+            const double d = boxDistance({lo.x * texel, b[0], lo.y * texel}, {hi.x * texel, b[1], hi.y * texel}, eye);
+            interior[static_cast<std::size_t>(patch)] = levels[static_cast<std::size_t>(patch)].inner[0];
+            expectCheapestMeetingTarget(&mBounds.interiorError[static_cast<std::size_t>(patch) * 64], d, p,
+                                        levels[static_cast<std::size_t>(patch)].inner[0],
+                                        std::string(spacingName(spacing)) + " interior of patch " + std::to_string(patch));
+            EXPECT_EQ(levels[static_cast<std::size_t>(patch)].inner[1], levels[static_cast<std::size_t>(patch)].inner[0]);
+            belowTop += levels[static_cast<std::size_t>(patch)].inner[0] < top;
+        }
+        // ... and each outer level the larger of its edge's own level and the interiors beside it.
+        for (int pz = 0; pz < mGrid.patchesZ; ++pz)
+            for (int px = 0; px < mGrid.patchesX; ++px) {
+                const int patch = pz * mGrid.patchesX + px;
+                const auto ids = mBounds.edges.ofPatch(px, pz);
+                const int corner[4][2] = {{0, 3}, {0, 1}, {1, 2}, {3, 2}};
+                const int beside[4][2] = {{px - 1, pz}, {px, pz - 1}, {px + 1, pz}, {px, pz + 1}};
+                for (int e = 0; e < 4; ++e) {
+                    const glm::vec2 ta = mGrid.corners[static_cast<std::size_t>(patch) * 4 + corner[e][0]];
+                    const glm::vec2 tb = mGrid.corners[static_cast<std::size_t>(patch) * 4 + corner[e][1]];
+                    const float* range = &mBounds.edgeMinMax[static_cast<std::size_t>(ids[e]) * 2];
+                    const glm::dvec3 lo(std::min(ta.x, tb.x) * texel, range[0], std::min(ta.y, tb.y) * texel);
+                    const glm::dvec3 hi(std::max(ta.x, tb.x) * texel, range[1], std::max(ta.y, tb.y) * texel);
+                    const float* row = &mBounds.edgeError[static_cast<std::size_t>(ids[e]) * 64];
+                    const double d = boxDistance(lo, hi, eye);
+                    const auto [qx, qz] = beside[e];
+                    const bool inside = qx >= 0 && qz >= 0 && qx < mGrid.patchesX && qz < mGrid.patchesZ;
+                    const float neighbour = inside ? interior[static_cast<std::size_t>(qz * mGrid.patchesX + qx)] : 1.0f;
+                    const float floorLevel = std::max(interior[static_cast<std::size_t>(patch)], neighbour);
+                    const float outer = levels[static_cast<std::size_t>(patch)].outer[e];
+                    const std::string what = std::string(spacingName(spacing)) + " patch " + std::to_string(px) + "," +
+                                             std::to_string(pz) + " edge " + std::to_string(e);
+                    EXPECT_GE(outer, floorLevel) << what << ": coarser than the interiors beside it";
+                    if (outer > floorLevel) {
+                        expectCheapestMeetingTarget(row, d, p, outer, what);  // the edge's own level decided
+                    } else {
+                        // The interiors decided: the edge's own cheapest level is no finer.
+                        const LevelRange r = levelRange(spacing, 64);
+                        const double scale = p.focalPx / std::max(d, double(kMinLodDistance));
+                        bool met = outer >= float(r.last);
+                        for (int l = r.first; l <= int(outer); l += r.step) met = met || double(row[l - 1]) * scale <= p.knob;
+                        EXPECT_TRUE(met) << what << ": the edge needs more than the interiors' level " << outer;
+                    }
+                }
+            }
+    }
+    EXPECT_GT(belowTop, 10);
 }
 
 TEST_F(LodPolicyTest, ErrorBoundedAtAFineTargetReachesFullResolutionUpClose) {

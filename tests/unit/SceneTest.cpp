@@ -49,3 +49,18 @@ TEST(Scene, RefusesValuesOfTheWrongKindNamingTheKey) {
         EXPECT_EQ(s.error().message.rfind("scene 't.toml': ", 0), 0u) << s.error().message;
     }
 }
+
+// The command line culls; so does a scene that does not say otherwise (the cli test renders the
+// same frame both ways and compares the files). An `effects` list replaces the default.
+TEST(Scene, CullsByDefaultAsTheCommandLineDoesAndAnEffectsListReplacesIt) {
+    const std::string base = "tessera_scene = 1\n[terrain]\nheightmap = 'a.png'\n";
+    const auto plain = parseScene(base, "t.toml", "/");
+    ASSERT_TRUE(plain) << plain.error().message;
+    EXPECT_EQ(plain.value().key.effects, tessera::render::kEffectCulling);
+    const auto none = parseScene(base + "[render]\neffects = []\n", "t.toml", "/");
+    ASSERT_TRUE(none) << none.error().message;
+    EXPECT_EQ(none.value().key.effects, 0u);
+    const auto colour = parseScene(base + "[render]\neffects = ['lod-colour']\n", "t.toml", "/");
+    ASSERT_TRUE(colour) << colour.error().message;
+    EXPECT_EQ(colour.value().key.effects, tessera::render::kEffectLodColour);
+}

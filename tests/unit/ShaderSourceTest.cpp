@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/gl/ShaderSource.h"
+#include "tests/support/Scratch.h"
 
 namespace fs = std::filesystem;
 using tessera::gl::loadShaderSource;
@@ -13,7 +14,7 @@ using tessera::gl::loadShaderSource;
 class ShaderSourceTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        mDir = fs::temp_directory_path() / "tessera_shader_source_test";
+        mDir = tessera::test::scratchDir();
         fs::create_directories(mDir / "lib");
         std::ofstream(mDir / "main.glsl") << "// main\n#include \"lib/a.glsl\"\nvoid main() {}\n";
         std::ofstream(mDir / "lib/a.glsl") << "float a() { return 1.0; }\n";
@@ -22,10 +23,7 @@ protected:
         std::ofstream(mDir / "lib/loop2.glsl") << "#include \"loop.glsl\"\n";
         setenv("TESSERA_SHADER_DIR", mDir.c_str(), 1);
     }
-    void TearDown() override {
-        unsetenv("TESSERA_SHADER_DIR");
-        fs::remove_all(mDir);
-    }
+    void TearDown() override { unsetenv("TESSERA_SHADER_DIR"); }
     fs::path mDir;
 };
 

@@ -11,16 +11,15 @@
 
 #include "engine/bench/FlightPath.h"
 #include "engine/render/ImageFile.h"
+#include "tests/support/Scratch.h"
 
 namespace fs = std::filesystem;
 using tessera::render::Rgba8Image;
 
 namespace {
 
-const fs::path kDir = fs::temp_directory_path() / "tessera_fly_test";
-
 int fly(const std::string& args, std::string* output = nullptr) {
-    const fs::path log = kDir / "fly.log";
+    const fs::path log = tessera::test::scratchDir() / "fly.log";
     const std::string cmd = std::string(TESSERA_BINARY) + " fly --heightmap " TESSERA_HEIGHTMAPS "/hills_257.png" +
                             " --height-scale 0.02 --texel-size 30 --size 640x400 --msaa 0 " + args + " > " + log.string() +
                             " 2>&1";
@@ -54,18 +53,16 @@ int terrainPixels(const Rgba8Image& im) {
 
 class FlyTest : public ::testing::Test {
 protected:
-    void SetUp() override {
-        fs::remove_all(kDir);
-        fs::create_directories(kDir);
-    }
+    void SetUp() override { mDir = tessera::test::scratchDir(); }
+    fs::path mDir;
 };
 
 }  // namespace
 
 TEST_F(FlyTest, ShowsTerrainAndAToggledSettingChangesTheFrame) {
-    ASSERT_EQ(fly("--frames 8 --fixed-step 0.5 --screenshot " + (kDir / "plain.png").string()), 0);
-    ASSERT_EQ(fly("--frames 8 --fixed-step 0.5 --inject F4@2,F5@3 --screenshot " + (kDir / "toggled.png").string()), 0);
-    const Rgba8Image plain = load(kDir / "plain.png"), toggled = load(kDir / "toggled.png");
+    ASSERT_EQ(fly("--frames 8 --fixed-step 0.5 --screenshot " + (mDir / "plain.png").string()), 0);
+    ASSERT_EQ(fly("--frames 8 --fixed-step 0.5 --inject F4@2,F5@3 --screenshot " + (mDir / "toggled.png").string()), 0);
+    const Rgba8Image plain = load(mDir / "plain.png"), toggled = load(mDir / "toggled.png");
     ASSERT_EQ(plain.width, 640);
     ASSERT_EQ(plain.height, 400);
     const int half = plain.width / 2 * plain.height;
@@ -79,23 +76,23 @@ TEST_F(FlyTest, ShowsTerrainAndAToggledSettingChangesTheFrame) {
 }
 
 TEST_F(FlyTest, RecordsAFlightThatPlaysBack) {
-    const fs::path flight = kDir / "recorded.flight";
+    const fs::path flight = mDir / "recorded.flight";
     ASSERT_EQ(fly("--frames 10 --fixed-step 0.5 --record " + flight.string()), 0);
     const auto path = tessera::bench::FlightPath::load(flight);
     ASSERT_TRUE(path) << path.error().message;
     EXPECT_GE(path.value().keyframes().size(), 8u);
     std::string out;
-    ASSERT_EQ(fly("--play " + flight.string() + " --fixed-step 0.5 --screenshot " + (kDir / "played.png").string(), &out), 0)
+    ASSERT_EQ(fly("--play " + flight.string() + " --fixed-step 0.5 --screenshot " + (mDir / "played.png").string(), &out), 0)
         << out;
-    EXPECT_GT(terrainPixels(load(kDir / "played.png")), 0);
+    EXPECT_GT(terrainPixels(load(mDir / "played.png")), 0);
 }
 
 TEST_F(FlyTest, BadInputAndNoDisplayAreRefusedWithAClearMessage) {
     std::string out;
     EXPECT_EQ(fly("--frames 2 --inject F4", &out), 2);
     EXPECT_NE(out.find("--inject 'F4' is not KEY@FRAME"), std::string::npos) << out;
-    std::ofstream(kDir / "bad.flight") << "tessera-flight 1\n0 1 2 3\n";
-    EXPECT_EQ(fly("--play " + (kDir / "bad.flight").string(), &out), 2);
+    std::ofstream(mDir / "bad.flight") << "tessera-flight 1\n0 1 2 3\n";
+    EXPECT_EQ(fly("--play " + (mDir / "bad.flight").string(), &out), 2);
     EXPECT_NE(out.find("bad.flight':2: expected 7 finite numbers"), std::string::npos) << out;
     const std::string display = std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "";
     unsetenv("DISPLAY");
@@ -106,9 +103,9 @@ TEST_F(FlyTest, BadInputAndNoDisplayAreRefusedWithAClearMessage) {
 
 TEST_F(FlyTest, HelpListsTheKeys) {
     std::string out;
-    const std::string cmd = std::string(TESSERA_BINARY) + " fly --help > " + (kDir / "help.txt").string();
+    const std::string cmd = std::string(TESSERA_BINARY) + " fly --help > " + (mDir / "help.txt").string();
     ASSERT_EQ(std::system(cmd.c_str()), 0);
-    std::ifstream in(kDir / "help.txt");
+    std::ifstream in(mDir / "help.txt");
     std::stringstream s;
     s << in.rdbuf();
     for (const char* key : {"F1", "F4", "F5", "F12", "W/A/S/D", "--play", "--record", "--screenshot"})
