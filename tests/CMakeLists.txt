@@ -20,7 +20,8 @@ add_executable(tessera_unit_tests
   unit/ErrorBoundsTest.cpp unit/FlightPathTest.cpp unit/FlyCameraTest.cpp unit/ShaderSourceTest.cpp
   unit/RenderKeyTest.cpp unit/SceneTest.cpp unit/AccuracyTest.cpp unit/ImageFileTest.cpp unit/ReportTest.cpp)
 target_link_libraries(tessera_unit_tests PRIVATE tessera_fly tessera_scene tessera_test_main tessera_warnings)
-target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps")
+target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps"
+  TESSERA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds")
 gtest_discover_tests(tessera_unit_tests PROPERTIES LABELS unit)
 
 # GL tests: a headless EGL context with KHR_debug; each test fails on any GL error.

@@ -77,6 +77,36 @@ core::Result<DeclaredSize> checkExr(const ReadAt& read, std::uint64_t size, cons
     }
 }
 
+// Classic TIFF's first image file directory: each entry's values (count times its type's size)
+// inside the file, and the image width and length tags.
+core::Result<DeclaredSize> checkTiff(const ReadAt& read, std::uint64_t size, const std::string& name, bool big) {
+    const auto u16 = [&](const unsigned char* b) { return big ? std::uint32_t(b[0]) << 8 | b[1] : std::uint32_t(b[1]) << 8 | b[0]; };
+    const auto u32 = [&](const unsigned char* b) {
+        return big ? bigEndian(b) : static_cast<std::uint32_t>(littleEndian(b));
+    };
+    unsigned char head[8];
+    if (!read(0, head, sizeof head)) return past(name, "the header", 8, 0, size);
+    const std::uint64_t ifd = u32(head + 4);
+    unsigned char count[2];
+    if (!read(ifd, count, sizeof count)) return past(name, "the first directory", 2, ifd, size);
+    const std::uint64_t entries = u16(count);
+    if (ifd + 2 + 12 * entries > size) return past(name, "the first directory", 12 * entries, ifd + 2, size);
+    constexpr std::uint64_t kTypeSize[] = {0, 1, 1, 2, 4, 8, 1, 1, 2, 4, 8, 4, 8, 4};
+    DeclaredSize declared;
+    for (std::uint64_t i = 0; i < entries; ++i) {
+        unsigned char e[12];  // tag, type, count, value or offset
+        if (!read(ifd + 2 + 12 * i, e, sizeof e)) return past(name, "a directory entry", 12, ifd + 2 + 12 * i, size);
+        const std::uint32_t tag = u16(e), type = u16(e + 2);
+        const std::uint64_t bytes = std::uint64_t(u32(e + 4)) * (type < 14 ? kTypeSize[type] : 0);
+        if (bytes > 4 && u32(e + 8) + bytes > size)
+            return past(name, "tag " + std::to_string(tag), bytes, u32(e + 8), size);
+        const std::int64_t value = type == 3 ? u16(e + 8) : u32(e + 8);  // SHORT or LONG, inline
+        if (tag == 256) declared.width = value;
+        if (tag == 257) declared.height = value;
+    }
+    return declared;
+}
+
 }  // namespace
 
 core::Result<DeclaredSize> checkDeclaredSizes(const ReadAt& read, std::uint64_t size, const std::string& name) {
@@ -84,6 +114,8 @@ core::Result<DeclaredSize> checkDeclaredSizes(const ReadAt& read, std::uint64_t 
     if (!read(0, magic, size < 8 ? size : 8)) return DeclaredSize{};
     if (size >= 8 && std::memcmp(magic, "\x89PNG\r\n\x1a\n", 8) == 0) return checkPng(read, size, name);
     if (size >= 8 && std::memcmp(magic, "\x76\x2f\x31\x01", 4) == 0) return checkExr(read, size, name);
+    if (size >= 8 && std::memcmp(magic, "II*\0", 4) == 0) return checkTiff(read, size, name, false);
+    if (size >= 8 && std::memcmp(magic, "MM\0*", 4) == 0) return checkTiff(read, size, name, true);
     return DeclaredSize{};
 }
 

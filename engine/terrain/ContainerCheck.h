@@ -1,9 +1,11 @@
-// A cheap look at an image file's own structure before a decoder sees it: every PNG chunk and every
-// OpenEXR header attribute must fit inside the file, and the declared image size is read out so it
-// can be refused before any decoder allocates for it. Decoders allocate (and zero) what a chunk,
-// attribute or size declares before finding the file too short: OpenEXR 3.1 resizes a string
-// attribute to its declared size, up to 2 GiB, for a 500-byte file. The layouts: PNG (ISO/IEC 15948, section 5)
-// and OpenEXR's file layout document (magic, version, attributes of name, type, size, value).
+// A cheap look at an image file's own structure before a decoder sees it: every PNG chunk, every
+// OpenEXR header attribute and every value of a TIFF's first directory must fit inside the file,
+// and the declared image size is read out so it can be refused before any decoder allocates for
+// it. Decoders allocate (and zero) what a chunk, attribute, tag or size declares before finding the
+// file too short: OpenEXR 3.1 resizes a string attribute to its declared size, up to 2 GiB, for a
+// 500-byte file. The layouts: PNG (ISO/IEC 15948, section 5), OpenEXR's file layout document
+// (magic, version, attributes of name, type, size, value) and TIFF 6.0 (section 2: the header and
+// image file directories; BigTIFF is left to libtiff).
 #pragma once
 
 #include <cstdint>

@@ -100,6 +100,30 @@ core::Status checkDeclared(const ReadAt& read, std::uint64_t size, const std::st
     return core::Ok{};
 }
 
+// Bytes in memory as OpenImageIO's input. Not its IOMemReader: in 2.4 that one's pread copies past
+// the end of its buffer when asked for more than is left (found by the heightmap fuzz target, on an
+// OpenEXR whose scanline offsets point near the end).
+class MemoryReader final : public OIIO::Filesystem::IOProxy {
+public:
+    explicit MemoryReader(std::string_view bytes) : IOProxy("", Read), mBytes(bytes) {}
+    const char* proxytype() const override { return "tessera-memory"; }
+    std::size_t read(void* out, std::size_t n) override {
+        const std::size_t got = pread(out, n, m_pos);
+        m_pos += static_cast<std::int64_t>(got);
+        return got;
+    }
+    std::size_t pread(void* out, std::size_t n, std::int64_t offset) override {
+        if (offset < 0 || static_cast<std::uint64_t>(offset) >= mBytes.size()) return 0;
+        const std::size_t got = std::min(n, mBytes.size() - static_cast<std::size_t>(offset));
+        std::memcpy(out, mBytes.data() + offset, got);
+        return got;
+    }
+    std::size_t size() const override { return mBytes.size(); }
+
+private:
+    std::string_view mBytes;
+};
+
 // The readers a heightmap comes through (README: PNG, TIFF, OpenEXR), the extension's first, so a
 // misnamed file still loads while no other OpenImageIO plugin (camera raw, video, ...) is tried
 // on bytes that are none of these. `why` gets the first reader's complaint.
@@ -188,7 +212,7 @@ core::Result<Heightmap> Heightmap::decode(std::string_view bytes, const std::str
         return true;
     };
     if (auto s = checkDeclared(read, bytes.size(), name, options); !s) return s.error();
-    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    MemoryReader memory(bytes);
     return readImage(name, options, &memory);
 }
 

@@ -170,6 +170,15 @@ TEST_F(HeightmapTest, DecodesFromMemoryAsFromTheFile) {
 
 // A decoder would allocate what a chunk or attribute declares before finding the file short
 // (OpenEXR clears up to 2 GiB for a string attribute): such files are refused first, by name.
+// The fuzzer's find: an OpenEXR whose pixel data lies past the end of the bytes. OpenImageIO 2.4's
+// own memory reader copied past the end of its buffer here (AddressSanitizer, in the asan preset,
+// sees any such read); ours stops at the end, and the file is refused.
+TEST_F(HeightmapTest, DecodingFromMemoryReadsNothingPastTheBytes) {
+    const std::string bytes = readBytes(TESSERA_FUZZ_SEEDS "/heightmap/regression_exr_read_past_end.exr");
+    ASSERT_FALSE(bytes.empty());
+    expectError(Heightmap::decode(bytes, "r.exr", {}), ErrorCode::FileCorrupt, "r.exr", "truncated or corrupt pixel data");
+}
+
 TEST_F(HeightmapTest, RefusesChunksAndAttributesReachingPastTheEndOfTheFile) {
     const std::vector<std::uint8_t> v{1, 2, 3, 4};
     std::string png = readBytes(write("p.png", 2, 2, 1, OIIO::TypeDesc::UINT8, v));
