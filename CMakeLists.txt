@@ -12,6 +12,9 @@ add_compile_definitions(GLFW_INCLUDE_NONE)
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TESSERA_FUZZ "Build the libFuzzer targets (clang) instead of the tests" OFF)
+# address,undefined finds memory errors; undefined alone lets the image decoders run at their own
+# speed (under ASan, OpenEXR's allocations of sizes read from malformed headers cost ~10 ms each).
+set(TESSERA_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzz build")
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -36,8 +39,9 @@ if(TESSERA_SANITIZE)
 endif()
 if(TESSERA_FUZZ)
   # Coverage for libFuzzer in every module; the fuzz targets themselves link -fsanitize=fuzzer.
-  target_compile_options(tessera_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  target_link_options(tessera_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_options(tessera_warnings INTERFACE -fsanitize=fuzzer-no-link,${TESSERA_FUZZ_SANITIZERS}
+                         -fno-omit-frame-pointer)
+  target_link_options(tessera_warnings INTERFACE -fsanitize=${TESSERA_FUZZ_SANITIZERS})
 endif()
 
 # One static library per engine folder.

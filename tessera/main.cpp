@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
+#include <OpenImageIO/imageio.h>
 
 #include "tessera/BenchCommand.h"
 #include "tessera/CommandOptions.h"
@@ -10,6 +11,8 @@
 
 int main(int argc, char** argv) {
     tessera::cli::setCommandLine(argc, argv);
+    // OpenImageIO without its worker pool: every image read is native and every conversion ours.
+    OIIO::attribute("threads", 1);
     CLI::App app{"Tessera: terrain LOD on OpenGL 4.5 tessellation shaders"};
     app.require_subcommand(1);
     const auto render = tessera::cli::addRenderCommand(app);

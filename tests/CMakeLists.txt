@@ -11,7 +11,7 @@ target_include_directories(tessera_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tessera_test_support PUBLIC GTest::gtest PRIVATE tessera_warnings)
 target_compile_definitions(tessera_test_support PRIVATE TESSERA_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 add_library(tessera_test_main STATIC support/TestMain.cpp)
-target_link_libraries(tessera_test_main PUBLIC tessera_test_support PRIVATE tessera_warnings)
+target_link_libraries(tessera_test_main PUBLIC tessera_test_support PRIVATE PkgConfig::OIIO tessera_warnings)
 
 # Pure tests: no GL context.
 add_executable(tessera_unit_tests
