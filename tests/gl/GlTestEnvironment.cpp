@@ -17,11 +17,7 @@
 namespace tessera::test {
 namespace {
 std::optional<gl::HeadlessContext> gContext;
-}
 
-const gl::ContextInfo& contextInfo() { return gContext->info(); }
-
-namespace {
 #if defined(__SANITIZE_ADDRESS__)
 // LeakSanitizer stops every thread at exit; one still winding down (the driver's, after the
 // context is gone) crashed its tracer now and then under ctest (signal 11, after all tests had
@@ -35,6 +31,8 @@ void awaitOtherThreadsEnding() {
 }
 #endif
 }  // namespace
+
+const gl::ContextInfo& contextInfo() { return gContext->info(); }
 
 void GlTest::SetUp() { gl::resetDebugErrorCount(); }
 void GlTest::TearDown() { EXPECT_EQ(gl::debugErrorCount(), 0) << "GL errors were reported (see stderr)"; }
