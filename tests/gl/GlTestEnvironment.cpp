@@ -1,12 +1,8 @@
 // GL test main: the context is made before any test runs; no context is a failure, not a skip.
 #include "tests/gl/GlTestEnvironment.h"
 
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <iterator>
 #include <optional>
-#include <thread>
 
 #include <OpenImageIO/imageio.h>
 
@@ -17,19 +13,6 @@
 namespace tessera::test {
 namespace {
 std::optional<gl::HeadlessContext> gContext;
-
-#if defined(__SANITIZE_ADDRESS__)
-// LeakSanitizer stops every thread at exit; one still winding down (the driver's, after the
-// context is gone) crashed its tracer now and then under ctest (signal 11, after all tests had
-// passed). So main returns once it is the only thread, or after a second.
-void awaitOtherThreadsEnding() {
-    const auto threads = [] {
-        std::error_code ec;
-        return std::distance(std::filesystem::directory_iterator("/proc/self/task", ec), {});
-    };
-    for (int i = 0; i < 100 && threads() > 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-}
-#endif
 }  // namespace
 
 const gl::ContextInfo& contextInfo() { return gContext->info(); }
@@ -57,8 +40,5 @@ int main(int argc, char** argv) {
     tessera::test::gContext.emplace(std::move(context).value());
     const int status = RUN_ALL_TESTS();
     tessera::test::gContext.reset();
-#if defined(__SANITIZE_ADDRESS__)
-    tessera::test::awaitOtherThreadsEnding();
-#endif
     return status;
 }
