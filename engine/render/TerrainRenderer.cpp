@@ -123,6 +123,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     const gl::Program& p = *program.value();
     const bool capture = settings.key.effects & kEffectLevelCapture;
     const terrain::LodParams lod = lodParams(camera, settings);
+    const terrain::LodView view = lodView(camera, settings);
     if (lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull) {
         errorBounds();
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mEdgeErrors.id());
@@ -131,8 +132,8 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, mPatchBounds.id());
     }
 
-    setUniforms(p, settings.key, camera, settings);
-    if (overlay) setUniforms(*overlay, settings.key.wireframeOverlay(), camera, settings);
+    setUniforms(p, settings.key, camera, settings, lod, view);
+    if (overlay) setUniforms(*overlay, settings.key.wireframeOverlay(), camera, settings, lod, view);
 
     if (capture) {
         if (!mLevelCapture) {
@@ -197,10 +198,9 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
 }
 
 void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, const math::Camera& camera,
-                                  const TerrainSettings& settings) const {
+                                  const TerrainSettings& settings, const terrain::LodParams& lod,
+                                  const terrain::LodView& view) const {
     using terrain::LodPolicy;
-    const terrain::LodParams lod = lodParams(camera, settings);
-    const terrain::LodView view = lodView(camera, settings);
     const bool errorBounded = key.policy == LodPolicy::ErrorBounded;
     const bool culling = key.effects & kEffectCulling, nudge = key.effects & kEffectEdgeNudge;
     p.set("u_height", 0);

@@ -104,10 +104,11 @@ public:
     /// The compiled program of a key (compiled on first use), for tests that inspect it.
     core::Result<const gl::Program*> program(const RenderKey& key) { return mPrograms.get(key); }
     /// Sets every uniform a frame of `camera` and `settings` gives the program of `key` (draw()
-    /// sets all of them through here): exactly those the program uses, each named under the same
-    /// conditions as its declaration in the shaders (ProgramGLTest compares the two for every key).
+    /// sets all of them through here), `lod` and `view` being lodParams() and lodView() of that
+    /// frame: exactly those the program uses, each named under the same conditions as its
+    /// declaration in the shaders (ProgramGLTest compares the two for every key).
     void setUniforms(const gl::Program& p, const RenderKey& key, const math::Camera& camera,
-                     const TerrainSettings& settings) const;
+                     const TerrainSettings& settings, const terrain::LodParams& lod, const terrain::LodView& view) const;
 
 private:
     void drawPatches(const gl::Program& program, const RenderKey& key) const;

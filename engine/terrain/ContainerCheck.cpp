@@ -1,4 +1,4 @@
-// PNG chunk and OpenEXR attribute sizes against the file's size.
+// PNG chunk, OpenEXR attribute and TIFF directory sizes against the file's size.
 #include "engine/terrain/ContainerCheck.h"
 
 #include <cstring>
@@ -37,7 +37,8 @@ core::Result<DeclaredSize> checkPng(const ReadAt& read, std::uint64_t size, cons
     return declared;
 }
 
-// A NUL-terminated name of at most 255 characters (31 in old files) at `at`; false past the end.
+// A NUL-terminated name of at most 255 characters at `at`, as OpenEXR reads attribute and type
+// names; false when the name runs on or past the end.
 bool readName(const ReadAt& read, std::uint64_t& at, std::uint64_t size, std::string& out) {
     out.clear();
     for (char c = 1; at < size && out.size() < 256;) {
