@@ -60,7 +60,7 @@ tessera_module(terrain
   SOURCES engine/terrain/TessLevels.cpp engine/terrain/PrimitiveCount.cpp engine/terrain/Heightmap.cpp
           engine/terrain/ContainerCheck.cpp
           engine/terrain/PatchGrid.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
-          engine/terrain/OverviewCamera.cpp
+          engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
   DEPS tessera_core tessera_math PkgConfig::OIIO)
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/DriverResidency.cpp engine/gl/HeadlessContext.cpp
@@ -69,11 +69,12 @@ tessera_module(gl
 target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 tessera_module(render
   SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp
-          engine/render/ImageFile.cpp engine/render/Accuracy.cpp
+          engine/render/ImageFile.cpp engine/render/Accuracy.cpp engine/render/RingCapture.cpp
   DEPS tessera_gl tessera_terrain tessera_math PkgConfig::OIIO)
 
 tessera_module(bench
   SOURCES engine/bench/FlightPath.cpp engine/bench/Benchmark.cpp engine/bench/Popping.cpp engine/bench/Report.cpp
+          engine/bench/KnobSearch.cpp
   DEPS tessera_render nlohmann_json::nlohmann_json)
 
 tessera_module(scene SOURCES engine/scene/Scene.cpp DEPS tessera_render PkgConfig::TOMLPP)

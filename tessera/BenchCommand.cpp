@@ -22,6 +22,9 @@ struct BenchOptions {
     std::vector<std::string> heightmaps;
     TerrainOptions terrain;
     std::string flight;
+    std::vector<std::string> flights{"overview", "low"};
+    double targetPx = 1.0;
+    bool search = true;
     int frames = 24;
     int warmup = 3;
     std::string size = "320x240";
@@ -57,6 +60,13 @@ int run(BenchOptions& o) {
     config.height = size.value().second;
     config.spacing = *spacing;
     config.patchTexels = o.patchTexels;
+    config.targetPx = o.targetPx;
+    config.search = o.search;
+    if (!(o.targetPx > 0.0) || !std::isfinite(o.targetPx))
+        return report({core::ErrorCode::InvalidValue, "--target-px " + std::to_string(o.targetPx) + " must be positive"});
+    for (const std::string& f : o.flights)
+        if (f != "overview" && f != "low")
+            return report({core::ErrorCode::Usage, "--flights: '" + f + "' is not overview or low"});
     const auto defaults = bench::BenchConfig::defaultSweeps();
     const std::vector<float>* custom[] = {&o.uniformLevels, &o.distanceScales, &o.edgePixels, &o.errorTargets};
     for (const std::string& name : o.policies) {
@@ -76,30 +86,42 @@ int run(BenchOptions& o) {
     const gl::ContextInfo& info = context.value().info();
 
     std::vector<bench::HeightmapRun> runs;
-    std::vector<std::pair<terrain::Heightmap, bench::FlightPath>> loaded;
+    std::vector<std::unique_ptr<terrain::Heightmap>> maps;
+    std::vector<std::pair<const terrain::Heightmap*, bench::FlightPath>> flown;  // per run
     for (const std::string& file : o.heightmaps) {
         auto map = terrain::Heightmap::load(file, heightmapOptions(o.terrain, info.maxTextureSize));
         if (!map) return report(map.error());
         for (const auto& w : map.value().warnings()) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
+        maps.push_back(std::make_unique<terrain::Heightmap>(std::move(map).value()));
+        const terrain::Heightmap& m = *maps.back();
         const double focal = math::focalPixels(config.height, config.fovYDegrees);
-        auto flight = o.flight.empty() ? core::Result<bench::FlightPath>(bench::FlightPath::overview(map.value(), focal))
-                                       : bench::FlightPath::load(o.flight);
-        if (!flight) return report(flight.error());
-        const std::string name = std::filesystem::path(file).stem().string();
-        auto result = bench::runBenchmark(map.value(), name, flight.value(), config, info, progressBar);
-        if (!result) return report(result.error());
-        for (terrain::Spacing spacing : {terrain::Spacing::Equal, terrain::Spacing::FractionalEven, terrain::Spacing::FractionalOdd}) {
-            if (o.poppingSteps < 1) break;
-            bench::BenchConfig popping = config;
-            popping.spacing = spacing;
-            // One patch size for all three, so only the spacing differs (fractional odd's largest level).
-            popping.patchTexels = config.patchTexels > 0 ? config.patchTexels : terrain::levelRange(terrain::Spacing::FractionalOdd, info.maxTessLevel).last;
-            auto p = bench::measurePopping(map.value(), flight.value(), popping, info, terrain::LodPolicy::Distance, 256.0f, o.poppingSteps);
-            if (!p) return report(p.error());
-            result.value().popping.push_back(p.value());
+        std::vector<bench::FlightPath> flights;
+        if (!o.flight.empty()) {
+            auto flight = bench::FlightPath::load(o.flight);
+            if (!flight) return report(flight.error());
+            flights.push_back(std::move(flight).value());
+        } else {
+            for (const std::string& f : o.flights) flights.push_back(f == "low" ? bench::FlightPath::low(m) : bench::FlightPath::overview(m, focal));
         }
-        runs.push_back(std::move(result).value());
-        loaded.emplace_back(std::move(map).value(), std::move(flight).value());
+        const std::string stem = std::filesystem::path(file).stem().string();
+        for (std::size_t i = 0; i < flights.size(); ++i) {
+            const std::string name = o.flight.empty() ? stem + "_" + flights[i].name() : stem;
+            auto result = bench::runBenchmark(m, name, flights[i], config, info, progressBar);
+            if (!result) return report(result.error());
+            // Popping once per map, on its first flight.
+            for (terrain::Spacing spacing : {terrain::Spacing::Equal, terrain::Spacing::FractionalEven, terrain::Spacing::FractionalOdd}) {
+                if (o.poppingSteps < 1 || i > 0) break;
+                bench::BenchConfig popping = config;
+                popping.spacing = spacing;
+                // One patch size for all three, so only the spacing differs (fractional odd's largest level).
+                popping.patchTexels = config.patchTexels > 0 ? config.patchTexels : terrain::levelRange(terrain::Spacing::FractionalOdd, info.maxTessLevel).last;
+                auto p = bench::measurePopping(m, flights[i], popping, info, terrain::LodPolicy::Distance, 256.0f, o.poppingSteps);
+                if (!p) return report(p.error());
+                result.value().popping.push_back(p.value());
+            }
+            runs.push_back(std::move(result).value());
+            flown.emplace_back(&m, flights[i]);
+        }
     }
     if (auto s = bench::writeReport(o.out, runs, {info.renderer, commandLine(), config}); !s) return report(s.error());
     for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -110,7 +132,7 @@ int run(BenchOptions& o) {
             const std::string png = (std::filesystem::path(o.out) /
                                      (runs[i].name + "_wireframe_" + std::string(terrain::lodPolicyName(sweep.policy)) + ".png"))
                                         .string();
-            if (auto s = bench::renderWireframeFrame(loaded[i].first, loaded[i].second, config, info, sweep.policy, h->knob, png); !s)
+            if (auto s = bench::renderWireframeFrame(*flown[i].first, flown[i].second, config, info, sweep.policy, h->knob, png); !s)
                 return report(s.error());
         }
     }
@@ -127,17 +149,21 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     cmd->add_option("--heightmap", o.heightmaps, "heightmap image; repeat for several (same scale options)")->required();
     addHeightScaleOptions(*cmd, o.terrain);
     cmd->add_option("--patch-texels", o.patchTexels,
-                    "patch side in texels; default: the spacing's largest level, so full resolution is reachable");
-    cmd->add_option("--flight", o.flight, "flight path file (tessera-flight 1); default: a loop derived from the terrain");
+                    "patch side in texels; default: 16, so the maximum level gives 4 segments per texel near the camera");
+    cmd->add_option("--flight", o.flight, "flight path file (tessera-flight 1); default: the flights of --flights");
+    cmd->add_option("--flights", o.flights, "flights derived from the terrain: overview (high, the whole map), low "
+                                            "(300 m over the ground, looking ahead)")->delimiter(',')->capture_default_str();
+    cmd->add_option("--target-px", o.targetPx, "the headline's error target in pixels")->capture_default_str();
+    cmd->add_flag("!--no-search", o.search, "take the headline from the sweep instead of bisecting for the cheapest knob");
     cmd->add_option("--frames", o.frames, "measured frames along the flight per configuration")->capture_default_str();
     cmd->add_option("--warmup", o.warmup, "unmeasured frames before each configuration")->capture_default_str();
     cmd->add_option("--size", o.size, "frame size WxH")->capture_default_str();
     cmd->add_option("--spacing", o.spacing, "equal, fractional_even or fractional_odd")->capture_default_str();
     cmd->add_option("--policies", o.policies, "comma-separated policies")->delimiter(',')->capture_default_str();
-    cmd->add_option("--uniform-levels", o.uniformLevels, "uniform levels to sweep (default 4,8,16,32,64)")->delimiter(',');
-    cmd->add_option("--distance-scales", o.distanceScales, "distance scales (default 64..2048)")->delimiter(',');
-    cmd->add_option("--edge-pixels", o.edgePixels, "pixels per segment (default 32,16,8,4,2)")->delimiter(',');
-    cmd->add_option("--error-targets", o.errorTargets, "error-bounded targets in pixels (default 8,4,3,2,1.5,1,0.5)")->delimiter(',');
+    cmd->add_option("--uniform-levels", o.uniformLevels, "uniform levels to sweep (default 2,4,8,16,32)")->delimiter(',');
+    cmd->add_option("--distance-scales", o.distanceScales, "distance scales (default 32..512)")->delimiter(',');
+    cmd->add_option("--edge-pixels", o.edgePixels, "pixels per segment (default 16,8,4,2,1)")->delimiter(',');
+    cmd->add_option("--error-targets", o.errorTargets, "error-bounded targets in pixels (default 8,4,2,1,0.5)")->delimiter(',');
     cmd->add_option("--popping-frames", o.poppingSteps,
                     "frames of the popping measure per spacing mode (0: skip it)")->capture_default_str();
     cmd->add_option("--out", o.out, "report folder")->capture_default_str();

@@ -1,21 +1,52 @@
 // Benchmark runner.
 #include "engine/bench/Benchmark.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
+#include <glm/geometric.hpp>
+
+#include "engine/bench/KnobSearch.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Perspective.h"
 #include "engine/render/Accuracy.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/terrain/OverviewCamera.h"
+#include "engine/terrain/Rtin.h"
 
 namespace tessera::bench {
 namespace {
 
+constexpr float kSky[3] = {0.62f, 0.74f, 0.86f};
+
 core::Result<math::Camera> cameraAt(const FlightPath& flight, int frame, const BenchConfig& c,
                                     const terrain::Heightmap& map) {
     return flightCamera(flight, flight.start() + (c.frames > 1 ? flight.duration() * frame / (c.frames - 1) : 0.0), c, map);
+}
+
+// The full-resolution reference of one frame: what every configuration is compared with.
+struct Reference {
+    std::vector<float> world;
+    render::Rgba8Image colour;
+    double floorMaxPx = 0.0;
+};
+
+double meanTriangles(const std::vector<FrameRecord>& frames) {
+    double sum = 0.0;
+    for (const FrameRecord& f : frames) sum += double(f.triangles);
+    return frames.empty() ? 0.0 : sum / double(frames.size());
+}
+
+// The closest any frame's eye comes to a texel of the surface.
+double nearestApproach(const std::vector<math::Camera>& cameras, const terrain::Heightmap& map) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const math::Camera& c : cameras)
+        for (int z = 0; z < map.height(); ++z)
+            for (int x = 0; x < map.width(); ++x)
+                nearest = std::min(nearest, glm::length(c.desc().eye - glm::dvec3(x * double(map.texelSize()), map.at(x, z),
+                                                                                 z * double(map.texelSize()))));
+    return nearest;
 }
 
 }  // namespace
@@ -50,14 +81,23 @@ core::Result<MeasuringRig> makeMeasuringRig(const terrain::Heightmap& map, const
 }
 
 int patchTexelsFor(const BenchConfig& c, const gl::ContextInfo& info) {
-    return c.patchTexels > 0 ? c.patchTexels : terrain::levelRange(c.spacing, info.maxTessLevel).last;
+    return c.patchTexels > 0 ? c.patchTexels
+                             : std::min(kDefaultPatchTexels, terrain::levelRange(c.spacing, info.maxTessLevel).last);
 }
 
 std::vector<PolicySweep> BenchConfig::defaultSweeps() {
-    return {{terrain::LodPolicy::Uniform, {4, 8, 16, 32, 64}},
-            {terrain::LodPolicy::Distance, {64, 128, 256, 512, 1024, 2048}},
-            {terrain::LodPolicy::EdgePixels, {32, 16, 8, 4, 2}},
-            {terrain::LodPolicy::ErrorBounded, {8, 4, 3, 2, 1.5f, 1, 0.5f}}};
+    // Coarse: the search refines the headline. Uniform 32 is already 2 segments per texel of the
+    // default 16-texel patches (8 million triangles on a 1025^2 map).
+    return {{terrain::LodPolicy::Uniform, {2, 4, 8, 16, 32}},
+            {terrain::LodPolicy::Distance, {32, 64, 128, 256, 512}},
+            {terrain::LodPolicy::EdgePixels, {16, 8, 4, 2, 1}},
+            {terrain::LodPolicy::ErrorBounded, {8, 4, 2, 1, 0.5f}}};
+}
+
+bool meetsTarget(const std::vector<FrameRecord>& frames, double targetPx, bool aboveFloor) {
+    return std::all_of(frames.begin(), frames.end(), [&](const FrameRecord& f) {
+        return f.errMaxPx <= targetPx + (aboveFloor ? f.floorMaxPx : 0.0);
+    });
 }
 
 core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std::string& name, const FlightPath& flight,
@@ -70,66 +110,146 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     auto rig = makeMeasuringRig(map, c, info, patchTexels);
     if (!rig) return rig.error();
     auto& r = rig.value().renderer;
-    auto& t = rig.value().target;
-    const double focal = math::focalPixels(c.height, c.fovYDegrees);
-    const auto effects = render::kEffectLevelCapture | render::kEffectCulling | render::kEffectWorldPosition;
+    auto& measured = rig.value().target;
+    // The timed frame draws into a target like a user's: colour and depth, no world positions.
+    auto timedTarget = gl::OffscreenTarget::create(c.width, c.height, 0, false);
+    if (!timedTarget) return timedTarget.error();
+    auto& timed = timedTarget.value();
+    const auto userEffects = render::kEffectCulling;
+    const auto measuringEffects = render::kEffectLevelCapture | render::kEffectCulling | render::kEffectWorldPosition;
 
     int configs = 0;
     for (const auto& s : c.sweeps) configs += static_cast<int>(s.knobs.size());
-    const int total = c.frames * (configs + 1);
-    int done = 0;
+    int total = c.frames * (configs + 1), done = 0;
 
     HeightmapRun run;
     run.name = name;
+    run.flight = flight.name();
     run.patches = r.grid().patchCount();
+    run.patchTexels = patchTexels;
     run.boundsBuildMs = r.errorBounds().buildMs;
 
-    // Warm-up: compile every program and let the driver settle before anything is measured.
-    auto first = cameraAt(flight, 0, c, map);
-    if (!first) return first.error();
-    for (const auto& sweep : c.sweeps)
-        for (float knob : sweep.knobs)
-            for (int w = 0; w < c.warmup; ++w) {
-                t.clear(0.62f, 0.74f, 0.86f);
-                if (auto s = r.draw(first.value(), settingsFor(c, map, sweep.policy, knob, effects)); !s) return s.error();
-            }
-
+    std::vector<math::Camera> cameras;
     for (int frame = 0; frame < c.frames; ++frame) {
         auto camera = cameraAt(flight, frame, c, map);
         if (!camera) return camera.error();
-        t.clear(0.62f, 0.74f, 0.86f);
-        auto full = settingsFor(c, map, terrain::LodPolicy::Uniform, float(patchTexels), effects);
-        full.key.spacing = terrain::Spacing::Equal;
-        if (auto s = r.draw(camera.value(), full); !s) return s.error();
-        const render::Rgba8Image reference{c.width, c.height, t.readRgba8()};
-        const auto floor = render::measureScreenError(t.readWorldPosition(),
-                                                      render::TerrainRenderer::lodView(camera.value(), full), map, focal);
-        run.floorMaxPx = std::max(run.floorMaxPx, floor.maxPx);
-        if (progress) progress(++done, total, name + " reference");
-
-        for (const auto& sweep : c.sweeps) {
-            for (float knob : sweep.knobs) {
-                t.clear(0.62f, 0.74f, 0.86f);
-                const auto wallStart = std::chrono::steady_clock::now();
-                const auto settings = settingsFor(c, map, sweep.policy, knob, effects);
-                auto stats = r.draw(camera.value(), settings);
-                if (!stats) return stats.error();
-                glFinish();
-                const double wallMs =
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart).count();
-                const auto err = render::measureScreenError(
-                    t.readWorldPosition(), render::TerrainRenderer::lodView(camera.value(), settings), map, focal);
-                const double quality = render::psnr({c.width, c.height, t.readRgba8()}, reference);
-                const auto& st = stats.value();
-                run.frames.push_back({name, sweep.policy, knob, frame, st.counts.primitivesGenerated,
-                                      st.patchesCulled.value_or(0), st.counts.gpuMs, st.cpuMs, wallMs, err.maxPx,
-                                      err.p99Px, err.meanPx, quality});
-                if (progress)
-                    progress(++done, total, name + " " + std::string(terrain::lodPolicyName(sweep.policy)) + " " +
-                                                std::to_string(knob));
-            }
-        }
+        cameras.push_back(std::move(camera).value());
     }
+
+    // Warm-up: compile every program and let the driver settle before anything is measured.
+    for (const auto& sweep : c.sweeps)
+        for (float knob : sweep.knobs)
+            for (int w = 0; w < c.warmup; ++w) {
+                timed.bind();
+                timed.clear(kSky[0], kSky[1], kSky[2]);
+                if (auto s = r.draw(cameras.front(), settingsFor(c, map, sweep.policy, knob, userEffects)); !s) return s.error();
+            }
+
+    std::vector<Reference> references;
+    for (int frame = 0; frame < c.frames; ++frame) {
+        measured.bind();
+        measured.clear(kSky[0], kSky[1], kSky[2]);
+        auto full = settingsFor(c, map, terrain::LodPolicy::Uniform, float(patchTexels), render::kEffectWorldPosition);
+        full.key.spacing = terrain::Spacing::Equal;
+        if (auto s = r.draw(cameras[frame], full); !s) return s.error();
+        Reference ref{measured.readWorldPosition(), {c.width, c.height, measured.readRgba8()}, 0.0};
+        ref.floorMaxPx = render::measureScreenError(ref.world, measured.readDepth(), c.width, c.height,
+                                                    render::TerrainRenderer::lodView(cameras[frame], full), map).maxPx;
+        run.floorMaxPx = std::max(run.floorMaxPx, ref.floorMaxPx);
+        references.push_back(std::move(ref));
+        if (progress) progress(++done, total, name + " reference");
+    }
+    // A target the full-resolution mesh itself misses is asked of each policy above its floor.
+    const bool aboveFloor = run.floorMaxPx > c.targetPx;
+    run.targetPx = c.targetPx;
+    run.aboveFloor = aboveFloor;
+
+    // Every frame of one configuration: the timed draw, then the measuring draw of the same frame.
+    const auto evaluate = [&](terrain::LodPolicy policy, float knob, bool searched) -> core::Result<std::vector<FrameRecord>> {
+        std::vector<FrameRecord> records;
+        for (int frame = 0; frame < c.frames; ++frame) {
+            const math::Camera& camera = cameras[frame];
+            timed.bind();
+            timed.clear(kSky[0], kSky[1], kSky[2]);
+            const auto wallStart = std::chrono::steady_clock::now();
+            auto stats = r.draw(camera, settingsFor(c, map, policy, knob, userEffects));
+            if (!stats) return stats.error();
+            glFinish();
+            const double wallMs =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart).count();
+
+            measured.bind();
+            measured.clear(kSky[0], kSky[1], kSky[2]);
+            const auto settings = settingsFor(c, map, policy, knob, measuringEffects);
+            auto instrumented = r.draw(camera, settings);
+            if (!instrumented) return instrumented.error();
+            const std::vector<float> world = measured.readWorldPosition();
+            const auto err = render::measureScreenError(world, measured.readDepth(), c.width, c.height,
+                                                        render::TerrainRenderer::lodView(camera, settings), map);
+            const auto coverage = render::compareCoverage(world, references[frame].world, c.width, c.height);
+            const double quality = render::psnr({c.width, c.height, measured.readRgba8()}, references[frame].colour);
+            const auto& st = stats.value();
+            FrameRecord f{name, policy, knob, frame, st.counts.primitivesGenerated,
+                          instrumented.value().patchesCulled.value_or(0), st.counts.gpuMs, st.cpuMs, wallMs, err.maxPx,
+                          err.p99Px, err.meanPx, quality};
+            f.errP999Px = err.p999Px;
+            f.coveredPixels = err.coveredPixels;
+            f.artefactPixels = err.artefactPixels;
+            f.firstArtefact = err.firstArtefact;
+            f.artefactMaxPx = err.artefactMaxPx;
+            f.floorMaxPx = references[frame].floorMaxPx;
+            f.coverageMissing = coverage.missing;
+            f.coverageExtra = coverage.extra;
+            f.holes = coverage.holes;
+            f.silhouettePx = coverage.silhouettePx;
+            f.searched = searched;
+            records.push_back(f);
+            if (progress)
+                progress(++done, total, name + " " + std::string(terrain::lodPolicyName(policy)) + " " + std::to_string(knob));
+        }
+        run.frames.insert(run.frames.end(), records.begin(), records.end());
+        return records;
+    };
+
+    for (const auto& sweep : c.sweeps) {
+        std::vector<Probe> probes;
+        for (float knob : sweep.knobs) {
+            auto frames = evaluate(sweep.policy, knob, false);
+            if (!frames) return frames.error();
+            probes.push_back({knob, meanTriangles(frames.value()), meetsTarget(frames.value(), c.targetPx, aboveFloor)});
+        }
+        if (!c.search) continue;
+        // The bracket: the sweep's cheapest knob that meets the target and the dearest cheaper one that misses.
+        std::optional<Probe> meets, misses;
+        for (const Probe& p : probes)
+            if (p.meets && (!meets || p.triangles < meets->triangles)) meets = p;
+        for (const Probe& p : probes)
+            if (meets && !p.meets && p.triangles < meets->triangles && (!misses || p.triangles > misses->triangles)) misses = p;
+        if (!meets || !misses) continue;
+        std::optional<core::Error> failure;
+        total += c.frames * 10;  // at most this many more (searchCheapestKnob's default)
+        const auto probe = [&](float knob) -> Probe {
+            if (failure) return {knob, 0.0, false};
+            auto frames = evaluate(sweep.policy, knob, true);
+            if (!frames) {
+                failure = frames.error();
+                return {knob, 0.0, false};
+            }
+            return {knob, meanTriangles(frames.value()), meetsTarget(frames.value(), c.targetPx, aboveFloor)};
+        };
+        const bool integer = sweep.policy == terrain::LodPolicy::Uniform && c.spacing == terrain::Spacing::Equal;
+        const SearchResult found = searchCheapestKnob(probe, *meets, *misses, integer);
+        if (failure) return *failure;
+        total -= c.frames * (10 - found.evaluations);
+    }
+
+    const auto rtinStart = std::chrono::steady_clock::now();
+    const terrain::Rtin rtin = terrain::Rtin::build(map);
+    const double focal = math::focalPixels(c.height, c.fovYDegrees);
+    run.nearestApproachM = nearestApproach(cameras, map);
+    run.rtinErrorM = c.targetPx * run.nearestApproachM / (focal * terrain::offAxisFactor(c.fovYDegrees, double(c.width) / c.height));
+    run.rtinTriangles = rtin.triangles(run.rtinErrorM);
+    run.rtinBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rtinStart).count();
     return run;
 }
 
@@ -146,7 +266,7 @@ core::Status renderWireframeFrame(const terrain::Heightmap& map, const FlightPat
     auto camera = cameraAt(flight, 0, c, map);
     if (!camera) return camera.error();
     target.value().bind();
-    target.value().clear(0.62f, 0.74f, 0.86f);
+    target.value().clear(kSky[0], kSky[1], kSky[2]);
     auto s = settingsFor(c, map, policy, knob, render::kEffectCulling);
     s.wireframeOverlay = true;
     if (auto st = renderer.value().draw(camera.value(), s); !st) return st.error();

@@ -1,6 +1,9 @@
 // The offline LOD benchmark: a flight over a heightmap, drawn under each LOD policy and each knob of
-// its sweep, measuring per frame triangles, culled patches, GPU and CPU time, screen-space error
-// and PSNR against the full-resolution reference.
+// its sweep, then the cheapest knob meeting the error target searched by bisection. Per frame:
+// triangles, culled patches, the time of the frame a user draws (GPU query, CPU API time, wall
+// until glFinish), and, from a separate untimed draw of the same frame with world positions and
+// level capture, the guarded screen-space error, coverage against the full-resolution reference
+// and PSNR.
 #pragma once
 
 #include <functional>
@@ -32,22 +35,34 @@ struct BenchConfig {
     double fovYDegrees = 50.0;
     terrain::Spacing spacing = terrain::Spacing::FractionalOdd;
     render::Shading shading = render::Shading::Phong;
-    int patchTexels = 0;  // 0: the spacing's largest level (64, or 63 for fractional odd), so full resolution is reachable
+    /// 0: kDefaultPatchTexels (or the spacing's largest level, if smaller), so that levels up to
+    /// the maximum give several segments per texel near the camera.
+    int patchTexels = 0;
+    double targetPx = 1.0;  // the headline's error target
+    bool search = true;     // bisect for the cheapest knob meeting targetPx (else the sweep's best)
 
     /// The default sweeps: uniform levels, distance scales, pixels per segment, error targets.
     static std::vector<PolicySweep> defaultSweeps();
 };
 
+inline constexpr int kDefaultPatchTexels = 16;
+
 struct FrameRecord {
-    std::string heightmap;
+    std::string heightmap;  // the run's name
     terrain::LodPolicy policy;
     float knob;
     int frame;
     std::int64_t triangles;
     int patchesCulled;
-    double gpuMs, cpuMs, wallMs;  // wallMs: until glFinish returns
-    double errMaxPx, errP99Px, errMeanPx;
+    double gpuMs, cpuMs, wallMs;  // the timed draw alone; wallMs until glFinish returns
+    double errMaxPx, errP99Px, errMeanPx;  // guarded pixels (render::ScreenError)
     double psnrDb;
+    double errP999Px = 0.0;
+    int coveredPixels = 0, artefactPixels = 0, firstArtefact = -1;
+    double artefactMaxPx = 0.0;
+    double floorMaxPx = 0.0;  // this frame's full-resolution reference
+    int coverageMissing = 0, coverageExtra = 0, holes = 0, silhouettePx = 0;
+    bool searched = false;  // a knob the bisection tried, not one of the sweep's
 };
 
 /// Frame-to-frame popping of one spacing mode (measurePopping() in Popping.h).
@@ -59,12 +74,22 @@ struct PoppingResult {
 };
 
 struct HeightmapRun {
-    std::string name;
+    std::string name;    // heightmap and flight
+    std::string flight;  // the flight's name
     std::vector<PoppingResult> popping;  // distance LOD, per spacing mode, when measured
     std::vector<FrameRecord> frames;
     double floorMaxPx = 0.0;     // the full-resolution reference's own max error over the flight
     double boundsBuildMs = 0.0;  // building the error tables
     int patches = 0;
+    int patchTexels = 0;
+    double targetPx = 1.0;
+    bool aboveFloor = false;  // the headline's target is asked above the floor (meetsTarget())
+    /// The best static mesh for the same guarantee: an RTIN of the map for the world error that
+    /// targetPx means at the flight's nearest approach to the terrain (on the axis, with the
+    /// error-bounded policy's off-axis factor).
+    double nearestApproachM = 0.0, rtinErrorM = 0.0;
+    std::int64_t rtinTriangles = 0;
+    double rtinBuildMs = 0.0;
 };
 
 /// Progress: (done, total, what).
@@ -89,6 +114,10 @@ struct MeasuringRig {
     render::TerrainRenderer renderer;
     gl::OffscreenTarget target;
 };
+/// Whether a configuration's frames meet the target: the guarded max error of every frame at most
+/// targetPx, or, where the full-resolution reference itself misses it (aboveFloor), at most
+/// targetPx above that frame's reference.
+bool meetsTarget(const std::vector<FrameRecord>& frames, double targetPx, bool aboveFloor);
 core::Result<MeasuringRig> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& config,
                                             const gl::ContextInfo& info, int patchTexels);
 

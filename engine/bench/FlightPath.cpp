@@ -62,6 +62,7 @@ core::Result<FlightPath> FlightPath::fromKeyframes(std::vector<Keyframe> keys, c
     }
     FlightPath path;
     path.mKeys = std::move(keys);
+    path.mName = name;
     return path;
 }
 
@@ -130,6 +131,36 @@ FlightPath FlightPath::overview(const terrain::Heightmap& map, double focalPx) {
         keys.push_back({2.0 * i, eye, target});
     }
     return fromKeyframes(std::move(keys), "overview").value();
+}
+
+FlightPath FlightPath::low(const terrain::Heightmap& map, double clearance) {
+    const glm::dvec3 e = terrain::worldExtent(map);
+    const double texel = map.texelSize();
+    constexpr int kKeys = 25;  // a keyframe every 15 degrees, the last closing the loop
+    constexpr double kPi = 3.14159265358979;
+    const auto onPath = [&](double a) { return glm::dvec2(e.x * (0.5 + 0.3 * std::cos(a)), e.z * (0.5 + 0.3 * std::sin(a))); };
+    // The highest ground within `radius` metres of a point, so the spline between keyframes,
+    // which stays within a keyframe's spacing of them, never dips under the terrain.
+    const auto groundNear = [&](glm::dvec2 p, double radius) {
+        const int r = static_cast<int>(std::ceil(radius / texel));
+        const int cx = static_cast<int>(std::lround(p.x / texel)), cz = static_cast<int>(std::lround(p.y / texel));
+        float top = map.minHeight();
+        for (int z = std::max(0, cz - r); z <= std::min(map.height() - 1, cz + r); ++z)
+            for (int x = std::max(0, cx - r); x <= std::min(map.width() - 1, cx + r); ++x) top = std::max(top, map.at(x, z));
+        return double(top);
+    };
+    const double spacing = glm::length(onPath(0.0) - onPath(2.0 * kPi / (kKeys - 1)));
+    const double ahead = 0.25 * std::max(e.x, e.z), down = std::tan(5.0 * kPi / 180.0);
+    std::vector<Keyframe> keys;
+    for (int i = 0; i < kKeys; ++i) {
+        const double a = 2.0 * kPi * i / (kKeys - 1);
+        const glm::dvec2 p = onPath(a);
+        const glm::dvec2 tangent = glm::normalize(onPath(a + 1e-3) - onPath(a - 1e-3));
+        const glm::dvec3 eye(p.x, groundNear(p, 1.5 * spacing) + clearance, p.y);
+        const glm::dvec3 target = eye + glm::dvec3(tangent.x * ahead, -down * ahead, tangent.y * ahead);
+        keys.push_back({2.5 * i, eye, target});
+    }
+    return fromKeyframes(std::move(keys), "low").value();
 }
 
 Keyframe FlightPath::at(double t) const {

@@ -38,16 +38,23 @@ public:
     /// for a camera of this focal length in pixels (0: no such bound, only a clearance of 12% of
     /// the map's size, a lower and more scenic flight).
     static FlightPath overview(const terrain::Heightmap& map, double focalPx);
+    /// The way `fly` is used: a loop at 30% of the map's size around its centre, `clearance` metres
+    /// above the highest ground within a keyframe's spacing of the path, looking ahead along it to
+    /// the horizon (5 degrees down).
+    static FlightPath low(const terrain::Heightmap& map, double clearance = 300.0);
 
     /// The pose at time t seconds (clamped to the flight).
     Keyframe at(double t) const;
     double duration() const { return mKeys.back().time - mKeys.front().time; }
     double start() const { return mKeys.front().time; }
+    /// "overview", "low", or the file it was read from.
+    const std::string& name() const { return mName; }
     const std::vector<Keyframe>& keyframes() const { return mKeys; }
     std::string serialize() const;
 
 private:
     std::vector<Keyframe> mKeys;
+    std::string mName;
 };
 
 }  // namespace tessera::bench

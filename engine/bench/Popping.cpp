@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/math/Perspective.h"
 #include "engine/render/Accuracy.h"
@@ -16,12 +17,19 @@ core::Result<PoppingResult> measurePopping(const terrain::Heightmap& map, const 
     if (!rig) return rig.error();
     auto& r = rig.value().renderer;
     auto& t = rig.value().target;
-    const double focal = math::focalPixels(c.height, c.fovYDegrees);
     const double dt = flight.duration() / 600.0;
     const auto deviation = [&](const math::Camera& camera, const render::TerrainSettings& s) -> core::Result<std::vector<float>> {
         t.clear(0.0f, 0.0f, 0.0f);
         if (auto st = r.draw(camera, s); !st) return st.error();
-        return render::signedScreenError(t.readWorldPosition(), render::TerrainRenderer::lodView(camera, s), map, focal);
+        // Measured through the drawing camera, whichever camera chose the levels.
+        auto drawn = s;
+        drawn.lodCamera.reset();
+        const auto e = render::pixelErrors(t.readWorldPosition(), t.readDepth(), c.width, c.height,
+                                           render::TerrainRenderer::lodView(camera, drawn), map);
+        std::vector<float> guarded = e.signedPx;
+        for (std::size_t i = 0; i < guarded.size(); ++i)
+            if (e.artefact[i]) guarded[i] = std::numeric_limits<float>::quiet_NaN();
+        return guarded;
     };
 
     PoppingResult result{c.spacing};

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cerrno>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -14,6 +15,8 @@
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
+
+#include "engine/render/Accuracy.h"
 
 extern char** environ;
 
@@ -41,19 +44,46 @@ std::string policyName(terrain::LodPolicy p) { return std::string(terrain::lodPo
 nlohmann::json summaryJson(const Summary& s) {
     return {{"knob", s.knob}, {"triangles", s.triangles}, {"gpu_ms", s.gpuMs}, {"cpu_ms", s.cpuMs},
             {"wall_ms", s.wallMs}, {"err_max_px", s.errMaxPx}, {"err_p99_px", s.errP99Px},
-            {"err_mean_px", s.errMeanPx}, {"psnr_db", std::isinf(s.psnrDb) ? nlohmann::json("inf") : nlohmann::json(s.psnrDb)}};
+            {"err_mean_px", s.errMeanPx}, {"psnr_db", std::isinf(s.psnrDb) ? nlohmann::json("inf") : nlohmann::json(s.psnrDb)},
+            {"err_p999_px", s.errP999Px}, {"err_above_floor_px", s.errAboveFloorPx},
+            {"triangles_per_covered_pixel", s.trianglesPerCoveredPixel}, {"artefact_pixels", s.artefactPixels},
+            {"holes", s.holes}, {"silhouette_px", s.silhouettePx}, {"coverage_diff_pixels", s.coverageDiffPixels},
+            {"searched", s.searched}, {"meets_target", s.meetsTarget}};
 }
 
+// The first twelve columns are those of the first release; the rest were added after them.
 std::string csv(const std::vector<HeightmapRun>& runs) {
     std::string out = "heightmap,policy,knob,frame,triangles,patches_culled,gpu_ms,cpu_ms,err_max_px,err_p99_px,"
-                      "err_mean_px,psnr_db\n";
+                      "err_mean_px,psnr_db,wall_ms,err_p999_px,covered_px,artefact_px,first_artefact,artefact_max_px,"
+                      "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched\n";
     for (const auto& run : runs)
         for (const FrameRecord& f : run.frames)
             out += f.heightmap + "," + policyName(f.policy) + "," + num(f.knob, 4) + "," + std::to_string(f.frame) + "," +
                    std::to_string(f.triangles) + "," + std::to_string(f.patchesCulled) + "," + num(f.gpuMs, 4) + "," +
                    num(f.cpuMs, 4) + "," + num(f.errMaxPx, 4) + "," + num(f.errP99Px, 4) + "," + num(f.errMeanPx, 4) +
-                   "," + num(f.psnrDb, 3) + "\n";
+                   "," + num(f.psnrDb, 3) + "," + num(f.wallMs, 4) + "," + num(f.errP999Px, 4) + "," +
+                   std::to_string(f.coveredPixels) + "," + std::to_string(f.artefactPixels) + "," +
+                   std::to_string(f.firstArtefact) + "," + num(f.artefactMaxPx, 4) + "," + num(f.floorMaxPx, 4) + "," +
+                   std::to_string(f.coverageMissing) + "," + std::to_string(f.coverageExtra) + "," +
+                   std::to_string(f.holes) + "," + std::to_string(f.silhouettePx) + "," + (f.searched ? "1" : "0") + "\n";
     return out;
+}
+
+// What each timing covers, by driver: the report's readers compare numbers across machines.
+std::string timingNote(const std::string& device) {
+    std::string s = "Timings are of the frame a user draws (culling on, no world-position target, no level capture, "
+                    "no prediction): that draw alone is timed, and the error, coverage and PSNR come from a second, "
+                    "untimed draw of the same frame with the instruments on. `gpu_ms` is GL_TIME_ELAPSED around the "
+                    "draw calls; `cpu_ms` the API work (uniforms, bindings, draw calls) until the counters are read; "
+                    "`wall_ms` from the first API call of the frame until glFinish returns.";
+    if (device.find("llvmpipe") != std::string::npos)
+        s += " On llvmpipe (" + device + ") the control and evaluation shaders run on the CPU inside the draw call, "
+             "and the timer query mostly covers the deferred rasterization, so `wall_ms` is the figure that "
+             "includes tessellation.";
+    else
+        s += " On a hardware driver (" + device + ") `gpu_ms` covers every shader stage and `wall_ms` adds the "
+             "submission and the wait.";
+    return s + "\n\n";
 }
 
 // A gnuplot single-quoted string: a quote inside is written twice.
@@ -115,6 +145,9 @@ std::vector<Summary> summarize(const HeightmapRun& run) {
     for (const auto& key : order) {
         const auto& g = groups[key];
         Summary s{run.name, g.front()->policy, key.second, 0, 0, 0, 0, 0, 0, 0, 0};
+        double covered = 0.0;
+        std::vector<FrameRecord> frames;
+        s.errAboveFloorPx = -std::numeric_limits<double>::infinity();
         for (const FrameRecord* f : g) {
             s.triangles += double(f->triangles);
             s.gpuMs += f->gpuMs;
@@ -124,18 +157,30 @@ std::vector<Summary> summarize(const HeightmapRun& run) {
             s.errP99Px += f->errP99Px;
             s.errMeanPx += f->errMeanPx;
             s.psnrDb += f->psnrDb;
+            s.errP999Px += f->errP999Px;
+            s.errAboveFloorPx = std::max(s.errAboveFloorPx, f->errMaxPx - f->floorMaxPx);
+            covered += f->coveredPixels;
+            s.artefactPixels += f->artefactPixels;
+            s.holes += f->holes;
+            s.silhouettePx = std::max(s.silhouettePx, f->silhouettePx);
+            s.coverageDiffPixels += f->coverageMissing + f->coverageExtra;
+            s.searched = s.searched || f->searched;
+            frames.push_back(*f);
         }
         const double n = double(g.size());
         s.triangles /= n, s.gpuMs /= n, s.cpuMs /= n, s.wallMs /= n, s.errP99Px /= n, s.errMeanPx /= n, s.psnrDb /= n;
+        s.errP999Px /= n, s.coverageDiffPixels /= n;
+        s.trianglesPerCoveredPixel = covered > 0.0 ? s.triangles / (covered / n) : 0.0;
+        s.meetsTarget = meetsTarget(frames, run.targetPx, run.aboveFloor);
         out.push_back(s);
     }
     return out;
 }
 
-std::optional<Summary> headline(const std::vector<Summary>& summaries, terrain::LodPolicy policy, double maxErrorPx) {
+std::optional<Summary> headline(const std::vector<Summary>& summaries, terrain::LodPolicy policy) {
     std::optional<Summary> best;
     for (const Summary& s : summaries)
-        if (s.policy == policy && s.errMaxPx <= maxErrorPx && (!best || s.triangles < best->triangles)) best = s;
+        if (s.policy == policy && s.meetsTarget && (!best || s.triangles < best->triangles)) best = s;
     return best;
 }
 
@@ -155,64 +200,102 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
                      std::to_string(info.config.frames) + " frames per configuration at " + json["size"].get<std::string>() +
                      ", spacing " + json["spacing"].get<std::string>() + ", " + std::to_string(info.config.warmup) +
                      " warm-up frames each.\n\n";
-    md += "Error: the vertical distance between the rendered surface and the bilinear full-resolution heightfield, "
-          "projected to pixels at the point's distance (max over the flight; p99 and mean averaged over frames). "
-          "PSNR: the shaded frame against the full-resolution reference with the same camera. "
-          "`gpu_ms` is GL_TIME_ELAPSED; on llvmpipe it does not include the deferred rasterization, so `wall ms` "
-          "(until glFinish returns) is also given.\n\n";
+    md += "Error: at every covered pixel, the pixel distance between the projections of the drawn point and the true "
+          "surface point at the same x, z (the bilinear full-resolution heightfield), through the drawing camera. A "
+          "pixel whose world point does not project back into its own pixel (beyond " +
+          num(render::kReprojectionTolerancePx, 2) +
+          " px) is an artefact: counted, reported apart, and left out of the statistics. Max over the flight; p99.9, "
+          "p99 and mean averaged over frames. Coverage: against the full-resolution reference of the same camera; "
+          "holes are missing pixels enclosed by the surface, the silhouette error is the thickness of the band where "
+          "coverage differs. PSNR: the shaded frame against the reference.\n\n" +
+          timingNote(info.device);
 
     for (const HeightmapRun& run : runs) {
         const auto summaries = summarize(run);
-        md += "## " + run.name + "\n\n" + std::to_string(run.patches) + " patches; error tables built in " +
-              num(run.boundsBuildMs, 1) + " ms. Full-resolution floor (the reference's own max error): " +
-              num(run.floorMaxPx, 3) + " px.\n\n";
+        const std::string target = num(run.targetPx, 2) + " px" + (run.aboveFloor ? " above the floor" : "");
+        md += "## " + run.name + "\n\nFlight: " + run.flight + ". " + std::to_string(run.patches) + " patches of " +
+              std::to_string(run.patchTexels) + " texels; error tables built in " + num(run.boundsBuildMs, 1) +
+              " ms. Full-resolution floor (the reference's own max error, one segment per texel): " +
+              num(run.floorMaxPx, 3) + " px" +
+              (run.aboveFloor ? ", above the target, so each policy is asked for the target above each frame's floor"
+                              : "") +
+              ".\n\n";
+        json["runs"][run.name] = {{"flight", run.flight}, {"patch_texels", run.patchTexels},
+                                  {"floor_max_px", run.floorMaxPx}, {"target_px", run.targetPx},
+                                  {"above_floor", run.aboveFloor}, {"bounds_build_ms", run.boundsBuildMs},
+                                  {"rtin", {{"nearest_approach_m", run.nearestApproachM},
+                                            {"world_error_m", run.rtinErrorM},
+                                            {"triangles", run.rtinTriangles},
+                                            {"build_ms", run.rtinBuildMs}}}};
 
         // Headline.
-        md += "### Headline: max error at most 1 px over the whole flight\n\n";
-        md += "| policy | knob | triangles | GPU ms | wall ms | max err px | triangles / uniform | triangles / distance |\n";
-        md += "|---|---|---|---|---|---|---|---|\n";
-        const auto uniform = headline(summaries, terrain::LodPolicy::Uniform);
+        md += "### Headline: the fewest triangles at a measured " + target + " over the whole flight\n\n";
+        md += "Each policy's knob found by bisection to within 2% in triangles. RTIN: the best static mesh for the same "
+              "guarantee, " + std::to_string(run.rtinTriangles) + " triangles (built for " + num(run.rtinErrorM, 2) +
+              " m, what " + num(run.targetPx, 2) + " px means at the flight's nearest approach, " +
+              num(run.nearestApproachM, 0) + " m).\n\n";
+        md += "| policy | knob | triangles | triangles / covered px | GPU ms | wall ms | max err px | p99.9 px | above floor px "
+              "| artefact px | holes | silhouette px | triangles / cheapest other | triangles / distance | triangles / RTIN |\n";
+        md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         const auto distance = headline(summaries, terrain::LodPolicy::Distance);
         for (terrain::LodPolicy p : kPolicies) {
             const auto h = headline(summaries, p);
+            std::optional<Summary> other;
+            for (terrain::LodPolicy q : kPolicies)
+                if (q != p)
+                    if (const auto o = headline(summaries, q); o && (!other || o->triangles < other->triangles)) other = o;
             json["headline"][run.name][policyName(p)] =
                 h ? nlohmann::json{{"knob", h->knob}, {"triangles", h->triangles}, {"gpu_ms", h->gpuMs},
-                                   {"err_max_px", h->errMaxPx}}
+                                   {"err_max_px", h->errMaxPx}, {"wall_ms", h->wallMs},
+                                   {"triangles_per_covered_pixel", h->trianglesPerCoveredPixel},
+                                   {"err_p999_px", h->errP999Px}, {"err_above_floor_px", h->errAboveFloorPx},
+                                   {"searched", h->searched},
+                                   {"vs_cheapest_other", other ? nlohmann::json(h->triangles / other->triangles) : nlohmann::json()},
+                                   {"vs_rtin", run.rtinTriangles ? nlohmann::json(h->triangles / double(run.rtinTriangles)) : nlohmann::json()}}
                   : nlohmann::json();
             if (!h) {
-                md += "| " + policyName(p) + " | no knob in the sweep meets 1 px | | | | | | |\n";
+                md += "| " + policyName(p) + " | no knob meets " + target + " | | | | | | | | | | | | | |\n";
                 continue;
             }
-            md += "| " + policyName(p) + " | " + num(h->knob, 2) + " | " + num(h->triangles, 0) + " | " + num(h->gpuMs, 3) +
-                  " | " + num(h->wallMs, 1) + " | " + num(h->errMaxPx, 3) + " | " +
-                  (uniform ? num(h->triangles / uniform->triangles, 3) : "-") + " | " +
-                  (distance ? num(h->triangles / distance->triangles, 3) : "-") + " |\n";
+            md += "| " + policyName(p) + " | " + num(h->knob, 3) + (h->searched ? " (searched)" : "") + " | " +
+                  num(h->triangles, 0) + " | " + num(h->trianglesPerCoveredPixel, 3) + " | " + num(h->gpuMs, 3) + " | " +
+                  num(h->wallMs, 1) + " | " + num(h->errMaxPx, 3) + " | " + num(h->errP999Px, 3) + " | " +
+                  num(h->errAboveFloorPx, 3) + " | " + std::to_string(h->artefactPixels) + " | " +
+                  std::to_string(h->holes) + " | " + std::to_string(h->silhouettePx) + " | " +
+                  (other ? num(h->triangles / other->triangles, 3) : "-") + " | " +
+                  (distance ? num(h->triangles / distance->triangles, 3) : "-") + " | " +
+                  (run.rtinTriangles ? num(h->triangles / double(run.rtinTriangles), 3) : "-") + " |\n";
         }
         md += "\n### Every configuration\n\n| policy | knob | triangles | culled | GPU ms | CPU ms | wall ms | max err px "
-              "| p99 px | mean px | PSNR dB |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+              "| p99.9 px | p99 px | mean px | above floor px | artefact px | coverage diff px | holes | silhouette px | PSNR dB "
+              "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         std::map<std::pair<int, float>, double> culled;
         for (const FrameRecord& f : run.frames) culled[{static_cast<int>(f.policy), f.knob}] += f.patchesCulled;
         for (const Summary& s : summaries) {
             json["summary"][run.name][policyName(s.policy)].push_back(summaryJson(s));
-            md += "| " + policyName(s.policy) + " | " + num(s.knob, 2) + " | " + num(s.triangles, 0) + " | " +
-                  num(culled[{static_cast<int>(s.policy), s.knob}] / info.config.frames, 1) + " | " + num(s.gpuMs, 3) +
-                  " | " + num(s.cpuMs, 3) + " | " + num(s.wallMs, 1) + " | " + num(s.errMaxPx, 3) + " | " +
-                  num(s.errP99Px, 3) + " | " + num(s.errMeanPx, 3) + " | " + num(s.psnrDb, 2) + " |\n";
-            if (s.policy == terrain::LodPolicy::ErrorBounded && s.errMaxPx > s.knob + run.floorMaxPx + 0.05)
-                md += "\n*error-bounded at " + num(s.knob, 2) + " px: exceeded in some frame even allowing for the "
+            md += "| " + policyName(s.policy) + " | " + num(s.knob, 3) + (s.searched ? " (s)" : "") + " | " +
+                  num(s.triangles, 0) + " | " + num(culled[{static_cast<int>(s.policy), s.knob}] / info.config.frames, 1) +
+                  " | " + num(s.gpuMs, 3) + " | " + num(s.cpuMs, 3) + " | " + num(s.wallMs, 1) + " | " +
+                  num(s.errMaxPx, 3) + " | " + num(s.errP999Px, 3) + " | " + num(s.errP99Px, 3) + " | " +
+                  num(s.errMeanPx, 3) + " | " + num(s.errAboveFloorPx, 3) + " | " + std::to_string(s.artefactPixels) +
+                  " | " + num(s.coverageDiffPixels, 1) + " | " + std::to_string(s.holes) + " | " +
+                  std::to_string(s.silhouettePx) + " | " + num(s.psnrDb, 2) + " |\n";
+            if (s.policy == terrain::LodPolicy::ErrorBounded && s.errAboveFloorPx > s.knob)
+                md += "\n*error-bounded at " + num(s.knob, 3) + " px: exceeded in some frame even allowing for the "
                       "floor*\n";
         }
-        for (const Summary& s : summaries)
-            if (s.policy == terrain::LodPolicy::ErrorBounded && s.knob < run.floorMaxPx)
-                md += "\nThe " + num(s.knob, 2) + " px target is below the full-resolution floor (" +
-                      num(run.floorMaxPx, 3) + " px): it cannot be met at the maximum level.\n";
+        md += "\n(s): a knob the search tried.\n\n";
 
-        // Plot data: one block per policy (gnuplot's index), columns knob, triangles, gpu, cpu, wall, err.
+        // Plot data: one block per policy (gnuplot's index), columns knob, triangles, gpu, cpu, wall,
+        // err; in order of triangles, so the sweep's and the search's knobs draw one curve.
         std::string data;
         std::vector<terrain::LodPolicy> plotted;
+        auto byTriangles = summaries;
+        std::stable_sort(byTriangles.begin(), byTriangles.end(),
+                         [](const Summary& a, const Summary& b) { return a.triangles < b.triangles; });
         for (terrain::LodPolicy p : kPolicies) {
             std::string block;
-            for (const Summary& s : summaries)
+            for (const Summary& s : byTriangles)
                 if (s.policy == p)
                     block += num(s.knob, 4) + " " + num(s.triangles, 0) + " " + num(s.gpuMs, 5) + " " + num(s.cpuMs, 5) +
                              " " + num(s.wallMs, 3) + " " + num(std::max(s.errMaxPx, 1e-4), 5) + "\n";

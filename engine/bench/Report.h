@@ -20,12 +20,20 @@ struct Summary {
     double triangles, gpuMs, cpuMs, wallMs;  // means over frames
     double errMaxPx;                          // max over frames
     double errP99Px, errMeanPx, psnrDb;       // means over frames
+    double errP999Px = 0.0;                   // mean over frames
+    double errAboveFloorPx = 0.0;  // max over frames of the frame's max error less its reference's
+    double trianglesPerCoveredPixel = 0.0;    // mean triangles over mean covered pixels
+    int artefactPixels = 0, holes = 0;        // sums over frames
+    int silhouettePx = 0;                     // max over frames
+    double coverageDiffPixels = 0.0;          // mean over frames of missing + extra
+    bool searched = false;                    // a knob the bisection tried
+    bool meetsTarget = false;                 // meetsTarget() over the flight
 };
 
 std::vector<Summary> summarize(const HeightmapRun& run);
 
-/// The knob meeting maxErrorPx over the whole flight with the fewest triangles, if any does.
-std::optional<Summary> headline(const std::vector<Summary>& summaries, terrain::LodPolicy policy, double maxErrorPx = 1.0);
+/// The configuration meeting the run's target (meetsTarget()) with the fewest triangles, if any does.
+std::optional<Summary> headline(const std::vector<Summary>& summaries, terrain::LodPolicy policy);
 
 struct ReportInfo {
     std::string device;    // GL_RENDERER

@@ -1,8 +1,10 @@
 // Offscreen framebuffer set-up and read-back.
 #include "engine/gl/OffscreenTarget.h"
 
+#include <algorithm>
 #include <string>
 
+#include "engine/core/Check.h"
 #include "engine/gl/TopDownRows.h"
 
 namespace tessera::gl {
@@ -85,6 +87,21 @@ std::vector<T> OffscreenTarget::read(const Texture& texture, GLenum type) const 
 
 std::vector<std::uint8_t> OffscreenTarget::readRgba8() const { return read<std::uint8_t>(mColor, GL_UNSIGNED_BYTE); }
 std::vector<float> OffscreenTarget::readRgbaFloat() const { return read<float>(mColor, GL_FLOAT); }
+
+std::vector<float> OffscreenTarget::readDepth() const {
+    TESSERA_CHECK(mSamples == 0, "readDepth(): the target is multisampled");
+    std::vector<float> bottomUp(std::size_t(mWidth) * mHeight), topDown(bottomUp.size());
+    GLint previous = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, mDraw.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, mWidth, mHeight, GL_DEPTH_COMPONENT, GL_FLOAT, bottomUp.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
+    for (int y = 0; y < mHeight; ++y)
+        std::copy_n(bottomUp.begin() + std::ptrdiff_t(y) * mWidth, mWidth,
+                    topDown.begin() + std::ptrdiff_t(mHeight - 1 - y) * mWidth);
+    return topDown;
+}
 std::vector<float> OffscreenTarget::readWorldPosition() const {
     return mWorld ? read<float>(mWorld, GL_FLOAT) : std::vector<float>{};
 }

@@ -24,12 +24,15 @@ public:
     /// Clears colour to `rgb`, world position to zero (uncovered) and depth to `depth` (the far
     /// plane's: math::farDepth()).
     void clear(float r, float g, float b, float depth = 1.0f) const;
-    /// World positions, alpha 1 where the surface covers the pixel; rows top to bottom.
+    /// World positions, alpha 1 or more where the surface covers the pixel (the terrain shader's
+    /// EFFECT_WORLD_POSITION says what 2 means); rows top to bottom.
     std::vector<float> readWorldPosition() const;
     /// RGBA8, rows top to bottom.
     std::vector<std::uint8_t> readRgba8() const;
     /// RGBA32F, rows top to bottom.
     std::vector<float> readRgbaFloat() const;
+    /// Window depth, one value a pixel, rows top to bottom (single-sampled targets only).
+    std::vector<float> readDepth() const;
 
     int width() const { return mWidth; }
     int height() const { return mHeight; }

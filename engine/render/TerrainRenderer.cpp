@@ -8,7 +8,9 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
+#include "engine/core/Check.h"
 #include "engine/math/Perspective.h"
+#include "engine/render/RingCapture.h"
 #include "engine/terrain/PrimitiveCount.h"
 
 namespace tessera::render {
@@ -53,7 +55,7 @@ namespace {
 // Programs that need each patch's index (gl_PrimitiveID restarts at 0 in every draw of a split frame).
 bool patchIndexed(const RenderKey& key) {
     return key.policy == terrain::LodPolicy::ErrorBounded ||
-           key.effects & (kEffectCulling | kEffectLevelCapture | kEffectEdgeNudge);
+           key.effects & (kEffectCulling | kEffectLevelCapture | kEffectEdgeNudge | kEffectWorldPosition);
 }
 
 template <class T>
@@ -67,11 +69,21 @@ gl::Buffer storage(const char* label, const std::vector<T>& data) {
 
 const terrain::ErrorBounds& TerrainRenderer::errorBounds() {
     if (!mBounds) {
-        mBounds = terrain::ErrorBounds::build(mGrid, *mMap, mInfo.maxTessLevel);
+        // This driver's own transition rings, for the strips up to kMaxExactInner segments deep
+        // (deeper ones rise to the patch's size, where no texel lies inside a strip).
+        const auto rings = captureRingPatterns(mInfo, std::min(mGrid.patchTexels - 1, kMaxExactInner));
+        TESSERA_CHECK(rings, "ring capture: %s", rings ? "" : rings.error().message.c_str());
+        mBounds = terrain::ErrorBounds::build(mGrid, *mMap, mInfo.maxTessLevel, 0, &rings.value());
         mEdgeErrors = storage("edge error table", mBounds->edgeError);
         mEdgeRanges = storage("edge height ranges", mBounds->edgeMinMax);
         mInteriorErrors = storage("interior error table", mBounds->interiorError);
         mPatchBounds = storage("patch bounds", mBounds->patchBounds);
+        mRingWindowErrors = storage("ring window bounds", mBounds->ringWindowError);
+        std::vector<float> quarters = mBounds->quarterError;
+        quarters.insert(quarters.end(), mBounds->quarterMinMax.begin(), mBounds->quarterMinMax.end());
+        mQuarters = storage("patch quarter errors and heights", quarters);
+        // An empty buffer cannot be bound; one unused float stands in.
+        mRingErrors = storage("exact ring errors", mBounds->exactRings() ? mBounds->ringError : std::vector<float>(1, 0.0f));
     }
     return *mBounds;
 }
@@ -83,6 +95,7 @@ terrain::LodParams TerrainRenderer::lodParams(const math::Camera& camera, const 
     p.maxLevel = static_cast<float>(mInfo.maxTessLevel);
     const math::Camera& lod = s.lodCamera ? *s.lodCamera : camera;
     p.focalPx = static_cast<float>(math::focalPixels(s.viewportHeight, lod.desc().fovYDegrees));
+    p.offAxis = terrain::offAxisFactor(lod.desc().fovYDegrees, lod.desc().aspect);
     p.spacing = s.key.spacing;
     p.cull = s.key.effects & kEffectCulling;
     return p;
@@ -105,6 +118,8 @@ terrain::LodView TerrainRenderer::lodView(const math::Camera& camera, const Terr
         v.worldToClip = lod.cameraToClassicClip() * lod.worldToCamera();
     }
     v.drawEye = glm::vec3(eye - v.origin);
+    v.cameraToScreen = camera.cameraToScreen();
+    v.reversedZ = camera.desc().depth == math::DepthMode::ReversedZ;
     v.cameraWorld = glm::vec3(lodEye - v.origin);
     v.cameraModel = glm::vec3(glm::inverse(s.modelToWorld) * glm::dvec4(lodEye, 1.0));
     return v;
@@ -124,12 +139,15 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     const bool capture = settings.key.effects & kEffectLevelCapture;
     const terrain::LodParams lod = lodParams(camera, settings);
     const terrain::LodView view = lodView(camera, settings);
-    if (lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull) {
+    if (lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull || settings.key.effects & kEffectWorldPosition) {
         errorBounds();
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mEdgeErrors.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mEdgeRanges.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, mInteriorErrors.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, mPatchBounds.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, mRingWindowErrors.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, mRingErrors.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, mQuarters.id());
     }
 
     setUniforms(p, settings.key, camera, settings, lod, view);
@@ -212,7 +230,7 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     p.set("u_lodKnob", lod.knob);
     if (patchIndexed(key)) p.set("u_firstPatch", 0);  // drawPatches() moves it on per split draw
     // Error-bounded levels are table entries, not clamped products.
-    if (!errorBounded || key.effects & kEffectLodColour) p.set("u_maxLevel", lod.maxLevel);
+    p.set("u_maxLevel", lod.maxLevel);
     if (key.policy == LodPolicy::Distance || key.policy == LodPolicy::EdgePixels) p.set("u_lodEye", view.cameraWorld);
     if (key.policy == LodPolicy::EdgePixels || errorBounded) p.set("u_focalPx", lod.focalPx);
     if (errorBounded || culling) p.set("u_cameraModel", view.cameraModel);
@@ -220,6 +238,13 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     if (errorBounded || nudge) p.set("u_patchCount", glm::ivec2(mGrid.patchesX, mGrid.patchesZ));
     if (errorBounded) {
         const terrain::LevelRange range = terrain::levelRange(key.spacing, mInfo.maxTessLevel);
+        p.set("u_offAxis", lod.offAxis);
+        const bool exact = mBounds && mBounds->exactRings() && key.spacing == terrain::Spacing::Equal;
+        p.set("u_exactRings", exact ? 1 : 0);
+        p.set("u_ringPairs", mBounds ? mBounds->ringPairs : 0);
+        p.set("u_ringMaxInner", mBounds ? mBounds->ringMaxInner : 0);
+        p.set("u_ringBand", terrain::kRingBand);
+        p.set("u_quarterRanges", mBounds ? static_cast<int>(mBounds->quarterError.size()) : 0);
         p.set("u_maxSegments", mInfo.maxTessLevel);
         p.set("u_patchTexels", mGrid.patchTexels);
         p.set("u_levelFirst", range.first);

@@ -122,7 +122,9 @@ private:
     gl::Buffer mLevelCapture;  // created on the first frame that asks for it
     gl::Buffer mVertexCapture;  // likewise, sized for every patch at the maximum level
     std::optional<terrain::ErrorBounds> mBounds;  // likewise, for error-bounded LOD and culling
-    gl::Buffer mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds;
+    gl::Buffer mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds, mRingWindowErrors, mRingErrors,
+        mQuarters;
+    static constexpr int kMaxExactInner = 24;
     gl::PipelineQueries mQueries;
     ProgramCache mPrograms;
 };

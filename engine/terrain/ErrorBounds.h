@@ -1,6 +1,8 @@
 // Geometric error bounds for the error-bounded LOD policy and the culling bounds of every patch:
 // for each patch edge and patch interior and each segment count 1..max, the largest vertical
-// distance between the surface that count produces and the full-resolution heightmap.
+// distance between the surface that count produces and the full-resolution heightmap; and for
+// the transition rings beside each edge, either the exact error of the driver's own stitching
+// (RingPatterns, per outer and inner level) or, without it, a looser window bound per level.
 #pragma once
 
 #include <array>
@@ -10,6 +12,7 @@
 
 #include "engine/terrain/Heightmap.h"
 #include "engine/terrain/PatchGrid.h"
+#include "engine/terrain/RingPatterns.h"
 
 namespace tessera::terrain {
 
@@ -31,14 +34,30 @@ struct ErrorBounds {
     EdgeIds edges;
     std::vector<float> edgeError;      // [edge * maxSegments + s - 1], metres
     std::vector<float> edgeMinMax;     // [edge * 2 + 0/1], heights along the edge
-    std::vector<float> interiorError;  // [patch * maxSegments + s - 1], s segments along u and v
+    /// [patch * maxSegments + s - 1], s segments along u and v: the regular grid's error and the
+    /// twist between texels; +infinity for counts finer than one segment per texel that do not
+    /// put a vertex on every texel (not candidates: their error is not measured).
+    std::vector<float> interiorError;
+    /// [(patch * 4 + quarter) * maxSegments + s - 1]: interiorError within each quarter of the
+    /// patch ([0] the low-x low-z quarter, [1] high x, [2] high z, [3] both), so that each is
+    /// judged at its own distance; quarterMinMax: [(patch * 4 + quarter) * 2 + 0/1] its heights.
+    std::vector<float> quarterError, quarterMinMax;
+    /// [patch * maxSegments + s - 1]: the window bound on any ring joining an edge of s or more
+    /// segments to an interior of s (the policy's rule without exact rings).
+    std::vector<float> ringWindowError;
+    /// With patterns: [(patch * 4 + side) * ringPairs + RingPatterns::pairIndex(outer, inner)],
+    /// the exact error of that side's strip, measured at texels; empty without.
+    std::vector<float> ringError;
+    int ringPairs = 0, ringMaxInner = 0;
     /// Per patch: min height, max height, normal-cone axis (3), sine of the cone half-angle
     /// (2 when the cone is wider than a hemisphere: never back-facing), then two unused floats.
     std::vector<float> patchBounds;
     double buildMs = 0.0;
 
-    /// Built on `threads` threads (0: hardware concurrency).
-    static ErrorBounds build(const PatchGrid& grid, const Heightmap& map, int maxSegments, unsigned threads = 0);
+    /// Built on `threads` threads (0: hardware concurrency); rings: the driver's patterns, or null.
+    static ErrorBounds build(const PatchGrid& grid, const Heightmap& map, int maxSegments, unsigned threads = 0,
+                             const RingPatterns* rings = nullptr);
+    bool exactRings() const { return !ringError.empty(); }
 
     float edge(int id, int segments) const { return edgeError[static_cast<std::size_t>(id) * maxSegments + segments - 1]; }
     float interior(int patch, int segments) const {

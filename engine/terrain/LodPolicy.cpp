@@ -33,12 +33,84 @@ float boxDistance(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& p) 
     return glm::length(glm::max(glm::max(lo - p, glm::vec3(0.0f)), p - hi));
 }
 
-float chooseErrorLevel(const float* errors, float distance, const LodParams& p) {
+float errorScale(float distance, const LodParams& p) { return p.focalPx * p.offAxis / std::max(distance, kMinLodDistance); }
+
+// The smallest candidate level whose error (the larger of the two rows, when a second is given)
+// meets the target at this distance.
+float chooseErrorLevel(const float* errors, const float* more, float distance, const LodParams& p) {
     const LevelRange r = levelRange(p.spacing, static_cast<int>(p.maxLevel));
-    const float scale = p.focalPx / std::max(distance, kMinLodDistance);
+    const float scale = errorScale(distance, p);
     for (int s = r.first; s <= r.last; s += r.step)
-        if (errors[s - 1] * scale <= p.knob) return float(s);
+        if ((more ? std::max(errors[s - 1], more[s - 1]) : errors[s - 1]) * scale <= p.knob) return float(s);
     return float(r.last);
+}
+
+// The nearest distance from the camera to each quarter of patch q (ErrorBounds::quarterError).
+std::array<float, 4> quarterDistances(const ErrorBounds& b, const PatchGrid& grid, int q, float texel, const glm::vec3& camera) {
+    const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4], hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
+    const glm::vec2 mid(float(int(lo.x + hi.x) / 2), float(int(lo.y + hi.y) / 2));  // the quarters' shared lines
+    std::array<float, 4> d{};
+    for (int k = 0; k < 4; ++k) {
+        const glm::vec2 a((k & 1) ? mid.x : lo.x, (k & 2) ? mid.y : lo.y), c((k & 1) ? hi.x : mid.x, (k & 2) ? hi.y : mid.y);
+        const float* h = &b.quarterMinMax[(static_cast<std::size_t>(q) * 4 + k) * 2];
+        d[std::size_t(k)] = boxDistance({a.x * texel, h[0], a.y * texel}, {c.x * texel, h[1], c.y * texel}, camera);
+    }
+    return d;
+}
+
+// Whether every quarter of patch q meets the target at level s, each at its own distance.
+bool quartersMeet(const ErrorBounds& b, int q, int s, const std::array<float, 4>& distance, const LodParams& p) {
+    for (int k = 0; k < 4; ++k)
+        if (!(b.quarterError[(static_cast<std::size_t>(q) * 4 + k) * b.maxSegments + s - 1] * errorScale(distance[std::size_t(k)], p) <=
+              p.knob))
+            return false;
+    return true;
+}
+
+// The interior level with exact rings: the smallest candidate all four quarters meet.
+float chooseQuarterLevel(const ErrorBounds& b, int q, const std::array<float, 4>& distance, const LodParams& p) {
+    const LevelRange r = levelRange(p.spacing, static_cast<int>(p.maxLevel));
+    for (int s = r.first; s <= r.last; s += r.step)
+        if (quartersMeet(b, q, s, distance, p)) return float(s);
+    return float(r.last);
+}
+
+// With exact rings (equal spacing): the smallest inner level, from the interior's own, that meets
+// the target inside and along all four strips given the edges' outer levels, whether an edge is
+// finer or coarser than the interior. Once the level reaches the patch's size across a strip no
+// texel lies inside it, so that side passes; an outer level beyond the tabulated band does not,
+// and the level rises until it does. An inner level of one only stands when every edge is one
+// too (otherwise the tessellator makes it two).
+float chooseInnerLevel(const ErrorBounds& b, int patch, const std::array<float, 4>& outer, float interior,
+                       glm::ivec2 extent, const std::array<float, 4>& distance, const LodParams& p) {
+    // A strip lies in the two quarters along its edge: [0] u=0 in quarters 0 and 2, [1] v=0 in 0
+    // and 1, [2] u=1 in 1 and 3, [3] v=1 in 2 and 3.
+    const std::array<float, 4> strip{std::min(distance[0], distance[2]), std::min(distance[0], distance[1]),
+                                     std::min(distance[1], distance[3]), std::min(distance[2], distance[3])};
+    const int last = static_cast<int>(p.maxLevel), size = std::max(extent.x, extent.y);
+    const bool coarsest = outer[0] == 1.0f && outer[1] == 1.0f && outer[2] == 1.0f && outer[3] == 1.0f;
+    const bool even = outer[0] == outer[1] && outer[1] == outer[2] && outer[2] == outer[3];
+    for (int s = std::max(int(interior), coarsest ? 1 : 2); s <= last; ++s) {
+        // Finer than a segment per texel only where every edge has the same level: a strip
+        // joining two different sub-texel spacings crosses texel lines between vertices, where the
+        // surface bends and no texel sees it.
+        if (s > size && !(even && outer[0] == float(s))) continue;
+        if (!quartersMeet(b, patch, s, distance, p)) continue;
+        bool met = true;
+        for (int e = 0; e < 4 && met; ++e) {
+            if (s >= (e % 2 == 0 ? extent.x : extent.y)) continue;  // sides u=0, u=1 run along z; their strips span x
+            const int k = int(outer[std::size_t(e)]) - s;
+            if (k < -kRingBand || k > kRingBand || s > b.ringMaxInner) {
+                met = false;
+                continue;
+            }
+            const std::size_t row = (static_cast<std::size_t>(patch) * 4 + e) * b.ringPairs;
+            met = b.ringError[row + std::size_t((s - 1) * (2 * kRingBand + 1) + k + kRingBand)] *
+                      errorScale(strip[std::size_t(e)], p) <= p.knob;
+        }
+        if (met) return float(s);
+    }
+    return float(std::min(last, size));
 }
 
 bool culled(const glm::vec3 local[8], const float* bounds, const LodView& v) {
@@ -108,6 +180,11 @@ LevelRange levelRange(Spacing spacing, int maxLevel) {
     return {1, maxLevel, 1};
 }
 
+float offAxisFactor(double fovYDegrees, double aspect) {
+    const double t = std::tan(fovYDegrees * 3.14159265358979 / 360.0);
+    return static_cast<float>(1.0 + t * t * (1.0 + aspect * aspect));
+}
+
 float distanceEdgeLevel(glm::vec3 a, glm::vec3 b, const glm::vec3& camera, float lodScale, float maxLevel) {
     canonical(a, b);
     const glm::vec3 mid = (a + b) * 0.5f;
@@ -171,19 +248,24 @@ std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& ma
                 break;
             }
             case LodPolicy::ErrorBounded: {
-                // An edge never takes fewer segments than the interiors on either side of it, so
-                // no transition ring joins a coarse edge to a fine interior; both patches compute
-                // the same maximum, so shared edges still agree.
+                // An edge takes at least the interior levels on either side of it, and both patches
+                // compute the same maximum, so shared edges agree. With exact rings the interior
+                // may then rise (chooseInnerLevel); without, the interior level already covers any
+                // ring joining it to a finer edge (the window bound), so it never has to.
                 const int px = patch % grid.patchesX, pz = patch / grid.patchesX;
-                const auto interiorLevel = [&](int qx, int qz) {
-                    if (qx < 0 || qz < 0 || qx >= grid.patchesX || qz >= grid.patchesZ) return 1.0f;
-                    const int q = qz * grid.patchesX + qx;
+                const bool exact = bounds->exactRings() && p.spacing == Spacing::Equal;
+                const auto patchDistance = [&](int q) {
                     const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4];
                     const glm::vec2 hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
                     const float* qb = &bounds->patchBounds[static_cast<std::size_t>(q) * 8];
-                    const float d = boxDistance({lo.x * texel, qb[0], lo.y * texel}, {hi.x * texel, qb[1], hi.y * texel},
-                                                v.cameraModel);
-                    return chooseErrorLevel(&bounds->interiorError[static_cast<std::size_t>(q) * bounds->maxSegments], d, p);
+                    return boxDistance({lo.x * texel, qb[0], lo.y * texel}, {hi.x * texel, qb[1], hi.y * texel}, v.cameraModel);
+                };
+                const auto interiorLevel = [&](int qx, int qz) {
+                    if (qx < 0 || qz < 0 || qx >= grid.patchesX || qz >= grid.patchesZ) return 1.0f;
+                    const int q = qz * grid.patchesX + qx;
+                    if (exact) return chooseQuarterLevel(*bounds, q, quarterDistances(*bounds, grid, q, texel, v.cameraModel), p);
+                    const std::size_t row = static_cast<std::size_t>(q) * bounds->maxSegments;
+                    return chooseErrorLevel(&bounds->interiorError[row], &bounds->ringWindowError[row], patchDistance(q), p);
                 };
                 const float inner = interiorLevel(px, pz);
                 const int neighbour[4][2] = {{px - 1, pz}, {px, pz - 1}, {px + 1, pz}, {px, pz + 1}};
@@ -193,10 +275,16 @@ std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& ma
                     canonical(a, b);
                     const float* range = &bounds->edgeMinMax[static_cast<std::size_t>(ids[e]) * 2];
                     const float d = boxDistance({a.x, range[0], a.z}, {b.x, range[1], b.z}, v.cameraModel);
-                    const float edge = chooseErrorLevel(&bounds->edgeError[static_cast<std::size_t>(ids[e]) * bounds->maxSegments], d, p);
+                    const float edge = chooseErrorLevel(&bounds->edgeError[static_cast<std::size_t>(ids[e]) * bounds->maxSegments],
+                                                        nullptr, d, p);
                     l.outer[e] = std::max({edge, inner, interiorLevel(neighbour[e][0], neighbour[e][1])});
                 }
-                l.inner = {inner, inner};
+                const glm::ivec2 extent(grid.corners[base + 2] - grid.corners[base]);
+                const float level =
+                    exact ? chooseInnerLevel(*bounds, patch, l.outer, inner, extent,
+                                             quarterDistances(*bounds, grid, patch, texel, v.cameraModel), p)
+                          : inner;
+                l.inner = {level, level};
                 break;
             }
         }

@@ -34,6 +34,8 @@ struct LodParams {
     float focalPx = 1.0f;    // viewport height / (2 tan(fovY / 2)): metres at distance 1 to pixels
     Spacing spacing = Spacing::FractionalOdd;
     bool cull = false;  // frustum and back-facing patches get outer level 0
+    /// Error-bounded: 1 + tan^2 of the frame corner's angle off the view axis (offAxisFactor()).
+    float offAxis = 1.0f;
 };
 
 /// The spaces a frame is drawn in. "World" here is the shaders' world: camera-relative (origin at
@@ -47,6 +49,8 @@ struct LodView {
     glm::mat4 worldToClip{1.0f};  // the LOD camera's, with the classic [-1, 1] depth range whatever the depth mode
     glm::dvec3 origin{0.0};       // where the shaders' world origin lies in the true world
     glm::vec3 drawEye{0.0f};      // the drawing camera in the shaders' world (shading)
+    glm::mat4 cameraToScreen{1.0f};  // the drawing camera's projection, in its own depth mode
+    bool reversedZ = false;          // that projection is reversed-Z (window depth = NDC z)
 };
 
 /// Below this distance (metres) an edge counts as this far: keeps levels finite at the camera.
@@ -58,6 +62,13 @@ struct LevelRange {
     int first, last, step;
 };
 LevelRange levelRange(Spacing spacing, int maxLevel);
+
+/// A segment of length e at distance d, seen at angle theta off the view axis, spans at most
+/// e * focal * (1 + tan^2 theta) / d pixels (its depth is d cos theta, and the projection's
+/// magnification across the view ray grows as 1 / cos theta on top); theta is largest at the
+/// frame's corners, tan^2 = tan^2(fovY / 2) (1 + aspect^2). Error-bounded LOD multiplies by this so
+/// that its bound covers the projected error measured at every pixel, not only on the axis.
+float offAxisFactor(double fovYDegrees, double aspect);
 
 /// The distance policy's level of one edge.
 float distanceEdgeLevel(glm::vec3 a, glm::vec3 b, const glm::vec3& camera, float lodScale, float maxLevel);

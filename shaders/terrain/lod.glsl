@@ -7,6 +7,9 @@
 uniform float u_lodKnob;   // see LodParams::knob
 uniform float u_maxLevel;  // GL_MAX_TESS_GEN_LEVEL
 uniform float u_focalPx;   // viewport height / (2 tan(fovY / 2))
+#ifdef LOD_ERROR_BOUNDED
+uniform float u_offAxis;   // 1 + tan^2 of the frame corner's angle off the axis (LodParams::offAxis)
+#endif
 uniform vec3 u_lodEye;       // the camera levels are chosen for, in the shaders' world space
 uniform vec3 u_cameraModel;  // that camera in model space
 
@@ -20,6 +23,14 @@ layout(std430, binding = 4) readonly buffer PatchBounds { float patchBounds[]; }
 uniform int u_maxSegments;  // row length of the error tables
 uniform int u_patchTexels;  // patch side in texels
 uniform int u_levelFirst, u_levelLast, u_levelStep;  // candidate levels with the spacing's parity
+#endif
+#ifdef LOD_ERROR_BOUNDED
+layout(std430, binding = 5) readonly buffer RingWindowErrors { float ringWindowError[]; } u_ringWindow;
+layout(std430, binding = 6) readonly buffer RingErrors { float ringError[]; } u_rings;
+// ErrorBounds::quarterError, then quarterMinMax from u_quarterRanges on.
+layout(std430, binding = 7) readonly buffer Quarters { float quarter[]; } u_quarters;
+uniform bool u_exactRings;  // ErrorBounds::exactRings() and equal spacing
+uniform int u_ringPairs, u_ringMaxInner, u_ringBand, u_quarterRanges;
 #endif
 
 float clampLevel(float level) { return clamp(level, 1.0, u_maxLevel); }
@@ -58,25 +69,95 @@ float boxDistance(vec3 lo, vec3 hi, vec3 p) { return length(max(max(lo - p, vec3
 #endif
 
 #ifdef LOD_ERROR_BOUNDED
-// The smallest level whose tabulated error, projected at the nearest distance, meets the target.
+float errorScale(float dist) { return u_focalPx * u_offAxis / max(dist, kMinLodDistance); }
+
+// The smallest level whose tabulated error, projected at the nearest distance, meets the target:
+// an interior's (with the ring window bound too, without exact rings) or an edge's.
 float chooseErrorLevel(bool interior, int row, float dist) {
-    float scale = u_focalPx / max(dist, kMinLodDistance);
+    float scale = errorScale(dist);
     for (int s = u_levelFirst; s <= u_levelLast; s += u_levelStep) {
-        float e = interior ? u_interiorErrors.interiorError[row + s - 1] : u_edgeErrors.edgeError[row + s - 1];
+        float e = u_edgeErrors.edgeError[row + s - 1];
+        if (interior) {
+            e = u_interiorErrors.interiorError[row + s - 1];
+            if (!u_exactRings) e = max(e, u_ringWindow.ringWindowError[row + s - 1]);
+        }
         if (e * scale <= u_lodKnob) return float(s);
     }
     return float(u_levelLast);
 }
 
+// The corners of engine/terrain/PatchGrid.cpp: border patches end at the map's last texel.
+vec2 patchLo(int qx, int qz) { return vec2(qx, qz) * float(u_patchTexels); }
+vec2 patchHi(int qx, int qz) { return min(patchLo(qx, qz) + float(u_patchTexels), u_mapSize - 1.0); }
+
+float patchDistance(int qx, int qz) {
+    int q = qz * u_patchCount.x + qx;
+    vec2 lo = patchLo(qx, qz), hi = patchHi(qx, qz);
+    return boxDistance(vec3(lo.x * u_texelSize, u_patchBounds.patchBounds[q * 8], lo.y * u_texelSize),
+                       vec3(hi.x * u_texelSize, u_patchBounds.patchBounds[q * 8 + 1], hi.y * u_texelSize), u_cameraModel);
+}
+
+// quarterDistances(), quartersMeet() and chooseQuarterLevel() in engine/terrain/LodPolicy.cpp.
+vec4 quarterDistances(int qx, int qz) {
+    int q = qz * u_patchCount.x + qx;
+    vec2 lo = patchLo(qx, qz), hi = patchHi(qx, qz);
+    vec2 mid = vec2(ivec2(lo + hi) / 2);
+    vec4 d;
+    for (int k = 0; k < 4; ++k) {
+        vec2 a = vec2((k & 1) != 0 ? mid.x : lo.x, (k & 2) != 0 ? mid.y : lo.y);
+        vec2 c = vec2((k & 1) != 0 ? hi.x : mid.x, (k & 2) != 0 ? hi.y : mid.y);
+        int h = u_quarterRanges + (q * 4 + k) * 2;
+        d[k] = boxDistance(vec3(a.x * u_texelSize, u_quarters.quarter[h], a.y * u_texelSize),
+                           vec3(c.x * u_texelSize, u_quarters.quarter[h + 1], c.y * u_texelSize), u_cameraModel);
+    }
+    return d;
+}
+
+bool quartersMeet(int q, int s, vec4 d) {
+    for (int k = 0; k < 4; ++k)
+        if (!(u_quarters.quarter[(q * 4 + k) * u_maxSegments + s - 1] * errorScale(d[k]) <= u_lodKnob)) return false;
+    return true;
+}
+
 // The interior level of patch (qx, qz); 1 outside the grid.
 float interiorLevel(int qx, int qz) {
     if (qx < 0 || qz < 0 || qx >= u_patchCount.x || qz >= u_patchCount.y) return 1.0;
-    int q = qz * u_patchCount.x + qx;
-    // The corners of engine/terrain/PatchGrid.cpp: border patches end at the map's last texel.
-    vec2 lo = vec2(qx, qz) * float(u_patchTexels), hi = min(lo + float(u_patchTexels), u_mapSize - 1.0);
-    float d = boxDistance(vec3(lo.x * u_texelSize, u_patchBounds.patchBounds[q * 8], lo.y * u_texelSize),
-                          vec3(hi.x * u_texelSize, u_patchBounds.patchBounds[q * 8 + 1], hi.y * u_texelSize), u_cameraModel);
-    return chooseErrorLevel(true, q * u_maxSegments, d);
+    if (u_exactRings) {
+        vec4 d = quarterDistances(qx, qz);
+        int q = qz * u_patchCount.x + qx;
+        for (int s = u_levelFirst; s <= u_levelLast; s += u_levelStep)
+            if (quartersMeet(q, s, d)) return float(s);
+        return float(u_levelLast);
+    }
+    return chooseErrorLevel(true, (qz * u_patchCount.x + qx) * u_maxSegments, patchDistance(qx, qz));
+}
+
+// chooseInnerLevel() in engine/terrain/LodPolicy.cpp.
+float chooseInnerLevel(int px, int pz, float outer[4], float interior) {
+    int q = pz * u_patchCount.x + px;
+    vec4 d = quarterDistances(px, pz);
+    vec4 strip = vec4(min(d[0], d[2]), min(d[0], d[1]), min(d[1], d[3]), min(d[2], d[3]));
+    ivec2 extent = ivec2(patchHi(px, pz) - patchLo(px, pz));
+    int last = int(u_maxLevel), size = max(extent.x, extent.y);
+    bool coarsest = outer[0] == 1.0 && outer[1] == 1.0 && outer[2] == 1.0 && outer[3] == 1.0;
+    bool even = outer[0] == outer[1] && outer[1] == outer[2] && outer[2] == outer[3];
+    for (int s = max(int(interior), coarsest ? 1 : 2); s <= last; ++s) {
+        if (s > size && !(even && outer[0] == float(s))) continue;
+        if (!quartersMeet(q, s, d)) continue;
+        bool met = true;
+        for (int e = 0; e < 4 && met; ++e) {
+            if (s >= (e % 2 == 0 ? extent.x : extent.y)) continue;
+            int k = int(outer[e]) - s;
+            if (k < -u_ringBand || k > u_ringBand || s > u_ringMaxInner) {
+                met = false;
+                continue;
+            }
+            int row = (q * 4 + e) * u_ringPairs;
+            met = u_rings.ringError[row + (s - 1) * (2 * u_ringBand + 1) + k + u_ringBand] * errorScale(strip[e]) <= u_lodKnob;
+        }
+        if (met) return float(s);
+    }
+    return float(min(last, size));
 }
 
 float errorEdgeLevel(vec3 a, vec3 b, int edge) {

@@ -8,3 +8,8 @@ vec3 colour;
 #ifdef EFFECT_LOD_COLOUR
 flat float lodLevel;
 #endif
+#ifdef EFFECT_WORLD_POSITION
+vec2 texel;              // the surface position in texels, interpolated like world
+flat vec4 patchTexels;   // the patch's texel box: lo.xy, hi.xy
+flat vec2 patchHeights;  // and its height range
+#endif

@@ -78,7 +78,7 @@ void main() {
                          clampLevel(length(c[3] - c[0]) * u_focalPx / d / u_lodKnob));
 #elif defined(LOD_ERROR_BOUNDED)
         // Edge numbering of engine/terrain/ErrorBounds.h (EdgeIds). An edge takes at least the
-        // interior levels on both its sides, so no ring joins a coarse edge to a fine interior.
+        // interior levels on both its sides; with exact rings the interior may rise above it.
         int px = patchId % u_patchCount.x, pz = patchId / u_patchCount.x;
         int alongZ = u_patchCount.x * (u_patchCount.y + 1) + pz * (u_patchCount.x + 1) + px;
         int alongX = pz * u_patchCount.x + px;
@@ -87,6 +87,7 @@ void main() {
                          max(max(errorEdgeLevel(l[0], l[1], alongX), level), interiorLevel(px, pz - 1)),
                          max(max(errorEdgeLevel(l[1], l[2], alongZ + 1), level), interiorLevel(px + 1, pz)),
                          max(max(errorEdgeLevel(l[3], l[2], alongX + u_patchCount.x), level), interiorLevel(px, pz + 1)));
+        if (u_exactRings) level = chooseInnerLevel(px, pz, outer, level);
         inner = float[2](level, level);
 #endif
     }
@@ -120,6 +121,15 @@ out SurfaceData {
 
 float heightAt(vec2 texel) { return textureLod(u_height, (texel + 0.5) / u_mapSize, 0.0).r; }
 
+#if defined(EFFECT_EDGE_NUDGE) || defined(EFFECT_WORLD_POSITION)
+uniform int u_firstPatch;
+#endif
+#ifdef EFFECT_WORLD_POSITION
+// The patch's height range (engine/terrain/ErrorBounds.h, patchBounds), which every genuine
+// fragment of the patch lies within.
+layout(std430, binding = 4) readonly buffer PatchBounds { float patchBounds[]; } u_patchBounds;
+#endif
+
 #ifdef EFFECT_EDGE_NUDGE
 // As in the conformance suites' common_edge tests: every vertex on a patch edge (and off the map's
 // border) moves sideways by +-u_nudgeTexels, by the parity of its texel coordinates' bits, with its
@@ -129,7 +139,6 @@ float heightAt(vec2 texel) { return textureLod(u_height, (texel + 0.5) / u_mapSi
 // patches: the negative control that proves the test can see such a gap.
 uniform float u_nudgeTexels;
 uniform bool u_nudgeBreak;
-uniform int u_firstPatch;
 uniform ivec2 u_patchCount;
 vec2 edgeNudge(vec2 t) {
     bool onEdge = gl_TessCoord.x == 0.0 || gl_TessCoord.x == 1.0 || gl_TessCoord.y == 0.0 || gl_TessCoord.y == 1.0;
@@ -173,6 +182,12 @@ void main() {
 #ifdef EFFECT_LOD_COLOUR
     o_surface.lodLevel = o_patchLevel;
 #endif
+#ifdef EFFECT_WORLD_POSITION
+    o_surface.texel = texel;
+    o_surface.patchTexels = vec4(min(i_vertex[0].texel, i_vertex[2].texel), max(i_vertex[0].texel, i_vertex[2].texel));
+    int boundsBase = (u_firstPatch + gl_PrimitiveID) * 8;
+    o_surface.patchHeights = vec2(u_patchBounds.patchBounds[boundsBase], u_patchBounds.patchBounds[boundsBase + 1]);
+#endif
     gl_Position = u_cameraToScreen * (u_worldToCamera * world);
 }
 #endif
@@ -186,7 +201,12 @@ in SurfaceData {
 } i_surface;
 layout(location = 0) out vec4 o_colour;
 #ifdef EFFECT_WORLD_POSITION
-layout(location = 1) out vec4 o_world;  // alpha 1 marks covered pixels
+// Alpha 1 marks covered pixels, 2 those whose interpolated position lies outside their own patch's
+// box: the rasterizer extrapolated a sliver triangle's attributes (render::pixelErrors() reports
+// them). The slack: float rounding of positions and heights.
+layout(location = 1) out vec4 o_world;
+const float kPatchSlackTexels = 1e-3;
+const float kPatchSlackMetres = 1e-2;
 #endif
 
 #ifdef EFFECT_LOD_COLOUR
@@ -209,7 +229,12 @@ void main() {
     o_colour = vec4(colour, 1.0);
 #endif
 #ifdef EFFECT_WORLD_POSITION
-    o_world = vec4(i_surface.world, 1.0);
+    vec2 t = i_surface.texel;
+    vec4 box = i_surface.patchTexels;
+    bool inside = all(greaterThanEqual(t, box.xy - kPatchSlackTexels)) && all(lessThanEqual(t, box.zw + kPatchSlackTexels)) &&
+                  i_surface.height >= i_surface.patchHeights.x - kPatchSlackMetres &&
+                  i_surface.height <= i_surface.patchHeights.y + kPatchSlackMetres;
+    o_world = vec4(i_surface.world, inside ? 1.0 : 2.0);
 #endif
 }
 #endif

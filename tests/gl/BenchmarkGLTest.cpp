@@ -41,8 +41,10 @@ TEST_F(BenchmarkGLTest, SameKnobsAndFlightGiveTheSameTrianglesAndAFullReport) {
     std::ifstream csv(dir / "results.csv");
     std::string header;
     std::getline(csv, header);
+    // The first release's columns first, in their order; the added ones after them.
     EXPECT_EQ(header, "heightmap,policy,knob,frame,triangles,patches_culled,gpu_ms,cpu_ms,err_max_px,err_p99_px,"
-                      "err_mean_px,psnr_db");
+                      "err_mean_px,psnr_db,wall_ms,err_p999_px,covered_px,artefact_px,first_artefact,artefact_max_px,"
+                      "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched");
     int rows = 0;
     for (std::string line; std::getline(csv, line);) ++rows;
     EXPECT_EQ(rows, 4);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/bench/FlightPath.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Perspective.h"
 #include "engine/render/Accuracy.h"
@@ -79,9 +80,12 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
     const std::pair<LodPolicy, float> policies[] = {
         {LodPolicy::Uniform, 7.5f}, {LodPolicy::Distance, 300.0f}, {LodPolicy::EdgePixels, 6.0f}, {LodPolicy::ErrorBounded, 1.0f}};
     int totalCulled = 0;
+    // Equal spacing takes error-bounded LOD's exact-ring rule, the fractional ones its window rule.
+    for (Spacing spacing : {Spacing::Equal, Spacing::FractionalOdd})
     for (const auto& [policy, knob] : policies) {
         for (const math::Camera& c : cameras(mTerrain->map)) {
-            const auto s = settings(policy, knob, render::kEffectLevelCapture | render::kEffectCulling);
+            auto s = settings(policy, knob, render::kEffectLevelCapture | render::kEffectCulling);
+            s.key.spacing = spacing;
             const render::FrameStats stats = draw(c, s);
             EXPECT_EQ(stats.counts.primitivesGenerated, stats.predictedFromLevels.value_or(-1)) << terrain::lodPolicyName(policy);
             const auto gpu = mRenderer->capturedLevels();
@@ -134,27 +138,55 @@ TEST_F(PolicyGLTest, CulledPatchesGenerateNothing) {
 }
 
 TEST_F(PolicyGLTest, ErrorBoundedKeepsMeasuredErrorWithinItsTarget) {
-    const double focal = math::focalPixels(kHeight, 50.0);
-    for (const math::Camera& c : cameras(mTerrain->map)) {
-        // The floor: the full-resolution triangulation's own departure from the bilinear surface,
-        // which no level can remove; the table is exact at texels, the floor covers between them.
-        // Equal spacing at one segment per texel of the 64-texel patches: every texel a vertex.
-        auto full = settings(LodPolicy::Uniform, float(mRenderer->grid().patchTexels), render::kEffectWorldPosition);
-        full.key.spacing = Spacing::Equal;
-        draw(c, full);
-        const auto floor = render::measureScreenError(mTarget->readWorldPosition(),
-                                                      render::TerrainRenderer::lodView(c, full), mTerrain->map, focal);
-        ASSERT_GT(floor.coveredPixels, kWidth * kHeight / 10) << c.desc().eye.x << "," << c.desc().eye.y;
-        for (float target : {1.0f, 4.0f}) {
-            const auto bounded = settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling);
-            draw(c, bounded);
-            const auto e = render::measureScreenError(mTarget->readWorldPosition(),
-                                                      render::TerrainRenderer::lodView(c, bounded), mTerrain->map, focal);
-            // Rasterization: a pixel centre interpolated on a triangle is exact to float rounding
-            // of world positions (~1e-3 m at 100 km), far below 0.05 px here.
-            EXPECT_LE(e.maxPx, target + floor.maxPx + 0.05)
-                << mTerrain->name << " target " << target << " floor " << floor.maxPx << " p99 " << e.p99Px;
-            EXPECT_GT(e.coveredPixels, kWidth * kHeight / 10);
-        }
+    // The fixture's 64-texel patches and the benchmark's 16 (exact rings, quarters, and levels
+    // finer than a segment per texel), every spacing, the fixture's poses and a low one: 300 m
+    // over the ground looking to the horizon, as `fly` is flown.
+    auto poses = cameras(mTerrain->map);
+    const bench::FlightPath low = bench::FlightPath::low(mTerrain->map);
+    for (double t : {0.0, low.duration() * 0.4}) {
+        math::CameraDesc d = poses.front().desc();
+        d.eye = low.at(t).eye;
+        d.target = low.at(t).target;
+        d.near = 1.0;
+        poses.push_back(math::Camera::create(d).value());
+    }
+    for (int patchTexels : {64, 16}) {
+        auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), patchTexels);
+        ASSERT_TRUE(r);
+        for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd})
+            for (const math::Camera& c : poses) {
+                const std::string what = mTerrain->name + " " + std::to_string(patchTexels) + " texels, " +
+                                         std::string(terrain::spacingName(spacing)) + ", eye " + std::to_string(c.desc().eye.y);
+                // The floor: the full-resolution triangulation's own departure from the bilinear
+                // surface; the tables are exact at texels, the floor covers between them. Equal
+                // spacing at one segment per texel: every texel a vertex. A spacing that cannot
+                // reach that (fractional odd: 63 segments on 64 texels) has its floor at its finest.
+                const int finest = terrain::levelRange(spacing, test::contextInfo().maxTessLevel).last;
+                auto full = settings(LodPolicy::Uniform, float(std::min(patchTexels, finest)), render::kEffectWorldPosition);
+                full.key.spacing = finest < patchTexels ? spacing : Spacing::Equal;
+                mTarget->clear(0.6f, 0.7f, 0.8f);
+                ASSERT_TRUE(r.value().draw(c, full));
+                const auto reference = mTarget->readWorldPosition();
+                const auto floor = render::measureScreenError(reference, mTarget->readDepth(), kWidth, kHeight,
+                                                              render::TerrainRenderer::lodView(c, full), mTerrain->map);
+                ASSERT_GT(floor.coveredPixels, kWidth * kHeight / 10) << what;
+                for (float target : {1.0f, 4.0f}) {
+                    auto bounded = settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling);
+                    bounded.key.spacing = spacing;
+                    mTarget->clear(0.6f, 0.7f, 0.8f);
+                    ASSERT_TRUE(r.value().draw(c, bounded));
+                    const auto world = mTarget->readWorldPosition();
+                    const auto e = render::measureScreenError(world, mTarget->readDepth(), kWidth, kHeight,
+                                                              render::TerrainRenderer::lodView(c, bounded), mTerrain->map);
+                    // The guarded maximum (artefacts apart); 0.05 px for float rounding of world
+                    // positions (~1e-3 m at 100 km).
+                    EXPECT_LE(e.maxPx, target + floor.maxPx + 0.05)
+                        << what << ": target " << target << " floor " << floor.maxPx << " p99.9 " << e.p999Px;
+                    EXPECT_GT(e.measuredPixels, kWidth * kHeight / 10) << what;
+                    // Artefacts are the rasterizer's, a few pixels a frame: not a way around the bound.
+                    EXPECT_LE(e.artefactPixels, e.coveredPixels / 100) << what;
+                    EXPECT_EQ(render::compareCoverage(world, reference, kWidth, kHeight).holes, 0) << what;
+                }
+            }
     }
 }

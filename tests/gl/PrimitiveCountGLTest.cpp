@@ -70,7 +70,7 @@ TEST_P(PrimitiveCountGLTest, DriverCountEqualsPredictionForEveryLevelSet) {
     const Spacing spacing = GetParam();
     const int maxLevel = test::contextInfo().maxTessLevel;
     auto program = gl::Program::build(
-        {"levels test " + std::string(terrain::spacingName(spacing)), "test/levels.glsl",
+        {"levels test " + std::string(terrain::spacingName(spacing)), "terrain/levels.glsl",
          {"SPACING " + std::string(terrain::spacingName(spacing)) + "_spacing"},
          {gl::Stage::Vertex, gl::Stage::TessControl, gl::Stage::TessEvaluation, gl::Stage::Fragment}, {}});
     ASSERT_TRUE(program) << program.error().message;

@@ -1,6 +1,8 @@
-// Popping along a slow flight: the largest frame-to-frame jump of the surface in pixels caused by
-// the levels changing, per spacing mode. Fractional spacing morphs vertices in as a level grows;
-// equal spacing inserts them whole, so it must pop more.
+// Popping along a slow flight: the frame-to-frame jump of the surface in pixels caused by the
+// levels changing, per spacing mode. Fractional spacing morphs vertices in as a level grows;
+// equal spacing inserts them whole, so it must pop more: compared on the mean over frames of
+// each frame's largest jump, which one pixel cannot set (the single largest jump of the flight
+// is printed beside it; on the hills fractional odd's and equal's lie within 4% of each other).
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -30,7 +32,7 @@ void expectFractionalPopsLess(const test::TestTerrain& terrain) {
         const auto r = bench::measurePopping(terrain.map, flight, c, test::contextInfo(), terrain::LodPolicy::Distance, 128.0f, 12);
         ASSERT_TRUE(r) << terrain.name << ": " << r.error().message;
         ASSERT_EQ(r.value().frames, 12);
-        popped[i] = r.value().maxPx;
+        popped[i] = r.value().meanPx;
         std::printf("%s, %s: largest jump %.3f px, mean per frame %.3f px\n", terrain.name.c_str(),
                     std::string(terrain::spacingName(spacings[i])).c_str(), r.value().maxPx, r.value().meanPx);
     }

@@ -57,7 +57,6 @@ TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErro
     auto target = gl::OffscreenTarget::create(kWidth, kHeight, 0, true);
     ASSERT_TRUE(target);
     target.value().bind();
-    const double focal = math::focalPixels(kHeight, 50.0);
     for (const Case& c : cases(test::contextInfo().maxTextureSize)) {
         const terrain::Heightmap map = build(c);
         auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 16);
@@ -97,16 +96,16 @@ TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErro
         full.viewportHeight = kHeight;
         target.value().clear(0.0f, 0.0f, 0.0f);
         ASSERT_TRUE(r.draw(camera.value(), full));
-        const auto floor = render::measureScreenError(target.value().readWorldPosition(),
-                                                      render::TerrainRenderer::lodView(camera.value(), full), map, focal);
+        const auto floor = render::measureScreenError(target.value().readWorldPosition(), target.value().readDepth(), kWidth, kHeight,
+                                                      render::TerrainRenderer::lodView(camera.value(), full), map);
         auto bounded = full;
         bounded.key.policy = LodPolicy::ErrorBounded;
         bounded.key.effects |= render::kEffectCulling;
         bounded.knob = 1.0f;
         target.value().clear(0.0f, 0.0f, 0.0f);
         ASSERT_TRUE(r.draw(camera.value(), bounded));
-        const auto e = render::measureScreenError(target.value().readWorldPosition(),
-                                                  render::TerrainRenderer::lodView(camera.value(), bounded), map, focal);
+        const auto e = render::measureScreenError(target.value().readWorldPosition(), target.value().readDepth(), kWidth, kHeight,
+                                                  render::TerrainRenderer::lodView(camera.value(), bounded), map);
         // The measure must see the terrain: the reference covers a twentieth of the frame or more
         // (the 30 m strips, seen along their length, cover 5 to 8%; the others over half), and the
         // bounded frame the same pixels but for its silhouette (a pixel row along the horizon or

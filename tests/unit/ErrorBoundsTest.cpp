@@ -1,5 +1,7 @@
-// Error tables: exact on hand-made profiles, monotone to zero at full resolution, shared edges once.
+// Error tables: exact on hand-made profiles, down to the twist between texels at full resolution
+// and a fraction of it finer, shared edges once.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -21,12 +23,18 @@ TEST(ErrorBoundsTest, ASpikeIsMissedByOneSegmentAndCaughtByTwo) {
     const int top = e.edges.alongX(0, 0);
     EXPECT_FLOAT_EQ(e.edge(top, 1), 10.0f);
     EXPECT_FLOAT_EQ(e.edge(top, 2), 0.0f);
-    // Three segments put vertices at 2/3 and 4/3 texels: heights 6.67 there, so the spike is 3.33 off.
-    EXPECT_NEAR(e.edge(top, 3), 10.0f - 20.0f / 3.0f, 1e-5f);
+    // Finer than a segment per texel only multiples of the edge's 2 texels are candidates: 3 is not
+    // (its vertices would miss the texels), 4 puts a vertex on every texel.
+    EXPECT_EQ(e.edge(top, 3), std::numeric_limits<float>::infinity());
+    EXPECT_EQ(e.edge(top, 4), 0.0f);
     EXPECT_FLOAT_EQ(e.edgeMinMax[static_cast<std::size_t>(top) * 2 + 1], 10.0f);
-    // One segment: the grid misses the spike by 10 m and the ring bound is looser still.
+    // One segment: the grid misses the spike by 10 m and the ring's window bound is looser still.
     EXPECT_GE(e.interior(0, 1), 10.0f);
-    EXPECT_FLOAT_EQ(e.interior(0, 2), 0.0f);
+    EXPECT_GE(e.ringWindowError[0], 10.0f);
+    // Two segments make every texel a vertex; what is left is the twist between texels, largest
+    // in the cells beside the spike: |0 + 0 - 10 - 0| / 4. Two segments per texel quarter it.
+    EXPECT_FLOAT_EQ(e.interior(0, 2), 2.5f);
+    EXPECT_FLOAT_EQ(e.interior(0, 4), 2.5f / 4.0f);
     EXPECT_FLOAT_EQ(e.patchBounds[1], 10.0f);
 }
 
@@ -44,15 +52,20 @@ TEST(ErrorBoundsTest, OnlyTheRingBoundCatchesAValleyCrossedByTheTransitionRing) 
     for (int z = 0; z < 9; ++z)
         for (int x = 0; x < 9; ++x) v[static_cast<std::size_t>(z) * 9 + x] = 10.0f * std::fabs(float(x - 4));
     const ErrorBounds e = ErrorBounds::build(PatchGrid::build(9, 9, 8), fromRows(9, 9, v), 8, 1);
-    EXPECT_GE(e.interior(0, 2), 10.0f);
-    // One segment per texel leaves no ring to bound: the floor is exact.
+    EXPECT_EQ(e.interior(0, 2), 0.0f);
+    EXPECT_GE(e.ringWindowError[1], 10.0f);  // patch 0, 2 segments
+    // One segment per texel leaves no ring to bound, and the valley has no twist: exact.
     EXPECT_EQ(e.interior(0, 8), 0.0f);
+    EXPECT_EQ(e.ringWindowError[7], 0.0f);
     // A sloped plane has no ring error at any level.
     std::vector<float> plane(81);
     for (int z = 0; z < 9; ++z)
         for (int x = 0; x < 9; ++x) plane[static_cast<std::size_t>(z) * 9 + x] = 3.0f * x - 2.0f * z;
     const ErrorBounds p = ErrorBounds::build(PatchGrid::build(9, 9, 8), fromRows(9, 9, plane), 8, 1);
-    for (int s = 1; s <= 8; ++s) EXPECT_NEAR(p.interior(0, s), 0.0f, 1e-4f) << s;
+    for (int s = 1; s <= 8; ++s) {
+        EXPECT_NEAR(p.interior(0, s), 0.0f, 1e-4f) << s;
+        EXPECT_NEAR(p.ringWindowError[std::size_t(s) - 1], 0.0f, 1e-4f) << s;
+    }
 }
 
 TEST(ErrorBoundsTest, EdgesAreNumberedOncePerSharedEdge) {
@@ -73,10 +86,25 @@ TEST(ErrorBoundsTest, FlatTerrainHasZeroErrorAndAFullResolutionPatchReachesZero)
         EXPECT_GT(e.edge(id, 1), 0.0f);
         EXPECT_EQ(e.edge(id, 16), 0.0f);
     }
-    EXPECT_EQ(e.interior(0, 16), 0.0f);
+    // At one segment per texel and finer, the twist between texels alone, shrinking with the
+    // square of the segments per texel.
+    float twist = 0.0f;
+    for (int z = 0; z < 16; ++z)
+        for (int x = 0; x < 16; ++x)
+            twist = std::max(twist, std::fabs(noisy.at(x, z) + noisy.at(x + 1, z + 1) - noisy.at(x + 1, z) - noisy.at(x, z + 1)) / 4);
+    ASSERT_GT(twist, 0.0f);
+    EXPECT_EQ(e.interior(0, 16), twist);
+    EXPECT_EQ(e.interior(0, 32), twist / 4);
+    EXPECT_EQ(e.interior(0, 64), twist / 16);
     EXPECT_GE(e.buildMs, 0.0);
     const ErrorBounds flat = ErrorBounds::build(grid, fromRows(17, 17, std::vector<float>(17 * 17, 5.0f)), 64, 1);
-    for (float x : flat.edgeError) EXPECT_EQ(x, 0.0f);
-    for (float x : flat.interiorError) EXPECT_EQ(x, 0.0f);
+    // Zero wherever measured; finer than a segment per texel, the counts that are not multiples
+    // of the 16 texels are no candidates at all.
+    for (std::size_t i = 0; i < flat.edgeError.size(); ++i) {
+        const int s = int(i % 64) + 1;
+        EXPECT_EQ(flat.edgeError[i], s <= 16 || s % 16 == 0 ? 0.0f : std::numeric_limits<float>::infinity()) << s;
+        EXPECT_EQ(flat.interiorError[i % flat.interiorError.size()],
+                  s <= 16 || s % 16 == 0 ? 0.0f : std::numeric_limits<float>::infinity()) << s;
+    }
     EXPECT_EQ(flat.patchBounds[5], std::sin(0.05f));  // a flat patch's normals: the cone's margin only
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "engine/bench/FlightPath.h"
@@ -110,4 +111,31 @@ TEST(FlightPathTest, DefaultFlightKeepsTheFullResolutionFloorUnderItsPixelBound)
     // Without a focal length only the scenic clearance applies: 12% of the map's size (320 m).
     const FlightPath low = FlightPath::overview(map, 0.0);
     for (const auto& k : low.keyframes()) EXPECT_NEAR(k.eye.y - map.maxHeight(), 0.12 * 320.0, 1e-6);
+}
+
+TEST(FlightPathTest, TheLowFlightFollowsTheGroundAtItsClearanceAndLooksAhead) {
+    // A ridge across the map, 400 m high in the middle, on 50 m texels (3.2 km a side).
+    std::vector<float> h(65 * 65);
+    for (int z = 0; z < 65; ++z)
+        for (int x = 0; x < 65; ++x) h[std::size_t(z) * 65 + x] = float(400.0 * std::exp(-std::pow((x - 32) / 8.0, 2)));
+    const auto map = tessera::terrain::Heightmap::fromSamples(65, 65, h, {1.0, 0.0, 50.0, 4096}, "ridge").value();
+    const FlightPath f = FlightPath::low(map, 300.0);
+    EXPECT_EQ(f.name(), "low");
+    double lowest = 1e9, highest = 0.0;
+    for (double t = f.start(); t <= f.start() + f.duration(); t += 0.1) {
+        const auto k = f.at(t);
+        // Never under the ground beneath it plus most of the clearance: the spline between
+        // keyframes stays within a keyframe's spacing, where the keyframes took the highest
+        // ground (Catmull-Rom may dip a little below the keyframes' own heights: 10%).
+        const float ground = map.sample(float(k.eye.x / 50.0), float(k.eye.z / 50.0));
+        EXPECT_GE(k.eye.y - ground, 270.0) << "t " << t;
+        // Looking ahead and 5 degrees down, to the horizon.
+        const glm::dvec3 view = glm::normalize(k.target - k.eye);
+        EXPECT_NEAR(view.y, -std::sin(5.0 * 3.14159265358979 / 180.0), 2e-3) << "t " << t;
+        lowest = std::min(lowest, k.eye.y - ground);
+        highest = std::max(highest, k.eye.y - ground);
+    }
+    // It follows the ground: it climbs over the ridge rather than flying at the ridge's height.
+    EXPECT_LT(lowest, 400.0);
+    EXPECT_GT(highest, 300.0);
 }

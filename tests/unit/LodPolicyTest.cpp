@@ -198,7 +198,9 @@ TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
 TEST_F(LodPolicyTest, ErrorBoundedAtAFineTargetReachesFullResolutionUpClose) {
     LodParams p{LodPolicy::ErrorBounded, 0.01f, 64.0f, 500.0f, Spacing::Equal, false};
     const auto levels = computeLevels(mGrid, mMap, p, viewFrom({8, 40, 8}, {100, 0, 100}), &mBounds);
-    EXPECT_EQ(levels[0].outer[1], 16.0f);  // the patch is 16 texels: 16 segments has zero error
+    // The patch is 16 texels; at 16 segments only the twist between texels is left, and a target
+    // of 0.01 px asks for the finest level to shrink it.
+    EXPECT_EQ(levels[0].outer[1], 64.0f);
 }
 
 TEST_F(LodPolicyTest, CullingRemovesPatchesBehindTheCameraAndKeepsThoseInView) {

@@ -56,7 +56,9 @@ TEST(ReportTest, TheHeadlineIsTheCheapestKnobMeetingTheBoundOverTheWholeFlight) 
     EXPECT_EQ(h->knob, 128.0f) << "64 misses 1 px in one frame; 128 meets it exactly, cheaper than 256";
     EXPECT_FALSE(bench::headline(s, LodPolicy::Uniform)) << "no uniform knob meets 1 px";
     EXPECT_FALSE(bench::headline(s, LodPolicy::ErrorBounded)) << "not in the run";
-    const auto loose = bench::headline(s, LodPolicy::Distance, 1.5);
+    auto r = run();
+    r.targetPx = 1.5;
+    const auto loose = bench::headline(bench::summarize(r), LodPolicy::Distance);
     ASSERT_TRUE(loose);
     EXPECT_EQ(loose->knob, 64.0f);
 }
@@ -72,10 +74,13 @@ TEST(ReportTest, WritesEveryFileAndPlotsWhereNamesHoldQuotes) {
     std::ifstream csv(dir / "results.csv");
     std::string header, line;
     std::getline(csv, header);
+    // The first release's columns first, in their order; the added ones after them.
     EXPECT_EQ(header, "heightmap,policy,knob,frame,triangles,patches_culled,gpu_ms,cpu_ms,err_max_px,err_p99_px,"
-                      "err_mean_px,psnr_db");
+                      "err_mean_px,psnr_db,wall_ms,err_p999_px,covered_px,artefact_px,first_artefact,artefact_max_px,"
+                      "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched");
     std::getline(csv, line);
-    EXPECT_EQ(line, "o'brien,distance,64.0000,0,1000,2,1.0000,0.5000,0.9000,0.4500,0.2250,40.000");
+    EXPECT_EQ(line, "o'brien,distance,64.0000,0,1000,2,1.0000,0.5000,0.9000,0.4500,0.2250,40.000,3.0000,0.0000,0,0,-1,"
+                    "0.0000,0.0000,0,0,0,0,0");
     const auto json = nlohmann::json::parse(std::ifstream(dir / "results.json"));
     EXPECT_EQ(json["headline"]["o'brien"]["distance"]["knob"], 128.0);
     EXPECT_TRUE(json["headline"]["o'brien"]["uniform"].is_null());

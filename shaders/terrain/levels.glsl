@@ -1,5 +1,7 @@
-// Tessellates one quad per patch with levels read from a buffer: the driver's primitive count
-// against PrimitiveCount's prediction (tests/gl/PrimitiveCountGLTest.cpp).
+// Tessellates one quad per patch with levels read from a buffer, six a patch (outer 0-3, inner
+// 0-1), and hands on its domain points: the driver's primitive count against PrimitiveCount's
+// prediction (tests/gl/PrimitiveCountGLTest.cpp), and the transition rings captured by transform
+// feedback (engine/render/RingCapture.cpp).
 #if !defined(SPACING)
 #error "SPACING must be defined"
 #endif
@@ -22,7 +24,11 @@ void main() {
 
 #ifdef STAGE_TESS_EVALUATION
 layout(quads, SPACING) in;
-void main() { gl_Position = vec4(gl_TessCoord.xy, 0.0, 1.0); }
+out vec2 o_uv;
+void main() {
+    o_uv = gl_TessCoord.xy;
+    gl_Position = vec4(gl_TessCoord.xy, 0.0, 1.0);
+}
 #endif
 
 #ifdef STAGE_FRAGMENT

@@ -1,0 +1,90 @@
+// Ring capture: the levels go in as buffers, gl_TessCoord comes out, patch after patch.
+#include "engine/render/RingCapture.h"
+
+#include <algorithm>
+
+#include "engine/gl/GlObject.h"
+#include "engine/gl/Program.h"
+#include "engine/terrain/PrimitiveCount.h"
+
+namespace tessera::render {
+
+core::Result<terrain::RingPatterns> captureRingPatterns(const gl::ContextInfo& info, int maxInner) {
+    terrain::RingPatterns rings;
+    rings.maxInner = std::max(1, maxInner);
+    rings.maxLevel = info.maxTessLevel;
+    struct Job {
+        int side, outer, inner;
+        std::int64_t triangles, first;  // first: its first triangle in the capture
+    };
+    std::vector<Job> jobs;
+    std::vector<float> levels;  // six a patch, as terrain/levels.glsl reads them
+    std::int64_t total = 0;
+    for (int side = 0; side < 4; ++side) {
+        rings.strips[side].assign(static_cast<std::size_t>(rings.pairCount()), {});
+        for (int inner = 1; inner <= rings.maxInner; ++inner)
+            for (int outer = inner - terrain::kRingBand; outer <= inner + terrain::kRingBand; ++outer) {
+                if (rings.pairIndex(outer, inner) < 0) continue;
+                terrain::QuadLevels l{{float(inner), float(inner), float(inner), float(inner)}, {float(inner), float(inner)}};
+                l.outer[static_cast<std::size_t>(side)] = float(outer);
+                const std::int64_t n = terrain::predictQuadTriangles(l, terrain::Spacing::Equal, info.maxTessLevel);
+                jobs.push_back({side, outer, inner, n, total});
+                levels.insert(levels.end(), {l.outer[0], l.outer[1], l.outer[2], l.outer[3], l.inner[0], l.inner[1]});
+                total += n;
+            }
+    }
+
+    auto program = gl::Program::build({"ring capture", "terrain/levels.glsl", {"SPACING equal_spacing"},
+                                       {gl::Stage::Vertex, gl::Stage::TessControl, gl::Stage::TessEvaluation},
+                                       {"o_uv"}});
+    if (!program) return program.error();
+    const auto storage = [](const char* label, GLsizeiptr bytes, const void* data) {
+        gl::Buffer b = gl::Buffer::create(label);
+        glNamedBufferStorage(b.id(), bytes, data, 0);
+        return b;
+    };
+    const gl::Buffer levelBuffer = storage("ring capture levels", GLsizeiptr(levels.size() * sizeof(float)), levels.data());
+    const gl::Buffer captured = storage("ring capture triangles", GLsizeiptr(total * 3 * sizeof(glm::vec2)), nullptr);
+    const gl::VertexArray vao = gl::VertexArray::create("ring capture");
+    // A draw needs a complete framebuffer even with rasterization off: one without attachments.
+    const gl::Framebuffer empty = gl::Framebuffer::create("ring capture (no attachments)");
+    glNamedFramebufferParameteri(empty.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, 1);
+    glNamedFramebufferParameteri(empty.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, 1);
+    GLint previousFramebuffer = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previousFramebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, empty.id());
+
+    glUseProgram(program.value().id());
+    glBindVertexArray(vao.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, levelBuffer.id());
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, captured.id());
+    glPatchParameteri(GL_PATCH_VERTICES, 1);
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBeginTransformFeedback(GL_TRIANGLES);
+    // Within the driver's limit on tessellated vertices per draw, as TerrainRenderer::drawPatches().
+    const int side = info.maxTessLevel + 1;
+    const int perDraw = info.tessVerticesPerDraw > 0 ? std::max(1, info.tessVerticesPerDraw / (side * side))
+                                                     : static_cast<int>(jobs.size());
+    for (int first = 0; first < static_cast<int>(jobs.size()); first += perDraw) {
+        const int count = std::min(perDraw, static_cast<int>(jobs.size()) - first);
+        program.value().set("u_firstPatch", first);
+        glDrawArrays(GL_PATCHES, 0, count);
+    }
+    glEndTransformFeedback();
+    glDisable(GL_RASTERIZER_DISCARD);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(previousFramebuffer));
+    glBindVertexArray(0);
+    glUseProgram(0);
+
+    std::vector<glm::vec2> uv(static_cast<std::size_t>(total) * 3);
+    glGetNamedBufferSubData(captured.id(), 0, GLsizeiptr(uv.size() * sizeof(glm::vec2)), uv.data());
+    for (const Job& j : jobs) {
+        std::vector<terrain::RingTriangle> patch(static_cast<std::size_t>(j.triangles));
+        for (std::int64_t t = 0; t < j.triangles; ++t)
+            for (int k = 0; k < 3; ++k) patch[std::size_t(t)].uv[std::size_t(k)] = uv[std::size_t((j.first + t) * 3 + k)];
+        rings.strips[j.side][std::size_t(rings.pairIndex(j.outer, j.inner))] = terrain::RingPatterns::stripOf(patch, j.side);
+    }
+    return rings;
+}
+
+}  // namespace tessera::render

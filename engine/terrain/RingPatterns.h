@@ -1,0 +1,43 @@
+// The tessellator's transition rings as this driver builds them: for each outer level o of one
+// edge and inner level s (equal spacing, the other three edges at s), the triangles of the strip
+// between that edge and the first inner ring, in the patch's (u, v) domain. The error tables
+// measure these exact triangles (ErrorBounds), so the error-bounded policy may join any outer
+// level within kRingBand of the inner one without the loose window bound.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+namespace tessera::terrain {
+
+/// Outer levels from s - kRingBand to s + kRingBand are tabulated beside each inner level s.
+inline constexpr int kRingBand = 4;
+
+struct RingTriangle {
+    std::array<glm::vec2, 3> uv;
+};
+
+struct RingPatterns {
+    int maxInner = 0;  // inner levels 2..maxInner are tabulated
+    int maxLevel = 0;  // outer levels stay within 1..maxLevel
+    /// [side][pairIndex(outer, inner)]: side as GL's outer levels, [0] u=0, [1] v=0, [2] u=1, [3] v=1.
+    std::array<std::vector<std::vector<RingTriangle>>, 4> strips;
+
+    static int pairsPerInner() { return 2 * kRingBand + 1; }
+    int pairCount() const { return maxInner * pairsPerInner(); }
+    /// Row of (outer, inner) in a table of pairCount() entries; -1 outside the band or the levels.
+    int pairIndex(int outer, int inner) const {
+        const int k = outer - inner;
+        if (inner < 1 || inner > maxInner || k < -kRingBand || k > kRingBand || outer < 1 || outer > maxLevel) return -1;
+        return (inner - 1) * pairsPerInner() + k + kRingBand;
+    }
+
+    /// The strip of `side` out of a patch's captured triangles (u, v in [0, 1]): triangles whose
+    /// centroid lies nearer that edge than any other and short of the first inner ring (the
+    /// smallest positive distance from the edge among the vertices).
+    static std::vector<RingTriangle> stripOf(const std::vector<RingTriangle>& patch, int side);
+};
+
+}  // namespace tessera::terrain
