@@ -95,7 +95,7 @@ terrain::LodParams TerrainRenderer::lodParams(const math::Camera& camera, const 
     p.maxLevel = static_cast<float>(mInfo.maxTessLevel);
     const math::Camera& lod = s.lodCamera ? *s.lodCamera : camera;
     p.focalPx = static_cast<float>(math::focalPixels(s.viewportHeight, lod.desc().fovYDegrees));
-    p.offAxis = terrain::offAxisFactor(lod.desc().fovYDegrees, lod.desc().aspect);
+    p.cornerSecant = std::sqrt(terrain::offAxisFactor(lod.desc().fovYDegrees, lod.desc().aspect));
     p.spacing = s.key.spacing;
     p.cull = s.key.effects & kEffectCulling;
     return p;
@@ -122,6 +122,7 @@ terrain::LodView TerrainRenderer::lodView(const math::Camera& camera, const Terr
     v.reversedZ = camera.desc().depth == math::DepthMode::ReversedZ;
     v.cameraWorld = glm::vec3(lodEye - v.origin);
     v.cameraModel = glm::vec3(glm::inverse(s.modelToWorld) * glm::dvec4(lodEye, 1.0));
+    v.forwardModel = glm::vec3(glm::normalize(glm::inverse(s.modelToWorld) * glm::dvec4(lod.desc().target - lodEye, 0.0)));
     return v;
 }
 
@@ -238,7 +239,8 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     if (errorBounded || nudge) p.set("u_patchCount", glm::ivec2(mGrid.patchesX, mGrid.patchesZ));
     if (errorBounded) {
         const terrain::LevelRange range = terrain::levelRange(key.spacing, mInfo.maxTessLevel);
-        p.set("u_offAxis", lod.offAxis);
+        p.set("u_cornerSecant", lod.cornerSecant);
+        p.set("u_forwardModel", view.forwardModel);
         const bool exact = mBounds && mBounds->exactRings() && key.spacing == terrain::Spacing::Equal;
         p.set("u_exactRings", exact ? 1 : 0);
         p.set("u_ringPairs", mBounds ? mBounds->ringPairs : 0);

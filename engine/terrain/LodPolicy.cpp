@@ -33,7 +33,17 @@ float boxDistance(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& p) 
     return glm::length(glm::max(glm::max(lo - p, glm::vec3(0.0f)), p - hi));
 }
 
-float errorScale(float distance, const LodParams& p) { return p.focalPx * p.offAxis / std::max(distance, kMinLodDistance); }
+// Pixels per metre of error at a box's least camera depth (offAxisFactor()).
+float errorScale(float depth, const LodParams& p) { return p.focalPx * p.cornerSecant / std::max(depth, kMinLodDistance); }
+
+// The least camera depth a visible point of the box can have: its corners' least depth along the
+// view, or its nearest distance times the cosine of the frame corner's angle, whichever is larger.
+float boxDepth(const glm::vec3& lo, const glm::vec3& hi, const LodView& v, const LodParams& p) {
+    const glm::vec3 f = v.forwardModel;
+    float z = glm::dot(lo - v.cameraModel, f);
+    for (int i = 0; i < 3; ++i) z += std::min(0.0f, f[i] * (hi[i] - lo[i]));
+    return std::max(z, boxDistance(lo, hi, v.cameraModel) / p.cornerSecant);
+}
 
 // The smallest candidate level whose error (the larger of the two rows, when a second is given)
 // meets the target at this distance.
@@ -45,15 +55,16 @@ float chooseErrorLevel(const float* errors, const float* more, float distance, c
     return float(r.last);
 }
 
-// The nearest distance from the camera to each quarter of patch q (ErrorBounds::quarterError).
-std::array<float, 4> quarterDistances(const ErrorBounds& b, const PatchGrid& grid, int q, float texel, const glm::vec3& camera) {
+// The least camera depth of each quarter of patch q (ErrorBounds::quarterError), boxDepth().
+std::array<float, 4> quarterDepths(const ErrorBounds& b, const PatchGrid& grid, int q, float texel, const LodView& v,
+                                   const LodParams& p) {
     const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4], hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
     const glm::vec2 mid(float(int(lo.x + hi.x) / 2), float(int(lo.y + hi.y) / 2));  // the quarters' shared lines
     std::array<float, 4> d{};
     for (int k = 0; k < 4; ++k) {
         const glm::vec2 a((k & 1) ? mid.x : lo.x, (k & 2) ? mid.y : lo.y), c((k & 1) ? hi.x : mid.x, (k & 2) ? hi.y : mid.y);
         const float* h = &b.quarterMinMax[(static_cast<std::size_t>(q) * 4 + k) * 2];
-        d[std::size_t(k)] = boxDistance({a.x * texel, h[0], a.y * texel}, {c.x * texel, h[1], c.y * texel}, camera);
+        d[std::size_t(k)] = boxDepth({a.x * texel, h[0], a.y * texel}, {c.x * texel, h[1], c.y * texel}, v, p);
     }
     return d;
 }
@@ -254,18 +265,18 @@ std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& ma
                 // ring joining it to a finer edge (the window bound), so it never has to.
                 const int px = patch % grid.patchesX, pz = patch / grid.patchesX;
                 const bool exact = bounds->exactRings() && p.spacing == Spacing::Equal;
-                const auto patchDistance = [&](int q) {
+                const auto patchDepth = [&](int q) {
                     const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4];
                     const glm::vec2 hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
                     const float* qb = &bounds->patchBounds[static_cast<std::size_t>(q) * 8];
-                    return boxDistance({lo.x * texel, qb[0], lo.y * texel}, {hi.x * texel, qb[1], hi.y * texel}, v.cameraModel);
+                    return boxDepth({lo.x * texel, qb[0], lo.y * texel}, {hi.x * texel, qb[1], hi.y * texel}, v, p);
                 };
                 const auto interiorLevel = [&](int qx, int qz) {
                     if (qx < 0 || qz < 0 || qx >= grid.patchesX || qz >= grid.patchesZ) return 1.0f;
                     const int q = qz * grid.patchesX + qx;
-                    if (exact) return chooseQuarterLevel(*bounds, q, quarterDistances(*bounds, grid, q, texel, v.cameraModel), p);
+                    if (exact) return chooseQuarterLevel(*bounds, q, quarterDepths(*bounds, grid, q, texel, v, p), p);
                     const std::size_t row = static_cast<std::size_t>(q) * bounds->maxSegments;
-                    return chooseErrorLevel(&bounds->interiorError[row], &bounds->ringWindowError[row], patchDistance(q), p);
+                    return chooseErrorLevel(&bounds->interiorError[row], &bounds->ringWindowError[row], patchDepth(q), p);
                 };
                 const float inner = interiorLevel(px, pz);
                 const int neighbour[4][2] = {{px - 1, pz}, {px, pz - 1}, {px + 1, pz}, {px, pz + 1}};
@@ -274,7 +285,7 @@ std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& ma
                     glm::vec3 a = local[edgeCorners[e][0]], b = local[edgeCorners[e][1]];
                     canonical(a, b);
                     const float* range = &bounds->edgeMinMax[static_cast<std::size_t>(ids[e]) * 2];
-                    const float d = boxDistance({a.x, range[0], a.z}, {b.x, range[1], b.z}, v.cameraModel);
+                    const float d = boxDepth({a.x, range[0], a.z}, {b.x, range[1], b.z}, v, p);
                     const float edge = chooseErrorLevel(&bounds->edgeError[static_cast<std::size_t>(ids[e]) * bounds->maxSegments],
                                                         nullptr, d, p);
                     l.outer[e] = std::max({edge, inner, interiorLevel(neighbour[e][0], neighbour[e][1])});
@@ -282,7 +293,7 @@ std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& ma
                 const glm::ivec2 extent(grid.corners[base + 2] - grid.corners[base]);
                 const float level =
                     exact ? chooseInnerLevel(*bounds, patch, l.outer, inner, extent,
-                                             quarterDistances(*bounds, grid, patch, texel, v.cameraModel), p)
+                                             quarterDepths(*bounds, grid, patch, texel, v, p), p)
                           : inner;
                 l.inner = {level, level};
                 break;

@@ -34,8 +34,8 @@ struct LodParams {
     float focalPx = 1.0f;    // viewport height / (2 tan(fovY / 2)): metres at distance 1 to pixels
     Spacing spacing = Spacing::FractionalOdd;
     bool cull = false;  // frustum and back-facing patches get outer level 0
-    /// Error-bounded: 1 + tan^2 of the frame corner's angle off the view axis (offAxisFactor()).
-    float offAxis = 1.0f;
+    /// Error-bounded: the secant of the frame corner's angle off the view axis, sqrt(offAxisFactor()).
+    float cornerSecant = 1.0f;
 };
 
 /// The spaces a frame is drawn in. "World" here is the shaders' world: camera-relative (origin at
@@ -51,6 +51,7 @@ struct LodView {
     glm::vec3 drawEye{0.0f};      // the drawing camera in the shaders' world (shading)
     glm::mat4 cameraToScreen{1.0f};  // the drawing camera's projection, in its own depth mode
     bool reversedZ = false;          // that projection is reversed-Z (window depth = NDC z)
+    glm::vec3 forwardModel{0.0f};    // the LOD camera's view direction in model space (zero: by distance alone)
 };
 
 /// Below this distance (metres) an edge counts as this far: keeps levels finite at the camera.
@@ -63,11 +64,13 @@ struct LevelRange {
 };
 LevelRange levelRange(Spacing spacing, int maxLevel);
 
-/// A segment of length e at distance d, seen at angle theta off the view axis, spans at most
-/// e * focal * (1 + tan^2 theta) / d pixels (its depth is d cos theta, and the projection's
-/// magnification across the view ray grows as 1 / cos theta on top); theta is largest at the
-/// frame's corners, tan^2 = tan^2(fovY / 2) (1 + aspect^2). Error-bounded LOD multiplies by this so
-/// that its bound covers the projected error measured at every pixel, not only on the axis.
+/// A segment of length e at camera depth Z, seen at angle theta off the view axis, spans at most
+/// e * focal / (Z cos theta) pixels (the projection magnifies across the view ray by 1 / cos theta
+/// beyond the on-axis focal / Z); theta is largest at the frame's corners, where
+/// 1 / cos^2 = 1 + tan^2(fovY / 2) (1 + aspect^2): this factor. Error-bounded LOD takes for Z the
+/// larger of a box's least camera depth and its nearest distance times cos theta (Z = d cos theta
+/// for a visible point), and multiplies by 1 / cos theta, so that its bound covers the projected
+/// error measured at every pixel, not only on the axis.
 float offAxisFactor(double fovYDegrees, double aspect);
 
 /// The distance policy's level of one edge.

@@ -8,7 +8,8 @@ uniform float u_lodKnob;   // see LodParams::knob
 uniform float u_maxLevel;  // GL_MAX_TESS_GEN_LEVEL
 uniform float u_focalPx;   // viewport height / (2 tan(fovY / 2))
 #ifdef LOD_ERROR_BOUNDED
-uniform float u_offAxis;   // 1 + tan^2 of the frame corner's angle off the axis (LodParams::offAxis)
+uniform float u_cornerSecant;  // LodParams::cornerSecant
+uniform vec3 u_forwardModel;   // LodView::forwardModel
 #endif
 uniform vec3 u_lodEye;       // the camera levels are chosen for, in the shaders' world space
 uniform vec3 u_cameraModel;  // that camera in model space
@@ -69,7 +70,14 @@ float boxDistance(vec3 lo, vec3 hi, vec3 p) { return length(max(max(lo - p, vec3
 #endif
 
 #ifdef LOD_ERROR_BOUNDED
-float errorScale(float dist) { return u_focalPx * u_offAxis / max(dist, kMinLodDistance); }
+// errorScale() and boxDepth() in engine/terrain/LodPolicy.cpp.
+float errorScale(float depth) { return u_focalPx * u_cornerSecant / max(depth, kMinLodDistance); }
+
+float boxDepth(vec3 lo, vec3 hi) {
+    float z = dot(lo - u_cameraModel, u_forwardModel);
+    for (int i = 0; i < 3; ++i) z += min(0.0, u_forwardModel[i] * (hi[i] - lo[i]));
+    return max(z, boxDistance(lo, hi, u_cameraModel) / u_cornerSecant);
+}
 
 // The smallest level whose tabulated error, projected at the nearest distance, meets the target:
 // an interior's (with the ring window bound too, without exact rings) or an edge's.
@@ -90,15 +98,15 @@ float chooseErrorLevel(bool interior, int row, float dist) {
 vec2 patchLo(int qx, int qz) { return vec2(qx, qz) * float(u_patchTexels); }
 vec2 patchHi(int qx, int qz) { return min(patchLo(qx, qz) + float(u_patchTexels), u_mapSize - 1.0); }
 
-float patchDistance(int qx, int qz) {
+float patchDepth(int qx, int qz) {
     int q = qz * u_patchCount.x + qx;
     vec2 lo = patchLo(qx, qz), hi = patchHi(qx, qz);
-    return boxDistance(vec3(lo.x * u_texelSize, u_patchBounds.patchBounds[q * 8], lo.y * u_texelSize),
-                       vec3(hi.x * u_texelSize, u_patchBounds.patchBounds[q * 8 + 1], hi.y * u_texelSize), u_cameraModel);
+    return boxDepth(vec3(lo.x * u_texelSize, u_patchBounds.patchBounds[q * 8], lo.y * u_texelSize),
+                    vec3(hi.x * u_texelSize, u_patchBounds.patchBounds[q * 8 + 1], hi.y * u_texelSize));
 }
 
-// quarterDistances(), quartersMeet() and chooseQuarterLevel() in engine/terrain/LodPolicy.cpp.
-vec4 quarterDistances(int qx, int qz) {
+// quarterDepths(), quartersMeet() and chooseQuarterLevel() in engine/terrain/LodPolicy.cpp.
+vec4 quarterDepths(int qx, int qz) {
     int q = qz * u_patchCount.x + qx;
     vec2 lo = patchLo(qx, qz), hi = patchHi(qx, qz);
     vec2 mid = vec2(ivec2(lo + hi) / 2);
@@ -107,8 +115,8 @@ vec4 quarterDistances(int qx, int qz) {
         vec2 a = vec2((k & 1) != 0 ? mid.x : lo.x, (k & 2) != 0 ? mid.y : lo.y);
         vec2 c = vec2((k & 1) != 0 ? hi.x : mid.x, (k & 2) != 0 ? hi.y : mid.y);
         int h = u_quarterRanges + (q * 4 + k) * 2;
-        d[k] = boxDistance(vec3(a.x * u_texelSize, u_quarters.quarter[h], a.y * u_texelSize),
-                           vec3(c.x * u_texelSize, u_quarters.quarter[h + 1], c.y * u_texelSize), u_cameraModel);
+        d[k] = boxDepth(vec3(a.x * u_texelSize, u_quarters.quarter[h], a.y * u_texelSize),
+                        vec3(c.x * u_texelSize, u_quarters.quarter[h + 1], c.y * u_texelSize));
     }
     return d;
 }
@@ -123,19 +131,19 @@ bool quartersMeet(int q, int s, vec4 d) {
 float interiorLevel(int qx, int qz) {
     if (qx < 0 || qz < 0 || qx >= u_patchCount.x || qz >= u_patchCount.y) return 1.0;
     if (u_exactRings) {
-        vec4 d = quarterDistances(qx, qz);
+        vec4 d = quarterDepths(qx, qz);
         int q = qz * u_patchCount.x + qx;
         for (int s = u_levelFirst; s <= u_levelLast; s += u_levelStep)
             if (quartersMeet(q, s, d)) return float(s);
         return float(u_levelLast);
     }
-    return chooseErrorLevel(true, (qz * u_patchCount.x + qx) * u_maxSegments, patchDistance(qx, qz));
+    return chooseErrorLevel(true, (qz * u_patchCount.x + qx) * u_maxSegments, patchDepth(qx, qz));
 }
 
 // chooseInnerLevel() in engine/terrain/LodPolicy.cpp.
 float chooseInnerLevel(int px, int pz, float outer[4], float interior) {
     int q = pz * u_patchCount.x + px;
-    vec4 d = quarterDistances(px, pz);
+    vec4 d = quarterDepths(px, pz);
     vec4 strip = vec4(min(d[0], d[2]), min(d[0], d[1]), min(d[1], d[3]), min(d[2], d[3]));
     ivec2 extent = ivec2(patchHi(px, pz) - patchLo(px, pz));
     int last = int(u_maxLevel), size = max(extent.x, extent.y);
@@ -162,8 +170,7 @@ float chooseInnerLevel(int px, int pz, float outer[4], float interior) {
 
 float errorEdgeLevel(vec3 a, vec3 b, int edge) {
     canonical(a, b);
-    float d = boxDistance(vec3(a.x, u_edgeRanges.edgeMinMax[edge * 2], a.z),
-                          vec3(b.x, u_edgeRanges.edgeMinMax[edge * 2 + 1], b.z), u_cameraModel);
+    float d = boxDepth(vec3(a.x, u_edgeRanges.edgeMinMax[edge * 2], a.z), vec3(b.x, u_edgeRanges.edgeMinMax[edge * 2 + 1], b.z));
     return chooseErrorLevel(false, edge * u_maxSegments, d);
 }
 #endif
