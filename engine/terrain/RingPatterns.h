@@ -12,8 +12,10 @@
 
 namespace tessera::terrain {
 
-/// Outer levels from s - kRingBand to s + kRingBand are tabulated beside each inner level s.
-inline constexpr int kRingBand = 4;
+/// Outer levels from s - kRingBand to s + kRingBand are tabulated beside each inner level s. Near
+/// a low camera neighbours' levels often differ by more than 4: +-8 took Puget Sound's low flight
+/// from 13,361 to 12,718 triangles at 1 px, and doubles the tables' build time over +-4.
+inline constexpr int kRingBand = 8;
 
 struct RingTriangle {
     std::array<glm::vec2, 3> uv;
