@@ -204,17 +204,15 @@ float measureStrip(const Heightmap& map, const PatchBox& b, const std::vector<Ri
     float worst = 0.0f;
     for (const RingTriangle& t : strip) {
         glm::vec2 p[3];
-        float h[3];
-        for (int i = 0; i < 3; ++i) {
-            p[i] = {b.x0 + t.uv[i].x * w, b.z0 + t.uv[i].y * d};
-            h[i] = map.sample(p[i].x, p[i].y);
-        }
+        for (int i = 0; i < 3; ++i) p[i] = {b.x0 + t.uv[i].x * w, b.z0 + t.uv[i].y * d};
         const float area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
-        if (area == 0.0f) continue;
         const int xa = std::max(b.x0, int(std::ceil(std::min({p[0].x, p[1].x, p[2].x}))));
         const int xb = std::min(b.x1, int(std::floor(std::max({p[0].x, p[1].x, p[2].x}))));
         const int za = std::max(b.z0, int(std::ceil(std::min({p[0].y, p[1].y, p[2].y}))));
         const int zb = std::min(b.z1, int(std::floor(std::max({p[0].y, p[1].y, p[2].y}))));
+        if (area == 0.0f || xa > xb || za > zb) continue;  // no texel under it: most strips' thin triangles
+        float h[3];
+        for (int i = 0; i < 3; ++i) h[i] = map.sample(p[i].x, p[i].y);
         for (int z = za; z <= zb; ++z)
             for (int x = xa; x <= xb; ++x) {
                 const auto edge = [&](int i, int j) {
