@@ -116,7 +116,7 @@ float chooseInnerLevel(const ErrorBounds& b, int patch, const std::array<float, 
                 continue;
             }
             const std::size_t row = (static_cast<std::size_t>(patch) * 4 + e) * b.ringPairs;
-            met = b.ringError[row + std::size_t((s - 1) * (2 * kRingBand + 1) + k + kRingBand)] *
+            met = b.ringError[row + std::size_t(RingPatterns::pairRow(int(outer[std::size_t(e)]), s))] *
                       errorScale(strip[std::size_t(e)], p) <= p.knob;
         }
         if (met) return float(s);

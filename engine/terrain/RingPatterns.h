@@ -29,11 +29,13 @@ struct RingPatterns {
 
     static int pairsPerInner() { return 2 * kRingBand + 1; }
     int pairCount() const { return maxInner * pairsPerInner(); }
-    /// Row of (outer, inner) in a table of pairCount() entries; -1 outside the band or the levels.
+    /// Row of (outer, inner) in a table of pairCount() entries, both within range.
+    static int pairRow(int outer, int inner) { return (inner - 1) * pairsPerInner() + outer - inner + kRingBand; }
+    /// pairRow(), or -1 outside the band or the levels.
     int pairIndex(int outer, int inner) const {
         const int k = outer - inner;
         if (inner < 1 || inner > maxInner || k < -kRingBand || k > kRingBand || outer < 1 || outer > maxLevel) return -1;
-        return (inner - 1) * pairsPerInner() + k + kRingBand;
+        return pairRow(outer, inner);
     }
 
     /// The strip of `side` out of a patch's captured triangles (u, v in [0, 1]): triangles whose

@@ -160,7 +160,7 @@ float chooseInnerLevel(int px, int pz, float outer[4], float interior) {
                 met = false;
                 continue;
             }
-            int row = (q * 4 + e) * u_ringPairs;
+            int row = (q * 4 + e) * u_ringPairs;  // + RingPatterns::pairRow(outer, s)
             met = u_rings.ringError[row + (s - 1) * (2 * u_ringBand + 1) + k + u_ringBand] * errorScale(strip[e]) <= u_lodKnob;
         }
         if (met) return float(s);
