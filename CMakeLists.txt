@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(GDAL CONFIG REQUIRED)
 
 add_library(tessera_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false overlaps in std::string concatenation at -O3 (GCC bug 105651).
@@ -56,12 +57,16 @@ tessera_module(core SOURCES engine/core/Error.cpp)
 tessera_module(math
   SOURCES engine/math/Perspective.cpp engine/math/Camera.cpp engine/math/MatrixStack.cpp engine/math/SceneNode.cpp
   DEPS tessera_core glm::glm)
+tessera_module(raster
+  SOURCES engine/raster/Raster.cpp engine/raster/ElevationEncoding.cpp engine/raster/GeoReference.cpp
+          engine/raster/GdalRaster.cpp engine/raster/ExrRaster.cpp engine/raster/VoidFill.cpp
+  DEPS tessera_core glm::glm GDAL::GDAL PkgConfig::OIIO)
 tessera_module(terrain
   SOURCES engine/terrain/TessLevels.cpp engine/terrain/PrimitiveCount.cpp engine/terrain/Heightmap.cpp
           engine/terrain/ContainerCheck.cpp
           engine/terrain/PatchGrid.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
           engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
-  DEPS tessera_core tessera_math PkgConfig::OIIO)
+  DEPS tessera_core tessera_math tessera_raster)
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/DriverResidency.cpp engine/gl/HeadlessContext.cpp
           engine/gl/ShaderSource.cpp engine/gl/Program.cpp engine/gl/OffscreenTarget.cpp engine/gl/PipelineQueries.cpp engine/gl/Window.cpp

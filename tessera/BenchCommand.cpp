@@ -89,9 +89,8 @@ int run(BenchOptions& o) {
     std::vector<std::unique_ptr<terrain::Heightmap>> maps;
     std::vector<std::pair<const terrain::Heightmap*, bench::FlightPath>> flown;  // per run
     for (const std::string& file : o.heightmaps) {
-        auto map = terrain::Heightmap::load(file, heightmapOptions(o.terrain, info.maxTextureSize));
+        auto map = loadHeightmap(file, heightmapOptions(o.terrain, info.maxTextureSize));
         if (!map) return report(map.error());
-        for (const auto& w : map.value().warnings()) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
         maps.push_back(std::make_unique<terrain::Heightmap>(std::move(map).value()));
         const terrain::Heightmap& m = *maps.back();
         const double focal = math::focalPixels(config.height, config.fovYDegrees);

@@ -27,7 +27,7 @@ std::vector<std::string> split(const std::string& text, char separator) {
 }  // namespace
 
 void addTerrainOptions(CLI::App& app, TerrainOptions& o) {
-    app.add_option("--heightmap", o.heightmap, "heightmap image (PNG 8/16-bit, TIFF 16-bit/float, OpenEXR)")
+    app.add_option("--heightmap", o.heightmap, "heightmap: any raster GDAL reads (GeoTIFF, SRTM .hgt, PNG, ...) or OpenEXR")
         ->required();
     addHeightScaleOptions(app, o);
     app.add_option("--patch-texels", o.patchTexels, "patch side in texels (up to 64 segments each)")
@@ -37,11 +37,39 @@ void addTerrainOptions(CLI::App& app, TerrainOptions& o) {
 void addHeightScaleOptions(CLI::App& app, TerrainOptions& o) {
     app.add_option("--height-scale", o.heightScale, "metres per stored unit")->capture_default_str();
     app.add_option("--height-offset", o.heightOffset, "metres added after scaling")->capture_default_str();
-    app.add_option("--texel-size", o.texelSize, "horizontal metres between texels")->capture_default_str();
+    app.add_option("--texel-size", o.texelSize,
+                   "metres between texels, S or EAST,SOUTH (default: from the file's georeferencing, else 1)")
+        ->expected(1, 2)
+        ->delimiter(',')
+        ->check([](const std::string& s) {
+            double v = 0.0;
+            return parseDouble(s, v) && v > 0.0 ? std::string() : "'" + s + "' is not a positive finite number of metres";
+        });
+    app.add_option("--encoding", o.encoding, "colour-encoded elevation: " + raster::encodingNames())
+        ->check([](const std::string& s) {
+            return raster::parseEncoding(s) ? std::string() : "'" + s + "' is not " + raster::encodingNames();
+        })
+        ->capture_default_str();
+    app.add_flag("--fill-voids", o.fillVoids, "fill no-data and NaN samples from the voids' rims instead of refusing the map");
 }
 
 terrain::HeightmapOptions heightmapOptions(const TerrainOptions& o, int maxTextureSize) {
-    return {o.heightScale, o.heightOffset, o.texelSize, maxTextureSize};
+    terrain::HeightmapOptions h;
+    h.heightScale = o.heightScale;
+    h.heightOffset = o.heightOffset;
+    if (!o.texelSize.empty()) h.texelSize = glm::dvec2(o.texelSize.front(), o.texelSize.back());
+    h.maxSize = maxTextureSize;
+    h.encoding = raster::parseEncoding(o.encoding).value_or(raster::Encoding::None);
+    h.fillVoids = o.fillVoids;
+    return h;
+}
+
+core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path, const terrain::HeightmapOptions& options) {
+    auto map = terrain::Heightmap::load(path, options);
+    if (!map) return map;
+    for (const auto& w : map.value().warnings()) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
+    std::fprintf(stderr, "tessera: %s\n", map.value().describe().c_str());
+    return map;
 }
 
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text) {

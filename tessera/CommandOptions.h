@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
@@ -16,15 +17,22 @@ struct TerrainOptions {
     std::string heightmap;
     double heightScale = 1.0;
     double heightOffset = 0.0;
-    double texelSize = 1.0;
+    std::vector<double> texelSize;  // one (east = south) or two (east, south); none: from the file
+    std::string encoding = "none";
+    bool fillVoids = false;
     int patchTexels = 64;
 };
 
-/// --heightmap, --height-scale, --height-offset, --texel-size, --patch-texels.
+/// --heightmap, --patch-texels and the heightmap options below.
 void addTerrainOptions(CLI::App& app, TerrainOptions& options);
-/// --height-scale, --height-offset, --texel-size alone (for commands that take several heightmaps).
+/// --height-scale, --height-offset, --texel-size, --encoding, --fill-voids alone (for commands
+/// that take several heightmaps).
 void addHeightScaleOptions(CLI::App& app, TerrainOptions& options);
 terrain::HeightmapOptions heightmapOptions(const TerrainOptions& options, int maxTextureSize);
+
+/// Loads a heightmap, printing its warnings and its description (size, spacing and where the
+/// spacing came from, voids filled) to standard error.
+core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path, const terrain::HeightmapOptions& options);
 
 /// "X,Y,Z" with finite numbers; InvalidValue names the option.
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text);

@@ -87,7 +87,7 @@ int run(const FlyOptions& o) {
     auto window = gl::Window::create({size.value().first, size.value().second, "Tessera: fly", o.glDebug, o.msaa});
     if (!window) return report(window.error());
     const gl::ContextInfo& info = window.value().info();
-    auto map = terrain::Heightmap::load(o.terrain.heightmap, heightmapOptions(o.terrain, info.maxTextureSize));
+    auto map = loadHeightmap(o.terrain.heightmap, heightmapOptions(o.terrain, info.maxTextureSize));
     if (!map) return report(map.error());
     const terrain::Heightmap& m = map.value();
     auto renderer = render::TerrainRenderer::create(m, info, o.terrain.patchTexels);

@@ -57,6 +57,25 @@ nlohmann::json statsJson(const render::FrameStats& s, std::int64_t predictedCpu,
     return j;
 }
 
+// What the map is and where its spacing and placement came from.
+nlohmann::json heightmapJson(const terrain::Heightmap& m, const glm::dvec3& worldOffset) {
+    nlohmann::json j;
+    j["file"] = m.name();
+    j["width"] = m.width();
+    j["height"] = m.height();
+    j["sample_type"] = m.sampleType();
+    j["texel_size"] = {m.spacing().x, m.spacing().y};
+    j["texel_size_source"] = m.spacingSource();
+    j["voids_filled"] = m.filledVoids();
+    j["world_offset"] = {worldOffset.x, worldOffset.y, worldOffset.z};
+    if (const auto& g = m.geo()) {
+        j["crs"] = g->crs;
+        j["geographic"] = g->geographic;
+        j["origin"] = {g->origin.x, g->origin.y};
+    }
+    return j;
+}
+
 // The command line as a scene, so both paths render through renderScene().
 core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
     scene::Scene sc;
@@ -110,9 +129,9 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
 
     terrain::HeightmapOptions mapOptions = sc.heightmapOptions;
     mapOptions.maxSize = info.maxTextureSize;
-    auto map = terrain::Heightmap::load(sc.heightmap, mapOptions);
+    auto map = loadHeightmap(sc.heightmap, mapOptions);
     if (!map) return fail(map.error());
-    for (const auto& w : map.value().warnings()) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
+    const glm::dvec3 worldOffset = sc.worldOffset ? *sc.worldOffset : map.value().placement();
 
     // The overview camera in model space, then everything moved by the world offset.
     math::CameraDesc desc = terrain::overviewCamera(map.value(), double(sc.width) / sc.height, sc.camera.fovYDegrees);
@@ -126,8 +145,8 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     } else {
         terrain::reachWholeTerrain(desc, map.value());
     }
-    desc.eye += sc.worldOffset;
-    desc.target += sc.worldOffset;
+    desc.eye += worldOffset;
+    desc.target += worldOffset;
     auto camera = math::Camera::create(desc);
     if (!camera) return fail(camera.error());
 
@@ -143,8 +162,8 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     settings.knob = sc.knob;
     settings.viewportHeight = sc.height;
     settings.wireframeOverlay = sc.wireframe;
-    settings.modelToWorld = glm::translate(glm::dmat4(1.0), sc.worldOffset);
-    settings.shading.lightPosition = glm::dvec3(terrain::northWestLight(map.value())) + sc.worldOffset;
+    settings.modelToWorld = glm::translate(glm::dmat4(1.0), worldOffset);
+    settings.shading.lightPosition = glm::dvec3(terrain::northWestLight(map.value())) + worldOffset;
 
     target.value().bind();
     target.value().clear(0.62f, 0.74f, 0.86f, math::farDepth(desc.depth));
@@ -164,7 +183,8 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
         const auto cpuLevels =
             terrain::computeLevels(r.grid(), map.value(), r.lodParams(camera.value(), settings),
                                    render::TerrainRenderer::lodView(camera.value(), settings), r.builtErrorBounds());
-        const auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
+        auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
+        json["heightmap"] = heightmapJson(map.value(), worldOffset);
         std::ofstream file(o.stats);
         file << json.dump(2) << "\n";
         if (!file) return report({core::ErrorCode::OutputFailed, "cannot write '" + o.stats + "'"});

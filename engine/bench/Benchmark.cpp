@@ -44,8 +44,7 @@ double nearestApproach(const std::vector<math::Camera>& cameras, const terrain::
     for (const math::Camera& c : cameras)
         for (int z = 0; z < map.height(); ++z)
             for (int x = 0; x < map.width(); ++x)
-                nearest = std::min(nearest, glm::length(c.desc().eye - glm::dvec3(x * double(map.texelSize()), map.at(x, z),
-                                                                                 z * double(map.texelSize()))));
+                nearest = std::min(nearest, glm::length(c.desc().eye - map.modelPoint(x, z)));
     return nearest;
 }
 

@@ -135,18 +135,18 @@ FlightPath FlightPath::overview(const terrain::Heightmap& map, double focalPx) {
 
 FlightPath FlightPath::low(const terrain::Heightmap& map, double clearance) {
     const glm::dvec3 e = terrain::worldExtent(map);
-    const double texel = map.texelSize();
+    const glm::dvec2 texel(map.spacing());
     constexpr int kKeys = 25;  // a keyframe every 15 degrees, the last closing the loop
     constexpr double kPi = 3.14159265358979;
     const auto onPath = [&](double a) { return glm::dvec2(e.x * (0.5 + 0.3 * std::cos(a)), e.z * (0.5 + 0.3 * std::sin(a))); };
     // The highest ground within `radius` metres of a point, so the spline between keyframes,
     // which stays within a keyframe's spacing of them, never dips under the terrain.
     const auto groundNear = [&](glm::dvec2 p, double radius) {
-        const int r = static_cast<int>(std::ceil(radius / texel));
-        const int cx = static_cast<int>(std::lround(p.x / texel)), cz = static_cast<int>(std::lround(p.y / texel));
+        const int rx = static_cast<int>(std::ceil(radius / texel.x)), rz = static_cast<int>(std::ceil(radius / texel.y));
+        const int cx = static_cast<int>(std::lround(p.x / texel.x)), cz = static_cast<int>(std::lround(p.y / texel.y));
         float top = map.minHeight();
-        for (int z = std::max(0, cz - r); z <= std::min(map.height() - 1, cz + r); ++z)
-            for (int x = std::max(0, cx - r); x <= std::min(map.width() - 1, cx + r); ++x) top = std::max(top, map.at(x, z));
+        for (int z = std::max(0, cz - rz); z <= std::min(map.height() - 1, cz + rz); ++z)
+            for (int x = std::max(0, cx - rx); x <= std::min(map.width() - 1, cx + rx); ++x) top = std::max(top, map.at(x, z));
         return double(top);
     };
     const double spacing = glm::length(onPath(0.0) - onPath(2.0 * kPi / (kKeys - 1)));

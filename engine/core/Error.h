@@ -14,6 +14,7 @@ namespace tessera::core {
     X(ImageTooSmall, 2)           \
     X(ImageTooLarge, 2)           \
     X(NonFiniteSample, 2)         \
+    X(NoDataSample, 2)            \
     X(UnsupportedFormat, 2)       \
     X(InvalidCamera, 2)           \
     X(InvalidValue, 2)            \

@@ -26,7 +26,7 @@ glm::dvec3 FlyCamera::forward() const {
 }
 
 double FlyCamera::altitude(const terrain::Heightmap& map) const {
-    return mEye.y - map.sample(static_cast<float>(mEye.x / map.texelSize()), static_cast<float>(mEye.z / map.texelSize()));
+    return mEye.y - map.heightAt(mEye.x, mEye.z);
 }
 
 void FlyCamera::keepAboveGround(const terrain::Heightmap& map) {

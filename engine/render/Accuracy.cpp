@@ -51,8 +51,7 @@ PixelErrors pixelErrors(const std::vector<float>& world, const std::vector<float
             if (!covered(world, i)) continue;
             const glm::dvec4 drawn(world[i * 4], world[i * 4 + 1], world[i * 4 + 2], 1.0);
             const glm::dvec3 local(worldToModel * drawn);
-            const double truth = map.sample(static_cast<float>(local.x / map.texelSize()),
-                                            static_cast<float>(local.z / map.texelSize()));
+            const double truth = map.heightAt(local.x, local.z);
             const glm::dvec4 surface = modelToWorld * glm::dvec4(local.x, truth, local.z, 1.0);
             const glm::dvec2 p = toPixels(worldToClip * drawn), q = toPixels(worldToClip * surface);
             const double bottom = double(height - 1 - row), t = kReprojectionTolerancePx;

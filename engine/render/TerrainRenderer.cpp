@@ -224,7 +224,7 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     const bool culling = key.effects & kEffectCulling, nudge = key.effects & kEffectEdgeNudge;
     p.set("u_height", 0);
     p.set("u_mapSize", glm::vec2(mMap->width(), mMap->height()));
-    p.set("u_texelSize", mMap->texelSize());
+    p.set("u_texelSize", mMap->spacing());
     p.set("u_modelToWorld", view.modelToWorld);
     p.set("u_worldToCamera", view.worldToCamera);
     p.set("u_cameraToScreen", camera.cameraToScreen());

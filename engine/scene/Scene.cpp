@@ -74,6 +74,31 @@ public:
         return core::Ok{};
     }
 
+    core::Status boolean(const toml::table& t, const std::string& where, const char* key, bool& out) const {
+        const toml::node* node = t.get(key);
+        if (!node) return core::Ok{};
+        if (!node->is_boolean()) return error("[" + where + "] " + key + " must be true or false");
+        out = *node->value<bool>();
+        return core::Ok{};
+    }
+
+    /// A spacing: one number for both directions, or [east, south]; positive and finite.
+    core::Status spacing(const toml::table& t, const std::string& where, const char* key,
+                         std::optional<glm::dvec2>& out) const {
+        const toml::node* node = t.get(key);
+        if (!node) return core::Ok{};
+        const std::string what = "[" + where + "] " + key;
+        const toml::array* a = node->as_array();
+        if (!node->is_number() && !(a && a->size() == 2 && a->get(0)->is_number() && a->get(1)->is_number()))
+            return error(what + " must be a number or an array of 2 numbers [east, south]");
+        const auto value = [](const toml::node& n) { return n.is_integer() ? double(*n.value<std::int64_t>()) : *n.value<double>(); };
+        const glm::dvec2 v = a ? glm::dvec2(value(*a->get(0)), value(*a->get(1))) : glm::dvec2(value(*node));
+        for (double s : {v.x, v.y})
+            if (!(s > 0.0) || !std::isfinite(s)) return error(what + " " + std::to_string(s) + " must be positive");
+        out = v;
+        return core::Ok{};
+    }
+
     /// Like number(): `out` (a dvec3 or an optional one) is left as it is when the key is absent.
     template <class Out>
     core::Status vec3(const toml::table& t, const std::string& where, const char* key, Out& out) const {
@@ -100,7 +125,8 @@ private:
     if (auto s_ = (expr); !s_) return s_.error()
 
 core::Status readTerrain(const Reader& r, const toml::table& t, const std::filesystem::path& baseDir, Scene& s) {
-    TESSERA_TRY(r.keys(t, "[terrain]", {"heightmap", "height_scale", "height_offset", "texel_size", "patch_texels", "world_offset"}));
+    TESSERA_TRY(r.keys(t, "[terrain]", {"heightmap", "height_scale", "height_offset", "texel_size", "encoding", "fill_voids",
+                                         "patch_texels", "world_offset"}));
     auto path = r.text(t, "terrain", "heightmap");
     if (!path) return path.error();
     if (!path.value() || path.value()->empty()) return r.error("[terrain] heightmap is missing");
@@ -108,10 +134,11 @@ core::Status readTerrain(const Reader& r, const toml::table& t, const std::files
     if (s.heightmap.is_relative()) s.heightmap = baseDir / s.heightmap;
     TESSERA_TRY(r.number(t, "terrain", "height_scale", s.heightmapOptions.heightScale));
     TESSERA_TRY(r.number(t, "terrain", "height_offset", s.heightmapOptions.heightOffset));
-    TESSERA_TRY(r.number(t, "terrain", "texel_size", s.heightmapOptions.texelSize));
+    TESSERA_TRY(r.spacing(t, "terrain", "texel_size", s.heightmapOptions.texelSize));
+    TESSERA_TRY(r.named(t, "terrain", "encoding", raster::parseEncoding, raster::encodingNames().c_str(),
+                        s.heightmapOptions.encoding));
+    TESSERA_TRY(r.boolean(t, "terrain", "fill_voids", s.heightmapOptions.fillVoids));
     TESSERA_TRY(r.number(t, "terrain", "patch_texels", s.patchTexels));
-    if (!(s.heightmapOptions.texelSize > 0.0))
-        return r.error("[terrain] texel_size " + std::to_string(s.heightmapOptions.texelSize) + " must be positive");
     if (s.patchTexels < 1 || s.patchTexels > 4096)
         return r.error("[terrain] patch_texels " + std::to_string(s.patchTexels) + " is outside 1..4096");
     return r.vec3(t, "terrain", "world_offset", s.worldOffset);
@@ -155,10 +182,7 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
                         "uniform, distance, edge-pixels or error-bounded", s.key.policy));
     TESSERA_TRY(r.number(t, "render", "knob", s.knob));
     if (!(s.knob > 0.0f)) return r.error("[render] knob " + std::to_string(s.knob) + " must be positive");
-    if (const toml::node* w = t.get("wireframe")) {
-        if (!w->is_boolean()) return r.error("[render] wireframe must be true or false");
-        s.wireframe = *w->value<bool>();
-    }
+    TESSERA_TRY(r.boolean(t, "render", "wireframe", s.wireframe));
     if (const toml::node* e = t.get("effects")) {
         const toml::array* a = e->as_array();
         if (!a) return r.error("[render] effects must be an array of names");

@@ -23,7 +23,9 @@ struct Scene {
     std::filesystem::path heightmap;  // resolved against the scene file's folder
     terrain::HeightmapOptions heightmapOptions;
     int patchTexels = 64;
-    glm::dvec3 worldOffset{0.0};  // where the terrain's model origin lies in the world
+    // Where the terrain's model origin lies in the world; unset: where a projected map's
+    // georeferencing puts it (x east, z south, so z = -northing), else the origin.
+    std::optional<glm::dvec3> worldOffset;
     /// Eye and target in the terrain's model space (the world offset is added); unset: the overview.
     std::optional<glm::dvec3> eye, target;
     /// Fov, near, far, up and depth mode; aspect comes from the size. The command line's defaults

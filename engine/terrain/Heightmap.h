@@ -1,29 +1,47 @@
-// A heightfield in metres on a regular grid: loaded from PNG/TIFF/EXR through OpenImageIO, checked.
+// A heightfield in metres on a regular grid, its spacing possibly different east and south: loaded
+// through GDAL (OpenEXR through OpenImageIO), checked, voids refused or filled.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "engine/core/Result.h"
+#include "engine/raster/Raster.h"
 
 namespace tessera::terrain {
 
 struct HeightmapOptions {
     double heightScale = 1.0;   // metres per stored unit
     double heightOffset = 0.0;  // metres added after scaling
-    double texelSize = 1.0;     // horizontal spacing in metres
+    std::optional<glm::dvec2> texelSize;  // metres east and south; unset: the file's georeferencing, else 1
     int maxSize = 16384;        // largest width or height accepted (GL_MAX_TEXTURE_SIZE)
+    raster::Encoding encoding = raster::Encoding::None;  // colour-encoded elevation to decode
+    bool fillVoids = false;     // fill no-data and NaN samples instead of refusing the file
 };
+
+/// Options for square texels `texel` metres on a side, the common case in tests and tools.
+inline HeightmapOptions squareTexels(double heightScale, double heightOffset, double texel, int maxSize = 16384) {
+    HeightmapOptions o;
+    o.heightScale = heightScale;
+    o.heightOffset = heightOffset;
+    o.texelSize = glm::dvec2(texel);
+    o.maxSize = maxSize;
+    return o;
+}
 
 class Heightmap {
 public:
-    /// Reads the first channel (warning when there are more), metres = offset + scale * stored.
-    /// Refuses missing, unreadable or truncated files, sizes below 2 or above maxSize (before
-    /// reading any pixel), unsupported sample types and NaN or infinite samples.
+    /// Reads the first band (warning when there are two) in the file's height unit as metres,
+    /// then metres = offset + scale * that. Refuses missing, unreadable or truncated files, sizes
+    /// below 2 or above maxSize (before reading any pixel), unsupported sample types, declared
+    /// no-data (NoDataSample) and NaN (NonFiniteSample) samples unless fillVoids, and infinities.
     static core::Result<Heightmap> load(const std::filesystem::path& path, const HeightmapOptions& options);
     /// The same from an encoded image already in memory (no file is touched); `name` names it in
     /// errors, and its extension picks the reader tried first.
@@ -31,6 +49,8 @@ public:
     /// Builds from samples already in stored units, with the same checks.
     static core::Result<Heightmap> fromSamples(int width, int height, std::vector<float> samples,
                                                const HeightmapOptions& options, const std::string& name);
+    /// Builds from what a reader returned (samples in metres, voids as NaN), with the same checks.
+    static core::Result<Heightmap> fromRaster(raster::Raster raster, const HeightmapOptions& options, const std::string& name);
 
     /// The window [x, x + width) x [z, z + height) as its own map, named "<name>[x,z wxh]";
     /// InvalidValue when the window leaves the map or is smaller than 2x2.
@@ -38,11 +58,28 @@ public:
 
     int width() const { return mWidth; }
     int height() const { return mHeight; }
-    float texelSize() const { return mTexelSize; }
+    /// Metres between texel centres: x east, y south (the model's z).
+    glm::vec2 spacing() const { return mSpacing; }
+    /// Where the spacing came from, e.g. "the file's georeferencing (WGS 84, geographic, at 27.500 N)".
+    const std::string& spacingSource() const { return mSpacingSource; }
+    const std::optional<raster::GeoReference>& geo() const { return mGeo; }
+    /// Where a projected CRS puts texel (0, 0) in a world of x east, z south: (easting, 0,
+    /// -northing) in metres; the origin for geographic or unreferenced maps (no flat placement).
+    glm::dvec3 placement() const;
+    const std::string& sampleType() const { return mSampleType; }
+    std::uint64_t filledVoids() const { return mFilledVoids; }
+    /// One line for the log: size, sample type, height range, spacing and its source, voids filled.
+    std::string describe() const;
     /// Metres at texel (x, z); row z = 0 is the north edge.
     float at(int x, int z) const { return mMetres[static_cast<std::size_t>(z) * mWidth + x]; }
     /// Bilinear height in metres at a texel-space position, clamped to the map.
     float sample(float x, float z) const;
+    /// The same at a model-space position in metres (x east, z south).
+    float heightAt(double x, double z) const {
+        return sample(static_cast<float>(x / mSpacing.x), static_cast<float>(z / mSpacing.y));
+    }
+    /// Texel (x, z) in model space: metres east, height, metres south.
+    glm::dvec3 modelPoint(int x, int z) const { return {x * double(mSpacing.x), at(x, z), z * double(mSpacing.y)}; }
     /// Unit surface normal at texel (x, z) in model space: central differences inside, one-sided
     /// at the border (over the one texel there is, not half the gradient). The evaluation shader
     /// computes the same at every vertex.
@@ -52,12 +89,15 @@ public:
     float maxHeight() const { return mMax; }
     const std::string& name() const { return mName; }
     const std::vector<std::string>& warnings() const { return mWarnings; }
-    void setWarnings(std::vector<std::string> warnings) { mWarnings = std::move(warnings); }
 
 private:
     int mWidth = 0;
     int mHeight = 0;
-    float mTexelSize = 1.0f;
+    glm::vec2 mSpacing{1.0f};
+    std::string mSpacingSource;
+    std::optional<raster::GeoReference> mGeo;
+    std::string mSampleType = "Float32";
+    std::uint64_t mFilledVoids = 0;
     float mMin = 0.0f;
     float mMax = 0.0f;
     std::vector<float> mMetres;

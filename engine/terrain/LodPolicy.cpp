@@ -56,7 +56,7 @@ float chooseErrorLevel(const float* errors, const float* more, float distance, c
 }
 
 // The least camera depth of each quarter of patch q (ErrorBounds::quarterError), boxDepth().
-std::array<float, 4> quarterDepths(const ErrorBounds& b, const PatchGrid& grid, int q, float texel, const LodView& v,
+std::array<float, 4> quarterDepths(const ErrorBounds& b, const PatchGrid& grid, int q, glm::vec2 texel, const LodView& v,
                                    const LodParams& p) {
     const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4], hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
     const glm::vec2 mid(float(int(lo.x + hi.x) / 2), float(int(lo.y + hi.y) / 2));  // the quarters' shared lines
@@ -64,7 +64,7 @@ std::array<float, 4> quarterDepths(const ErrorBounds& b, const PatchGrid& grid, 
     for (int k = 0; k < 4; ++k) {
         const glm::vec2 a((k & 1) ? mid.x : lo.x, (k & 2) ? mid.y : lo.y), c((k & 1) ? hi.x : mid.x, (k & 2) ? hi.y : mid.y);
         const float* h = &b.quarterMinMax[(static_cast<std::size_t>(q) * 4 + k) * 2];
-        d[std::size_t(k)] = boxDepth({a.x * texel, h[0], a.y * texel}, {c.x * texel, h[1], c.y * texel}, v, p);
+        d[std::size_t(k)] = boxDepth({a.x * texel.x, h[0], a.y * texel.y}, {c.x * texel.x, h[1], c.y * texel.y}, v, p);
     }
     return d;
 }
@@ -208,13 +208,13 @@ std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& ma
     TESSERA_CHECK(bounds || (p.policy != LodPolicy::ErrorBounded && !p.cull),
                   "computeLevels(): %s and culling need error bounds", std::string(lodPolicyName(p.policy)).c_str());
     std::vector<QuadLevels> levels(static_cast<std::size_t>(grid.patchCount()));
-    const float texel = map.texelSize();
+    const glm::vec2 texel = map.spacing();
     for (int patch = 0; patch < grid.patchCount(); ++patch) {
         const std::size_t base = static_cast<std::size_t>(patch) * 4;
         glm::vec3 local[4], world[4];
         for (int i = 0; i < 4; ++i) {
             const glm::vec2 t = grid.corners[base + i];
-            local[i] = glm::vec3(t.x * texel, map.at(int(t.x), int(t.y)), t.y * texel);
+            local[i] = glm::vec3(t.x * texel.x, map.at(int(t.x), int(t.y)), t.y * texel.y);
             world[i] = glm::vec3(v.modelToWorld * glm::vec4(local[i], 1.0f));
         }
         QuadLevels& l = levels[static_cast<std::size_t>(patch)];
@@ -269,7 +269,7 @@ std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& ma
                     const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4];
                     const glm::vec2 hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
                     const float* qb = &bounds->patchBounds[static_cast<std::size_t>(q) * 8];
-                    return boxDepth({lo.x * texel, qb[0], lo.y * texel}, {hi.x * texel, qb[1], hi.y * texel}, v, p);
+                    return boxDepth({lo.x * texel.x, qb[0], lo.y * texel.y}, {hi.x * texel.x, qb[1], hi.y * texel.y}, v, p);
                 };
                 const auto interiorLevel = [&](int qx, int qz) {
                     if (qx < 0 || qz < 0 || qx >= grid.patchesX || qz >= grid.patchesZ) return 1.0f;

@@ -8,8 +8,8 @@
 namespace tessera::terrain {
 
 glm::dvec3 worldExtent(const Heightmap& map) {
-    return {double(map.width() - 1) * map.texelSize(), double(map.maxHeight()) - map.minHeight(),
-            double(map.height() - 1) * map.texelSize()};
+    return {double(map.width() - 1) * map.spacing().x, double(map.maxHeight()) - map.minHeight(),
+            double(map.height() - 1) * map.spacing().y};
 }
 
 math::CameraDesc overviewCamera(const Heightmap& map, double aspect, double fovYDegrees) {

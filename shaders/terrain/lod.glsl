@@ -101,8 +101,8 @@ vec2 patchHi(int qx, int qz) { return min(patchLo(qx, qz) + float(u_patchTexels)
 float patchDepth(int qx, int qz) {
     int q = qz * u_patchCount.x + qx;
     vec2 lo = patchLo(qx, qz), hi = patchHi(qx, qz);
-    return boxDepth(vec3(lo.x * u_texelSize, u_patchBounds.patchBounds[q * 8], lo.y * u_texelSize),
-                    vec3(hi.x * u_texelSize, u_patchBounds.patchBounds[q * 8 + 1], hi.y * u_texelSize));
+    return boxDepth(vec3(lo.x * u_texelSize.x, u_patchBounds.patchBounds[q * 8], lo.y * u_texelSize.y),
+                    vec3(hi.x * u_texelSize.x, u_patchBounds.patchBounds[q * 8 + 1], hi.y * u_texelSize.y));
 }
 
 // quarterDepths(), quartersMeet() and chooseQuarterLevel() in engine/terrain/LodPolicy.cpp.
@@ -115,8 +115,8 @@ vec4 quarterDepths(int qx, int qz) {
         vec2 a = vec2((k & 1) != 0 ? mid.x : lo.x, (k & 2) != 0 ? mid.y : lo.y);
         vec2 c = vec2((k & 1) != 0 ? hi.x : mid.x, (k & 2) != 0 ? hi.y : mid.y);
         int h = u_quarterRanges + (q * 4 + k) * 2;
-        d[k] = boxDepth(vec3(a.x * u_texelSize, u_quarters.quarter[h], a.y * u_texelSize),
-                        vec3(c.x * u_texelSize, u_quarters.quarter[h + 1], c.y * u_texelSize));
+        d[k] = boxDepth(vec3(a.x * u_texelSize.x, u_quarters.quarter[h], a.y * u_texelSize.y),
+                        vec3(c.x * u_texelSize.x, u_quarters.quarter[h + 1], c.y * u_texelSize.y));
     }
     return d;
 }

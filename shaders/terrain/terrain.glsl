@@ -10,7 +10,7 @@
 
 uniform sampler2D u_height;  // metres; texel (i, j) is the height at texel position (i, j)
 uniform vec2 u_mapSize;      // width, height in texels
-uniform float u_texelSize;   // metres between texels
+uniform vec2 u_texelSize;    // metres between texels: x east, y south (model z)
 uniform mat4 u_modelToWorld;
 uniform mat4 u_worldToCamera;
 uniform mat4 u_cameraToScreen;
@@ -39,7 +39,7 @@ patch out float o_patchLevel;  // the patch's highest level over the maximum, fo
 #endif
 
 vec3 cornerModel(vec2 texel) {
-    return vec3(texel.x * u_texelSize, texelFetch(u_height, ivec2(texel), 0).r, texel.y * u_texelSize);
+    return vec3(texel.x * u_texelSize.x, texelFetch(u_height, ivec2(texel), 0).r, texel.y * u_texelSize.y);
 }
 
 void main() {
@@ -162,15 +162,15 @@ void main() {
 #else
     vec2 placed = texel;
 #endif
-    precise vec4 world = u_modelToWorld * vec4(placed.x * u_texelSize, h, placed.y * u_texelSize, 1.0);
+    precise vec4 world = u_modelToWorld * vec4(placed.x * u_texelSize.x, h, placed.y * u_texelSize.y, 1.0);
     o_surface.world = world.xyz;
     o_surface.height = h;
 #ifndef EFFECT_WIREFRAME
     // Central differences in world units, one-sided at the map's border over the distance there
     // is (clamped samples over the full 2 texels would halve the gradient): Heightmap::normalAt().
     vec2 lo = max(texel - 1.0, vec2(0.0)), hi = min(texel + 1.0, u_mapSize - 1.0);
-    float dx = (heightAt(vec2(hi.x, texel.y)) - heightAt(vec2(lo.x, texel.y))) / ((hi.x - lo.x) * u_texelSize);
-    float dz = (heightAt(vec2(texel.x, hi.y)) - heightAt(vec2(texel.x, lo.y))) / ((hi.y - lo.y) * u_texelSize);
+    float dx = (heightAt(vec2(hi.x, texel.y)) - heightAt(vec2(lo.x, texel.y))) / ((hi.x - lo.x) * u_texelSize.x);
+    float dz = (heightAt(vec2(texel.x, hi.y)) - heightAt(vec2(texel.x, lo.y))) / ((hi.y - lo.y) * u_texelSize.y);
     vec3 normal = normalize(u_normalMatrix * vec3(-dx, 1.0, -dz));
     o_surface.normal = normal;
 #else

@@ -85,7 +85,7 @@ expect_run(2 "--spacing 'pow2' is not equal" render --heightmap ${HILLS} --spaci
 expect_run(2 "fov 180.000000 is outside (0, 180) degrees" render --heightmap ${HILLS} --fov 180)
 expect_run(0 "wrote ${WORK}/down.png" render --heightmap ${HILLS} --eye 100,5000,100 --target 100,0,100 --size 64x48 --out ${WORK}/down.png)
 expect_run(2 "eye and target are the same point" render --heightmap ${HILLS} --eye 1,2,3 --target 1,2,3)
-expect_run(2 "texel size 0.000000 must be positive" render --heightmap ${HEIGHTMAPS}/hills_257.png --texel-size 0)
+expect_run(2 "--texel-size: '0' is not a positive finite number of metres" render --heightmap ${HEIGHTMAPS}/hills_257.png --texel-size 0)
 expect_run(2 "tessera: error [Usage]: render: --heightmap or --scene is required" render)
 expect_run(2 "tessera: error [Usage]: " render --size)
 expect_run(0 "wrote ${WORK}/scene.png" render --scene ${HEIGHTMAPS}/hills_257.toml --out ${WORK}/scene.png)

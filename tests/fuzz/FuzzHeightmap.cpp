@@ -1,6 +1,7 @@
-// libFuzzer target: the heightmap loader on arbitrary bytes, decoded from memory (no file is
-// written) under a name whose extension (the reader OpenImageIO tries first) follows the bytes'
-// magic number, or else their first byte, so the seeds can be plain image files.
+// libFuzzer target: the heightmap loader on arbitrary bytes, decoded from memory (GDAL's /vsimem/
+// or OpenImageIO's proxy for OpenEXR; no file is written) under a name whose extension follows
+// the bytes' magic number, or else their first byte, so the seeds can be plain image files. The
+// last byte picks void filling and the colour encoding, so both paths are fuzzed too.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -26,6 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // A 256 texture limit keeps each input's decode small and fast; the checks are the same at 16384.
     tessera::terrain::HeightmapOptions options;
     options.maxSize = 256;
+    options.fillVoids = data[size - 1] & 1;
+    options.encoding = static_cast<tessera::raster::Encoding>((data[size - 1] >> 1) % 3);
     const auto map = tessera::terrain::Heightmap::decode(bytes, name, options);
     if (map) {
         // A loaded map is finite everywhere and its bounds hold every sample.

@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // An accepted scene holds only values the renderer can take.
     if (scene) {
         const auto& s = scene.value();
-        if (!(s.knob > 0.0f) || s.width < 1 || s.height < 1 || !(s.heightmapOptions.texelSize > 0.0) ||
+        if (!(s.knob > 0.0f) || s.width < 1 || s.height < 1 || (s.heightmapOptions.texelSize && !(s.heightmapOptions.texelSize->x > 0.0 && s.heightmapOptions.texelSize->y > 0.0)) ||
             !(s.camera.fovYDegrees > 0.0 && s.camera.fovYDegrees < 180.0))
             __builtin_trap();
     }

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 class BenchmarkGLTest : public test::GlTest {};
 
 TEST_F(BenchmarkGLTest, SameKnobsAndFlightGiveTheSameTrianglesAndAFullReport) {
-    const auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", {0.02, 0.0, 30.0, 16384}).value();
+    const auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", terrain::squareTexels(0.02, 0.0, 30.0, 16384)).value();
     bench::BenchConfig c;
     c.frames = 2;
     c.warmup = 0;

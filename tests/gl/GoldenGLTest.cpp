@@ -49,7 +49,7 @@ class GoldenGLTest : public test::GlTest, public ::testing::WithParamInterface<G
 
 TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
     const GoldenCase& c = GetParam();
-    auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", {0.02, 0.0, 30.0, 16384});
+    auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", terrain::squareTexels(0.02, 0.0, 30.0, 16384));
     ASSERT_TRUE(map) << map.error().message;
     auto renderer = render::TerrainRenderer::create(map.value(), test::contextInfo(), 32);
     ASSERT_TRUE(renderer) << renderer.error().message;

@@ -69,6 +69,11 @@ protected:
         return s;
     }
 
+    /// Every frame of `poses` within target + the full-resolution floor under the guarded
+    /// measure, at each patch size and every spacing, with no holes.
+    void expectWithinTarget(const terrain::Heightmap& map, const std::string& name, const std::vector<math::Camera>& poses,
+                            std::initializer_list<int> patchSizes, std::initializer_list<float> targets);
+
     std::optional<test::TestTerrain> mTerrain;
     std::optional<render::TerrainRenderer> mRenderer;
     std::optional<gl::OffscreenTarget> mTarget;
@@ -137,6 +142,50 @@ TEST_F(PolicyGLTest, CulledPatchesGenerateNothing) {
     EXPECT_EQ(none.counts.primitivesGenerated, 0);
 }
 
+void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::string& name,
+                                      const std::vector<math::Camera>& poses, std::initializer_list<int> patchSizes,
+                                      std::initializer_list<float> targets) {
+    for (int patchTexels : patchSizes) {
+        auto r = render::TerrainRenderer::create(map, test::contextInfo(), patchTexels);
+        ASSERT_TRUE(r);
+        for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd})
+            for (const math::Camera& c : poses) {
+                const std::string what = name + " " + std::to_string(patchTexels) + " texels, " +
+                                         std::string(terrain::spacingName(spacing)) + ", eye " + std::to_string(c.desc().eye.y);
+                // The floor: the full-resolution triangulation's own departure from the bilinear
+                // surface; the tables are exact at texels, the floor covers between them. Equal
+                // spacing at one segment per texel: every texel a vertex. A spacing that cannot
+                // reach that (fractional odd: 63 segments on 64 texels) has its floor at its finest.
+                const int finest = terrain::levelRange(spacing, test::contextInfo().maxTessLevel).last;
+                auto full = settings(LodPolicy::Uniform, float(std::min(patchTexels, finest)), render::kEffectWorldPosition);
+                full.key.spacing = finest < patchTexels ? spacing : Spacing::Equal;
+                mTarget->clear(0.6f, 0.7f, 0.8f);
+                ASSERT_TRUE(r.value().draw(c, full));
+                const auto reference = mTarget->readWorldPosition();
+                const auto floor = render::measureScreenError(reference, mTarget->readDepth(), kWidth, kHeight,
+                                                              render::TerrainRenderer::lodView(c, full), map);
+                ASSERT_GT(floor.coveredPixels, kWidth * kHeight / 10) << what;
+                for (float target : targets) {
+                    auto bounded = settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling);
+                    bounded.key.spacing = spacing;
+                    mTarget->clear(0.6f, 0.7f, 0.8f);
+                    ASSERT_TRUE(r.value().draw(c, bounded));
+                    const auto world = mTarget->readWorldPosition();
+                    const auto e = render::measureScreenError(world, mTarget->readDepth(), kWidth, kHeight,
+                                                              render::TerrainRenderer::lodView(c, bounded), map);
+                    // The guarded maximum (artefacts apart); 0.05 px for float rounding of world
+                    // positions (~1e-3 m at 100 km).
+                    EXPECT_LE(e.maxPx, target + floor.maxPx + 0.05)
+                        << what << ": target " << target << " floor " << floor.maxPx << " p99.9 " << e.p999Px;
+                    EXPECT_GT(e.measuredPixels, kWidth * kHeight / 10) << what;
+                    // Artefacts are the rasterizer's, a few pixels a frame: not a way around the bound.
+                    EXPECT_LE(e.artefactPixels, e.coveredPixels / 100) << what;
+                    EXPECT_EQ(render::compareCoverage(world, reference, kWidth, kHeight).holes, 0) << what;
+                }
+            }
+    }
+}
+
 TEST_F(PolicyGLTest, ErrorBoundedKeepsMeasuredErrorWithinItsTarget) {
     // The fixture's 64-texel patches and the benchmark's 16 (exact rings, quarters, and levels
     // finer than a segment per texel), every spacing, the fixture's poses and a low one: 300 m
@@ -150,43 +199,19 @@ TEST_F(PolicyGLTest, ErrorBoundedKeepsMeasuredErrorWithinItsTarget) {
         d.near = 1.0;
         poses.push_back(math::Camera::create(d).value());
     }
-    for (int patchTexels : {64, 16}) {
-        auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), patchTexels);
-        ASSERT_TRUE(r);
-        for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd})
-            for (const math::Camera& c : poses) {
-                const std::string what = mTerrain->name + " " + std::to_string(patchTexels) + " texels, " +
-                                         std::string(terrain::spacingName(spacing)) + ", eye " + std::to_string(c.desc().eye.y);
-                // The floor: the full-resolution triangulation's own departure from the bilinear
-                // surface; the tables are exact at texels, the floor covers between them. Equal
-                // spacing at one segment per texel: every texel a vertex. A spacing that cannot
-                // reach that (fractional odd: 63 segments on 64 texels) has its floor at its finest.
-                const int finest = terrain::levelRange(spacing, test::contextInfo().maxTessLevel).last;
-                auto full = settings(LodPolicy::Uniform, float(std::min(patchTexels, finest)), render::kEffectWorldPosition);
-                full.key.spacing = finest < patchTexels ? spacing : Spacing::Equal;
-                mTarget->clear(0.6f, 0.7f, 0.8f);
-                ASSERT_TRUE(r.value().draw(c, full));
-                const auto reference = mTarget->readWorldPosition();
-                const auto floor = render::measureScreenError(reference, mTarget->readDepth(), kWidth, kHeight,
-                                                              render::TerrainRenderer::lodView(c, full), mTerrain->map);
-                ASSERT_GT(floor.coveredPixels, kWidth * kHeight / 10) << what;
-                for (float target : {1.0f, 4.0f}) {
-                    auto bounded = settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling);
-                    bounded.key.spacing = spacing;
-                    mTarget->clear(0.6f, 0.7f, 0.8f);
-                    ASSERT_TRUE(r.value().draw(c, bounded));
-                    const auto world = mTarget->readWorldPosition();
-                    const auto e = render::measureScreenError(world, mTarget->readDepth(), kWidth, kHeight,
-                                                              render::TerrainRenderer::lodView(c, bounded), mTerrain->map);
-                    // The guarded maximum (artefacts apart); 0.05 px for float rounding of world
-                    // positions (~1e-3 m at 100 km).
-                    EXPECT_LE(e.maxPx, target + floor.maxPx + 0.05)
-                        << what << ": target " << target << " floor " << floor.maxPx << " p99.9 " << e.p999Px;
-                    EXPECT_GT(e.measuredPixels, kWidth * kHeight / 10) << what;
-                    // Artefacts are the rasterizer's, a few pixels a frame: not a way around the bound.
-                    EXPECT_LE(e.artefactPixels, e.coveredPixels / 100) << what;
-                    EXPECT_EQ(render::compareCoverage(world, reference, kWidth, kHeight).holes, 0) << what;
-                }
-            }
-    }
+    expectWithinTarget(mTerrain->map, mTerrain->name, poses, {64, 16}, {1.0f, 4.0f});
+}
+
+// Texels 30 m east by 45 m south: the error tables are in texels, the depths and the measure in
+// metres, so a spacing taken for the wrong axis shows as error past the target.
+TEST_F(PolicyGLTest, ErrorBoundedKeepsItsTargetOnNonSquareTexels) {
+    const auto map = test::shippedHillsNonSquare();
+    auto poses = cameras(map);
+    const bench::FlightPath low = bench::FlightPath::low(map);
+    math::CameraDesc d = poses.front().desc();
+    d.eye = low.at(0.0).eye;
+    d.target = low.at(0.0).target;
+    d.near = 1.0;
+    poses.push_back(math::Camera::create(d).value());
+    expectWithinTarget(map, "hills at 30 x 45 m", poses, {16}, {1.0f});
 }

@@ -41,7 +41,7 @@ TEST_F(ProgramGLTest, EveryRenderKeyCompilesAndLinks) {
 TEST_F(ProgramGLTest, TheRendererSetsExactlyEachProgramsActiveUniforms) {
     std::vector<float> heights(17 * 17);
     for (std::size_t i = 0; i < heights.size(); ++i) heights[i] = float((i * 37) % 11);
-    const auto map = terrain::Heightmap::fromSamples(17, 17, heights, {1.0, 0.0, 10.0, 16384}, "small").value();
+    const auto map = terrain::Heightmap::fromSamples(17, 17, heights, terrain::squareTexels(1.0, 0.0, 10.0, 16384), "small").value();
     auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 8);
     ASSERT_TRUE(renderer) << renderer.error().message;
     const auto camera = math::Camera::create(terrain::overviewCamera(map, 1.0, 50.0)).value();

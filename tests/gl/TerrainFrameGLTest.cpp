@@ -19,7 +19,7 @@ using terrain::Spacing;
 namespace {
 
 terrain::Heightmap hills() {
-    auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", {0.02, 0.0, 30.0, 16384});
+    auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", terrain::squareTexels(0.02, 0.0, 30.0, 16384));
     EXPECT_TRUE(map) << map.error().message;
     return std::move(map).value();
 }
@@ -141,7 +141,7 @@ TEST_F(TerrainNormalGLTest, VertexNormalsEqualTheCpuNormalsAtEveryTexelBorderInc
     std::vector<float> heights;
     for (int z = 0; z < kSize; ++z)
         for (int x = 0; x < kSize; ++x) heights.push_back(0.5f * float(x * x) + 3.0f * float(z) - 0.2f * float(z * z));
-    const auto map = terrain::Heightmap::fromSamples(kSize, kSize, heights, {1.0, 0.0, 10.0, 16384}, "bowl").value();
+    const auto map = terrain::Heightmap::fromSamples(kSize, kSize, heights, terrain::squareTexels(1.0, 0.0, 10.0, 16384), "bowl").value();
     auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 8);
     ASSERT_TRUE(renderer) << renderer.error().message;
     auto target = gl::OffscreenTarget::create(32, 32, 0);

@@ -75,8 +75,8 @@ math::CameraDesc closeUp(const terrain::Heightmap& map) {
     const glm::dvec3 e = terrain::worldExtent(map);
     math::CameraDesc d;
     const double x = e.x * 0.4, z = e.z * 0.6, ahead = 150.0;
-    d.eye = {x, map.sample(float(x / map.texelSize()), float(z / map.texelSize())) + 25.0, z};
-    d.target = {x + ahead, map.sample(float((x + ahead) / map.texelSize()), float(z / map.texelSize())), z};
+    d.eye = {x, map.heightAt(x, z) + 25.0, z};
+    d.target = {x + ahead, map.heightAt(x + ahead, z), z};
     d.aspect = double(kWidth) / kHeight;
     d.fovYDegrees = 50.0;
     d.near = 0.5;
@@ -147,7 +147,7 @@ TEST_F(CameraGLTest, TerrainFarFromTheOriginRendersTheFrameItRendersAtTheOrigin)
 TEST_F(CameraGLTest, ReversedZResolvesSurfacesOneMetreApartAtTwentyKilometres) {
     // A flat 3 x 3 map with 6 km texels, stood up as a wall 12 km square (model z becomes world y,
     // its normal -z, towards the camera).
-    const auto wall = terrain::Heightmap::fromSamples(3, 3, std::vector<float>(9, 0.0f), {1.0, 0.0, 6000.0, 16384}, "wall");
+    const auto wall = terrain::Heightmap::fromSamples(3, 3, std::vector<float>(9, 0.0f), terrain::squareTexels(1.0, 0.0, 6000.0, 16384), "wall");
     ASSERT_TRUE(wall);
     auto r = render::TerrainRenderer::create(wall.value(), test::contextInfo(), 2);
     ASSERT_TRUE(r);

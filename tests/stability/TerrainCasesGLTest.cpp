@@ -34,7 +34,7 @@ terrain::Heightmap build(const Case& c) {
     std::vector<float> samples(static_cast<std::size_t>(c.width) * c.height);
     for (int z = 0; z < c.height; ++z)
         for (int x = 0; x < c.width; ++x) samples[static_cast<std::size_t>(z) * c.width + x] = c.metres(x, z);
-    return terrain::Heightmap::fromSamples(c.width, c.height, std::move(samples), {1.0, 0.0, 30.0, 16384}, c.name).value();
+    return terrain::Heightmap::fromSamples(c.width, c.height, std::move(samples), terrain::squareTexels(1.0, 0.0, 30.0, 16384), c.name).value();
 }
 
 std::vector<Case> cases(int maxTextureSize) {

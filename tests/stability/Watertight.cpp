@@ -37,7 +37,7 @@ void expectWatertight(render::TerrainRenderer& renderer, const math::Camera& cam
     const auto levels = renderer.capturedLevels();
     const auto vertices = renderer.capturedVertices(stats.value().counts.primitivesGenerated);
     const auto& grid = renderer.grid();
-    const float texel = renderer.heightmap().texelSize();
+    const glm::vec2 texel = renderer.heightmap().spacing();
     const terrain::Spacing spacing = s.key.spacing;
 
     // Per patch, the distinct vertices on each of its four sides ([0] u=0, [1] v=0, [2] u=1, [3] v=1).
@@ -51,10 +51,10 @@ void expectWatertight(render::TerrainRenderer& renderer, const math::Camera& cam
         const glm::vec2 lo = grid.corners[patch * 4], hi = grid.corners[patch * 4 + 2];
         for (std::size_t i = offset; i < offset + count; ++i) {
             const glm::vec3& v = vertices[i].world;
-            if (v.x == lo.x * texel) sides[patch][0].insert(bits(v));
-            if (v.z == lo.y * texel) sides[patch][1].insert(bits(v));
-            if (v.x == hi.x * texel) sides[patch][2].insert(bits(v));
-            if (v.z == hi.y * texel) sides[patch][3].insert(bits(v));
+            if (v.x == lo.x * texel.x) sides[patch][0].insert(bits(v));
+            if (v.z == lo.y * texel.y) sides[patch][1].insert(bits(v));
+            if (v.x == hi.x * texel.x) sides[patch][2].insert(bits(v));
+            if (v.z == hi.y * texel.y) sides[patch][3].insert(bits(v));
             // 1e-5: normalize() in float is within a few ulps of unit length.
             const glm::vec3& n = vertices[i].normal;
             badNormals += !(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) &&

@@ -22,7 +22,7 @@ constexpr float kGround = 100.0f;
 // horizon every pixel's ray meets the ground. Camera depth is then x - eye.x, and a vertical
 // offset moves a point straight up the screen: f * dy / depth pixels, exactly.
 terrain::Heightmap flat() {
-    return terrain::Heightmap::fromSamples(2, 2, {kGround, kGround, kGround, kGround}, {1.0, 0.0, 1e4, 16}, "flat").value();
+    return terrain::Heightmap::fromSamples(2, 2, {kGround, kGround, kGround, kGround}, terrain::squareTexels(1.0, 0.0, 1e4, 16), "flat").value();
 }
 
 math::Camera level() {

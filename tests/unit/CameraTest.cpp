@@ -127,7 +127,7 @@ TEST(Perspective, ReversedZMapsNearToOneAndFarToZero) {
 }
 
 TEST(OverviewCamera, FarPlaneReachesTheTerrainFromFarAway) {
-    const auto map = tessera::terrain::Heightmap::fromSamples(3, 3, std::vector<float>(9, 100.0f), {1.0, 0.0, 1000.0, 16384}, "m");
+    const auto map = tessera::terrain::Heightmap::fromSamples(3, 3, std::vector<float>(9, 100.0f), tessera::terrain::squareTexels(1.0, 0.0, 1000.0, 16384), "m");
     ASSERT_TRUE(map);
     CameraDesc d = tessera::terrain::overviewCamera(map.value(), 1.0, 50.0);
     const double near = d.near, far = d.far;

@@ -87,7 +87,7 @@ TEST(FlightPathTest, RefusesBrokenFilesNamingTheLine) {
 TEST(FlightPathTest, DefaultFlightKeepsTheFullResolutionFloorUnderItsPixelBound) {
     std::vector<float> h(33 * 33);
     for (std::size_t i = 0; i < h.size(); ++i) h[i] = float((i * 7919) % 97);
-    const auto map = tessera::terrain::Heightmap::fromSamples(33, 33, h, {1.0, 0.0, 10.0, 4096}, "noise").value();
+    const auto map = tessera::terrain::Heightmap::fromSamples(33, 33, h, tessera::terrain::squareTexels(1.0, 0.0, 10.0, 4096), "noise").value();
     // The full-resolution surface's own error: the largest twist |h00 + h11 - h10 - h01| / 4 of a
     // texel cell (computed here, not taken from the code under test).
     double floorMetres = 0.0;
@@ -118,7 +118,7 @@ TEST(FlightPathTest, TheLowFlightFollowsTheGroundAtItsClearanceAndLooksAhead) {
     std::vector<float> h(65 * 65);
     for (int z = 0; z < 65; ++z)
         for (int x = 0; x < 65; ++x) h[std::size_t(z) * 65 + x] = float(400.0 * std::exp(-std::pow((x - 32) / 8.0, 2)));
-    const auto map = tessera::terrain::Heightmap::fromSamples(65, 65, h, {1.0, 0.0, 50.0, 4096}, "ridge").value();
+    const auto map = tessera::terrain::Heightmap::fromSamples(65, 65, h, tessera::terrain::squareTexels(1.0, 0.0, 50.0, 4096), "ridge").value();
     const FlightPath f = FlightPath::low(map, 300.0);
     EXPECT_EQ(f.name(), "low");
     double lowest = 1e9, highest = 0.0;

@@ -17,7 +17,7 @@ terrain::Heightmap hill() {
     std::vector<float> h(33 * 33);
     for (int z = 0; z < 33; ++z)
         for (int x = 0; x < 33; ++x) h[static_cast<std::size_t>(z) * 33 + x] = 500.0f - float((x - 16) * (x - 16) + (z - 16) * (z - 16));
-    return terrain::Heightmap::fromSamples(33, 33, h, {1.0, 0.0, 10.0, 4096}, "hill").value();
+    return terrain::Heightmap::fromSamples(33, 33, h, tessera::terrain::squareTexels(1.0, 0.0, 10.0, 4096), "hill").value();
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 using tessera::core::ErrorCode;
 using tessera::terrain::Heightmap;
 using tessera::terrain::HeightmapOptions;
+using tessera::terrain::squareTexels;
 namespace fs = std::filesystem;
 
 namespace {
@@ -72,13 +73,13 @@ void putBigEndian(std::string& s, std::size_t at, std::uint32_t v) {
 
 TEST_F(HeightmapTest, Png16UsesStoredValuesTimesScalePlusOffset) {
     const std::vector<std::uint16_t> v{0, 1000, 43798, 65535};
-    const auto map = Heightmap::load(write("a.png", 2, 2, 1, OIIO::TypeDesc::UINT16, v), {0.1, 5.0, 160.0, 4096});
+    const auto map = Heightmap::load(write("a.png", 2, 2, 1, OIIO::TypeDesc::UINT16, v), squareTexels(0.1, 5.0, 160.0, 4096));
     ASSERT_TRUE(map) << map.error().message;
     EXPECT_FLOAT_EQ(map.value().at(0, 0), 5.0f);
     EXPECT_FLOAT_EQ(map.value().at(1, 0), 105.0f);
     EXPECT_FLOAT_EQ(map.value().at(0, 1), 4384.8f);
     EXPECT_FLOAT_EQ(map.value().maxHeight(), 6558.5f);
-    EXPECT_FLOAT_EQ(map.value().texelSize(), 160.0f);
+    EXPECT_EQ(map.value().spacing(), glm::vec2(160.0f));
 }
 
 TEST_F(HeightmapTest, Png8AndTiff16AndFloatTiffAndFloatAndHalfExrLoad) {
@@ -156,8 +157,8 @@ TEST_F(HeightmapTest, DecodesFromMemoryAsFromTheFile) {
     const std::vector<std::uint16_t> v{0, 1000, 43798, 65535, 7, 9};
     for (const std::string extension : {".png", ".tif", ".exr"}) {
         const fs::path file = write("m" + extension, 3, 2, 1, OIIO::TypeDesc::UINT16, v);
-        const auto fromFile = Heightmap::load(file, {0.1, 5.0, 160.0, 4096});
-        const auto fromMemory = Heightmap::decode(readBytes(file), "in-memory" + extension, {0.1, 5.0, 160.0, 4096});
+        const auto fromFile = Heightmap::load(file, squareTexels(0.1, 5.0, 160.0, 4096));
+        const auto fromMemory = Heightmap::decode(readBytes(file), "in-memory" + extension, squareTexels(0.1, 5.0, 160.0, 4096));
         ASSERT_TRUE(fromFile && fromMemory) << extension << ": " << (fromMemory ? "" : fromMemory.error().message);
         EXPECT_EQ(fromMemory.value().metres(), fromFile.value().metres()) << extension;
         EXPECT_EQ(fromMemory.value().name(), "in-memory" + extension);
@@ -195,7 +196,7 @@ TEST_F(HeightmapTest, RefusesChunksAndAttributesReachingPastTheEndOfTheFile) {
     std::string wide("\x76\x2f\x31\x01\x02\0\0\0dataWindow\0box2i\0\x10\0\0\0", 29);
     for (std::int32_t v : {0, 0, 99999, 1}) wide.append(reinterpret_cast<const char*>(&v), 4);  // little-endian x86
     wide += '\0';
-    expectError(Heightmap::decode(wide, "w.exr", {1, 0, 1, 16384}), ErrorCode::ImageTooLarge, "w.exr",
+    expectError(Heightmap::decode(wide, "w.exr", squareTexels(1, 0, 1, 16384)), ErrorCode::ImageTooLarge, "w.exr",
                 "size 100000x2 exceeds the texture limit of 16384");
     // The same through a file.
     const fs::path file = writeBytes("e.exr", exr);
@@ -219,13 +220,13 @@ TEST_F(HeightmapTest, RefusesADeclaredHugeSizeBeforeReadingPixels) {
     putBigEndian(png, 20, 100000);
     putBigEndian(png, 29, crc32(png.substr(12, 17)));
     const fs::path huge = writeBytes("huge.png", png);
-    expectError(Heightmap::load(huge, {1, 0, 1, 16384}), ErrorCode::ImageTooLarge, huge.string(),
+    expectError(Heightmap::load(huge, squareTexels(1, 0, 1, 16384)), ErrorCode::ImageTooLarge, huge.string(),
                 "100000x100000 exceeds the texture limit of 16384");
 }
 
 TEST_F(HeightmapTest, RefusesSizesAboveTheTextureLimit) {
     const std::vector<std::uint8_t> v(40 * 3, 1);
-    expectError(Heightmap::load(write("wide.png", 40, 3, 1, OIIO::TypeDesc::UINT8, v), {1, 0, 1, 32}),
+    expectError(Heightmap::load(write("wide.png", 40, 3, 1, OIIO::TypeDesc::UINT8, v), squareTexels(1, 0, 1, 32)),
                 ErrorCode::ImageTooLarge, "wide.png", "exceeds the texture limit of 32");
 }
 
@@ -240,13 +241,13 @@ TEST_F(HeightmapTest, RefusesNaNAndInfiniteSamplesSayingHowManyAndWhere) {
 
 TEST_F(HeightmapTest, ScaleThatOverflowsFloatIsRefusedAsNonFinite) {
     const std::vector<std::uint16_t> v{1, 2, 3, 65535};
-    expectError(Heightmap::load(write("big.png", 2, 2, 1, OIIO::TypeDesc::UINT16, v), {1e36, 0, 1, 4096}),
+    expectError(Heightmap::load(write("big.png", 2, 2, 1, OIIO::TypeDesc::UINT16, v), squareTexels(1e36, 0, 1, 4096)),
                 ErrorCode::NonFiniteSample, "big.png", "1 NaN or infinite sample, the first at column 1, row 1");
 }
 
 TEST_F(HeightmapTest, RefusesBadTexelSize) {
     const std::vector<std::uint8_t> v{1, 2, 3, 4};
-    expectError(Heightmap::load(write("a.png", 2, 2, 1, OIIO::TypeDesc::UINT8, v), {1, 0, 0, 4096}),
+    expectError(Heightmap::load(write("a.png", 2, 2, 1, OIIO::TypeDesc::UINT8, v), squareTexels(1, 0, 0, 4096)),
                 ErrorCode::InvalidValue, "a.png", "texel size");
 }
 
@@ -259,7 +260,7 @@ TEST(HeightmapSampleTest, BilinearBetweenTexelsExactAtTexels) {
 }
 
 TEST(ShippedHeightmapTest, LoadsWithItsDocumentedScale) {
-    const auto map = Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", {0.02, 0.0, 30.0, 16384});
+    const auto map = Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", squareTexels(0.02, 0.0, 30.0, 16384));
     ASSERT_TRUE(map) << map.error().message;
     EXPECT_EQ(map.value().width(), 257);
     EXPECT_EQ(map.value().height(), 257);

@@ -23,7 +23,7 @@ Heightmap bumpy(int w, int h) {
     for (int z = 0; z < h; ++z)
         for (int x = 0; x < w; ++x)
             s[static_cast<std::size_t>(z) * w + x] = 40.0f * std::sin(x * 0.3f) * std::cos(z * 0.17f) + float(x * 3 + z * 7 % 11);
-    return Heightmap::fromSamples(w, h, std::move(s), {1.0, 0.0, 10.0, 4096}, "bumpy").value();
+    return Heightmap::fromSamples(w, h, std::move(s), tessera::terrain::squareTexels(1.0, 0.0, 10.0, 4096), "bumpy").value();
 }
 
 bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -136,7 +136,7 @@ double boxDistance(glm::dvec3 lo, glm::dvec3 hi, glm::dvec3 p) {
 TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
     const glm::vec3 eye(320, 200, -100);
     const LodView v = viewFrom(eye, {320, 0, 320});
-    const double texel = mMap.texelSize();
+    const glm::dvec2 texel(mMap.spacing());
     int belowTop = 0;  // levels that were not simply the top one: the cases must exercise the choice
     for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd}) {
         const LodParams p{LodPolicy::ErrorBounded, 1.0f, 64.0f, 500.0f, spacing, false};
@@ -148,7 +148,7 @@ TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
             const glm::vec2 lo = mGrid.corners[static_cast<std::size_t>(patch) * 4];
             const glm::vec2 hi = mGrid.corners[static_cast<std::size_t>(patch) * 4 + 2];
             const float* b = &mBounds.patchBounds[static_cast<std::size_t>(patch) * 8];
-            const double d = boxDistance({lo.x * texel, b[0], lo.y * texel}, {hi.x * texel, b[1], hi.y * texel}, eye);
+            const double d = boxDistance({lo.x * texel.x, b[0], lo.y * texel.y}, {hi.x * texel.x, b[1], hi.y * texel.y}, eye);
             interior[static_cast<std::size_t>(patch)] = levels[static_cast<std::size_t>(patch)].inner[0];
             expectCheapestMeetingTarget(&mBounds.interiorError[static_cast<std::size_t>(patch) * 64], d, p,
                                         levels[static_cast<std::size_t>(patch)].inner[0],
@@ -167,8 +167,8 @@ TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
                     const glm::vec2 ta = mGrid.corners[static_cast<std::size_t>(patch) * 4 + corner[e][0]];
                     const glm::vec2 tb = mGrid.corners[static_cast<std::size_t>(patch) * 4 + corner[e][1]];
                     const float* range = &mBounds.edgeMinMax[static_cast<std::size_t>(ids[e]) * 2];
-                    const glm::dvec3 lo(std::min(ta.x, tb.x) * texel, range[0], std::min(ta.y, tb.y) * texel);
-                    const glm::dvec3 hi(std::max(ta.x, tb.x) * texel, range[1], std::max(ta.y, tb.y) * texel);
+                    const glm::dvec3 lo(std::min(ta.x, tb.x) * texel.x, range[0], std::min(ta.y, tb.y) * texel.y);
+                    const glm::dvec3 hi(std::max(ta.x, tb.x) * texel.x, range[1], std::max(ta.y, tb.y) * texel.y);
                     const float* row = &mBounds.edgeError[static_cast<std::size_t>(ids[e]) * 64];
                     const double d = boxDistance(lo, hi, eye);
                     const auto [qx, qz] = beside[e];

@@ -12,7 +12,7 @@ TEST(Scene, TheShippedExampleReadsBackEveryKey) {
     const auto& v = s.value();
     EXPECT_EQ(v.heightmap, std::filesystem::path(TESSERA_HEIGHTMAPS) / "hills_257.png");
     EXPECT_EQ(v.heightmapOptions.heightScale, 0.02);
-    EXPECT_EQ(v.heightmapOptions.texelSize, 30.0);
+    EXPECT_EQ(v.heightmapOptions.texelSize, glm::dvec2(30.0));
     EXPECT_EQ(v.patchTexels, 64);
     ASSERT_TRUE(v.eye && v.target);
     EXPECT_EQ(*v.eye, glm::dvec3(1500, 2600, 8600));

@@ -1,0 +1,216 @@
+// GDAL reading: the dataset model (bands, no-data, scale and offset, unit type, geotransform) as
+// GDAL's raster data model documents it.
+#include "engine/raster/GdalRaster.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+
+#include <cpl_error.h>
+#include <cpl_multiproc.h>
+#include <cpl_vsi.h>
+#include <gdal_priv.h>
+
+#include "engine/raster/GeoReference.h"
+
+namespace tessera::raster {
+namespace {
+
+using core::ErrorCode;
+
+// GDAL's messages during one read, kept instead of printed (the handler stack is per thread).
+class ErrorCapture {
+public:
+    ErrorCapture() {
+        CPLErrorReset();
+        CPLPushErrorHandlerEx(&handle, this);
+    }
+    ~ErrorCapture() { CPLPopErrorHandler(); }
+    ErrorCapture(const ErrorCapture&) = delete;
+    ErrorCapture& operator=(const ErrorCapture&) = delete;
+
+    std::string failure;  // the first failure's words
+    std::vector<std::string> warnings;
+
+private:
+    static void CPL_STDCALL handle(CPLErr level, CPLErrorNum, const char* message) {
+        auto* self = static_cast<ErrorCapture*>(CPLGetErrorHandlerUserData());
+        const std::string text = message ? message : "";
+        if ((level == CE_Failure || level == CE_Fatal) && self->failure.empty()) self->failure = text;
+        if (level == CE_Warning) self->warnings.push_back(text);
+    }
+};
+
+// Metres per unit of a band's declared unit type; empty means metres (most DEMs declare none).
+std::optional<double> unitMetres(std::string unit) {
+    for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (unit.empty() || unit == "m" || unit == "metre" || unit == "meter" || unit == "metres" || unit == "meters")
+        return 1.0;
+    if (unit == "ft" || unit == "foot" || unit == "feet" || unit == "international foot") return 0.3048;
+    if (unit == "us-ft" || unit == "ftus" || unit == "us survey foot") return 1200.0 / 3937.0;
+    return std::nullopt;
+}
+
+bool realType(GDALDataType t) {
+    switch (t) {
+        case GDT_Byte: case GDT_UInt16: case GDT_Int16: case GDT_UInt32: case GDT_Int32:
+        case GDT_Int64: case GDT_UInt64: case GDT_Float32: case GDT_Float64:
+            return true;
+        default:
+            return false;
+    }
+}
+
+// Rows per RasterIO call: whole blocks, about 4 M samples, so a large map is never staged whole.
+int rowsPerRead(GDALRasterBand& band, int width, int height) {
+    int blockX = 0, blockY = 0;
+    band.GetBlockSize(&blockX, &blockY);
+    const int rows = std::max(1, (1 << 22) / width);
+    return std::min(height, std::max(blockY, rows - rows % std::max(blockY, 1)));
+}
+
+core::Status readBlocks(GDALDataset& ds, const ReadRequest& request, Raster& r, ErrorCapture& errors,
+                        const std::string& name) {
+    const std::size_t w = static_cast<std::size_t>(r.width);
+    r.samples.resize(w * static_cast<std::size_t>(r.height));
+    GDALRasterBand& first = *ds.GetRasterBand(1);
+    const int step = rowsPerRead(first, r.width, r.height);
+    std::vector<std::uint8_t> rgb;
+    for (int row = 0; row < r.height; row += step) {
+        const int rows = std::min(step, r.height - row);
+        float* out = r.samples.data() + static_cast<std::size_t>(row) * w;
+        CPLErr err;
+        if (request.encoding == Encoding::None) {
+            err = first.RasterIO(GF_Read, 0, row, r.width, rows, out, r.width, rows, GDT_Float32, 0, 0, nullptr);
+        } else {
+            rgb.resize(w * rows * 3);
+            int bands[3] = {1, 2, 3};
+            err = ds.RasterIO(GF_Read, 0, row, r.width, rows, rgb.data(), r.width, rows, GDT_Byte, 3, bands, 3, 3 * r.width,
+                              1, nullptr);
+            for (std::size_t i = 0; i < w * rows && err == CE_None; ++i)
+                out[i] = static_cast<float>(decodeElevation(request.encoding, rgb[i * 3], rgb[i * 3 + 1], rgb[i * 3 + 2]));
+        }
+        if (err != CE_None || !errors.failure.empty())
+            return rasterError(ErrorCode::FileCorrupt, name, "truncated or corrupt pixel data: " + errors.failure);
+    }
+    return core::Ok{};
+}
+
+// Signed bytes, the band's scale, offset and unit, and no-data to NaN, counting what was declared.
+core::Status toMetres(GDALRasterBand& band, const ReadRequest& request, Raster& r, const std::string& name) {
+    if (request.encoding != Encoding::None) return core::Ok{};
+    const char* pixelType = band.GetMetadataItem("PIXELTYPE", "IMAGE_STRUCTURE");
+    const bool signedByte = band.GetRasterDataType() == GDT_Byte && pixelType && std::string(pixelType) == "SIGNEDBYTE";
+    int hasNoData = 0, hasScale = 0, hasOffset = 0;
+    const double noData = band.GetNoDataValue(&hasNoData);
+    const double scale = band.GetScale(&hasScale), offset = band.GetOffset(&hasOffset);
+    const auto unit = unitMetres(band.GetUnitType() ? band.GetUnitType() : "");
+    if (!unit)
+        return rasterError(ErrorCode::UnsupportedFormat, name,
+                           "height unit '" + std::string(band.GetUnitType()) + "' is not metres or feet");
+    const float noDataAsRead = static_cast<float>(noData);
+    const double k = (hasScale ? scale : 1.0) * *unit, b = (hasOffset ? offset : 0.0) * *unit;
+    const bool convert = signedByte || k != 1.0 || b != 0.0;
+    r.noDataValue = noData;
+    for (float& v : r.samples) {
+        if (hasNoData && (v == noDataAsRead || (std::isnan(noData) && std::isnan(v)))) {
+            ++r.noData;
+            v = std::numeric_limits<float>::quiet_NaN();
+        } else if (convert) {
+            const double stored = signedByte && v > 127.0f ? v - 256.0 : v;
+            v = static_cast<float>(b + k * stored);
+        }
+    }
+    return core::Ok{};
+}
+
+void flip(Raster& r, bool columns, bool rows) {
+    const std::size_t w = static_cast<std::size_t>(r.width), h = static_cast<std::size_t>(r.height);
+    if (columns)
+        for (std::size_t z = 0; z < h; ++z) std::reverse(r.samples.begin() + z * w, r.samples.begin() + (z + 1) * w);
+    if (rows)
+        for (std::size_t z = 0; z < h / 2; ++z)
+            std::swap_ranges(r.samples.begin() + z * w, r.samples.begin() + (z + 1) * w, r.samples.begin() + (h - 1 - z) * w);
+}
+
+core::Result<Raster> read(const std::string& path, const std::string& name, const ReadRequest& request) {
+    registerGdal();
+    ErrorCapture errors;
+    GDALDatasetUniquePtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
+    if (!ds)
+        return rasterError(ErrorCode::FileCorrupt, name,
+                           "not a readable image: " + (errors.failure.empty() ? "no GDAL raster driver recognises it" : errors.failure));
+    Raster r;
+    r.width = ds->GetRasterXSize();
+    r.height = ds->GetRasterYSize();
+    if (auto s = checkSize(r.width, r.height, request.maxSize, name); !s) return s.error();
+    const int bands = ds->GetRasterCount();
+    if (bands < 1) return rasterError(ErrorCode::UnsupportedFormat, name, "has no raster band");
+    const GDALDataType type = ds->GetRasterBand(1)->GetRasterDataType();
+    r.sampleType = GDALGetDataTypeName(type);
+    if (!realType(type))
+        return rasterError(ErrorCode::UnsupportedFormat, name, "sample type " + r.sampleType + " is not supported");
+    const std::string channels = std::to_string(bands) + (bands == 1 ? " channel" : " channels");
+    if (request.encoding == Encoding::None) {
+        // Three or more bands are colour, often elevation encoded across them, which one band
+        // alone would turn to garbage; grey and alpha is a greyscale heightmap.
+        if (bands > 2)
+            return rasterError(ErrorCode::UnsupportedFormat, name,
+                               "has " + channels + ": a heightmap has one (or grey and alpha); colour-encoded elevation "
+                               "is decoded only when --encoding names it (terrarium or mapbox)");
+        if (bands == 2)
+            r.warnings.push_back("heightmap '" + name + "': has 2 channels; using the first as height");
+    } else {
+        for (int b = 1; b <= std::min(bands, 3); ++b)
+            if (ds->GetRasterBand(b)->GetRasterDataType() != GDT_Byte || bands < 3)
+                return rasterError(ErrorCode::UnsupportedFormat, name,
+                                   std::string(encodingName(request.encoding)) + " encoding needs 8-bit RGB; this has " +
+                                       channels + " of " + r.sampleType);
+    }
+    auto grid = readGeoGrid(*ds, name, r.warnings);
+    if (!grid) return grid.error();
+    r.geo = grid.value().geo;
+    if (auto s = readBlocks(*ds, request, r, errors, name); !s) return s.error();
+    if (auto s = toMetres(*ds->GetRasterBand(1), request, r, name); !s) return s.error();
+    flip(r, grid.value().flipX, grid.value().flipZ);
+    for (const std::string& w : errors.warnings) r.warnings.push_back("heightmap '" + name + "': " + w);
+    return r;
+}
+
+}  // namespace
+
+void registerGdal() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        CPLSetConfigOption("GDAL_PAM_ENABLED", "NO");  // never write an .aux.xml beside a map
+        // Each block is read once, straight into the map: a cache would only add to the peak.
+        GDALSetCacheMax64(std::int64_t(64) << 20);
+        GDALAllRegister();
+        // GDAL keeps the calling thread's error context in thread-local storage until the thread
+        // ends; freed at exit, the process ends with nothing allocated that only TLS reaches.
+        std::atexit([] { CPLCleanupTLS(); });
+    });
+}
+
+core::Result<Raster> readGdal(const std::string& path, const ReadRequest& request) { return read(path, path, request); }
+
+core::Result<Raster> decodeGdal(std::string_view bytes, const std::string& name, const ReadRequest& request) {
+    registerGdal();
+    static std::atomic<unsigned> counter{0};
+    // A folder per call, so concurrent decodes never share a name; the file name is the caller's.
+    const std::string file = std::filesystem::path(name).filename().string();
+    const std::string path = "/vsimem/tessera/" + std::to_string(counter++) + "/" + (file.empty() ? "input" : file);
+    VSILFILE* f = VSIFileFromMemBuffer(path.c_str(), reinterpret_cast<GByte*>(const_cast<char*>(bytes.data())),
+                                       static_cast<vsi_l_offset>(bytes.size()), FALSE);
+    if (!f) return rasterError(ErrorCode::FileCorrupt, name, "cannot be staged in memory");
+    VSIFCloseL(f);
+    auto result = read(path, name, request);
+    VSIUnlink(path.c_str());
+    return result;
+}
+
+}  // namespace tessera::raster
