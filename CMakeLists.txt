@@ -66,6 +66,7 @@ tessera_module(terrain
           engine/terrain/ContainerCheck.cpp
           engine/terrain/PatchGrid.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
           engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
+          engine/terrain/RingStencils.cpp
   DEPS tessera_core tessera_math tessera_raster)
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/DriverResidency.cpp engine/gl/HeadlessContext.cpp

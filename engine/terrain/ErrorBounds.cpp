@@ -2,7 +2,7 @@
 // between texels and vertices, so the largest gap lies on a texel: measuring at texels is exact.
 // Inside a patch the tessellator's diagonals are not known, so each texel takes the larger error
 // of the two triangulations of its grid cell, kept per quarter of the patch. The transition rings
-// next to the edges are measured exactly from the driver's own strips (measureStrip) where those
+// next to the edges are measured exactly from the driver's own strips (RingStencils) where those
 // were captured, and bounded by windows (measureRing) for the rule without them. Between texels
 // the bilinear surface departs from any planar triangle by its twist: at most
 // |h00 + h11 - h10 - h01| / 4 over a texel cell at one segment per texel (the full-resolution
@@ -16,9 +16,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <thread>
 
 #include <glm/geometric.hpp>
+
+#include "engine/terrain/RingStencils.h"
 
 namespace tessera::terrain {
 namespace {
@@ -60,32 +63,45 @@ std::array<PatchBox, 4> quarters(const PatchBox& b) {
             PatchBox{xm, zm, b.x1, b.z1}};
 }
 
-// The grid measure, its maximum in each quarter of the patch.
+// The grid measure, its maximum in each quarter of the patch. Each column's cell and offset in
+// it are the same on every row, so they are found once per count.
 std::array<float, 4> measureInterior(const Heightmap& map, const PatchBox& b, int s) {
     const float w = float(b.x1 - b.x0), d = float(b.z1 - b.z0);
-    std::vector<float> grid(static_cast<std::size_t>(s + 1) * (s + 1));
+    const int columns = b.x1 - b.x0 + 1;
+    std::vector<float> grid(static_cast<std::size_t>(s + 1) * (s + 1)), fus(static_cast<std::size_t>(columns));
+    std::vector<int> cells(static_cast<std::size_t>(columns));
     for (int j = 0; j <= s; ++j)
         for (int i = 0; i <= s; ++i)
             grid[static_cast<std::size_t>(j) * (s + 1) + i] = map.sample(b.x0 + w * i / s, b.z0 + d * j / s);
+    for (int x = b.x0; x <= b.x1; ++x) {
+        const float u = (x - b.x0) / w * s;
+        cells[std::size_t(x - b.x0)] = std::min(static_cast<int>(u), s - 1);
+        fus[std::size_t(x - b.x0)] = u - cells[std::size_t(x - b.x0)];
+    }
+    const int xm = (b.x0 + b.x1) / 2, zm = (b.z0 + b.z1) / 2;
     std::array<float, 4> worst{};
     for (int z = b.z0; z <= b.z1; ++z) {
+        const float v = (z - b.z0) / d * s;
+        const int j = std::min(static_cast<int>(v), s - 1);
+        const float fv = v - j;
+        const float* top = &grid[static_cast<std::size_t>(j) * (s + 1)];
+        const float* bottom = top + s + 1;
+        float west = 0.0f, east = 0.0f;  // the row's worst in the low-x and high-x quarters
         for (int x = b.x0; x <= b.x1; ++x) {
-            const float u = (x - b.x0) / w * s, v = (z - b.z0) / d * s;
-            const int i = std::min(static_cast<int>(u), s - 1), j = std::min(static_cast<int>(v), s - 1);
-            const float fu = u - i, fv = v - j;
-            const auto g = [&](int di, int dj) { return grid[static_cast<std::size_t>(j + dj) * (s + 1) + i + di]; };
+            const int i = cells[std::size_t(x - b.x0)];
+            const float fu = fus[std::size_t(x - b.x0)];
+            const float g00 = top[i], g10 = top[i + 1], g01 = bottom[i], g11 = bottom[i + 1];
             // Diagonal (0,0)-(1,1) and diagonal (1,0)-(0,1).
-            const float a = fu >= fv ? g(0, 0) + (g(1, 0) - g(0, 0)) * fu + (g(1, 1) - g(1, 0)) * fv
-                                     : g(0, 0) + (g(1, 1) - g(0, 1)) * fu + (g(0, 1) - g(0, 0)) * fv;
-            const float c = fu + fv <= 1.0f ? g(0, 0) + (g(1, 0) - g(0, 0)) * fu + (g(0, 1) - g(0, 0)) * fv
-                                            : g(1, 1) + (g(0, 1) - g(1, 1)) * (1 - fu) + (g(1, 0) - g(1, 1)) * (1 - fv);
+            const float a = fu >= fv ? g00 + (g10 - g00) * fu + (g11 - g10) * fv : g00 + (g11 - g01) * fu + (g01 - g00) * fv;
+            const float c = fu + fv <= 1.0f ? g00 + (g10 - g00) * fu + (g01 - g00) * fv
+                                            : g11 + (g01 - g11) * (1 - fu) + (g10 - g11) * (1 - fv);
             const float h = map.at(x, z), e = std::max(std::fabs(h - a), std::fabs(h - c));
-            const int xm = (b.x0 + b.x1) / 2, zm = (b.z0 + b.z1) / 2;
-            for (int q = 0; q < 4; ++q) {
-                const bool east = q & 1, south = q & 2;
-                if ((east ? x >= xm : x <= xm) && (south ? z >= zm : z <= zm)) worst[q] = std::max(worst[q], e);
-            }
+            if (x <= xm) west = std::max(west, e);
+            if (x >= xm) east = std::max(east, e);
         }
+        // The middle lines belong to the quarters on both sides.
+        if (z <= zm) worst[0] = std::max(worst[0], west), worst[1] = std::max(worst[1], east);
+        if (z >= zm) worst[2] = std::max(worst[2], west), worst[3] = std::max(worst[3], east);
     }
     return worst;
 }
@@ -97,13 +113,47 @@ struct Residual {
     float all = 0.0f, vertexLines = 0.0f;
 };
 
-Residual planeResidual(const Heightmap& map, int x0, int z0, int x1, int z1, bool alongX, int edgeLine, int ringLine) {
-    double n = 0, sx = 0, sz = 0, sh = 0, sxx = 0, sxz = 0, szz = 0, sxh = 0, szh = 0;
-    for (int z = z0; z <= z1; ++z)
-        for (int x = x0; x <= x1; ++x) {
-            const double h = map.at(x, z), u = x - x0, v = z - z0;
-            n += 1, sx += u, sz += v, sh += h, sxx += u * u, sxz += u * v, szz += v * v, sxh += u * h, szh += v * h;
-        }
+// Sums of h, x h and z h over a patch's texels (x, z from its low corner), summed-area style:
+// any window's height moments in four lookups.
+class Moments {
+public:
+    Moments(const Heightmap& map, const PatchBox& b) : mX0(b.x0), mZ0(b.z0), mStride(b.x1 - b.x0 + 2) {
+        mSums.assign(static_cast<std::size_t>(mStride) * (b.z1 - b.z0 + 2), {});
+        for (int z = b.z0; z <= b.z1; ++z)
+            for (int x = b.x0; x <= b.x1; ++x) {
+                const double h = map.at(x, z);
+                const std::array<double, 3> own{h, (x - b.x0) * h, (z - b.z0) * h};
+                for (int k = 0; k < 3; ++k)
+                    at(x + 1, z + 1)[k] = own[k] + at(x, z + 1)[k] + at(x + 1, z)[k] - at(x, z)[k];
+            }
+    }
+    /// Over the window [x0, x1] x [z0, z1] (map texels): sum h, sum x h, sum z h, x and z from the
+    /// patch's low corner.
+    std::array<double, 3> sum(int x0, int z0, int x1, int z1) const {
+        std::array<double, 3> s;
+        for (int k = 0; k < 3; ++k) s[k] = at(x1 + 1, z1 + 1)[k] - at(x0, z1 + 1)[k] - at(x1 + 1, z0)[k] + at(x0, z0)[k];
+        return s;
+    }
+
+private:
+    std::array<double, 3>& at(int x, int z) { return mSums[static_cast<std::size_t>(z - mZ0) * mStride + (x - mX0)]; }
+    const std::array<double, 3>& at(int x, int z) const {
+        return mSums[static_cast<std::size_t>(z - mZ0) * mStride + (x - mX0)];
+    }
+    int mX0, mZ0, mStride;
+    std::vector<std::array<double, 3>> mSums;
+};
+
+Residual planeResidual(const Heightmap& map, const Moments& moments, int px0, int pz0, int x0, int z0, int x1, int z1,
+                       bool alongX, int edgeLine, int ringLine) {
+    // The moments of u and v over a whole window are sums of integers, in closed form; those with
+    // the heights come from the patch's summed moments, moved to the window's corner.
+    const double nx = x1 - x0 + 1, nz = z1 - z0 + 1, n = nx * nz;
+    const double sx = nz * nx * (nx - 1) / 2, sz = nx * nz * (nz - 1) / 2;
+    const double sxx = nz * (nx - 1) * nx * (2 * nx - 1) / 6, szz = nx * (nz - 1) * nz * (2 * nz - 1) / 6;
+    const double sxz = (nx * (nx - 1) / 2) * (nz * (nz - 1) / 2);
+    const auto [sh, sxPatch, szPatch] = moments.sum(x0, z0, x1, z1);
+    const double sxh = sxPatch - (x0 - px0) * sh, szh = szPatch - (z0 - pz0) * sh;
     // Normal equations for h = a + b u + c v by Cramer's rule; a window one texel thin falls back to
     // the mean, which only loosens the bound.
     const double m[3][3] = {{n, sx, sz}, {sx, sxx, sxz}, {sz, sxz, szz}}, r[3] = {sh, sxh, szh};
@@ -122,13 +172,19 @@ Residual planeResidual(const Heightmap& map, int x0, int z0, int x1, int z1, boo
         }
     }
     Residual res;
-    for (int z = z0; z <= z1; ++z)
+    const auto vertexLine = [&](int line) { return line == edgeLine || line == ringLine || line == ringLine + 1; };
+    for (int z = z0; z <= z1; ++z) {
+        const float* row = &map.metres()[static_cast<std::size_t>(z) * map.width()];
+        const double base = coef[0] + coef[2] * (z - z0);
+        float worst = 0.0f;
         for (int x = x0; x <= x1; ++x) {
-            const float e = static_cast<float>(std::fabs(map.at(x, z) - (coef[0] + coef[1] * (x - x0) + coef[2] * (z - z0))));
-            res.all = std::max(res.all, e);
-            const int line = alongX ? z : x;
-            if (line == edgeLine || line == ringLine || line == ringLine + 1) res.vertexLines = std::max(res.vertexLines, e);
+            const float e = static_cast<float>(std::fabs(row[x] - (base + coef[1] * (x - x0))));
+            worst = std::max(worst, e);
+            if (!alongX && vertexLine(x)) res.vertexLines = std::max(res.vertexLines, e);
         }
+        res.all = std::max(res.all, worst);
+        if (alongX && vertexLine(z)) res.vertexLines = std::max(res.vertexLines, worst);
+    }
     return res;
 }
 
@@ -139,7 +195,7 @@ Residual planeResidual(const Heightmap& map, int x0, int z0, int x1, int z1, boo
 // Against the window's plane P the surface is within r and the triangle's
 // vertices within r_v, so the triangle (linear between its vertices) departs from the surface by
 // at most r + r_v.
-float measureRing(const Heightmap& map, const PatchBox& b, int s) {
+float measureRing(const Heightmap& map, const PatchBox& b, const Moments& moments, int s) {
     const int w = b.x1 - b.x0, d = b.z1 - b.z0;
     // At a segment per texel or finer the ring lies in the first row of texel cells, where the
     // surface departs from any triangulation by the full-resolution floor alone.
@@ -148,14 +204,17 @@ float measureRing(const Heightmap& map, const PatchBox& b, int s) {
     const int ringX = w / s, ringZ = d / s;  // the inner ring lies between this line and the next
     float worst = 0.0f;
     const auto bound = [](const Residual& r) { return r.all + r.vertexLines; };
+    const auto planeResidual = [&](int x0, int z0, int x1, int z1, bool alongX, int edgeLine, int ringLine) {
+        return terrain::planeResidual(map, moments, b.x0, b.z0, x0, z0, x1, z1, alongX, edgeLine, ringLine);
+    };
     for (int k = -1; k < s; ++k) {
         const int xa = std::clamp(b.x0 + k * w / s, b.x0, b.x1), xb = std::clamp(b.x0 + (k + 4) * w / s + 1, b.x0, b.x1);
         const int za = std::clamp(b.z0 + k * d / s, b.z0, b.z1), zb = std::clamp(b.z0 + (k + 4) * d / s + 1, b.z0, b.z1);
         worst = std::max({worst,
-                          bound(planeResidual(map, xa, b.z0, xb, std::min(b.z1, b.z0 + depthZ), true, b.z0, b.z0 + ringZ)),
-                          bound(planeResidual(map, xa, std::max(b.z0, b.z1 - depthZ), xb, b.z1, true, b.z1, b.z1 - ringZ - 1)),
-                          bound(planeResidual(map, b.x0, za, std::min(b.x1, b.x0 + depthX), zb, false, b.x0, b.x0 + ringX)),
-                          bound(planeResidual(map, std::max(b.x0, b.x1 - depthX), za, b.x1, zb, false, b.x1, b.x1 - ringX - 1))});
+                          bound(planeResidual(xa, b.z0, xb, std::min(b.z1, b.z0 + depthZ), true, b.z0, b.z0 + ringZ)),
+                          bound(planeResidual(xa, std::max(b.z0, b.z1 - depthZ), xb, b.z1, true, b.z1, b.z1 - ringZ - 1)),
+                          bound(planeResidual(b.x0, za, std::min(b.x1, b.x0 + depthX), zb, false, b.x0, b.x0 + ringX)),
+                          bound(planeResidual(std::max(b.x0, b.x1 - depthX), za, b.x1, zb, false, b.x1, b.x1 - ringX - 1))});
     }
     return worst;
 }
@@ -197,34 +256,68 @@ void parallelFor(int count, unsigned threads, Work work) {
     for (auto& th : pool) th.join();
 }
 
-// The largest error at texels of a side's strip triangles (u, v in the patch) against the surface
-// their vertices sample.
-float measureStrip(const Heightmap& map, const PatchBox& b, const std::vector<RingTriangle>& strip) {
-    const float w = float(b.x1 - b.x0), d = float(b.z1 - b.z0);
-    float worst = 0.0f;
-    for (const RingTriangle& t : strip) {
-        glm::vec2 p[3];
-        for (int i = 0; i < 3; ++i) p[i] = {b.x0 + t.uv[i].x * w, b.z0 + t.uv[i].y * d};
-        const float area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
-        const int xa = std::max(b.x0, int(std::ceil(std::min({p[0].x, p[1].x, p[2].x}))));
-        const int xb = std::min(b.x1, int(std::floor(std::max({p[0].x, p[1].x, p[2].x}))));
-        const int za = std::max(b.z0, int(std::ceil(std::min({p[0].y, p[1].y, p[2].y}))));
-        const int zb = std::min(b.z1, int(std::floor(std::max({p[0].y, p[1].y, p[2].y}))));
-        if (area == 0.0f || xa > xb || za > zb) continue;  // no texel under it: most strips' thin triangles
-        float h[3];
-        for (int i = 0; i < 3; ++i) h[i] = map.sample(p[i].x, p[i].y);
-        for (int z = za; z <= zb; ++z)
-            for (int x = xa; x <= xb; ++x) {
-                const auto edge = [&](int i, int j) {
-                    return ((p[j].x - p[i].x) * (float(z) - p[i].y) - (float(x) - p[i].x) * (p[j].y - p[i].y)) / area;
-                };
-                const float l0 = edge(1, 2), l1 = edge(2, 0), l2 = edge(0, 1);
-                constexpr float kOn = -1e-5f;  // texels on an edge belong to both triangles
-                if (l0 < kOn || l1 < kOn || l2 < kOn) continue;
-                worst = std::max(worst, std::fabs(map.at(x, z) - (l0 * h[0] + l1 * h[1] + l2 * h[2])));
-            }
+// Every side's strip error for every tabulated (outer, inner) pair, at least the patch's twist.
+// Patches of one size share their stencils (a grid has at most four sizes: whole patches and the
+// shorter ones along its far sides) and are measured kBatch at a time. Entries the policy never
+// reads stay infinite: from the patch's size across a strip on it does not look at that side (no
+// texel lies inside the strip), and an inner level of one stands only beside outer levels of one.
+void measureRings(const PatchGrid& grid, const Heightmap& map, const RingPatterns& rings, unsigned threads,
+                  const std::vector<float>& twists, ErrorBounds& e) {
+    constexpr std::size_t kBatch = 16;
+    std::map<std::pair<int, int>, std::vector<int>> bySize;
+    for (int p = 0; p < grid.patchCount(); ++p) {
+        const PatchBox b = box(grid, p);
+        bySize[{b.x1 - b.x0, b.z1 - b.z0}].push_back(p);
     }
-    return worst;
+    std::vector<std::pair<int, int>> sizes;
+    for (const auto& entry : bySize) sizes.push_back(entry.first);
+    std::vector<std::array<RingStencils, 4>> stencils(sizes.size());
+    parallelFor(int(sizes.size() * 4), threads, [&](int job) {
+        const auto [w, d] = sizes[std::size_t(job / 4)];
+        stencils[std::size_t(job / 4)][std::size_t(job % 4)] = RingStencils::build(rings.strips[std::size_t(job % 4)], w, d, map);
+    });
+    struct Batch {
+        std::size_t size;  // into sizes and stencils
+        std::vector<int> patches;
+    };
+    std::vector<Batch> batches;
+    for (std::size_t k = 0; k < sizes.size(); ++k) {
+        const std::vector<int>& patches = bySize[sizes[k]];
+        for (std::size_t i = 0; i < patches.size(); i += kBatch)
+            batches.push_back({k, std::vector<int>(patches.begin() + std::ptrdiff_t(i),
+                                                   patches.begin() + std::ptrdiff_t(std::min(patches.size(), i + kBatch)))});
+    }
+    parallelFor(int(batches.size()), threads, [&](int id) {
+        const Batch& batch = batches[std::size_t(id)];
+        const auto [w, d] = sizes[batch.size];
+        std::vector<std::size_t> corner;
+        for (int p : batch.patches) {
+            const PatchBox b = box(grid, p);
+            corner.push_back(static_cast<std::size_t>(b.z0) * map.width() + b.x0);
+        }
+        std::vector<float> heights, worst(batch.patches.size());
+        for (int side = 0; side < 4; ++side) {
+            const RingStencils& own = stencils[batch.size][std::size_t(side)];
+            heights.clear();
+            for (int p : batch.patches) {
+                const PatchBox b = box(grid, p);
+                own.sampleVertices(map, b.x0, b.z0, heights);
+            }
+            const int across = side % 2 == 0 ? w : d;
+            for (int inner = 1; inner <= rings.maxInner; ++inner)
+                for (int outer = inner - kRingBand; outer <= inner + kRingBand; ++outer) {
+                    const int pair = rings.pairIndex(outer, inner);
+                    if (pair < 0) continue;
+                    const bool read = inner < across && (inner > 1 || outer == 1);
+                    if (read) own.measure(pair, map, corner, heights, worst.data());
+                    for (std::size_t i = 0; i < batch.patches.size(); ++i) {
+                        const auto p = static_cast<std::size_t>(batch.patches[i]);
+                        e.ringError[(p * 4 + std::size_t(side)) * std::size_t(e.ringPairs) + std::size_t(pair)] =
+                            read ? std::max(worst[i], twists[p]) : std::numeric_limits<float>::infinity();
+                    }
+                }
+        }
+    });
 }
 
 }  // namespace
@@ -249,7 +342,6 @@ ErrorBounds ErrorBounds::build(const PatchGrid& grid, const Heightmap& map, int 
         e.ringError.assign(static_cast<std::size_t>(grid.patchCount()) * 4 * e.ringPairs, 0.0f);
     }
     e.patchBounds.assign(static_cast<std::size_t>(grid.patchCount()) * 8, 0.0f);
-
     // Each edge once, from its end points in texels.
     std::vector<std::array<int, 4>> edgeTexels(static_cast<std::size_t>(edgeCount));
     for (int p = 0; p < grid.patchCount(); ++p) {
@@ -277,9 +369,11 @@ ErrorBounds ErrorBounds::build(const PatchGrid& grid, const Heightmap& map, int 
             e.edgeError[static_cast<std::size_t>(id) * maxSegments + s - 1] =
                 s <= texels || s % texels == 0 ? polylineError(h, s) : std::numeric_limits<float>::infinity();
     });
+    std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
     parallelFor(grid.patchCount(), threads, [&](int p) {
         const PatchBox b = box(grid, p);
         const float twist = cellFloor(map, b);
+        twists[std::size_t(p)] = twist;
         const auto parts = quarters(b);
         std::array<float, 4> partTwist{};
         for (int q = 0; q < 4; ++q) {
@@ -291,6 +385,7 @@ ErrorBounds ErrorBounds::build(const PatchGrid& grid, const Heightmap& map, int 
             e.quarterMinMax[(static_cast<std::size_t>(p) * 4 + q) * 2 + 1] = hi;
         }
         const int w = b.x1 - b.x0, d = b.z1 - b.z0;
+        const Moments moments(map, b);
         for (int s = 1; s <= maxSegments; ++s) {
             const std::size_t at = static_cast<std::size_t>(p) * maxSegments + s - 1;
             const auto quarter = [&](int q) -> float& { return e.quarterError[(static_cast<std::size_t>(p) * 4 + q) * maxSegments + s - 1]; };
@@ -307,19 +402,11 @@ ErrorBounds ErrorBounds::build(const PatchGrid& grid, const Heightmap& map, int 
             const auto measured = measureInterior(map, b, s);
             for (int q = 0; q < 4; ++q) quarter(q) = std::max(measured[q], partTwist[q]);
             e.interiorError[at] = std::max({quarter(0), quarter(1), quarter(2), quarter(3)});
-            e.ringWindowError[at] = measureRing(map, b, s);
+            e.ringWindowError[at] = measureRing(map, b, moments, s);
         }
-        if (rings)
-            for (int side = 0; side < 4; ++side)
-                for (int inner = 1; inner <= rings->maxInner; ++inner)
-                    for (int outer = inner - kRingBand; outer <= inner + kRingBand; ++outer) {
-                        const int pair = rings->pairIndex(outer, inner);
-                        if (pair < 0) continue;
-                        e.ringError[(static_cast<std::size_t>(p) * 4 + side) * e.ringPairs + pair] =
-                            std::max(measureStrip(map, b, rings->strips[side][static_cast<std::size_t>(pair)]), twist);
-                    }
         measureBounds(map, b, &e.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
+    if (rings) measureRings(grid, map, *rings, threads, twists, e);
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return e;
 }

@@ -1,0 +1,44 @@
+// The transition strips of one side of a patch of width x depth texels as what measuring them
+// takes: the distinct vertices (u, v) of all the side's strips, and per strip, for every texel
+// under one of its triangles (a texel on an edge counts for both), the triangle's vertices and
+// the texel's barycentric weights. Built once per patch size, they measure every patch of that
+// size without walking the triangles again (the texels under a triangle and their weights are the
+// same for every patch of a size, whole texels apart), and each patch samples a vertex once for
+// all the strips that share it. Patches are measured a batch at a time, so that each strip's rows
+// are read from memory once per batch rather than once per patch.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "engine/terrain/Heightmap.h"
+#include "engine/terrain/RingPatterns.h"
+
+namespace tessera::terrain {
+
+struct RingStencils {
+    struct Row {
+        std::int32_t texel = 0;                  // index in the map, from the patch's low corner
+        std::array<std::uint16_t, 3> vertex{};   // into vertices
+        std::array<float, 3> weight{};
+    };
+    int width = 0, depth = 0;
+    std::vector<glm::vec2> vertices;      // (u, v) in [0, 1]
+    std::vector<std::vector<Row>> rows;   // per strip, as given
+
+    /// For patches of width x depth texels of `map`.
+    static RingStencils build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth,
+                              const Heightmap& map);
+    /// The surface (bilinear) at every vertex for the patch whose low corner is texel (x0, z0),
+    /// appended to `heights`.
+    void sampleVertices(const Heightmap& map, int x0, int z0, std::vector<float>& heights) const;
+    /// worst[i] = the largest |height - triangle| at strip `strip`'s texels on the patch whose low
+    /// corner is map index corner[i], its vertices' heights the i-th block of sampleVertices'.
+    void measure(int strip, const Heightmap& map, const std::vector<std::size_t>& corner, const std::vector<float>& heights,
+                 float* worst) const;
+};
+
+}  // namespace tessera::terrain
