@@ -27,10 +27,10 @@ bool readFirstChannel(OIIO::ImageInput& in, std::vector<float>& out) {
     std::vector<unsigned char> raw(spec.image_bytes(true));
     if (!in.read_image(0, 0, 0, spec.nchannels, OIIO::TypeUnknown, raw.data())) return false;
     out.resize(count);
-    const OIIO::TypeDesc type = spec.channelformat(0);
-    for (std::size_t i = 0; i < count; ++i)
-        if (!OIIO::convert_pixel_values(type, &raw[i * stride], OIIO::TypeFloat, &out[i])) return false;
-    return true;
+    // The first channel of every pixel, `stride` bytes apart, converted in one pass.
+    return OIIO::convert_image(1, spec.width, spec.height, 1, raw.data(), spec.channelformat(0), OIIO::stride_t(stride),
+                               OIIO::AutoStride, OIIO::AutoStride, out.data(), OIIO::TypeFloat, OIIO::AutoStride,
+                               OIIO::AutoStride, OIIO::AutoStride);
 }
 
 // Bytes in memory as OpenImageIO's input. Not its IOMemReader: in 2.4 that one's pread copies past

@@ -19,6 +19,8 @@ glm::dvec2 geographicSpacing(double dLon, double dLat, double latitude, double a
     return {dLon * kRadiansPerDegree * primeVertical * std::cos(phi), dLat * kRadiansPerDegree * meridional};
 }
 
+namespace {
+
 // The CRS's own name, or for one built from parameters (USGS DEM, some GeoTIFFs say "unnamed"),
 // its UTM zone and datum.
 std::string crsName(const OGRSpatialReference& srs) {
@@ -30,6 +32,8 @@ std::string crsName(const OGRSpatialReference& srs) {
     if (const int zone = srs.GetUTMZone(&north)) return "UTM zone " + std::to_string(zone) + (north ? "N" : "S") + onDatum;
     return "unnamed CRS" + onDatum;
 }
+
+}  // namespace
 
 core::Result<GeoGrid> readGeoGrid(GDALDataset& dataset, const std::string& name, std::vector<std::string>& warnings) {
     double gt[6];

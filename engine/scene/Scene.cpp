@@ -12,6 +12,9 @@
 namespace tessera::scene {
 namespace {
 
+// A number node's value, integers included (value<double>() is empty for them).
+double numberOf(const toml::node& n) { return n.is_integer() ? double(*n.value<std::int64_t>()) : *n.value<double>(); }
+
 class Reader {
 public:
     Reader(std::string source) : mSource(std::move(source)) {}
@@ -43,14 +46,13 @@ public:
     core::Status number(const toml::table& t, const std::string& where, const char* key, T& out) const {
         const toml::node* node = t.get(key);
         if (!node) return core::Ok{};
-        std::optional<double> v = node->is_integer() ? std::optional<double>(double(*node->value<std::int64_t>()))
-                                                     : node->value<double>();
-        if (!v || !node->is_number()) return error("[" + where + "] " + key + " must be a number");
-        if (!std::isfinite(*v)) return error("[" + where + "] " + key + " is not finite");
+        if (!node->is_number()) return error("[" + where + "] " + key + " must be a number");
+        const double v = numberOf(*node);
+        if (!std::isfinite(v)) return error("[" + where + "] " + key + " is not finite");
         if constexpr (std::is_integral_v<T>) {
-            if (*v != std::floor(*v) || std::fabs(*v) > 1e9) return error("[" + where + "] " + key + " must be an integer");
+            if (v != std::floor(v) || std::fabs(v) > 1e9) return error("[" + where + "] " + key + " must be an integer");
         }
-        out = static_cast<T>(*v);
+        out = static_cast<T>(v);
         return core::Ok{};
     }
 
@@ -91,8 +93,7 @@ public:
         const toml::array* a = node->as_array();
         if (!node->is_number() && !(a && a->size() == 2 && a->get(0)->is_number() && a->get(1)->is_number()))
             return error(what + " must be a number or an array of 2 numbers [east, south]");
-        const auto value = [](const toml::node& n) { return n.is_integer() ? double(*n.value<std::int64_t>()) : *n.value<double>(); };
-        const glm::dvec2 v = a ? glm::dvec2(value(*a->get(0)), value(*a->get(1))) : glm::dvec2(value(*node));
+        const glm::dvec2 v = a ? glm::dvec2(numberOf(*a->get(0)), numberOf(*a->get(1))) : glm::dvec2(numberOf(*node));
         for (double s : {v.x, v.y})
             if (!(s > 0.0) || !std::isfinite(s)) return error(what + " " + std::to_string(s) + " must be positive");
         out = v;
@@ -110,7 +111,7 @@ public:
         for (int i = 0; i < 3; ++i) {
             const toml::node& e = *a->get(static_cast<std::size_t>(i));
             if (!e.is_number()) return error("[" + where + "] " + key + " must be an array of 3 numbers");
-            v[i] = e.is_integer() ? double(*e.value<std::int64_t>()) : *e.value<double>();
+            v[i] = numberOf(e);
             if (!std::isfinite(v[i])) return error("[" + where + "] " + key + " is not finite");
         }
         out = v;

@@ -127,11 +127,13 @@ public:
                     at(x + 1, z + 1)[k] = own[k] + at(x, z + 1)[k] + at(x + 1, z)[k] - at(x, z)[k];
             }
     }
-    /// Over the window [x0, x1] x [z0, z1] (map texels): sum h, sum x h, sum z h, x and z from the
-    /// patch's low corner.
+    /// Over the window [x0, x1] x [z0, z1] (map texels): sum h, sum u h, sum v h, with u, v from
+    /// the window's own low corner.
     std::array<double, 3> sum(int x0, int z0, int x1, int z1) const {
         std::array<double, 3> s;
         for (int k = 0; k < 3; ++k) s[k] = at(x1 + 1, z1 + 1)[k] - at(x0, z1 + 1)[k] - at(x1 + 1, z0)[k] + at(x0, z0)[k];
+        s[1] -= (x0 - mX0) * s[0];
+        s[2] -= (z0 - mZ0) * s[0];
         return s;
     }
 
@@ -144,16 +146,15 @@ private:
     std::vector<std::array<double, 3>> mSums;
 };
 
-Residual planeResidual(const Heightmap& map, const Moments& moments, int px0, int pz0, int x0, int z0, int x1, int z1,
-                       bool alongX, int edgeLine, int ringLine) {
+Residual planeResidual(const Heightmap& map, const Moments& moments, int x0, int z0, int x1, int z1, bool alongX,
+                       int edgeLine, int ringLine) {
     // The moments of u and v over a whole window are sums of integers, in closed form; those with
-    // the heights come from the patch's summed moments, moved to the window's corner.
+    // the heights come from the patch's summed moments.
     const double nx = x1 - x0 + 1, nz = z1 - z0 + 1, n = nx * nz;
     const double sx = nz * nx * (nx - 1) / 2, sz = nx * nz * (nz - 1) / 2;
     const double sxx = nz * (nx - 1) * nx * (2 * nx - 1) / 6, szz = nx * (nz - 1) * nz * (2 * nz - 1) / 6;
     const double sxz = (nx * (nx - 1) / 2) * (nz * (nz - 1) / 2);
-    const auto [sh, sxPatch, szPatch] = moments.sum(x0, z0, x1, z1);
-    const double sxh = sxPatch - (x0 - px0) * sh, szh = szPatch - (z0 - pz0) * sh;
+    const auto [sh, sxh, szh] = moments.sum(x0, z0, x1, z1);
     // Normal equations for h = a + b u + c v by Cramer's rule; a window one texel thin falls back to
     // the mean, which only loosens the bound.
     const double m[3][3] = {{n, sx, sz}, {sx, sxx, sxz}, {sz, sxz, szz}}, r[3] = {sh, sxh, szh};
@@ -204,17 +205,14 @@ float measureRing(const Heightmap& map, const PatchBox& b, const Moments& moment
     const int ringX = w / s, ringZ = d / s;  // the inner ring lies between this line and the next
     float worst = 0.0f;
     const auto bound = [](const Residual& r) { return r.all + r.vertexLines; };
-    const auto planeResidual = [&](int x0, int z0, int x1, int z1, bool alongX, int edgeLine, int ringLine) {
-        return terrain::planeResidual(map, moments, b.x0, b.z0, x0, z0, x1, z1, alongX, edgeLine, ringLine);
-    };
     for (int k = -1; k < s; ++k) {
         const int xa = std::clamp(b.x0 + k * w / s, b.x0, b.x1), xb = std::clamp(b.x0 + (k + 4) * w / s + 1, b.x0, b.x1);
         const int za = std::clamp(b.z0 + k * d / s, b.z0, b.z1), zb = std::clamp(b.z0 + (k + 4) * d / s + 1, b.z0, b.z1);
         worst = std::max({worst,
-                          bound(planeResidual(xa, b.z0, xb, std::min(b.z1, b.z0 + depthZ), true, b.z0, b.z0 + ringZ)),
-                          bound(planeResidual(xa, std::max(b.z0, b.z1 - depthZ), xb, b.z1, true, b.z1, b.z1 - ringZ - 1)),
-                          bound(planeResidual(b.x0, za, std::min(b.x1, b.x0 + depthX), zb, false, b.x0, b.x0 + ringX)),
-                          bound(planeResidual(std::max(b.x0, b.x1 - depthX), za, b.x1, zb, false, b.x1, b.x1 - ringX - 1))});
+                          bound(planeResidual(map, moments, xa, b.z0, xb, std::min(b.z1, b.z0 + depthZ), true, b.z0, b.z0 + ringZ)),
+                          bound(planeResidual(map, moments, xa, std::max(b.z0, b.z1 - depthZ), xb, b.z1, true, b.z1, b.z1 - ringZ - 1)),
+                          bound(planeResidual(map, moments, b.x0, za, std::min(b.x1, b.x0 + depthX), zb, false, b.x0, b.x0 + ringX)),
+                          bound(planeResidual(map, moments, std::max(b.x0, b.x1 - depthX), za, b.x1, zb, false, b.x1, b.x1 - ringX - 1))});
     }
     return worst;
 }
@@ -269,24 +267,23 @@ void measureRings(const PatchGrid& grid, const Heightmap& map, const RingPattern
         const PatchBox b = box(grid, p);
         bySize[{b.x1 - b.x0, b.z1 - b.z0}].push_back(p);
     }
+    struct Batch {
+        std::size_t size;  // into sizes and stencils
+        std::vector<int> patches;
+    };
     std::vector<std::pair<int, int>> sizes;
-    for (const auto& entry : bySize) sizes.push_back(entry.first);
+    std::vector<Batch> batches;
+    for (const auto& [size, patches] : bySize) {
+        for (std::size_t i = 0; i < patches.size(); i += kBatch)
+            batches.push_back({sizes.size(), std::vector<int>(patches.begin() + std::ptrdiff_t(i),
+                                                              patches.begin() + std::ptrdiff_t(std::min(patches.size(), i + kBatch)))});
+        sizes.push_back(size);
+    }
     std::vector<std::array<RingStencils, 4>> stencils(sizes.size());
     parallelFor(int(sizes.size() * 4), threads, [&](int job) {
         const auto [w, d] = sizes[std::size_t(job / 4)];
         stencils[std::size_t(job / 4)][std::size_t(job % 4)] = RingStencils::build(rings.strips[std::size_t(job % 4)], w, d, map);
     });
-    struct Batch {
-        std::size_t size;  // into sizes and stencils
-        std::vector<int> patches;
-    };
-    std::vector<Batch> batches;
-    for (std::size_t k = 0; k < sizes.size(); ++k) {
-        const std::vector<int>& patches = bySize[sizes[k]];
-        for (std::size_t i = 0; i < patches.size(); i += kBatch)
-            batches.push_back({k, std::vector<int>(patches.begin() + std::ptrdiff_t(i),
-                                                   patches.begin() + std::ptrdiff_t(std::min(patches.size(), i + kBatch)))});
-    }
     parallelFor(int(batches.size()), threads, [&](int id) {
         const Batch& batch = batches[std::size_t(id)];
         const auto [w, d] = sizes[batch.size];
