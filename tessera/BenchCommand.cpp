@@ -30,6 +30,7 @@ struct BenchOptions {
     std::string size = "320x240";
     std::string spacing = "equal";
     int patchTexels = 0;
+    int patchLevels = 0;
     std::vector<std::string> policies{"uniform", "distance", "edge-pixels", "error-bounded"};
     std::vector<float> uniformLevels, distanceScales, edgePixels, errorTargets;
     int poppingSteps = 12;
@@ -60,6 +61,7 @@ int run(BenchOptions& o) {
     config.height = size.value().second;
     config.spacing = *spacing;
     config.patchTexels = o.patchTexels;
+    config.patchLevels = o.patchLevels;
     config.targetPx = o.targetPx;
     config.search = o.search;
     if (!(o.targetPx > 0.0) || !std::isfinite(o.targetPx))
@@ -149,6 +151,9 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     addHeightScaleOptions(*cmd, o.terrain);
     cmd->add_option("--patch-texels", o.patchTexels,
                     "patch side in texels; default: 16, so the maximum level gives 4 segments per texel near the camera");
+    cmd->add_option("--patch-levels", o.patchLevels, "patch sizes from --patch-texels up, doubling (1: one size); "
+                                                      "default 0: as many as fit the map")
+        ->check(CLI::Range(0, terrain::kMaxPatchLevels));
     cmd->add_option("--flight", o.flight, "flight path file (tessera-flight 1); default: the flights of --flights");
     cmd->add_option("--flights", o.flights, "flights derived from the terrain: overview (high, the whole map), low "
                                             "(300 m over the ground, looking ahead)")->delimiter(',')->capture_default_str();

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "engine/terrain/PatchTree.h"
+
 namespace tessera::cli {
 namespace {
 
@@ -31,6 +33,10 @@ void addTerrainOptions(CLI::App& app, TerrainOptions& o) {
         ->required();
     addHeightScaleOptions(app, o);
     app.add_option("--patch-texels", o.patchTexels, "patch side in texels (up to 64 segments each)")
+        ->capture_default_str();
+    app.add_option("--patch-levels", o.patchLevels,
+                   "patch sizes from --patch-texels up, doubling, chosen per frame by the LOD policy (0: as many as fit)")
+        ->check(CLI::Range(0, terrain::kMaxPatchLevels))
         ->capture_default_str();
 }
 

@@ -21,9 +21,10 @@ struct TerrainOptions {
     std::string encoding = "none";
     bool fillVoids = false;
     int patchTexels = 64;
+    int patchLevels = 1;
 };
 
-/// --heightmap, --patch-texels and the heightmap options below.
+/// --heightmap, --patch-texels, --patch-levels and the heightmap options below.
 void addTerrainOptions(CLI::App& app, TerrainOptions& options);
 /// --height-scale, --height-offset, --texel-size, --encoding, --fill-voids alone (for commands
 /// that take several heightmaps).

@@ -90,7 +90,7 @@ int run(const FlyOptions& o) {
     auto map = loadHeightmap(o.terrain.heightmap, heightmapOptions(o.terrain, info.maxTextureSize));
     if (!map) return report(map.error());
     const terrain::Heightmap& m = map.value();
-    auto renderer = render::TerrainRenderer::create(m, info, o.terrain.patchTexels);
+    auto renderer = render::TerrainRenderer::create(m, info, o.terrain.patchTexels, o.terrain.patchLevels);
     if (!renderer) return report(renderer.error());
 
     std::optional<bench::FlightPath> path;

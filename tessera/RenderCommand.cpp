@@ -101,6 +101,7 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
     sc.heightmap = o.terrain.heightmap;
     sc.heightmapOptions = heightmapOptions(o.terrain, 16384);
     sc.patchTexels = o.terrain.patchTexels;
+    sc.patchLevels = o.terrain.patchLevels;
     sc.camera.fovYDegrees = o.fov;
     if (o.reversedZ) sc.camera.depth = math::DepthMode::ReversedZ;
     // Each given vector option, parsed into its place; one not given leaves the default.
@@ -150,7 +151,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto camera = math::Camera::create(desc);
     if (!camera) return fail(camera.error());
 
-    auto renderer = render::TerrainRenderer::create(map.value(), info, sc.patchTexels);
+    auto renderer = render::TerrainRenderer::create(map.value(), info, sc.patchTexels, sc.patchLevels);
     if (!renderer) return fail(renderer.error());
     const bool reversed = desc.depth == math::DepthMode::ReversedZ;
     auto target = gl::OffscreenTarget::create(sc.width, sc.height, sc.msaa, false, reversed);
@@ -181,7 +182,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     if (!o.stats.empty()) {
         const auto& r = renderer.value();
         const auto cpuLevels =
-            terrain::computeLevels(r.grid(), map.value(), r.lodParams(camera.value(), settings),
+            terrain::computeLevels(r.tree(), r.drawnPatches(), map.value(), r.lodParams(camera.value(), settings),
                                    render::TerrainRenderer::lodView(camera.value(), settings), r.builtErrorBounds());
         auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
         json["heightmap"] = heightmapJson(map.value(), worldOffset);

@@ -71,7 +71,7 @@ render::TerrainSettings settingsFor(const BenchConfig& c, const terrain::Heightm
 
 core::Result<MeasuringRig> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& c,
                                             const gl::ContextInfo& info, int patchTexels) {
-    auto renderer = render::TerrainRenderer::create(map, info, patchTexels);
+    auto renderer = render::TerrainRenderer::create(map, info, patchTexels, c.patchLevels);
     if (!renderer) return renderer.error();
     auto target = gl::OffscreenTarget::create(c.width, c.height, 0, true);
     if (!target) return target.error();
@@ -124,9 +124,9 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     HeightmapRun run;
     run.name = name;
     run.flight = flight.name();
-    run.patches = r.grid().patchCount();
+    run.patches = r.tree().levels.front().patchCount();
     run.patchTexels = patchTexels;
-    run.boundsBuildMs = r.errorBounds().buildMs;
+    run.patchLevels = r.tree().levelCount();
 
     std::vector<math::Camera> cameras;
     for (int frame = 0; frame < c.frames; ++frame) {
@@ -249,13 +249,15 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     run.rtinErrorM = c.targetPx * run.nearestApproachM / (focal * terrain::offAxisFactor(c.fovYDegrees, double(c.width) / c.height));
     run.rtinTriangles = rtin.triangles(run.rtinErrorM);
     run.rtinBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rtinStart).count();
+    // Whatever tables the frames needed (the exact rings only under equal spacing).
+    run.boundsBuildMs = r.errorBounds().buildMs;
     return run;
 }
 
 core::Status renderWireframeFrame(const terrain::Heightmap& map, const FlightPath& flight, const BenchConfig& c,
                                   const gl::ContextInfo& info, terrain::LodPolicy policy, float knob,
                                   const std::string& path) {
-    auto renderer = render::TerrainRenderer::create(map, info, patchTexelsFor(c, info));
+    auto renderer = render::TerrainRenderer::create(map, info, patchTexelsFor(c, info), c.patchLevels);
     if (!renderer) return renderer.error();
     // Three times the benchmark's size so the lines can be told apart; the levels still come from
     // the benchmark's viewport height, so the triangles are the ones that were measured.

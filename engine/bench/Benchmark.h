@@ -38,6 +38,8 @@ struct BenchConfig {
     /// 0: kDefaultPatchTexels (or the spacing's largest level, if smaller), so that levels up to
     /// the maximum give several segments per texel near the camera.
     int patchTexels = 0;
+    /// Patch sizes from patchTexels up (PatchTree); 0: as many as fit the map.
+    int patchLevels = 0;
     double targetPx = 1.0;  // the headline's error target
     bool search = true;     // bisect for the cheapest knob meeting targetPx (else the sweep's best)
 
@@ -80,8 +82,9 @@ struct HeightmapRun {
     std::vector<FrameRecord> frames;
     double floorMaxPx = 0.0;     // the full-resolution reference's own max error over the flight
     double boundsBuildMs = 0.0;  // building the error tables
-    int patches = 0;
+    int patches = 0;  // base patches
     int patchTexels = 0;
+    int patchLevels = 1;  // sizes in the tree: patchTexels << 0 .. patchLevels - 1
     double targetPx = 1.0;
     bool aboveFloor = false;  // the headline's target is asked above the floor (meetsTarget())
     /// The best static mesh for the same guarantee: an RTIN of the map for the world error that

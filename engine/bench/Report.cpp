@@ -213,14 +213,17 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
     for (const HeightmapRun& run : runs) {
         const auto summaries = summarize(run);
         const std::string target = num(run.targetPx, 2) + " px" + (run.aboveFloor ? " above the floor" : "");
-        md += "## " + run.name + "\n\nFlight: " + run.flight + ". " + std::to_string(run.patches) + " patches of " +
-              std::to_string(run.patchTexels) + " texels; error tables built in " + num(run.boundsBuildMs, 1) +
+        const std::string sizes = run.patchLevels > 1 ? ", in a tree of " + std::to_string(run.patchLevels) + " sizes up to " +
+                                                            std::to_string(run.patchTexels << (run.patchLevels - 1))
+                                                      : "";
+        md += "## " + run.name + "\n\nFlight: " + run.flight + ". " + std::to_string(run.patches) + " base patches of " +
+              std::to_string(run.patchTexels) + " texels" + sizes + "; error tables built in " + num(run.boundsBuildMs, 1) +
               " ms. Full-resolution floor (the reference's own max error, one segment per texel): " +
               num(run.floorMaxPx, 3) + " px" +
               (run.aboveFloor ? ", above the target, so each policy is asked for the target above each frame's floor"
                               : "") +
               ".\n\n";
-        json["runs"][run.name] = {{"flight", run.flight}, {"patch_texels", run.patchTexels},
+        json["runs"][run.name] = {{"flight", run.flight}, {"patch_texels", run.patchTexels}, {"patch_levels", run.patchLevels},
                                   {"floor_max_px", run.floorMaxPx}, {"target_px", run.targetPx},
                                   {"above_floor", run.aboveFloor}, {"bounds_build_ms", run.boundsBuildMs},
                                   {"rtin", {{"nearest_approach_m", run.nearestApproachM},

@@ -16,7 +16,7 @@
 namespace tessera::render {
 
 core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& map, const gl::ContextInfo& info,
-                                                      int patchTexels) {
+                                                      int patchTexels, int levels) {
     if (map.width() > info.maxTextureSize || map.height() > info.maxTextureSize)
         return core::makeError(core::ErrorCode::ImageTooLarge,
                                "heightmap '" + map.name() + "': " + std::to_string(map.width()) + "x" +
@@ -25,10 +25,14 @@ core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& 
     if (patchTexels < 1)
         return core::makeError(core::ErrorCode::InvalidValue,
                                "patch size " + std::to_string(patchTexels) + " texels must be at least 1");
+    if (levels < 0 || levels > terrain::kMaxPatchLevels)
+        return core::makeError(core::ErrorCode::InvalidValue, "patch levels " + std::to_string(levels) + " must be 0 (as many as fit) to " +
+                                                                  std::to_string(terrain::kMaxPatchLevels));
     TerrainRenderer r;
     r.mMap = &map;
     r.mInfo = info;
-    r.mGrid = terrain::PatchGrid::build(map.width(), map.height(), patchTexels);
+    if (levels == 0) levels = terrain::PatchTree::fittingLevels(map.width(), map.height(), patchTexels);
+    r.mTree = terrain::PatchTree::build(map.width(), map.height(), patchTexels, levels);
 
     r.mHeight = gl::Texture::create("heightmap " + map.name(), GL_TEXTURE_2D);
     glTextureStorage2D(r.mHeight.id(), 1, GL_R32F, map.width(), map.height());
@@ -38,24 +42,31 @@ core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& 
     glTextureParameteri(r.mHeight.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(r.mHeight.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
+    std::vector<glm::vec2> corners;
+    for (const terrain::PatchGrid& grid : r.mTree.levels) corners.insert(corners.end(), grid.corners.begin(), grid.corners.end());
     r.mCorners = gl::Buffer::create("patch corners");
-    glNamedBufferStorage(r.mCorners.id(), static_cast<GLsizeiptr>(r.mGrid.corners.size() * sizeof(glm::vec2)),
-                         r.mGrid.corners.data(), 0);
-    r.mVao = gl::VertexArray::create("patch grid");
+    glNamedBufferStorage(r.mCorners.id(), static_cast<GLsizeiptr>(corners.size() * sizeof(glm::vec2)), corners.data(), 0);
+    // A frame draws at most one patch per base patch.
+    const auto most = static_cast<GLsizeiptr>(r.mTree.levels.front().patchCount());
+    r.mNodes = gl::Buffer::create("drawn patches");
+    glNamedBufferStorage(r.mNodes.id(), kNodeHeaderBytes + most * kNodeBytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
+    r.mIndices = gl::Buffer::create("drawn patch corners");
+    glNamedBufferStorage(r.mIndices.id(), most * 4 * static_cast<GLsizeiptr>(sizeof(GLuint)), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    r.mVao = gl::VertexArray::create("patch tree");
     glVertexArrayVertexBuffer(r.mVao.id(), 0, r.mCorners.id(), 0, sizeof(glm::vec2));
     glEnableVertexArrayAttrib(r.mVao.id(), 0);
     glVertexArrayAttribFormat(r.mVao.id(), 0, 2, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(r.mVao.id(), 0, 0);
+    glVertexArrayElementBuffer(r.mVao.id(), r.mIndices.id());
     r.mQueries = gl::PipelineQueries::create(info.pipelineStatistics);
     return r;
 }
 
 namespace {
 
-// Programs that need each patch's index (gl_PrimitiveID restarts at 0 in every draw of a split frame).
-bool patchIndexed(const RenderKey& key) {
-    return key.policy == terrain::LodPolicy::ErrorBounded ||
-           key.effects & (kEffectCulling | kEffectLevelCapture | kEffectEdgeNudge | kEffectWorldPosition);
+// Error-bounded LOD under equal spacing joins levels by the driver's measured rings.
+bool readsExactRings(const terrain::LodParams& lod) {
+    return lod.policy == terrain::LodPolicy::ErrorBounded && lod.spacing == terrain::Spacing::Equal;
 }
 
 template <class T>
@@ -67,13 +78,9 @@ gl::Buffer storage(const char* label, const std::vector<T>& data) {
 
 }  // namespace
 
-const terrain::ErrorBounds& TerrainRenderer::errorBounds() {
+const terrain::ErrorBounds& TerrainRenderer::errorBounds(bool exactRings) {
     if (!mBounds) {
-        // This driver's own transition rings, for the strips up to kMaxExactInner segments deep
-        // (deeper ones rise to the patch's size, where no texel lies inside a strip).
-        const auto rings = captureRingPatterns(mInfo, std::min(mGrid.patchTexels - 1, kMaxExactInner));
-        TESSERA_CHECK(rings, "ring capture: %s", rings ? "" : rings.error().message.c_str());
-        mBounds = terrain::ErrorBounds::build(mGrid, *mMap, mInfo.maxTessLevel, 0, &rings.value());
+        mBounds = terrain::ErrorBounds::build(mTree, *mMap, mInfo.maxTessLevel);
         mEdgeErrors = storage("edge error table", mBounds->edgeError);
         mEdgeRanges = storage("edge height ranges", mBounds->edgeMinMax);
         mInteriorErrors = storage("interior error table", mBounds->interiorError);
@@ -82,8 +89,18 @@ const terrain::ErrorBounds& TerrainRenderer::errorBounds() {
         std::vector<float> quarters = mBounds->quarterError;
         quarters.insert(quarters.end(), mBounds->quarterMinMax.begin(), mBounds->quarterMinMax.end());
         mQuarters = storage("patch quarter errors and heights", quarters);
-        // An empty buffer cannot be bound; one unused float stands in.
-        mRingErrors = storage("exact ring errors", mBounds->exactRings() ? mBounds->ringError : std::vector<float>(1, 0.0f));
+        // An empty buffer cannot be bound; one unused float stands in until the rings are measured.
+        mRingErrors = storage("exact ring errors", std::vector<float>(1, 0.0f));
+    }
+    if (exactRings && !mBounds->exactRings()) {
+        // This driver's own transition rings, for the strips up to kMaxExactInner segments deep
+        // (deeper ones rise to the patch's size, where no texel lies inside a strip). Only equal
+        // spacing reads them, so they are measured the first time such a frame asks.
+        const int largest = std::min(mTree.levels.back().patchTexels, terrain::kExactRingTexels);
+        const auto rings = captureRingPatterns(mInfo, std::min(largest - 1, kMaxExactInner));
+        TESSERA_CHECK(rings, "ring capture: %s", rings ? "" : rings.error().message.c_str());
+        mBounds->addRings(mTree, *mMap, rings.value());
+        mRingErrors = storage("exact ring errors", mBounds->ringError);
     }
     return *mBounds;
 }
@@ -140,8 +157,9 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     const bool capture = settings.key.effects & kEffectLevelCapture;
     const terrain::LodParams lod = lodParams(camera, settings);
     const terrain::LodView view = lodView(camera, settings);
+    mDrawn = selectPatches(camera, settings);
     if (lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull || settings.key.effects & kEffectWorldPosition) {
-        errorBounds();
+        errorBounds(readsExactRings(lod));
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mEdgeErrors.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mEdgeRanges.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, mInteriorErrors.id());
@@ -150,6 +168,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, mRingErrors.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, mQuarters.id());
     }
+    uploadPatches();  // after the tables, whose edge numbering it passes on
 
     setUniforms(p, settings.key, camera, settings, lod, view);
     if (overlay) setUniforms(*overlay, settings.key.wireframeOverlay(), camera, settings, lod, view);
@@ -158,7 +177,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         if (!mLevelCapture) {
             mLevelCapture = gl::Buffer::create("tessellation level capture");
             glNamedBufferStorage(mLevelCapture.id(),
-                                 static_cast<GLsizeiptr>(sizeof(float) * 6 * mGrid.patchCount()), nullptr,
+                                 static_cast<GLsizeiptr>(sizeof(float) * 6 * mTree.levels.front().patchCount()), nullptr,
                                  GL_DYNAMIC_STORAGE_BIT);
         }
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mLevelCapture.id());
@@ -169,7 +188,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         if (!mVertexCapture) {
             const auto perPatch = static_cast<GLsizeiptr>(2 * mInfo.maxTessLevel * mInfo.maxTessLevel * 3 * sizeof(CapturedVertex));
             mVertexCapture = gl::Buffer::create("tessellated vertex capture");
-            glNamedBufferStorage(mVertexCapture.id(), perPatch * mGrid.patchCount(), nullptr, 0);
+            glNamedBufferStorage(mVertexCapture.id(), perPatch * mTree.levels.front().patchCount(), nullptr, 0);
         }
         glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, mVertexCapture.id());
     }
@@ -183,7 +202,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     glPatchParameteri(GL_PATCH_VERTICES, 4);
     mQueries.begin();
     if (vertices) glBeginTransformFeedback(GL_TRIANGLES);
-    drawPatches(p, settings.key);
+    drawPatches(p);
     if (vertices) glEndTransformFeedback();
     mQueries.end();
     if (overlay) {
@@ -193,7 +212,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         // Pulled towards the camera: smaller depth, or larger with reversed-Z.
         glPolygonOffset(reversed ? 1.0f : -1.0f, reversed ? 1.0f : -1.0f);
         glDepthFunc(reversed ? GL_GEQUAL : GL_LEQUAL);
-        drawPatches(*overlay, settings.key.wireframeOverlay());
+        drawPatches(*overlay);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         glDisable(GL_POLYGON_OFFSET_LINE);
     }
@@ -204,7 +223,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
 
     FrameStats stats;
     stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    stats.patches = mGrid.patchCount();
+    stats.patches = static_cast<int>(mDrawn.size());
     stats.counts = mQueries.read();
     if (capture) {
         glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -229,26 +248,25 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     p.set("u_worldToCamera", view.worldToCamera);
     p.set("u_cameraToScreen", camera.cameraToScreen());
     p.set("u_lodKnob", lod.knob);
-    if (patchIndexed(key)) p.set("u_firstPatch", 0);  // drawPatches() moves it on per split draw
+    p.set("u_firstPatch", 0);  // drawPatches() moves it on per split draw
     // Error-bounded levels are table entries, not clamped products.
     p.set("u_maxLevel", lod.maxLevel);
     if (key.policy == LodPolicy::Distance || key.policy == LodPolicy::EdgePixels) p.set("u_lodEye", view.cameraWorld);
     if (key.policy == LodPolicy::EdgePixels || errorBounded) p.set("u_focalPx", lod.focalPx);
     if (errorBounded || culling) p.set("u_cameraModel", view.cameraModel);
     if (culling) p.set("u_worldToClip", view.worldToClip);
-    if (errorBounded || nudge) p.set("u_patchCount", glm::ivec2(mGrid.patchesX, mGrid.patchesZ));
     if (errorBounded) {
         const terrain::LevelRange range = terrain::levelRange(key.spacing, mInfo.maxTessLevel);
         p.set("u_cornerSecant", lod.cornerSecant);
         p.set("u_forwardModel", view.forwardModel);
         const bool exact = mBounds && mBounds->exactRings() && key.spacing == terrain::Spacing::Equal;
-        p.set("u_exactRings", exact ? 1 : 0);
+        p.set("u_ringLevels", exact ? mBounds->ringLevels : 0);
         p.set("u_ringPairs", mBounds ? mBounds->ringPairs : 0);
         p.set("u_ringMaxInner", mBounds ? mBounds->ringMaxInner : 0);
         p.set("u_ringBand", terrain::kRingBand);
         p.set("u_quarterRanges", mBounds ? static_cast<int>(mBounds->quarterError.size()) : 0);
         p.set("u_maxSegments", mInfo.maxTessLevel);
-        p.set("u_patchTexels", mGrid.patchTexels);
+        p.set("u_patchTexels", mTree.basePatchTexels());
         p.set("u_levelFirst", range.first);
         p.set("u_levelLast", range.last);
         p.set("u_levelStep", range.step);
@@ -275,16 +293,46 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     }
 }
 
-void TerrainRenderer::drawPatches(const gl::Program& program, const RenderKey& key) const {
+std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const math::Camera& camera, const TerrainSettings& settings) {
+    const terrain::LodParams lod = lodParams(camera, settings);
+    if (mTree.levelCount() == 1 || lod.policy == terrain::LodPolicy::Uniform) return terrain::basePatches(mTree);
+    const bool bounds = lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull;
+    const terrain::LevelPicker picker(mTree, *mMap, lod, lodView(camera, settings), bounds ? &errorBounds(readsExactRings(lod)) : nullptr);
+    return terrain::selectPatches(mTree, picker);
+}
+
+void TerrainRenderer::uploadPatches() {
+    std::vector<GLint> nodes(kNodeHeaderBytes / sizeof(GLint), 0);
+    for (int k = 0; k < mTree.levelCount(); ++k) {
+        const terrain::PatchGrid& grid = mTree.levels[std::size_t(k)];
+        const auto row = nodes.begin() + k * 4;
+        row[0] = grid.patchesX;
+        row[1] = grid.patchesZ;
+        row[2] = mTree.patchBase[std::size_t(k)];
+        row[3] = mBounds ? mBounds->edgeBase[std::size_t(k)] : 0;
+    }
+    std::vector<GLuint> indices;
+    indices.reserve(mDrawn.size() * 4);
+    for (const terrain::PatchNode& n : mDrawn) {
+        nodes.insert(nodes.end(), {n.level, n.px, n.pz, 0, n.join[0], n.join[1], n.join[2], n.join[3]});
+        const auto first = static_cast<GLuint>(mTree.global(n.level, n.px, n.pz)) * 4;
+        indices.insert(indices.end(), {first, first + 1, first + 2, first + 3});
+    }
+    glNamedBufferSubData(mNodes.id(), 0, static_cast<GLsizeiptr>(nodes.size() * sizeof(GLint)), nodes.data());
+    glNamedBufferSubData(mIndices.id(), 0, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, mNodes.id());
+}
+
+void TerrainRenderer::drawPatches(const gl::Program& program) const {
     // One draw, unless the driver limits the tessellated vertices per draw: then as many patches
     // as fit at the maximum level, each draw told where its patches start.
-    const int side = mInfo.maxTessLevel + 1;
-    const int perDraw = mInfo.tessVerticesPerDraw > 0 ? std::max(1, mInfo.tessVerticesPerDraw / (side * side))
-                                                      : mGrid.patchCount();
-    for (int first = 0; first < mGrid.patchCount(); first += perDraw) {
-        if (patchIndexed(key)) program.set("u_firstPatch", first);
-        const int count = std::min(perDraw, mGrid.patchCount() - first);
-        glDrawArrays(GL_PATCHES, first * 4, count * 4);
+    const int side = mInfo.maxTessLevel + 1, patches = static_cast<int>(mDrawn.size());
+    const int perDraw = mInfo.tessVerticesPerDraw > 0 ? std::max(1, mInfo.tessVerticesPerDraw / (side * side)) : patches;
+    for (int first = 0; first < patches; first += perDraw) {
+        program.set("u_firstPatch", first);
+        const int count = std::min(perDraw, patches - first);
+        glDrawElements(GL_PATCHES, count * 4, GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * 4 * sizeof(GLuint)));
     }
 }
 
@@ -296,7 +344,7 @@ std::vector<CapturedVertex> TerrainRenderer::capturedVertices(std::int64_t trian
 }
 
 std::vector<terrain::QuadLevels> TerrainRenderer::capturedLevels() const {
-    std::vector<terrain::QuadLevels> levels(static_cast<std::size_t>(mGrid.patchCount()));
+    std::vector<terrain::QuadLevels> levels(mDrawn.size());
     if (!mLevelCapture) return levels;
     std::vector<float> raw(levels.size() * 6);
     glGetNamedBufferSubData(mLevelCapture.id(), 0, static_cast<GLsizeiptr>(raw.size() * sizeof(float)), raw.data());

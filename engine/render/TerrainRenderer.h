@@ -1,4 +1,4 @@
-// Draws a heightmap as one glDrawArrays(GL_PATCHES) over its patch grid and reports the counters.
+// Draws a heightmap as GL_PATCHES over the patches of its tree the frame selects, and reports the counters.
 #pragma once
 
 #include <optional>
@@ -17,7 +17,8 @@
 #include "engine/terrain/ErrorBounds.h"
 #include "engine/terrain/LodPolicy.h"
 #include "engine/terrain/Heightmap.h"
-#include "engine/terrain/PatchGrid.h"
+#include "engine/terrain/PatchSelection.h"
+#include "engine/terrain/PatchTree.h"
 
 namespace tessera::render {
 
@@ -74,21 +75,26 @@ struct FrameStats {
 
 class TerrainRenderer {
 public:
-    /// Uploads the heightmap (InvalidValue if it exceeds GL_MAX_TEXTURE_SIZE) and builds the grid.
+    /// Uploads the heightmap (InvalidValue if it exceeds GL_MAX_TEXTURE_SIZE) and builds a tree of
+    /// `levels` patch sizes from patchTexels up (1: the fixed grid; 0: as many as fit the map).
     static core::Result<TerrainRenderer> create(const terrain::Heightmap& map, const gl::ContextInfo& info,
-                                                int patchTexels);
+                                                int patchTexels, int levels = 1);
 
     /// Draws into the bound framebuffer (depth test on, clip control and depth function from the
     /// camera's depth mode) and waits for the counters; the wireframe overlay, when asked, is drawn
     /// after the counted pass.
     core::Result<FrameStats> draw(const math::Camera& camera, const TerrainSettings& settings);
-    /// Levels written by the last frame drawn with kEffectLevelCapture, one entry per patch.
+    /// Levels written by the last frame drawn with kEffectLevelCapture, one entry per drawn patch.
     std::vector<terrain::QuadLevels> capturedLevels() const;
+    /// The patches the last frame drew, in draw order.
+    const std::vector<terrain::PatchNode>& drawnPatches() const { return mDrawn; }
+    /// The patches a frame of `camera` and `settings` draws (what draw() selects).
+    std::vector<terrain::PatchNode> selectPatches(const math::Camera& camera, const TerrainSettings& settings);
     /// The triangles' vertices of the last frame drawn with kEffectVertexCapture, three per
     /// triangle, patch after patch in draw order.
     std::vector<CapturedVertex> capturedVertices(std::int64_t triangles) const;
 
-    const terrain::PatchGrid& grid() const { return mGrid; }
+    const terrain::PatchTree& tree() const { return mTree; }
     const terrain::Heightmap& heightmap() const { return *mMap; }
     int maxLevel() const { return mInfo.maxTessLevel; }
     std::size_t compiledPrograms() const { return mPrograms.size(); }
@@ -96,8 +102,9 @@ public:
     /// The CPU twin's view of a frame: the same parameters and spaces the shaders get.
     terrain::LodParams lodParams(const math::Camera& camera, const TerrainSettings& settings) const;
     static terrain::LodView lodView(const math::Camera& camera, const TerrainSettings& settings);
-    /// Error tables and patch bounds, built (timed, on all cores) the first time a frame needs them.
-    const terrain::ErrorBounds& errorBounds();
+    /// Error tables and patch bounds, built (timed, on all cores) the first time a frame needs
+    /// them; the exact ring tables too when asked (the first error-bounded frame at equal spacing).
+    const terrain::ErrorBounds& errorBounds(bool exactRings = false);
     /// Null until a frame or a caller asked for them.
     const terrain::ErrorBounds* builtErrorBounds() const { return mBounds ? &*mBounds : nullptr; }
 
@@ -111,13 +118,16 @@ public:
                      const TerrainSettings& settings, const terrain::LodParams& lod, const terrain::LodView& view) const;
 
 private:
-    void drawPatches(const gl::Program& program, const RenderKey& key) const;
+    void drawPatches(const gl::Program& program) const;
+    void uploadPatches();
 
     const terrain::Heightmap* mMap = nullptr;
     gl::ContextInfo mInfo;
-    terrain::PatchGrid mGrid;
+    terrain::PatchTree mTree;
+    std::vector<terrain::PatchNode> mDrawn;
     gl::Texture mHeight;
     gl::Buffer mCorners;
+    gl::Buffer mNodes, mIndices;  // the frame's patches (PatchNodes in the shaders) and their corners' indices
     gl::VertexArray mVao;
     gl::Buffer mLevelCapture;  // created on the first frame that asks for it
     gl::Buffer mVertexCapture;  // likewise, sized for every patch at the maximum level
@@ -125,6 +135,9 @@ private:
     gl::Buffer mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds, mRingWindowErrors, mRingErrors,
         mQuarters;
     static constexpr int kMaxExactInner = 24;
+    // PatchNodes: a row of 4 ints per tree level, then 8 per drawn patch (terrain.glsl).
+    static constexpr GLsizeiptr kNodeHeaderBytes = terrain::kMaxPatchLevels * 4 * sizeof(GLint);
+    static constexpr GLsizeiptr kNodeBytes = 8 * sizeof(GLint);
     gl::PipelineQueries mQueries;
     ProgramCache mPrograms;
 };

@@ -9,6 +9,8 @@
 
 #include <toml++/toml.h>
 
+#include "engine/terrain/PatchTree.h"
+
 namespace tessera::scene {
 namespace {
 
@@ -127,7 +129,7 @@ private:
 
 core::Status readTerrain(const Reader& r, const toml::table& t, const std::filesystem::path& baseDir, Scene& s) {
     TESSERA_TRY(r.keys(t, "[terrain]", {"heightmap", "height_scale", "height_offset", "texel_size", "encoding", "fill_voids",
-                                         "patch_texels", "world_offset"}));
+                                         "patch_texels", "patch_levels", "world_offset"}));
     auto path = r.text(t, "terrain", "heightmap");
     if (!path) return path.error();
     if (!path.value() || path.value()->empty()) return r.error("[terrain] heightmap is missing");
@@ -142,6 +144,10 @@ core::Status readTerrain(const Reader& r, const toml::table& t, const std::files
     TESSERA_TRY(r.number(t, "terrain", "patch_texels", s.patchTexels));
     if (s.patchTexels < 1 || s.patchTexels > 4096)
         return r.error("[terrain] patch_texels " + std::to_string(s.patchTexels) + " is outside 1..4096");
+    TESSERA_TRY(r.number(t, "terrain", "patch_levels", s.patchLevels));
+    if (s.patchLevels < 0 || s.patchLevels > terrain::kMaxPatchLevels)
+        return r.error("[terrain] patch_levels " + std::to_string(s.patchLevels) + " is outside 0.." +
+                       std::to_string(terrain::kMaxPatchLevels));
     return r.vec3(t, "terrain", "world_offset", s.worldOffset);
 }
 

@@ -23,6 +23,7 @@ struct Scene {
     std::filesystem::path heightmap;  // resolved against the scene file's folder
     terrain::HeightmapOptions heightmapOptions;
     int patchTexels = 64;
+    int patchLevels = 1;  // PatchTree levels; 0: as many as fit
     // Where the terrain's model origin lies in the world; unset: where a projected map's
     // georeferencing puts it (x east, z south, so z = -northing), else the origin.
     std::optional<glm::dvec3> worldOffset;

@@ -259,11 +259,13 @@ void parallelFor(int count, unsigned threads, Work work) {
 // shorter ones along its far sides) and are measured kBatch at a time. Entries the policy never
 // reads stay infinite: from the patch's size across a strip on it does not look at that side (no
 // texel lies inside the strip), and an inner level of one stands only beside outer levels of one.
-void measureRings(const PatchGrid& grid, const Heightmap& map, const RingPatterns& rings, unsigned threads,
-                  const std::vector<float>& twists, ErrorBounds& e) {
+void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const RingPatterns& rings,
+                  unsigned threads, const std::vector<float>& twists, float* ringError) {
+    const auto ringPairs = static_cast<std::size_t>(rings.pairCount());
     constexpr std::size_t kBatch = 16;
     std::map<std::pair<int, int>, std::vector<int>> bySize;
     for (int p = 0; p < grid.patchCount(); ++p) {
+        if (!drawable[std::size_t(p)]) continue;
         const PatchBox b = box(grid, p);
         bySize[{b.x1 - b.x0, b.z1 - b.z0}].push_back(p);
     }
@@ -309,7 +311,7 @@ void measureRings(const PatchGrid& grid, const Heightmap& map, const RingPattern
                     if (read) own.measure(pair, map, corner, heights, worst.data());
                     for (std::size_t i = 0; i < batch.patches.size(); ++i) {
                         const auto p = static_cast<std::size_t>(batch.patches[i]);
-                        e.ringError[(p * 4 + std::size_t(side)) * std::size_t(e.ringPairs) + std::size_t(pair)] =
+                        ringError[(p * 4 + std::size_t(side)) * ringPairs + std::size_t(pair)] =
                             read ? std::max(worst[i], twists[p]) : std::numeric_limits<float>::infinity();
                     }
                 }
@@ -317,33 +319,35 @@ void measureRings(const PatchGrid& grid, const Heightmap& map, const RingPattern
     });
 }
 
-}  // namespace
+// Which patches of a level can be drawn (PatchTree::complete()); the others' tables stay infinite.
+std::vector<char> drawablePatches(const PatchTree& tree, int level) {
+    const PatchGrid& grid = tree.levels[std::size_t(level)];
+    std::vector<char> drawable(static_cast<std::size_t>(grid.patchCount()));
+    for (int p = 0; p < grid.patchCount(); ++p) drawable[std::size_t(p)] = tree.complete(level, p % grid.patchesX, p / grid.patchesX);
+    return drawable;
+}
 
-ErrorBounds ErrorBounds::build(const PatchGrid& grid, const Heightmap& map, int maxSegments, unsigned threads,
-                               const RingPatterns* rings) {
-    const auto start = std::chrono::steady_clock::now();
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+// One level's tables but the rings, its edges numbered from 0. Above the base, a drawable patch's
+// regular grid of 2m segments is its four children's grids of m (finer: the level below, and its
+// grid), so those counts are taken from the children instead of measured again.
+ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
+                       unsigned threads, const ErrorBounds* finer, const PatchGrid* finerGrid) {
     ErrorBounds e;
     e.maxSegments = maxSegments;
-    e.edges = {grid.patchesX, grid.patchesZ};
-    const int edgeCount = e.edges.count();
+    const EdgeIds edges{grid.patchesX, grid.patchesZ};
+    const int edgeCount = edges.count();
     e.edgeError.assign(static_cast<std::size_t>(edgeCount) * maxSegments, 0.0f);
     e.edgeMinMax.assign(static_cast<std::size_t>(edgeCount) * 2, 0.0f);
-    e.interiorError.assign(static_cast<std::size_t>(grid.patchCount()) * maxSegments, 0.0f);
-    e.ringWindowError.assign(e.interiorError.size(), 0.0f);
-    e.quarterError.assign(e.interiorError.size() * 4, 0.0f);
+    e.interiorError.assign(static_cast<std::size_t>(grid.patchCount()) * maxSegments, std::numeric_limits<float>::infinity());
+    e.ringWindowError.assign(e.interiorError.size(), std::numeric_limits<float>::infinity());
+    e.quarterError.assign(e.interiorError.size() * 4, std::numeric_limits<float>::infinity());
     e.quarterMinMax.assign(static_cast<std::size_t>(grid.patchCount()) * 8, 0.0f);
-    if (rings) {
-        e.ringPairs = rings->pairCount();
-        e.ringMaxInner = rings->maxInner;
-        e.ringError.assign(static_cast<std::size_t>(grid.patchCount()) * 4 * e.ringPairs, 0.0f);
-    }
     e.patchBounds.assign(static_cast<std::size_t>(grid.patchCount()) * 8, 0.0f);
     // Each edge once, from its end points in texels.
     std::vector<std::array<int, 4>> edgeTexels(static_cast<std::size_t>(edgeCount));
     for (int p = 0; p < grid.patchCount(); ++p) {
         const PatchBox b = box(grid, p);
-        const auto ids = e.edges.ofPatch(p % grid.patchesX, p / grid.patchesX);
+        const auto ids = edges.ofPatch(p % grid.patchesX, p / grid.patchesX);
         edgeTexels[ids[0]] = {b.x0, b.z0, b.x0, b.z1};
         edgeTexels[ids[1]] = {b.x0, b.z0, b.x1, b.z0};
         edgeTexels[ids[2]] = {b.x1, b.z0, b.x1, b.z1};
@@ -366,11 +370,10 @@ ErrorBounds ErrorBounds::build(const PatchGrid& grid, const Heightmap& map, int 
             e.edgeError[static_cast<std::size_t>(id) * maxSegments + s - 1] =
                 s <= texels || s % texels == 0 ? polylineError(h, s) : std::numeric_limits<float>::infinity();
     });
-    std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
     parallelFor(grid.patchCount(), threads, [&](int p) {
+        if (!drawable[std::size_t(p)]) return;
         const PatchBox b = box(grid, p);
         const float twist = cellFloor(map, b);
-        twists[std::size_t(p)] = twist;
         const auto parts = quarters(b);
         std::array<float, 4> partTwist{};
         for (int q = 0; q < 4; ++q) {
@@ -392,20 +395,82 @@ ErrorBounds ErrorBounds::build(const PatchGrid& grid, const Heightmap& map, int 
                 const bool vertexOnEveryTexel = s % w == 0 && s % d == 0;
                 const float shrink = vertexOnEveryTexel ? 1.0f / (float(s / w) * float(s / d)) : 0.0f;
                 e.interiorError[at] = vertexOnEveryTexel ? twist * shrink : std::numeric_limits<float>::infinity();
+                e.ringWindowError[at] = 0.0f;  // the ring lies in the first row of texel cells (measureRing())
                 for (int q = 0; q < 4; ++q)
                     quarter(q) = vertexOnEveryTexel ? partTwist[q] * shrink : std::numeric_limits<float>::infinity();
                 continue;
             }
-            const auto measured = measureInterior(map, b, s);
-            for (int q = 0; q < 4; ++q) quarter(q) = std::max(measured[q], partTwist[q]);
+            if (finer && s % 2 == 0) {
+                const int px = p % grid.patchesX, pz = p / grid.patchesX;
+                for (int q = 0; q < 4; ++q) {
+                    const int child = (pz * 2 + (q >> 1)) * finerGrid->patchesX + px * 2 + (q & 1);
+                    quarter(q) = finer->interiorError[static_cast<std::size_t>(child) * maxSegments + s / 2 - 1];
+                }
+            } else {
+                const auto measured = measureInterior(map, b, s);
+                for (int q = 0; q < 4; ++q) quarter(q) = std::max(measured[q], partTwist[q]);
+            }
             e.interiorError[at] = std::max({quarter(0), quarter(1), quarter(2), quarter(3)});
             e.ringWindowError[at] = measureRing(map, b, moments, s);
         }
         measureBounds(map, b, &e.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
-    if (rings) measureRings(grid, map, *rings, threads, twists, e);
-    e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return e;
+}
+
+template <class T>
+void append(std::vector<T>& to, const std::vector<T>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+}
+
+}  // namespace
+
+ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads,
+                               const RingPatterns* rings) {
+    const auto start = std::chrono::steady_clock::now();
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    ErrorBounds e;
+    e.maxSegments = maxSegments;
+    int edges = 0;
+    ErrorBounds finer;
+    for (int k = 0; k < tree.levelCount(); ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        ErrorBounds level = buildLevel(grid, drawablePatches(tree, k), map, maxSegments, threads, k > 0 ? &finer : nullptr,
+                                       k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr);
+        e.edges.push_back({grid.patchesX, grid.patchesZ});
+        e.edgeBase.push_back(edges);
+        edges += e.edges.back().count();
+        append(e.edgeError, level.edgeError);
+        append(e.edgeMinMax, level.edgeMinMax);
+        append(e.interiorError, level.interiorError);
+        append(e.quarterError, level.quarterError);
+        append(e.quarterMinMax, level.quarterMinMax);
+        append(e.ringWindowError, level.ringWindowError);
+        append(e.patchBounds, level.patchBounds);
+        finer = std::move(level);
+    }
+    e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (rings) e.addRings(tree, map, *rings, threads);
+    return e;
+}
+
+void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads) {
+    const auto start = std::chrono::steady_clock::now();
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    ringPairs = rings.pairCount();
+    ringMaxInner = rings.maxInner;
+    ringLevels = 0;
+    while (ringLevels < tree.levelCount() && tree.levels[std::size_t(ringLevels)].patchTexels <= kExactRingTexels) ++ringLevels;
+    const int patches = ringLevels < tree.levelCount() ? tree.patchBase[std::size_t(ringLevels)] : tree.patchCount();
+    ringError.assign(static_cast<std::size_t>(patches) * 4 * ringPairs, std::numeric_limits<float>::infinity());
+    for (int k = 0; k < ringLevels; ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
+        parallelFor(grid.patchCount(), threads, [&](int p) { twists[std::size_t(p)] = cellFloor(map, box(grid, p)); });
+        measureRings(grid, drawablePatches(tree, k), map, rings, threads, twists,
+                     &ringError[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 4 * ringPairs]);
+    }
+    buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace tessera::terrain

@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "engine/terrain/Heightmap.h"
-#include "engine/terrain/PatchGrid.h"
+#include "engine/terrain/PatchTree.h"
 #include "engine/terrain/RingPatterns.h"
 
 namespace tessera::terrain {
@@ -29,9 +29,14 @@ struct EdgeIds {
     int patchesX = 0, patchesZ = 0;
 };
 
+/// Every table holds all levels of a PatchTree, level after level: a patch's row is its
+/// PatchTree::global() index, an edge's its level's edgeBase plus its EdgeIds number.
+inline constexpr int kExactRingTexels = 64;
+
 struct ErrorBounds {
     int maxSegments = 0;
-    EdgeIds edges;
+    std::vector<EdgeIds> edges;  // per level
+    std::vector<int> edgeBase;   // per level: the index of its first edge
     std::vector<float> edgeError;      // [edge * maxSegments + s - 1], metres
     std::vector<float> edgeMinMax;     // [edge * 2 + 0/1], heights along the edge
     /// [patch * maxSegments + s - 1], s segments along u and v: the regular grid's error and the
@@ -49,15 +54,24 @@ struct ErrorBounds {
     /// the exact error of that side's strip, measured at texels; empty without.
     std::vector<float> ringError;
     int ringPairs = 0, ringMaxInner = 0;
+    /// The tree levels from the base up whose rings are tabulated: patches of up to
+    /// kExactRingTexels (larger ones would need gigabytes of stencils); above them the policy
+    /// takes the window bound.
+    int ringLevels = 0;
     /// Per patch: min height, max height, normal-cone axis (3), sine of the cone half-angle
     /// (2 when the cone is wider than a hemisphere: never back-facing), then two unused floats.
     std::vector<float> patchBounds;
     double buildMs = 0.0;
 
     /// Built on `threads` threads (0: hardware concurrency); rings: the driver's patterns, or null.
-    static ErrorBounds build(const PatchGrid& grid, const Heightmap& map, int maxSegments, unsigned threads = 0,
+    static ErrorBounds build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads = 0,
                              const RingPatterns* rings = nullptr);
+    /// Adds the exact ring tables (equal spacing reads them) to tables built without.
+    void addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads = 0);
+    /// The global number of edge `id` (EdgeIds) of `level`.
+    int edgeId(int level, int id) const { return edgeBase[std::size_t(level)] + id; }
     bool exactRings() const { return !ringError.empty(); }
+    bool exactRings(int level) const { return level < ringLevels; }
 
     float edge(int id, int segments) const { return edgeError[static_cast<std::size_t>(id) * maxSegments + segments - 1]; }
     float interior(int patch, int segments) const {

@@ -55,15 +55,15 @@ float chooseErrorLevel(const float* errors, const float* more, float distance, c
     return float(r.last);
 }
 
-// The least camera depth of each quarter of patch q (ErrorBounds::quarterError), boxDepth().
-std::array<float, 4> quarterDepths(const ErrorBounds& b, const PatchGrid& grid, int q, glm::vec2 texel, const LodView& v,
-                                   const LodParams& p) {
+// The least camera depth of each quarter of patch q of grid, tabulated as g (ErrorBounds::quarterError), boxDepth().
+std::array<float, 4> quarterDepths(const ErrorBounds& b, const PatchGrid& grid, int q, int g, glm::vec2 texel,
+                                   const LodView& v, const LodParams& p) {
     const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4], hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
     const glm::vec2 mid(float(int(lo.x + hi.x) / 2), float(int(lo.y + hi.y) / 2));  // the quarters' shared lines
     std::array<float, 4> d{};
     for (int k = 0; k < 4; ++k) {
         const glm::vec2 a((k & 1) ? mid.x : lo.x, (k & 2) ? mid.y : lo.y), c((k & 1) ? hi.x : mid.x, (k & 2) ? hi.y : mid.y);
-        const float* h = &b.quarterMinMax[(static_cast<std::size_t>(q) * 4 + k) * 2];
+        const float* h = &b.quarterMinMax[(static_cast<std::size_t>(g) * 4 + k) * 2];
         d[std::size_t(k)] = boxDepth({a.x * texel.x, h[0], a.y * texel.y}, {c.x * texel.x, h[1], c.y * texel.y}, v, p);
     }
     return d;
@@ -203,103 +203,149 @@ float distanceEdgeLevel(glm::vec3 a, glm::vec3 b, const glm::vec3& camera, float
     return clampLevel(lodScale * length / std::max(glm::length(camera - mid), kMinLodDistance), maxLevel);
 }
 
-std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& map, const LodParams& p,
-                                      const LodView& v, const ErrorBounds* bounds) {
-    TESSERA_CHECK(bounds || (p.policy != LodPolicy::ErrorBounded && !p.cull),
-                  "computeLevels(): %s and culling need error bounds", std::string(lodPolicyName(p.policy)).c_str());
-    std::vector<QuadLevels> levels(static_cast<std::size_t>(grid.patchCount()));
-    const glm::vec2 texel = map.spacing();
-    for (int patch = 0; patch < grid.patchCount(); ++patch) {
-        const std::size_t base = static_cast<std::size_t>(patch) * 4;
-        glm::vec3 local[4], world[4];
-        for (int i = 0; i < 4; ++i) {
-            const glm::vec2 t = grid.corners[base + i];
-            local[i] = glm::vec3(t.x * texel.x, map.at(int(t.x), int(t.y)), t.y * texel.y);
-            world[i] = glm::vec3(v.modelToWorld * glm::vec4(local[i], 1.0f));
+LevelPicker::LevelPicker(const PatchTree& tree, const Heightmap& map, const LodParams& params, const LodView& view,
+                         const ErrorBounds* bounds)
+    : mTree(tree), mMap(map), mParams(params), mView(view), mBounds(bounds), mTexel(map.spacing()),
+      mExact(bounds && bounds->exactRings() && params.spacing == Spacing::Equal) {
+    TESSERA_CHECK(bounds || (params.policy != LodPolicy::ErrorBounded && !params.cull),
+                  "LevelPicker: %s and culling need error bounds", std::string(lodPolicyName(params.policy)).c_str());
+}
+
+glm::vec3 LevelPicker::cornerModel(const PatchGrid& grid, int patch, int corner) const {
+    const glm::vec2 t = grid.corners[static_cast<std::size_t>(patch) * 4 + corner];
+    return {t.x * mTexel.x, mMap.at(int(t.x), int(t.y)), t.y * mTexel.y};
+}
+
+// The interior level of a patch; 1 outside the level's grid.
+float LevelPicker::interiorLevel(int level, int qx, int qz) const {
+    const PatchGrid& grid = mTree.levels[std::size_t(level)];
+    if (qx < 0 || qz < 0 || qx >= grid.patchesX || qz >= grid.patchesZ) return 1.0f;
+    const int q = qz * grid.patchesX + qx, g = mTree.global(level, qx, qz);
+    if (exact(level)) return chooseQuarterLevel(*mBounds, g, quarterDepths(*mBounds, grid, q, g, mTexel, mView, mParams), mParams);
+    const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4], hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
+    const float* qb = &mBounds->patchBounds[static_cast<std::size_t>(g) * 8];
+    const float depth = boxDepth({lo.x * mTexel.x, qb[0], lo.y * mTexel.y}, {hi.x * mTexel.x, qb[1], hi.y * mTexel.y}, mView, mParams);
+    const std::size_t row = static_cast<std::size_t>(g) * mBounds->maxSegments;
+    return chooseErrorLevel(&mBounds->interiorError[row], &mBounds->ringWindowError[row], depth, mParams);
+}
+
+namespace {
+constexpr int kEdgeCorners[4][2] = {{0, 3}, {0, 1}, {1, 2}, {3, 2}};
+
+// The fractional spacings draw equal segments only at integers of their parity: n, or n + step.
+int withParity(int n, Spacing spacing, int step) {
+    if (spacing == Spacing::FractionalEven && n % 2) n += step;
+    if (spacing == Spacing::FractionalOdd && n % 2 == 0) n += step;
+    return n;
+}
+}  // namespace
+
+// The level a side takes from its own edge alone (error-bounded: its table; otherwise its length).
+float LevelPicker::edgeLevel(int level, int px, int pz, int side) const {
+    const PatchGrid& grid = mTree.levels[std::size_t(level)];
+    const int q = pz * grid.patchesX + px;
+    glm::vec3 a = cornerModel(grid, q, kEdgeCorners[side][0]), b = cornerModel(grid, q, kEdgeCorners[side][1]);
+    if (mParams.policy == LodPolicy::ErrorBounded) {
+        const int id = mBounds->edgeId(level, mBounds->edges[std::size_t(level)].ofPatch(px, pz)[std::size_t(side)]);
+        canonical(a, b);
+        const float* range = &mBounds->edgeMinMax[static_cast<std::size_t>(id) * 2];
+        const float d = boxDepth({a.x, range[0], a.z}, {b.x, range[1], b.z}, mView, mParams);
+        return chooseErrorLevel(&mBounds->edgeError[static_cast<std::size_t>(id) * mBounds->maxSegments], nullptr, d, mParams);
+    }
+    const glm::vec3 wa(mView.modelToWorld * glm::vec4(a, 1.0f)), wb(mView.modelToWorld * glm::vec4(b, 1.0f));
+    if (mParams.policy == LodPolicy::Distance) return distanceEdgeLevel(wa, wb, mView.cameraWorld, mParams.knob, mParams.maxLevel);
+    if (mParams.policy == LodPolicy::EdgePixels) return edgePixelsLevel(wa, wb, mView.cameraWorld, mParams);
+    return clampLevel(mParams.knob, mParams.maxLevel);
+}
+
+bool LevelPicker::culled(int level, int px, int pz) const {
+    const PatchGrid& grid = mTree.levels[std::size_t(level)];
+    const int q = pz * grid.patchesX + px;
+    const float* pb = &mBounds->patchBounds[static_cast<std::size_t>(mTree.global(level, px, pz)) * 8];
+    const glm::vec3 lo = cornerModel(grid, q, 0), hi = cornerModel(grid, q, 2);
+    glm::vec3 box[8];
+    // Corner order makes box[0] the low corner and box[7] the high one.
+    for (int i = 0; i < 8; ++i) box[i] = glm::vec3((i & 1) ? hi.x : lo.x, (i & 2) ? pb[1] : pb[0], (i & 4) ? hi.z : lo.z);
+    return terrain::culled(box, pb, mView);
+}
+
+QuadLevels LevelPicker::levels(const PatchNode& node) const {
+    const PatchGrid& grid = mTree.levels[std::size_t(node.level)];
+    const int px = node.px, pz = node.pz, patch = pz * grid.patchesX + px;
+    QuadLevels l;
+    if (mParams.cull && culled(node.level, px, pz)) {
+        l.outer = {0.0f, 0.0f, 0.0f, 0.0f};
+        l.inner = {0.0f, 0.0f};
+        return l;
+    }
+    glm::vec3 world[4];
+    for (int i = 0; i < 4; ++i) world[i] = glm::vec3(mView.modelToWorld * glm::vec4(cornerModel(grid, patch, i), 1.0f));
+    for (int e = 0; e < 4; ++e) l.outer[std::size_t(e)] = edgeLevel(node.level, px, pz, e);
+    switch (mParams.policy) {
+        case LodPolicy::Uniform: l.inner = {l.outer[0], l.outer[0]}; break;
+        case LodPolicy::Distance: {
+            const glm::vec3 centre = (world[0] + world[1] + world[2] + world[3]) * 0.25f;
+            const float d = std::max(glm::length(mView.cameraWorld - centre), kMinLodDistance);
+            l.inner[0] = clampLevel(mParams.knob * glm::length(glm::vec2(world[1].x - world[0].x, world[1].z - world[0].z)) / d, mParams.maxLevel);
+            l.inner[1] = clampLevel(mParams.knob * glm::length(glm::vec2(world[3].x - world[0].x, world[3].z - world[0].z)) / d, mParams.maxLevel);
+            break;
         }
-        QuadLevels& l = levels[static_cast<std::size_t>(patch)];
-        const float* pb = bounds ? &bounds->patchBounds[static_cast<std::size_t>(patch) * 8] : nullptr;
-        if (p.cull) {
-            glm::vec3 box[8];
-            for (int i = 0; i < 8; ++i)
-                box[i] = glm::vec3((i & 1) ? local[2].x : local[0].x, (i & 2) ? pb[1] : pb[0],
-                                   (i & 4) ? local[2].z : local[0].z);
-            // Corner order makes box[0] the low corner and box[7] the high one.
-            if (culled(box, pb, v)) {
-                l.outer = {0.0f, 0.0f, 0.0f, 0.0f};
-                l.inner = {0.0f, 0.0f};
-                continue;
-            }
+        case LodPolicy::EdgePixels: {
+            const glm::vec3 centre = (world[0] + world[1] + world[2] + world[3]) * 0.25f;
+            const float d = std::max(glm::length(mView.cameraWorld - centre), kMinLodDistance);
+            l.inner[0] = clampLevel(glm::length(world[1] - world[0]) * mParams.focalPx / d / mParams.knob, mParams.maxLevel);
+            l.inner[1] = clampLevel(glm::length(world[3] - world[0]) * mParams.focalPx / d / mParams.knob, mParams.maxLevel);
+            break;
         }
-        const int edgeCorners[4][2] = {{0, 3}, {0, 1}, {1, 2}, {3, 2}};
-        switch (p.policy) {
-            case LodPolicy::Uniform: {
-                const float level = clampLevel(p.knob, p.maxLevel);
-                l.outer = {level, level, level, level};
-                l.inner = {level, level};
-                break;
-            }
-            case LodPolicy::Distance: {
-                for (int e = 0; e < 4; ++e)
-                    l.outer[e] = distanceEdgeLevel(world[edgeCorners[e][0]], world[edgeCorners[e][1]], v.cameraWorld,
-                                                   p.knob, p.maxLevel);
-                const glm::vec3 centre = (world[0] + world[1] + world[2] + world[3]) * 0.25f;
-                const float d = std::max(glm::length(v.cameraWorld - centre), kMinLodDistance);
-                l.inner[0] = clampLevel(p.knob * glm::length(glm::vec2(world[1].x - world[0].x, world[1].z - world[0].z)) / d, p.maxLevel);
-                l.inner[1] = clampLevel(p.knob * glm::length(glm::vec2(world[3].x - world[0].x, world[3].z - world[0].z)) / d, p.maxLevel);
-                break;
-            }
-            case LodPolicy::EdgePixels: {
-                for (int e = 0; e < 4; ++e)
-                    l.outer[e] = edgePixelsLevel(world[edgeCorners[e][0]], world[edgeCorners[e][1]], v.cameraWorld, p);
-                const glm::vec3 centre = (world[0] + world[1] + world[2] + world[3]) * 0.25f;
-                const float d = std::max(glm::length(v.cameraWorld - centre), kMinLodDistance);
-                l.inner[0] = clampLevel(glm::length(world[1] - world[0]) * p.focalPx / d / p.knob, p.maxLevel);
-                l.inner[1] = clampLevel(glm::length(world[3] - world[0]) * p.focalPx / d / p.knob, p.maxLevel);
-                break;
-            }
-            case LodPolicy::ErrorBounded: {
-                // An edge takes at least the interior levels on either side of it, and both patches
-                // compute the same maximum, so shared edges agree. With exact rings the interior
-                // may then rise (chooseInnerLevel); without, the interior level already covers any
-                // ring joining it to a finer edge (the window bound), so it never has to.
-                const int px = patch % grid.patchesX, pz = patch / grid.patchesX;
-                const bool exact = bounds->exactRings() && p.spacing == Spacing::Equal;
-                const auto patchDepth = [&](int q) {
-                    const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4];
-                    const glm::vec2 hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
-                    const float* qb = &bounds->patchBounds[static_cast<std::size_t>(q) * 8];
-                    return boxDepth({lo.x * texel.x, qb[0], lo.y * texel.y}, {hi.x * texel.x, qb[1], hi.y * texel.y}, v, p);
-                };
-                const auto interiorLevel = [&](int qx, int qz) {
-                    if (qx < 0 || qz < 0 || qx >= grid.patchesX || qz >= grid.patchesZ) return 1.0f;
-                    const int q = qz * grid.patchesX + qx;
-                    if (exact) return chooseQuarterLevel(*bounds, q, quarterDepths(*bounds, grid, q, texel, v, p), p);
-                    const std::size_t row = static_cast<std::size_t>(q) * bounds->maxSegments;
-                    return chooseErrorLevel(&bounds->interiorError[row], &bounds->ringWindowError[row], patchDepth(q), p);
-                };
-                const float inner = interiorLevel(px, pz);
-                const int neighbour[4][2] = {{px - 1, pz}, {px, pz - 1}, {px + 1, pz}, {px, pz + 1}};
-                const auto ids = bounds->edges.ofPatch(px, pz);
-                for (int e = 0; e < 4; ++e) {
-                    glm::vec3 a = local[edgeCorners[e][0]], b = local[edgeCorners[e][1]];
-                    canonical(a, b);
-                    const float* range = &bounds->edgeMinMax[static_cast<std::size_t>(ids[e]) * 2];
-                    const float d = boxDepth({a.x, range[0], a.z}, {b.x, range[1], b.z}, v, p);
-                    const float edge = chooseErrorLevel(&bounds->edgeError[static_cast<std::size_t>(ids[e]) * bounds->maxSegments],
-                                                        nullptr, d, p);
-                    l.outer[e] = std::max({edge, inner, interiorLevel(neighbour[e][0], neighbour[e][1])});
-                }
-                const glm::ivec2 extent(grid.corners[base + 2] - grid.corners[base]);
-                const float level =
-                    exact ? chooseInnerLevel(*bounds, patch, l.outer, inner, extent,
-                                             quarterDepths(*bounds, grid, patch, texel, v, p), p)
-                          : inner;
-                l.inner = {level, level};
-                break;
-            }
+        case LodPolicy::ErrorBounded: {
+            // An edge takes at least the interior levels on either side of it, and both patches
+            // compute the same maximum, so shared edges agree. With exact rings the interior
+            // may then rise (chooseInnerLevel); without, the interior level already covers any
+            // ring joining it to a finer edge (the window bound), so it never has to.
+            const float inner = interiorLevel(node.level, px, pz);
+            const int neighbour[4][2] = {{px - 1, pz}, {px, pz - 1}, {px + 1, pz}, {px, pz + 1}};
+            for (int e = 0; e < 4; ++e)
+                l.outer[std::size_t(e)] = std::max({l.outer[std::size_t(e)], inner, interiorLevel(node.level, neighbour[e][0], neighbour[e][1])});
+            for (int e = 0; e < 4; ++e)
+                if (node.join[std::size_t(e)] != 0) l.outer[std::size_t(e)] = float(std::abs(node.join[std::size_t(e)]));
+            const int g = mTree.global(node.level, px, pz);
+            const glm::ivec2 extent(grid.corners[std::size_t(patch) * 4 + 2] - grid.corners[std::size_t(patch) * 4]);
+            const float level = exact(node.level) ? chooseInnerLevel(*mBounds, g, l.outer, inner, extent,
+                                                          quarterDepths(*mBounds, grid, patch, g, mTexel, mView, mParams), mParams)
+                                       : inner;
+            l.inner = {level, level};
+            return l;
         }
     }
+    for (int e = 0; e < 4; ++e)
+        if (node.join[std::size_t(e)] != 0) l.outer[std::size_t(e)] = float(std::abs(node.join[std::size_t(e)]));
+    return l;
+}
+
+int LevelPicker::maxJoinLevel() const {
+    const int last = levelRange(mParams.spacing, static_cast<int>(mParams.maxLevel)).last;
+    // The largest f whose coarse side, coarseJoinLevel(f), the spacing still draws.
+    return withParity(mParams.spacing == Spacing::FractionalOdd ? (last - 1) / 2 : last / 2, mParams.spacing, -1);
+}
+
+int LevelPicker::fineJoinLevel(const PatchNode& coarse, int side) const {
+    const int k = coarse.level - 1, facing = (side + 2) % 4;  // the fine patches' side that faces the coarse one
+    const auto [a, b] = finerAcross(coarse.px, coarse.pz, side);
+    float level = std::max(edgeLevel(k, a[0], a[1], facing), edgeLevel(k, b[0], b[1], facing));
+    if (mParams.policy == LodPolicy::ErrorBounded)
+        level = std::max({level, interiorLevel(k, a[0], a[1]), interiorLevel(k, b[0], b[1]),
+                          interiorLevel(coarse.level, coarse.px, coarse.pz) * 0.5f});
+    else
+        level = std::max(level, edgeLevel(coarse.level, coarse.px, coarse.pz, side) * 0.5f);
+    return withParity(std::max(1, static_cast<int>(std::ceil(level))), mParams.spacing, 1);
+}
+
+std::vector<QuadLevels> computeLevels(const PatchTree& tree, const std::vector<PatchNode>& nodes, const Heightmap& map,
+                                      const LodParams& params, const LodView& view, const ErrorBounds* bounds) {
+    const LevelPicker picker(tree, map, params, view, bounds);
+    std::vector<QuadLevels> levels;
+    levels.reserve(nodes.size());
+    for (const PatchNode& node : nodes) levels.push_back(picker.levels(node));
     return levels;
 }
 

@@ -12,7 +12,7 @@
 
 #include "engine/terrain/ErrorBounds.h"
 #include "engine/terrain/Heightmap.h"
-#include "engine/terrain/PatchGrid.h"
+#include "engine/terrain/PatchTree.h"
 #include "engine/terrain/TessLevels.h"
 
 namespace tessera::terrain {
@@ -76,8 +76,42 @@ float offAxisFactor(double fovYDegrees, double aspect);
 /// The distance policy's level of one edge.
 float distanceEdgeLevel(glm::vec3 a, glm::vec3 b, const glm::vec3& camera, float lodScale, float maxLevel);
 
-/// Levels of every patch; bounds is needed for error-bounded and for culling.
-std::vector<QuadLevels> computeLevels(const PatchGrid& grid, const Heightmap& map, const LodParams& params,
-                                      const LodView& view, const ErrorBounds* bounds);
+/// The policy's levels for the patches of a tree, in one frame. Bounds are needed for
+/// error-bounded and for culling.
+class LevelPicker {
+public:
+    LevelPicker(const PatchTree& tree, const Heightmap& map, const LodParams& params, const LodView& view,
+                const ErrorBounds* bounds);
+    /// The levels the control shader gives a drawn patch, its joins applied.
+    QuadLevels levels(const PatchNode& node) const;
+    /// The outer level f that both fine sides of a 2:1 join take, the coarse side being `side` of
+    /// `coarse` (level >= 1): enough for each fine side and for the coarse patch's interior, and
+    /// an integer of the spacing's parity. It may exceed maxJoinLevel(); the caller splits then.
+    int fineJoinLevel(const PatchNode& coarse, int side) const;
+    /// The largest fine join level whose coarse side (coarseJoinLevel) is still drawable.
+    int maxJoinLevel() const;
+    /// The coarse side's outer level for fine sides of f.
+    int coarseJoinLevel(int f) const { return mParams.spacing == Spacing::FractionalOdd ? 2 * f + 1 : 2 * f; }
+    bool culled(int level, int px, int pz) const;
+    const LodParams& params() const { return mParams; }
+
+private:
+    float interiorLevel(int level, int qx, int qz) const;
+    float edgeLevel(int level, int px, int pz, int side) const;
+    glm::vec3 cornerModel(const PatchGrid& grid, int patch, int corner) const;
+
+    const PatchTree& mTree;
+    const Heightmap& mMap;
+    LodParams mParams;
+    LodView mView;
+    const ErrorBounds* mBounds;
+    glm::vec2 mTexel;
+    bool mExact;  // the exact-ring rule where a level has rings (ErrorBounds::exactRings(level))
+    bool exact(int level) const { return mExact && mBounds->exactRings(level); }
+};
+
+/// Levels of each drawn patch, in order.
+std::vector<QuadLevels> computeLevels(const PatchTree& tree, const std::vector<PatchNode>& nodes, const Heightmap& map,
+                                      const LodParams& params, const LodView& view, const ErrorBounds* bounds);
 
 }  // namespace tessera::terrain

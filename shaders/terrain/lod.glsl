@@ -13,8 +13,16 @@ uniform vec3 u_forwardModel;   // LodView::forwardModel
 #endif
 uniform vec3 u_lodEye;       // the camera levels are chosen for, in the shaders' world space
 uniform vec3 u_cameraModel;  // that camera in model space
+uniform int u_patchTexels;   // the tree's base patch side in texels
 
 const float kMinLodDistance = 1e-3;
+
+// Sides with a 2:1 join take the selection's level (PatchNode::join) on both of its patches.
+float[4] joined(float outer[4], ivec4 join) {
+    for (int i = 0; i < 4; ++i)
+        if (join[i] != 0) outer[i] = float(abs(join[i]));
+    return outer;
+}
 
 #if defined(LOD_ERROR_BOUNDED) || defined(EFFECT_CULLING)
 layout(std430, binding = 1) readonly buffer EdgeErrors { float edgeError[]; } u_edgeErrors;
@@ -22,7 +30,6 @@ layout(std430, binding = 2) readonly buffer EdgeRanges { float edgeMinMax[]; } u
 layout(std430, binding = 3) readonly buffer InteriorErrors { float interiorError[]; } u_interiorErrors;
 layout(std430, binding = 4) readonly buffer PatchBounds { float patchBounds[]; } u_patchBounds;
 uniform int u_maxSegments;  // row length of the error tables
-uniform int u_patchTexels;  // patch side in texels
 uniform int u_levelFirst, u_levelLast, u_levelStep;  // candidate levels with the spacing's parity
 #endif
 #ifdef LOD_ERROR_BOUNDED
@@ -30,9 +37,24 @@ layout(std430, binding = 5) readonly buffer RingWindowErrors { float ringWindowE
 layout(std430, binding = 6) readonly buffer RingErrors { float ringError[]; } u_rings;
 // ErrorBounds::quarterError, then quarterMinMax from u_quarterRanges on.
 layout(std430, binding = 7) readonly buffer Quarters { float quarter[]; } u_quarters;
-uniform bool u_exactRings;  // ErrorBounds::exactRings() and equal spacing
+uniform int u_ringLevels;  // ErrorBounds::ringLevels under equal spacing, else 0
 uniform int u_ringPairs, u_ringMaxInner, u_ringBand, u_quarterRanges;
 #endif
+
+// The drawn patch's tree level: its grid's patch counts, first patch and first edge in the
+// tables, and its side in texels (useLevel()).
+ivec2 g_count;
+int g_patchBase, g_edgeBase, g_texels;
+bool g_exact;  // error-bounded: its level has exact rings
+void useLevel(int level) {
+    g_count = u_nodes.levels[level].xy;
+    g_patchBase = u_nodes.levels[level].z;
+    g_edgeBase = u_nodes.levels[level].w;
+    g_texels = u_patchTexels << level;
+#ifdef LOD_ERROR_BOUNDED
+    g_exact = level < u_ringLevels;
+#endif
+}
 
 float clampLevel(float level) { return clamp(level, 1.0, u_maxLevel); }
 
@@ -87,7 +109,7 @@ float chooseErrorLevel(bool interior, int row, float dist) {
         float e = u_edgeErrors.edgeError[row + s - 1];
         if (interior) {
             e = u_interiorErrors.interiorError[row + s - 1];
-            if (!u_exactRings) e = max(e, u_ringWindow.ringWindowError[row + s - 1]);
+            if (!g_exact) e = max(e, u_ringWindow.ringWindowError[row + s - 1]);
         }
         if (e * scale <= u_lodKnob) return float(s);
     }
@@ -95,11 +117,11 @@ float chooseErrorLevel(bool interior, int row, float dist) {
 }
 
 // The corners of engine/terrain/PatchGrid.cpp: border patches end at the map's last texel.
-vec2 patchLo(int qx, int qz) { return vec2(qx, qz) * float(u_patchTexels); }
-vec2 patchHi(int qx, int qz) { return min(patchLo(qx, qz) + float(u_patchTexels), u_mapSize - 1.0); }
+vec2 patchLo(int qx, int qz) { return vec2(qx, qz) * float(g_texels); }
+vec2 patchHi(int qx, int qz) { return min(patchLo(qx, qz) + float(g_texels), u_mapSize - 1.0); }
 
 float patchDepth(int qx, int qz) {
-    int q = qz * u_patchCount.x + qx;
+    int q = g_patchBase + qz * g_count.x + qx;
     vec2 lo = patchLo(qx, qz), hi = patchHi(qx, qz);
     return boxDepth(vec3(lo.x * u_texelSize.x, u_patchBounds.patchBounds[q * 8], lo.y * u_texelSize.y),
                     vec3(hi.x * u_texelSize.x, u_patchBounds.patchBounds[q * 8 + 1], hi.y * u_texelSize.y));
@@ -107,7 +129,7 @@ float patchDepth(int qx, int qz) {
 
 // quarterDepths(), quartersMeet() and chooseQuarterLevel() in engine/terrain/LodPolicy.cpp.
 vec4 quarterDepths(int qx, int qz) {
-    int q = qz * u_patchCount.x + qx;
+    int q = g_patchBase + qz * g_count.x + qx;
     vec2 lo = patchLo(qx, qz), hi = patchHi(qx, qz);
     vec2 mid = vec2(ivec2(lo + hi) / 2);
     vec4 d;
@@ -129,20 +151,20 @@ bool quartersMeet(int q, int s, vec4 d) {
 
 // The interior level of patch (qx, qz); 1 outside the grid.
 float interiorLevel(int qx, int qz) {
-    if (qx < 0 || qz < 0 || qx >= u_patchCount.x || qz >= u_patchCount.y) return 1.0;
-    if (u_exactRings) {
+    if (qx < 0 || qz < 0 || qx >= g_count.x || qz >= g_count.y) return 1.0;
+    if (g_exact) {
         vec4 d = quarterDepths(qx, qz);
-        int q = qz * u_patchCount.x + qx;
+        int q = g_patchBase + qz * g_count.x + qx;
         for (int s = u_levelFirst; s <= u_levelLast; s += u_levelStep)
             if (quartersMeet(q, s, d)) return float(s);
         return float(u_levelLast);
     }
-    return chooseErrorLevel(true, (qz * u_patchCount.x + qx) * u_maxSegments, patchDepth(qx, qz));
+    return chooseErrorLevel(true, (g_patchBase + qz * g_count.x + qx) * u_maxSegments, patchDepth(qx, qz));
 }
 
 // chooseInnerLevel() in engine/terrain/LodPolicy.cpp.
 float chooseInnerLevel(int px, int pz, float outer[4], float interior) {
-    int q = pz * u_patchCount.x + px;
+    int q = g_patchBase + pz * g_count.x + px;
     vec4 d = quarterDepths(px, pz);
     vec4 strip = vec4(min(d[0], d[2]), min(d[0], d[1]), min(d[1], d[3]), min(d[2], d[3]));
     ivec2 extent = ivec2(patchHi(px, pz) - patchLo(px, pz));

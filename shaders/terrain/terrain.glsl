@@ -17,6 +17,21 @@ uniform mat4 u_cameraToScreen;
 uniform mat3 u_normalMatrix;
 uniform vec3 u_cameraPosition;  // the drawing camera in the shaders' world space (shading)
 
+#if defined(STAGE_TESS_CONTROL) || defined(STAGE_TESS_EVALUATION)
+// The frame's patches in draw order (engine/terrain/PatchTree.h, PatchNode): cell (level, px, pz),
+// join per side; and per tree level (patches along x, along z, first patch, first edge).
+struct PatchNode {
+    ivec4 cell;
+    ivec4 join;
+};
+layout(std430, binding = 8) readonly buffer PatchNodes {
+    ivec4 levels[8];
+    PatchNode nodes[];
+} u_nodes;
+uniform int u_firstPatch;  // draw order of the draw's first patch (gl_PrimitiveID restarts in each draw)
+int globalPatch(ivec4 cell) { return u_nodes.levels[cell.x].z + cell.z * u_nodes.levels[cell.x].x + cell.y; }
+#endif
+
 #ifdef STAGE_VERTEX
 layout(location = 0) in vec2 i_texel;
 out VertexData { vec2 texel; } o_vertex;
@@ -24,8 +39,6 @@ void main() { o_vertex.texel = i_texel; }
 #endif
 
 #ifdef STAGE_TESS_CONTROL
-uniform ivec2 u_patchCount;  // patches along x and z
-uniform int u_firstPatch;    // gl_PrimitiveID restarts at 0 in each draw of a split frame
 #include "terrain/lod.glsl"
 #include "terrain/culling.glsl"
 layout(vertices = 4) out;
@@ -37,6 +50,7 @@ layout(std430, binding = 0) writeonly buffer LevelCapture { float levels[]; } u_
 #ifdef EFFECT_LOD_COLOUR
 patch out float o_patchLevel;  // the patch's highest level over the maximum, for tinting
 #endif
+patch out ivec4 o_join;  // PatchNode::join
 
 vec3 cornerModel(vec2 texel) {
     return vec3(texel.x * u_texelSize.x, texelFetch(u_height, ivec2(texel), 0).r, texel.y * u_texelSize.y);
@@ -45,7 +59,10 @@ vec3 cornerModel(vec2 texel) {
 void main() {
     o_vertex[gl_InvocationID].texel = i_vertex[gl_InvocationID].texel;
     if (gl_InvocationID != 0) return;
-    int patchId = u_firstPatch + gl_PrimitiveID;
+    int drawIndex = u_firstPatch + gl_PrimitiveID;
+    PatchNode node = u_nodes.nodes[drawIndex];
+    useLevel(node.cell.x);
+    int px = node.cell.y, pz = node.cell.z, patchId = globalPatch(node.cell);
     vec3 l[4], c[4];
     for (int i = 0; i < 4; ++i) {
         l[i] = cornerModel(i_vertex[i].texel);
@@ -79,18 +96,20 @@ void main() {
 #elif defined(LOD_ERROR_BOUNDED)
         // Edge numbering of engine/terrain/ErrorBounds.h (EdgeIds). An edge takes at least the
         // interior levels on both its sides; with exact rings the interior may rise above it.
-        int px = patchId % u_patchCount.x, pz = patchId / u_patchCount.x;
-        int alongZ = u_patchCount.x * (u_patchCount.y + 1) + pz * (u_patchCount.x + 1) + px;
-        int alongX = pz * u_patchCount.x + px;
+        int alongZ = g_edgeBase + g_count.x * (g_count.y + 1) + pz * (g_count.x + 1) + px;
+        int alongX = g_edgeBase + pz * g_count.x + px;
         float level = interiorLevel(px, pz);
         outer = float[4](max(max(errorEdgeLevel(l[0], l[3], alongZ), level), interiorLevel(px - 1, pz)),
                          max(max(errorEdgeLevel(l[0], l[1], alongX), level), interiorLevel(px, pz - 1)),
                          max(max(errorEdgeLevel(l[1], l[2], alongZ + 1), level), interiorLevel(px + 1, pz)),
-                         max(max(errorEdgeLevel(l[3], l[2], alongX + u_patchCount.x), level), interiorLevel(px, pz + 1)));
-        if (u_exactRings) level = chooseInnerLevel(px, pz, outer, level);
+                         max(max(errorEdgeLevel(l[3], l[2], alongX + g_count.x), level), interiorLevel(px, pz + 1)));
+        outer = joined(outer, node.join);
+        if (g_exact) level = chooseInnerLevel(px, pz, outer, level);
         inner = float[2](level, level);
 #endif
+        outer = joined(outer, node.join);
     }
+    o_join = node.join;
     for (int i = 0; i < 4; ++i) gl_TessLevelOuter[i] = outer[i];
     gl_TessLevelInner[0] = inner[0];
     gl_TessLevelInner[1] = inner[1];
@@ -98,7 +117,7 @@ void main() {
     o_patchLevel = max(max(max(outer[0], outer[1]), max(outer[2], outer[3])), max(inner[0], inner[1])) / u_maxLevel;
 #endif
 #ifdef EFFECT_LEVEL_CAPTURE
-    int base = patchId * 6;
+    int base = drawIndex * 6;
     for (int i = 0; i < 4; ++i) u_capture.levels[base + i] = outer[i];
     u_capture.levels[base + 4] = inner[0];
     u_capture.levels[base + 5] = inner[1];
@@ -115,15 +134,40 @@ in VertexData { vec2 texel; } i_vertex[];
 #ifdef EFFECT_LOD_COLOUR
 patch in float o_patchLevel;
 #endif
+patch in ivec4 o_join;
 out SurfaceData {
 #include "terrain/surface_data.glsl"
 } o_surface;
 
 float heightAt(vec2 texel) { return textureLod(u_height, (texel + 0.5) / u_mapSize, 0.0).r; }
 
-#if defined(EFFECT_EDGE_NUDGE) || defined(EFFECT_WORLD_POSITION)
-uniform int u_firstPatch;
-#endif
+// A vertex on a side with a 2:1 join (PatchNode::join), placed along the side: its index i among
+// the coarse side's 2f segments from that side's low end, then start + i * (length / 2f), the
+// same expression of the same numbers in the coarse patch and in both fine ones, so the join is
+// bit-identical; the ends and the middle are the integer corners themselves. Under fractional odd
+// spacing the coarse side has 2f + 1 segments and its middle one folds to nothing.
+// coord: the tessellation coordinate along the side; lo and size: this patch's along that axis.
+float alongJoin(int join, float coord, float lo, float size) {
+    int f, i;
+    float start, length;
+    if (join > 0) {
+        f = join / 2;
+        start = lo;
+        length = size;
+        int n = int(round(coord * float(join)));
+        i = (join % 2 == 1 && n > f) ? n - 1 : n;
+    } else {
+        f = -join;
+        length = size * 2.0;
+        start = floor(lo / length) * length;
+        i = int(round(coord * float(f))) + (lo > start ? f : 0);
+    }
+    if (i == 0) return start;
+    if (i == f) return start + size * (join > 0 ? 0.5 : 1.0);
+    if (i == 2 * f) return start + length;
+    precise float at = start + float(i) * (length / float(2 * f));
+    return at;
+}
 #ifdef EFFECT_WORLD_POSITION
 // The patch's height range (engine/terrain/ErrorBounds.h, patchBounds), which every genuine
 // fragment of the patch lies within.
@@ -139,12 +183,11 @@ layout(std430, binding = 4) readonly buffer PatchBounds { float patchBounds[]; }
 // patches: the negative control that proves the test can see such a gap.
 uniform float u_nudgeTexels;
 uniform bool u_nudgeBreak;
-uniform ivec2 u_patchCount;
 vec2 edgeNudge(vec2 t) {
     bool onEdge = gl_TessCoord.x == 0.0 || gl_TessCoord.x == 1.0 || gl_TessCoord.y == 0.0 || gl_TessCoord.y == 1.0;
     if (!onEdge || t.x <= 0.0 || t.y <= 0.0 || t.x >= u_mapSize.x - 1.0 || t.y >= u_mapSize.y - 1.0) return t;
-    int patchId = u_firstPatch + gl_PrimitiveID;
-    if (u_nudgeBreak && ((patchId % u_patchCount.x + patchId / u_patchCount.x) & 1) == 1)
+    ivec4 cell = u_nodes.nodes[u_firstPatch + gl_PrimitiveID].cell;
+    if (u_nudgeBreak && ((cell.y + cell.z) & 1) == 1)
         t.x = uintBitsToFloat(floatBitsToUint(t.x) ^ 1u);
     uvec2 b = floatBitsToUint(t);
     return t + (((bitCount(b.x) + bitCount(b.y)) & 1) == 1 ? u_nudgeTexels : -u_nudgeTexels);
@@ -156,6 +199,11 @@ void main() {
     // shared edge is the same expression of the same values in both patches.
     precise vec2 texel = mix(mix(i_vertex[0].texel, i_vertex[1].texel, gl_TessCoord.x),
                              mix(i_vertex[3].texel, i_vertex[2].texel, gl_TessCoord.x), gl_TessCoord.y);
+    vec2 first = i_vertex[0].texel, size = i_vertex[2].texel - i_vertex[0].texel;
+    if (o_join[0] != 0 && gl_TessCoord.x == 0.0) texel.y = alongJoin(o_join[0], gl_TessCoord.y, first.y, size.y);
+    if (o_join[2] != 0 && gl_TessCoord.x == 1.0) texel.y = alongJoin(o_join[2], gl_TessCoord.y, first.y, size.y);
+    if (o_join[1] != 0 && gl_TessCoord.y == 0.0) texel.x = alongJoin(o_join[1], gl_TessCoord.x, first.x, size.x);
+    if (o_join[3] != 0 && gl_TessCoord.y == 1.0) texel.x = alongJoin(o_join[3], gl_TessCoord.x, first.x, size.x);
     float h = heightAt(texel);
 #ifdef EFFECT_EDGE_NUDGE
     vec2 placed = edgeNudge(texel);
@@ -185,7 +233,7 @@ void main() {
 #ifdef EFFECT_WORLD_POSITION
     o_surface.texel = texel;
     o_surface.patchTexels = vec4(min(i_vertex[0].texel, i_vertex[2].texel), max(i_vertex[0].texel, i_vertex[2].texel));
-    int boundsBase = (u_firstPatch + gl_PrimitiveID) * 8;
+    int boundsBase = globalPatch(u_nodes.nodes[u_firstPatch + gl_PrimitiveID].cell) * 8;
     o_surface.patchHeights = vec2(u_patchBounds.patchBounds[boundsBase], u_patchBounds.patchBounds[boundsBase + 1]);
 #endif
     gl_Position = u_cameraToScreen * (u_worldToCamera * world);

@@ -70,9 +70,9 @@ protected:
     }
 
     /// Every frame of `poses` within target + the full-resolution floor under the guarded
-    /// measure, at each patch size and every spacing, with no holes.
+    /// measure, at each patch tree (base size, levels) and every spacing, with no holes.
     void expectWithinTarget(const terrain::Heightmap& map, const std::string& name, const std::vector<math::Camera>& poses,
-                            std::initializer_list<int> patchSizes, std::initializer_list<float> targets);
+                            std::initializer_list<std::pair<int, int>> trees, std::initializer_list<float> targets);
 
     std::optional<test::TestTerrain> mTerrain;
     std::optional<render::TerrainRenderer> mRenderer;
@@ -84,7 +84,14 @@ protected:
 TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
     const std::pair<LodPolicy, float> policies[] = {
         {LodPolicy::Uniform, 7.5f}, {LodPolicy::Distance, 300.0f}, {LodPolicy::EdgePixels, 6.0f}, {LodPolicy::ErrorBounded, 1.0f}};
-    int totalCulled = 0;
+    int totalCulled = 0, totalJoins = 0;
+    // The fixture's fixed grid, then a tree of sizes from 16 texels up with its 2:1 joins.
+    for (int levels : {1, 0}) {
+    if (levels == 0) {
+        auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), 16, 0);
+        ASSERT_TRUE(r) << r.error().message;
+        mRenderer.emplace(std::move(r).value());
+    }
     // Equal spacing takes error-bounded LOD's exact-ring rule, the fractional ones its window rule.
     for (Spacing spacing : {Spacing::Equal, Spacing::FractionalOdd})
     for (const auto& [policy, knob] : policies) {
@@ -94,7 +101,7 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
             const render::FrameStats stats = draw(c, s);
             EXPECT_EQ(stats.counts.primitivesGenerated, stats.predictedFromLevels.value_or(-1)) << terrain::lodPolicyName(policy);
             const auto gpu = mRenderer->capturedLevels();
-            const auto cpu = terrain::computeLevels(mRenderer->grid(), mTerrain->map, mRenderer->lodParams(c, s),
+            const auto cpu = terrain::computeLevels(mRenderer->tree(), mRenderer->drawnPatches(), mTerrain->map, mRenderer->lodParams(c, s),
                                                     render::TerrainRenderer::lodView(c, s), mRenderer->builtErrorBounds());
             // The core issue's tolerance: 1e-5 relative for the continuous policies. Error-bounded
             // picks integers by comparing a product with the target, so a product within rounding
@@ -117,9 +124,13 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
             }
             EXPECT_LE(differing, static_cast<int>(gpu.size() * 6 / 100)) << terrain::lodPolicyName(policy);
             totalCulled += culled;
+            for (const terrain::PatchNode& n : mRenderer->drawnPatches())
+                for (int j : n.join) totalJoins += levels == 0 && j != 0;
         }
     }
+    }
     EXPECT_GT(totalCulled, 0) << "no pose culls anything: the per-patch comparison compares nothing";
+    EXPECT_GT(totalJoins, 0) << "no frame of the tree joins two sizes";
 }
 
 TEST_F(PolicyGLTest, CulledPatchesGenerateNothing) {
@@ -143,14 +154,14 @@ TEST_F(PolicyGLTest, CulledPatchesGenerateNothing) {
 }
 
 void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::string& name,
-                                      const std::vector<math::Camera>& poses, std::initializer_list<int> patchSizes,
+                                      const std::vector<math::Camera>& poses, std::initializer_list<std::pair<int, int>> trees,
                                       std::initializer_list<float> targets) {
-    for (int patchTexels : patchSizes) {
-        auto r = render::TerrainRenderer::create(map, test::contextInfo(), patchTexels);
+    for (const auto& [patchTexels, levels] : trees) {
+        auto r = render::TerrainRenderer::create(map, test::contextInfo(), patchTexels, levels);
         ASSERT_TRUE(r);
         for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd})
             for (const math::Camera& c : poses) {
-                const std::string what = name + " " + std::to_string(patchTexels) + " texels, " +
+                const std::string what = name + " " + std::to_string(patchTexels) + " texels, " + std::to_string(levels) + " levels, " +
                                          std::string(terrain::spacingName(spacing)) + ", eye " + std::to_string(c.desc().eye.y);
                 // The floor: the full-resolution triangulation's own departure from the bilinear
                 // surface; the tables are exact at texels, the floor covers between them. Equal
@@ -199,7 +210,8 @@ TEST_F(PolicyGLTest, ErrorBoundedKeepsMeasuredErrorWithinItsTarget) {
         d.near = 1.0;
         poses.push_back(math::Camera::create(d).value());
     }
-    expectWithinTarget(mTerrain->map, mTerrain->name, poses, {64, 16}, {1.0f, 4.0f});
+    // And the tree of sizes from 16 up, with its 2:1 joins.
+    expectWithinTarget(mTerrain->map, mTerrain->name, poses, {{64, 1}, {16, 1}, {16, 0}}, {1.0f, 4.0f});
 }
 
 // Texels 30 m east by 45 m south: the error tables are in texels, the depths and the measure in
@@ -213,5 +225,5 @@ TEST_F(PolicyGLTest, ErrorBoundedKeepsItsTargetOnNonSquareTexels) {
     d.target = low.at(0.0).target;
     d.near = 1.0;
     poses.push_back(math::Camera::create(d).value());
-    expectWithinTarget(map, "hills at 30 x 45 m", poses, {16}, {1.0f});
+    expectWithinTarget(map, "hills at 30 x 45 m", poses, {{16, 1}, {16, 0}}, {1.0f});
 }

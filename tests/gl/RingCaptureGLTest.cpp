@@ -8,6 +8,7 @@
 #include "engine/render/RingCapture.h"
 #include "engine/terrain/ErrorBounds.h"
 #include "engine/terrain/LodPolicy.h"
+#include "engine/terrain/PatchSelection.h"
 #include "engine/terrain/PrimitiveCount.h"
 #include "tests/gl/GlTestEnvironment.h"
 
@@ -63,7 +64,7 @@ TEST_F(RingCaptureGLTest, TheExactRingCatchesTheValleyAndThePolicyRaisesTheInter
     const auto rings = render::captureRingPatterns(test::contextInfo(), 7);
     ASSERT_TRUE(rings) << rings.error().message;
     const auto map = valley();
-    const auto grid = terrain::PatchGrid::build(9, 9, 8);
+    const auto grid = terrain::PatchTree::build(9, 9, 8, 1);
     const auto bounds = terrain::ErrorBounds::build(grid, map, 64, 1, &rings.value());
     ASSERT_TRUE(bounds.exactRings());
     // At 2 segments the grid measure is exactly 0 (the grid's vertices sit on the valley floor
@@ -81,13 +82,13 @@ TEST_F(RingCaptureGLTest, TheExactRingCatchesTheValleyAndThePolicyRaisesTheInter
     // patch at focal 100 and a target of 2 px: the ring's 10 m would be 10 px, so the interior
     // must rise until every strip meets the target too.
     terrain::ErrorBounds b = bounds;
-    const int bottom = b.edges.ofPatch(0, 0)[1];
+    const int bottom = b.edges[0].ofPatch(0, 0)[1];
     for (int level : {1, 2}) b.edgeError[std::size_t(bottom) * b.maxSegments + level - 1] = 1e9f;
     b.edgeError[std::size_t(bottom) * b.maxSegments + 2] = 0.0f;
     terrain::LodParams p{terrain::LodPolicy::ErrorBounded, 2.0f, 64.0f, 100.0f, terrain::Spacing::Equal, false};
     terrain::LodView v;
     v.cameraModel = v.cameraWorld = {120.0f, 100.0f, -100.0f};
-    const terrain::QuadLevels l = terrain::computeLevels(grid, map, p, v, &b)[0];
+    const terrain::QuadLevels l = terrain::computeLevels(grid, terrain::basePatches(grid), map, p, v, &b)[0];
     ASSERT_EQ(l.outer[1], 3.0f);
     EXPECT_GT(l.inner[0], 2.0f) << "the interior alone meets the target at 2; the ring does not";
     for (int side = 0; side < 4; ++side) {

@@ -102,7 +102,7 @@ TEST_P(TerrainFrameGLTest, CpuTwinLevelsMatchTheGpuAndPredictTheTotal) {
             const math::Camera c = camera(v);
             const render::FrameStats s = draw(c);
             const auto gpu = mRenderer->capturedLevels();
-            const auto cpu = terrain::computeLevels(mRenderer->grid(), *mMap, mRenderer->lodParams(c, mSettings),
+            const auto cpu = terrain::computeLevels(mRenderer->tree(), mRenderer->drawnPatches(), *mMap, mRenderer->lodParams(c, mSettings),
                                                     render::TerrainRenderer::lodView(c, mSettings),
                                                     mRenderer->builtErrorBounds());
             ASSERT_EQ(gpu.size(), cpu.size());

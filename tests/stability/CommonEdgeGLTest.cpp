@@ -123,6 +123,25 @@ TEST_P(CommonEdgeGLTest, NoBackgroundShowsThroughNudgedSharedEdges) {
     }
 }
 
+// The same with a tree of patch sizes from 16 texels up: 2:1 joins must close as tightly.
+TEST_P(CommonEdgeGLTest, NoBackgroundShowsThroughNudgedJoinsOfMixedPatchSizes) {
+    auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), 16, 0);
+    ASSERT_TRUE(r) << r.error().message;
+    mRenderer.emplace(std::move(r.value()));
+    const std::pair<LodPolicy, float> cases[] = {{LodPolicy::Distance, 90.0f}, {LodPolicy::EdgePixels, 3.7f}, {LodPolicy::ErrorBounded, 0.8f}};
+    int pose = 0, joins = 0;
+    for (const math::Camera& camera : poses(mTerrain->map)) {
+        if (pose++ % 3) continue;  // every third pose: the tree's frames are the slow part
+        for (const auto& [policy, knob] : cases) {
+            EXPECT_EQ(backgroundPixels(camera, settings(policy, knob, render::kEffectEdgeNudge | render::kEffectCulling)), 0)
+                << mTerrain->name << " pose " << pose - 1 << " " << terrain::lodPolicyName(policy);
+            for (const terrain::PatchNode& n : mRenderer->drawnPatches())
+                for (int j : n.join) joins += j > 0;
+        }
+    }
+    EXPECT_GT(joins, 0) << "no frame joined two patch sizes";
+}
+
 TEST_P(CommonEdgeGLTest, OneFlippedBitOnSharedEdgesOpensVisibleGaps) {
     auto s = settings(LodPolicy::Uniform, 9.3f, render::kEffectEdgeNudge);
     s.edgeNudge.breakLowestBit = true;

@@ -1,6 +1,7 @@
 // Watertightness to the last bit: transform feedback captures every tessellated vertex, and the
 // vertices on each shared edge must be the same bits in both patches, for every spacing mode,
 // every LOD policy and several cameras.
+#include <bit>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -29,8 +30,10 @@ class SharedEdgeGLTest : public test::GlTest, public ::testing::WithParamInterfa
 
 namespace {
 
-void expectWatertightEverywhere(const terrain::Heightmap& map, Spacing spacing, const std::vector<Case>& cases) {
-    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 32);
+// levels: the patch tree's (1: the fixed grid of 32-texel patches; 0: sizes 16 up to the map, so
+// that frames mix sizes and every 2:1 join is checked as well, and must occur in each case).
+void expectWatertightEverywhere(const terrain::Heightmap& map, Spacing spacing, const std::vector<Case>& cases, int levels = 1) {
+    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), levels == 1 ? 32 : 16, levels);
     ASSERT_TRUE(renderer) << renderer.error().message;
     auto target = gl::OffscreenTarget::create(96, 72, 0);
     ASSERT_TRUE(target);
@@ -39,6 +42,7 @@ void expectWatertightEverywhere(const terrain::Heightmap& map, Spacing spacing, 
 
     const glm::dvec3 eyes[] = {{-0.25 * e.x, 2500.0, 1.25 * e.z}, {0.3 * e.x, 900.0, 0.7 * e.z}, {0.55 * e.x, 1400.0, 0.45 * e.z}};
     for (const Case& c : cases) {
+        int joins = 0, sizes = 0;
         for (const glm::dvec3& eye : eyes) {
             math::CameraDesc d = terrain::overviewCamera(map, 4.0 / 3.0, 50.0);
             d.eye = eye;
@@ -47,9 +51,16 @@ void expectWatertightEverywhere(const terrain::Heightmap& map, Spacing spacing, 
             s.knob = c.knob;
             s.viewportHeight = 72;
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            test::expectWatertight(renderer.value(), math::Camera::create(d).value(), s,
-                                   std::string(terrain::lodPolicyName(c.policy)) + " eye " + std::to_string(eye.x));
+            const std::string where = std::string(terrain::lodPolicyName(c.policy)) + " eye " + std::to_string(eye.x);
+            test::expectWatertight(renderer.value(), math::Camera::create(d).value(), s, where);
+            for (const terrain::PatchNode& n : renderer.value().drawnPatches()) {
+                sizes |= 1 << n.level;
+                for (int j : n.join) joins += j > 0;
+            }
         }
+        if (levels == 1) continue;
+        EXPECT_GT(joins, 0) << terrain::lodPolicyName(c.policy) << ": no 2:1 join in any frame";
+        EXPECT_GE(std::popcount(unsigned(sizes)), 2) << terrain::lodPolicyName(c.policy) << ": one patch size only";
     }
 }
 
@@ -66,6 +77,14 @@ TEST_P(SharedEdgeGLTest, SharedEdgeVerticesAreBitIdenticalInBothPatches) {
 TEST_P(SharedEdgeGLTest, NonSquareTexelsShareEdgesBitForBit) {
     expectWatertightEverywhere(test::shippedHillsNonSquare(), GetParam(),
                                {{LodPolicy::EdgePixels, 3.0f}, {LodPolicy::ErrorBounded, 2.0f}});
+}
+
+// A hierarchy of patch sizes: sides where a patch meets two of half its size share every vertex
+// with them bit for bit, through the evaluation shader's placement along the join.
+TEST_P(SharedEdgeGLTest, MixedPatchSizesJoinBitForBit) {
+    expectWatertightEverywhere(test::shippedHills(), GetParam(),
+                               {{LodPolicy::Distance, 25.0f}, {LodPolicy::EdgePixels, 3.0f}, {LodPolicy::ErrorBounded, 2.0f}, {LodPolicy::ErrorBounded, 6.0f}}, 0);
+    expectWatertightEverywhere(test::shippedHillsNonSquare(), GetParam(), {{LodPolicy::ErrorBounded, 6.0f}}, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSpacings, SharedEdgeGLTest,

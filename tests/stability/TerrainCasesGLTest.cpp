@@ -92,7 +92,7 @@ TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErro
         // 0.05 px as in PolicyGLTest: float rounding.
         render::TerrainSettings full;
         full.key = {render::Shading::Phong, Spacing::Equal, LodPolicy::Uniform, render::kEffectWorldPosition};
-        full.knob = float(r.grid().patchTexels);
+        full.knob = float(r.tree().basePatchTexels());
         full.viewportHeight = kHeight;
         target.value().clear(0.0f, 0.0f, 0.0f);
         ASSERT_TRUE(r.draw(camera.value(), full));

@@ -18,9 +18,9 @@ Heightmap fromRows(int w, int h, std::vector<float> v) { return Heightmap::fromS
 TEST(ErrorBoundsTest, ASpikeIsMissedByOneSegmentAndCaughtByTwo) {
     // 3x3 texels with a 10 m spike in the middle of the top edge.
     const Heightmap map = fromRows(3, 3, {0, 10, 0, 0, 0, 0, 0, 0, 0});
-    const PatchGrid grid = PatchGrid::build(3, 3, 2);
+    const PatchTree grid = PatchTree::build(3, 3, 2, 1);
     const ErrorBounds e = ErrorBounds::build(grid, map, 4, 1);
-    const int top = e.edges.alongX(0, 0);
+    const int top = e.edges[0].alongX(0, 0);
     EXPECT_FLOAT_EQ(e.edge(top, 1), 10.0f);
     EXPECT_FLOAT_EQ(e.edge(top, 2), 0.0f);
     // Finer than a segment per texel only multiples of the edge's 2 texels are candidates: 3 is not
@@ -51,7 +51,7 @@ TEST(ErrorBoundsTest, OnlyTheRingBoundCatchesAValleyCrossedByTheTransitionRing) 
     std::vector<float> v(81);
     for (int z = 0; z < 9; ++z)
         for (int x = 0; x < 9; ++x) v[static_cast<std::size_t>(z) * 9 + x] = 10.0f * std::fabs(float(x - 4));
-    const ErrorBounds e = ErrorBounds::build(PatchGrid::build(9, 9, 8), fromRows(9, 9, v), 8, 1);
+    const ErrorBounds e = ErrorBounds::build(PatchTree::build(9, 9, 8, 1), fromRows(9, 9, v), 8, 1);
     EXPECT_EQ(e.interior(0, 2), 0.0f);
     EXPECT_GE(e.ringWindowError[1], 10.0f);  // patch 0, 2 segments
     // One segment per texel leaves no ring to bound, and the valley has no twist: exact.
@@ -61,7 +61,7 @@ TEST(ErrorBoundsTest, OnlyTheRingBoundCatchesAValleyCrossedByTheTransitionRing) 
     std::vector<float> plane(81);
     for (int z = 0; z < 9; ++z)
         for (int x = 0; x < 9; ++x) plane[static_cast<std::size_t>(z) * 9 + x] = 3.0f * x - 2.0f * z;
-    const ErrorBounds p = ErrorBounds::build(PatchGrid::build(9, 9, 8), fromRows(9, 9, plane), 8, 1);
+    const ErrorBounds p = ErrorBounds::build(PatchTree::build(9, 9, 8, 1), fromRows(9, 9, plane), 8, 1);
     for (int s = 1; s <= 8; ++s) {
         EXPECT_NEAR(p.interior(0, s), 0.0f, 1e-4f) << s;
         EXPECT_NEAR(p.ringWindowError[std::size_t(s) - 1], 0.0f, 1e-4f) << s;
@@ -80,9 +80,9 @@ TEST(ErrorBoundsTest, FlatTerrainHasZeroErrorAndAFullResolutionPatchReachesZero)
     std::vector<float> v(17 * 17);
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = float((i * 7919) % 13);
     const Heightmap noisy = fromRows(17, 17, v);
-    const PatchGrid grid = PatchGrid::build(17, 17, 16);
+    const PatchTree grid = PatchTree::build(17, 17, 16, 1);
     const ErrorBounds e = ErrorBounds::build(grid, noisy, 64, 2);
-    for (int id = 0; id < e.edges.count(); ++id) {
+    for (int id = 0; id < e.edges[0].count(); ++id) {
         EXPECT_GT(e.edge(id, 1), 0.0f);
         EXPECT_EQ(e.edge(id, 16), 0.0f);
     }
@@ -107,4 +107,36 @@ TEST(ErrorBoundsTest, FlatTerrainHasZeroErrorAndAFullResolutionPatchReachesZero)
                   s <= 16 || s % 16 == 0 ? 0.0f : std::numeric_limits<float>::infinity()) << s;
     }
     EXPECT_EQ(flat.patchBounds[5], std::sin(0.05f));  // a flat patch's normals: the cone's margin only
+}
+
+// A tree's coarser levels take even segment counts from their children (2m segments over a patch
+// are m over each quarter) and measure the odd ones; both must equal the level measured alone.
+// Tolerance: the grid's vertices land on the same points by two float paths (x0 + w i / s), whose
+// bilinear samples differ by rounding only: 1e-4 m on heights of tens of metres.
+TEST(ErrorBoundsTest, CoarseLevelsEqualTheSameGridMeasuredAlone) {
+    std::vector<float> v(97 * 81);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = float((i * 7919) % 23) + 0.3f * float(i % 97);
+    const Heightmap map = fromRows(97, 81, v);
+    const PatchTree tree = PatchTree::build(97, 81, 8, 3);
+    const ErrorBounds all = ErrorBounds::build(tree, map, 64, 2);
+    for (int k = 1; k < 3; ++k) {
+        const PatchTree alone = PatchTree::build(97, 81, 8 << k, 1);
+        const ErrorBounds own = ErrorBounds::build(alone, map, 64, 2);
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        int compared = 0;
+        for (int p = 0; p < grid.patchCount(); ++p) {
+            if (!tree.complete(k, p % grid.patchesX, p / grid.patchesX)) continue;
+            const auto g = static_cast<std::size_t>(tree.patchBase[std::size_t(k)] + p);
+            for (std::size_t i = 0; i < 4 * 64; ++i) {
+                const float a = all.quarterError[g * 256 + i], b = own.quarterError[std::size_t(p) * 256 + i];
+                if (std::isinf(b)) {
+                    EXPECT_TRUE(std::isinf(a)) << "level " << k << " patch " << p << " entry " << i;
+                } else {
+                    EXPECT_NEAR(a, b, 1e-4f) << "level " << k << " patch " << p << " quarter " << i / 64 << " s " << i % 64 + 1;
+                    ++compared;
+                }
+            }
+        }
+        EXPECT_GT(compared, 500) << "level " << k;
+    }
 }

@@ -12,40 +12,30 @@
 
 #include "engine/math/Camera.h"
 #include "engine/terrain/LodPolicy.h"
+#include "engine/terrain/PatchSelection.h"
 #include "engine/terrain/PrimitiveCount.h"
+#include "tests/unit/LodFixtures.h"
 
 using namespace tessera::terrain;
+using tessera::test::viewFrom;
 
 namespace {
 
 Heightmap bumpy(int w, int h) {
-    std::vector<float> s(static_cast<std::size_t>(w) * h);
-    for (int z = 0; z < h; ++z)
-        for (int x = 0; x < w; ++x)
-            s[static_cast<std::size_t>(z) * w + x] = 40.0f * std::sin(x * 0.3f) * std::cos(z * 0.17f) + float(x * 3 + z * 7 % 11);
-    return Heightmap::fromSamples(w, h, std::move(s), tessera::terrain::squareTexels(1.0, 0.0, 10.0, 4096), "bumpy").value();
+    return tessera::test::syntheticMap(
+        w, h, [](int x, int z) { return 40.0f * std::sin(x * 0.3f) * std::cos(z * 0.17f) + float(x * 3 + z * 7 % 11); }, "bumpy");
 }
 
 bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-LodView viewFrom(const glm::vec3& eye, const glm::vec3& target) {
-    tessera::math::CameraDesc d;
-    d.eye = eye;
-    d.target = target;
-    d.aspect = 4.0 / 3.0;
-    d.near = 1.0;
-    d.far = 1e5;
-    const auto c = tessera::math::Camera::create(d).value();
-    return {glm::mat4(1.0f), eye, eye, c.worldToCamera(), c.cameraToScreen() * c.worldToCamera()};
-}
 
 constexpr LodPolicy kAll[] = {LodPolicy::Uniform, LodPolicy::Distance, LodPolicy::EdgePixels, LodPolicy::ErrorBounded};
 
 class LodPolicyTest : public ::testing::Test {
 protected:
     Heightmap mMap = bumpy(65, 65);
-    PatchGrid mGrid = PatchGrid::build(65, 65, 16);
-    ErrorBounds mBounds = ErrorBounds::build(mGrid, mMap, 64, 2);
+    PatchTree mTree = PatchTree::build(65, 65, 16, 1);
+    const PatchGrid& mGrid = mTree.levels.front();
+    ErrorBounds mBounds = ErrorBounds::build(mTree, mMap, 64, 2);
 };
 
 }  // namespace
@@ -54,7 +44,7 @@ TEST_F(LodPolicyTest, SharedEdgesGetBitIdenticalLevelsUnderEveryPolicy) {
     for (LodPolicy policy : kAll) {
         for (const glm::vec3 camera : {glm::vec3(-50, 140, 300), glm::vec3(321.5f, 62, 17.25f), glm::vec3(640, 900, 640)}) {
             LodParams p{policy, policy == LodPolicy::ErrorBounded ? 1.0f : 8.0f, 64.0f, 500.0f, Spacing::FractionalOdd, false};
-            const auto levels = computeLevels(mGrid, mMap, p, viewFrom(camera, {320, 0, 320}), &mBounds);
+            const auto levels = computeLevels(mTree, basePatches(mTree), mMap, p, viewFrom(camera, {320, 0, 320}), &mBounds);
             for (int pz = 0; pz < mGrid.patchesZ; ++pz)
                 for (int px = 0; px < mGrid.patchesX; ++px) {
                     const auto& a = levels[static_cast<std::size_t>(pz * mGrid.patchesX + px)];
@@ -76,7 +66,7 @@ TEST_F(LodPolicyTest, LevelsStayWithinOneAndMaxAndAreNeverNaN) {
         for (float knob : {1e-6f, 0.5f, 4.0f, 1e6f})
             for (const glm::vec3 camera : {glm::vec3(320, 30, 320), glm::vec3(0, 1e7f, 0), glm::vec3(320.0f, 0.0f, 0.0f)}) {
                 LodParams p{policy, knob, 64.0f, 500.0f, Spacing::Equal, false};
-                for (const QuadLevels& l : computeLevels(mGrid, mMap, p, viewFrom(camera, {321, 0, 300}), &mBounds)) {
+                for (const QuadLevels& l : computeLevels(mTree, basePatches(mTree), mMap, p, viewFrom(camera, {321, 0, 300}), &mBounds)) {
                     for (float o : l.outer) EXPECT_TRUE(o >= 1.0f && o <= 64.0f) << lodPolicyName(policy) << " " << o;
                     for (float i : l.inner) EXPECT_TRUE(i >= 1.0f && i <= 64.0f) << lodPolicyName(policy) << " " << i;
                 }
@@ -99,7 +89,7 @@ TEST_F(LodPolicyTest, DistanceFallsOffAndIgnoresEndPointOrder) {
 TEST_F(LodPolicyTest, EdgePixelsUsesTheBoundingSphereSoAnEndOnEdgeKeepsItsLength) {
     LodParams p{LodPolicy::EdgePixels, 4.0f, 64.0f, 500.0f, Spacing::Equal, false};
     // An edge along x seen from far along x: its raw projection is a point, its sphere is not.
-    const auto levels = computeLevels(mGrid, mMap, p, viewFrom({-2000, 20, 8}, {0, 20, 8}), &mBounds);
+    const auto levels = computeLevels(mTree, basePatches(mTree), mMap, p, viewFrom({-2000, 20, 8}, {0, 20, 8}), &mBounds);
     // Edge length 160 m, distance ~2080 m, focal 500: 160 * 500 / 2080 / 4 = ~9.6 segments.
     EXPECT_NEAR(levels[0].outer[1], 160.0f * 500.0f / 2080.0f / 4.0f, 0.6f);
 }
@@ -140,7 +130,7 @@ TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
     int belowTop = 0;  // levels that were not simply the top one: the cases must exercise the choice
     for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd}) {
         const LodParams p{LodPolicy::ErrorBounded, 1.0f, 64.0f, 500.0f, spacing, false};
-        const auto levels = computeLevels(mGrid, mMap, p, v, &mBounds);
+        const auto levels = computeLevels(mTree, basePatches(mTree), mMap, p, v, &mBounds);
         const int top = levelRange(spacing, 64).last;
         // Each interior level from the patch's box (texel corners, tabulated height range) ...
         std::vector<float> interior(levels.size());
@@ -160,7 +150,7 @@ TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
         for (int pz = 0; pz < mGrid.patchesZ; ++pz)
             for (int px = 0; px < mGrid.patchesX; ++px) {
                 const int patch = pz * mGrid.patchesX + px;
-                const auto ids = mBounds.edges.ofPatch(px, pz);
+                const auto ids = mBounds.edges[0].ofPatch(px, pz);
                 const int corner[4][2] = {{0, 3}, {0, 1}, {1, 2}, {3, 2}};
                 const int beside[4][2] = {{px - 1, pz}, {px, pz - 1}, {px + 1, pz}, {px, pz + 1}};
                 for (int e = 0; e < 4; ++e) {
@@ -197,7 +187,7 @@ TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
 
 TEST_F(LodPolicyTest, ErrorBoundedAtAFineTargetReachesFullResolutionUpClose) {
     LodParams p{LodPolicy::ErrorBounded, 0.01f, 64.0f, 500.0f, Spacing::Equal, false};
-    const auto levels = computeLevels(mGrid, mMap, p, viewFrom({8, 40, 8}, {100, 0, 100}), &mBounds);
+    const auto levels = computeLevels(mTree, basePatches(mTree), mMap, p, viewFrom({8, 40, 8}, {100, 0, 100}), &mBounds);
     // The patch is 16 texels; at 16 segments only the twist between texels is left, and a target
     // of 0.01 px asks for the finest level to shrink it.
     EXPECT_EQ(levels[0].outer[1], 64.0f);
@@ -206,9 +196,9 @@ TEST_F(LodPolicyTest, ErrorBoundedAtAFineTargetReachesFullResolutionUpClose) {
 TEST_F(LodPolicyTest, CullingRemovesPatchesBehindTheCameraAndKeepsThoseInView) {
     LodParams p{LodPolicy::Distance, 64.0f, 64.0f, 500.0f, Spacing::Equal, true};
     // Standing at the west edge looking west: the whole map is behind.
-    const auto behind = computeLevels(mGrid, mMap, p, viewFrom({-10, 50, 320}, {-100, 50, 320}), &mBounds);
+    const auto behind = computeLevels(mTree, basePatches(mTree), mMap, p, viewFrom({-10, 50, 320}, {-100, 50, 320}), &mBounds);
     for (const QuadLevels& l : behind) EXPECT_EQ(predictQuadTriangles(l, Spacing::Equal, 64), 0);
     // Looking at the centre from above: nothing is culled.
-    const auto seen = computeLevels(mGrid, mMap, p, viewFrom({320, 3000, 330}, {320, 0, 320}), &mBounds);
+    const auto seen = computeLevels(mTree, basePatches(mTree), mMap, p, viewFrom({320, 3000, 330}, {320, 0, 320}), &mBounds);
     for (const QuadLevels& l : seen) EXPECT_GT(l.outer[0], 0.0f);
 }

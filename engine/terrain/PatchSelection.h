@@ -1,0 +1,24 @@
+// Which patches of a PatchTree a frame draws: from the coarsest down, a patch whose levels stay at
+// or below a split level and which costs no more triangles than its four children would, neighbours
+// within one level of each other (a restricted quadtree, as in Pajarola 1998
+// and the CDLOD / Dupuy terrain demos), and the level of every 2:1 join chosen once here, so the
+// patches on both sides read the same number. The control shader picks every other level.
+#pragma once
+
+#include <vector>
+
+#include "engine/terrain/LodPolicy.h"
+
+namespace tessera::terrain {
+
+/// A patch is split while its highest level exceeds this, so coarse patches keep room for the
+/// levels their finer neighbours ask of the joins.
+inline constexpr float kSplitLevel = 16.0f;
+
+/// Every base patch, no joins: the fixed grid (uniform LOD, or a one-level tree).
+std::vector<PatchNode> basePatches(const PatchTree& tree);
+
+/// The frame's patches, in draw order: level after level from the coarsest, row-major in each.
+std::vector<PatchNode> selectPatches(const PatchTree& tree, const LevelPicker& picker);
+
+}  // namespace tessera::terrain
