@@ -300,25 +300,25 @@ QuadLevels LevelPicker::levels(const PatchNode& node) const {
         case LodPolicy::ErrorBounded: {
             // An edge takes at least the interior levels on either side of it, and both patches
             // compute the same maximum, so shared edges agree. With exact rings the interior
-            // may then rise (chooseInnerLevel); without, the interior level already covers any
-            // ring joining it to a finer edge (the window bound), so it never has to.
+            // may then rise (chooseInnerLevel, below); without, the interior level already covers
+            // any ring joining it to a finer edge (the window bound), so it never has to.
             const float inner = interiorLevel(node.level, px, pz);
             const int neighbour[4][2] = {{px - 1, pz}, {px, pz - 1}, {px + 1, pz}, {px, pz + 1}};
             for (int e = 0; e < 4; ++e)
                 l.outer[std::size_t(e)] = std::max({l.outer[std::size_t(e)], inner, interiorLevel(node.level, neighbour[e][0], neighbour[e][1])});
-            for (int e = 0; e < 4; ++e)
-                if (node.join[std::size_t(e)] != 0) l.outer[std::size_t(e)] = float(std::abs(node.join[std::size_t(e)]));
-            const int g = mTree.global(node.level, px, pz);
-            const glm::ivec2 extent(grid.corners[std::size_t(patch) * 4 + 2] - grid.corners[std::size_t(patch) * 4]);
-            const float level = exact(node.level) ? chooseInnerLevel(*mBounds, g, l.outer, inner, extent,
-                                                          quarterDepths(*mBounds, grid, patch, g, mTexel, mView, mParams), mParams)
-                                       : inner;
-            l.inner = {level, level};
-            return l;
+            l.inner = {inner, inner};
+            break;
         }
     }
     for (int e = 0; e < 4; ++e)
         if (node.join[std::size_t(e)] != 0) l.outer[std::size_t(e)] = float(std::abs(node.join[std::size_t(e)]));
+    if (mParams.policy == LodPolicy::ErrorBounded && exact(node.level)) {
+        const int g = mTree.global(node.level, px, pz);
+        const glm::ivec2 extent(grid.corners[std::size_t(patch) * 4 + 2] - grid.corners[std::size_t(patch) * 4]);
+        const float level = chooseInnerLevel(*mBounds, g, l.outer, l.inner[0], extent,
+                                             quarterDepths(*mBounds, grid, patch, g, mTexel, mView, mParams), mParams);
+        l.inner = {level, level};
+    }
     return l;
 }
 

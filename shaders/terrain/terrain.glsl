@@ -103,11 +103,12 @@ void main() {
                          max(max(errorEdgeLevel(l[0], l[1], alongX), level), interiorLevel(px, pz - 1)),
                          max(max(errorEdgeLevel(l[1], l[2], alongZ + 1), level), interiorLevel(px + 1, pz)),
                          max(max(errorEdgeLevel(l[3], l[2], alongX + g_count.x), level), interiorLevel(px, pz + 1)));
-        outer = joined(outer, node.join);
-        if (g_exact) level = chooseInnerLevel(px, pz, outer, level);
         inner = float[2](level, level);
 #endif
         outer = joined(outer, node.join);
+#ifdef LOD_ERROR_BOUNDED
+        if (g_exact) inner[0] = inner[1] = chooseInnerLevel(px, pz, outer, inner[0]);
+#endif
     }
     o_join = node.join;
     for (int i = 0; i < 4; ++i) gl_TessLevelOuter[i] = outer[i];
