@@ -157,7 +157,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     const bool capture = settings.key.effects & kEffectLevelCapture;
     const terrain::LodParams lod = lodParams(camera, settings);
     const terrain::LodView view = lodView(camera, settings);
-    mDrawn = selectPatches(camera, settings);
+    std::vector<terrain::PatchNode> drawn = selectPatches(camera, settings);
     if (lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull || settings.key.effects & kEffectWorldPosition) {
         errorBounds(readsExactRings(lod));
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mEdgeErrors.id());
@@ -168,7 +168,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, mRingErrors.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, mQuarters.id());
     }
-    uploadPatches();  // after the tables, whose edge numbering it passes on
+    uploadPatches(std::move(drawn));  // after the tables, whose edge numbering it passes on
 
     setUniforms(p, settings.key, camera, settings, lod, view);
     if (overlay) setUniforms(*overlay, settings.key.wireframeOverlay(), camera, settings, lod, view);
@@ -301,7 +301,12 @@ std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const math::Camer
     return terrain::selectPatches(mTree, picker);
 }
 
-void TerrainRenderer::uploadPatches() {
+void TerrainRenderer::uploadPatches(std::vector<terrain::PatchNode> drawn) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, mNodes.id());
+    // A frame that draws what the last one drew (always, for the fixed grid) uploads nothing.
+    if (drawn == mDrawn && mUploadedWithTables == bool(mBounds)) return;
+    mDrawn = std::move(drawn);
+    mUploadedWithTables = bool(mBounds);
     std::vector<GLint> nodes(kNodeHeaderBytes / sizeof(GLint), 0);
     for (int k = 0; k < mTree.levelCount(); ++k) {
         const terrain::PatchGrid& grid = mTree.levels[std::size_t(k)];
@@ -320,7 +325,6 @@ void TerrainRenderer::uploadPatches() {
     }
     glNamedBufferSubData(mNodes.id(), 0, static_cast<GLsizeiptr>(nodes.size() * sizeof(GLint)), nodes.data());
     glNamedBufferSubData(mIndices.id(), 0, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, mNodes.id());
 }
 
 void TerrainRenderer::drawPatches(const gl::Program& program) const {

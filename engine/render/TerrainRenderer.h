@@ -119,12 +119,14 @@ public:
 
 private:
     void drawPatches(const gl::Program& program) const;
-    void uploadPatches();
+    /// Makes `drawn` the frame's patches, uploading them where they changed.
+    void uploadPatches(std::vector<terrain::PatchNode> drawn);
 
     const terrain::Heightmap* mMap = nullptr;
     gl::ContextInfo mInfo;
     terrain::PatchTree mTree;
     std::vector<terrain::PatchNode> mDrawn;
+    bool mUploadedWithTables = false;  // mDrawn went up with the error tables' edge numbering
     gl::Texture mHeight;
     gl::Buffer mCorners;
     gl::Buffer mNodes, mIndices;  // the frame's patches (PatchNodes in the shaders) and their corners' indices

@@ -23,6 +23,8 @@ inline constexpr int kMaxPatchLevels = 8;
 struct PatchNode {
     int level = 0, px = 0, pz = 0;
     std::array<int, 4> join{0, 0, 0, 0};
+
+    bool operator==(const PatchNode&) const = default;
 };
 
 /// The two patches one level finer across `side` of patch (px, pz), as {x, z} pairs in their level.
