@@ -88,13 +88,10 @@ int run(BenchOptions& o) {
     const gl::ContextInfo& info = context.value().info();
 
     std::vector<bench::HeightmapRun> runs;
-    std::vector<std::unique_ptr<terrain::Heightmap>> maps;
-    std::vector<std::pair<const terrain::Heightmap*, bench::FlightPath>> flown;  // per run
     for (const std::string& file : o.heightmaps) {
         auto map = loadHeightmap(file, heightmapOptions(o.terrain, info.maxTextureSize));
         if (!map) return report(map.error());
-        maps.push_back(std::make_unique<terrain::Heightmap>(std::move(map).value()));
-        const terrain::Heightmap& m = *maps.back();
+        const terrain::Heightmap& m = map.value();
         const double focal = math::focalPixels(config.height, config.fovYDegrees);
         std::vector<bench::FlightPath> flights;
         if (!o.flight.empty()) {
@@ -121,22 +118,9 @@ int run(BenchOptions& o) {
                 result.value().popping.push_back(p.value());
             }
             runs.push_back(std::move(result).value());
-            flown.emplace_back(&m, flights[i]);
         }
     }
     if (auto s = bench::writeReport(o.out, runs, {info.renderer, commandLine(), config}); !s) return report(s.error());
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-        const auto summaries = bench::summarize(runs[i]);
-        for (const auto& sweep : config.sweeps) {
-            const auto h = bench::headline(summaries, sweep.policy);
-            if (!h) continue;
-            const std::string png = (std::filesystem::path(o.out) /
-                                     (runs[i].name + "_wireframe_" + std::string(terrain::lodPolicyName(sweep.policy)) + ".png"))
-                                        .string();
-            if (auto s = bench::renderWireframeFrame(*flown[i].first, flown[i].second, config, info, sweep.policy, h->knob, png); !s)
-                return report(s.error());
-        }
-    }
     std::printf("wrote %s/report.md, results.csv, results.json, plots and wireframe frames\n", o.out.c_str());
     return 0;
 }

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "engine/bench/KnobSearch.h"
+#include "engine/bench/Report.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Perspective.h"
 #include "engine/render/Accuracy.h"
@@ -98,6 +99,25 @@ bool meetsTarget(const std::vector<FrameRecord>& frames, double targetPx, bool a
         return f.errMaxPx <= targetPx + (aboveFloor ? f.floorMaxPx : 0.0);
     });
 }
+
+namespace {
+
+// The frame at three times the benchmark's size, so the lines can be told apart; the levels still
+// come from the benchmark's viewport height, so the triangles are the ones that were measured.
+core::Result<render::Rgba8Image> wireframeFrame(render::TerrainRenderer& r, const math::Camera& camera, const BenchConfig& c,
+                                                const terrain::Heightmap& map, terrain::LodPolicy policy, float knob) {
+    constexpr int kScale = 3;
+    auto target = gl::OffscreenTarget::create(c.width * kScale, c.height * kScale, 4);
+    if (!target) return target.error();
+    target.value().bind();
+    target.value().clear(kSky[0], kSky[1], kSky[2]);
+    auto s = settingsFor(c, map, policy, knob, render::kEffectCulling);
+    s.wireframeOverlay = true;
+    if (auto st = r.draw(camera, s); !st) return st.error();
+    return render::Rgba8Image{c.width * kScale, c.height * kScale, target.value().readRgba8()};
+}
+
+}  // namespace
 
 core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std::string& name, const FlightPath& flight,
                                         const BenchConfig& c, const gl::ContextInfo& info, const Progress& progress) {
@@ -251,27 +271,15 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     run.rtinBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rtinStart).count();
     // Whatever tables the frames needed (the exact rings only under equal spacing).
     run.boundsBuildMs = r.errorBounds().buildMs;
-    return run;
-}
 
-core::Status renderWireframeFrame(const terrain::Heightmap& map, const FlightPath& flight, const BenchConfig& c,
-                                  const gl::ContextInfo& info, terrain::LodPolicy policy, float knob,
-                                  const std::string& path) {
-    auto renderer = render::TerrainRenderer::create(map, info, patchTexelsFor(c, info), c.patchLevels);
-    if (!renderer) return renderer.error();
-    // Three times the benchmark's size so the lines can be told apart; the levels still come from
-    // the benchmark's viewport height, so the triangles are the ones that were measured.
-    constexpr int kScale = 3;
-    auto target = gl::OffscreenTarget::create(c.width * kScale, c.height * kScale, 4);
-    if (!target) return target.error();
-    auto camera = cameraAt(flight, 0, c, map);
-    if (!camera) return camera.error();
-    target.value().bind();
-    target.value().clear(kSky[0], kSky[1], kSky[2]);
-    auto s = settingsFor(c, map, policy, knob, render::kEffectCulling);
-    s.wireframeOverlay = true;
-    if (auto st = renderer.value().draw(camera.value(), s); !st) return st.error();
-    return render::writeRgba8(path, {c.width * kScale, c.height * kScale, target.value().readRgba8()});
+    const auto summaries = summarize(run);
+    for (const auto& sweep : c.sweeps)
+        if (const auto h = headline(summaries, sweep.policy)) {
+            auto image = wireframeFrame(r, cameras.front(), c, map, sweep.policy, h->knob);
+            if (!image) return image.error();
+            run.wireframes.push_back({sweep.policy, std::move(image).value()});
+        }
+    return run;
 }
 
 }  // namespace tessera::bench

@@ -15,6 +15,7 @@
 #include "engine/gl/ContextInfo.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Camera.h"
+#include "engine/render/ImageFile.h"
 #include "engine/render/RenderKey.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/terrain/Heightmap.h"
@@ -75,6 +76,12 @@ struct PoppingResult {
     int frames = 0;
 };
 
+/// A policy's headline configuration drawn as a wireframe over the shaded first frame.
+struct WireframeFrame {
+    terrain::LodPolicy policy;
+    render::Rgba8Image image;
+};
+
 struct HeightmapRun {
     std::string name;    // heightmap and flight
     std::string flight;  // the flight's name
@@ -93,13 +100,15 @@ struct HeightmapRun {
     double nearestApproachM = 0.0, rtinErrorM = 0.0;
     std::int64_t rtinTriangles = 0;
     double rtinBuildMs = 0.0;
+    std::vector<WireframeFrame> wireframes;  // each policy that meets the target, at its headline knob
 };
 
 /// Progress: (done, total, what).
 using Progress = std::function<void(int, int, const std::string&)>;
 
 /// Runs one heightmap's flight. The full-resolution reference is drawn once per frame: equal
-/// spacing at one segment per texel, every texel a vertex.
+/// spacing at one segment per texel, every texel a vertex. Ends with the wireframes of the
+/// headline configurations, drawn by the same renderer (so with the same error tables).
 core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std::string& name, const FlightPath& flight,
                                         const BenchConfig& config, const gl::ContextInfo& info, const Progress& progress);
 
@@ -123,10 +132,5 @@ struct MeasuringRig {
 bool meetsTarget(const std::vector<FrameRecord>& frames, double targetPx, bool aboveFloor);
 core::Result<MeasuringRig> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& config,
                                             const gl::ContextInfo& info, int patchTexels);
-
-/// Renders the flight's first frame with a wireframe overlay under one policy and knob.
-core::Status renderWireframeFrame(const terrain::Heightmap& map, const FlightPath& flight, const BenchConfig& config,
-                                  const gl::ContextInfo& info, terrain::LodPolicy policy, float knob,
-                                  const std::string& path);
 
 }  // namespace tessera::bench

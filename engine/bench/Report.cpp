@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/render/Accuracy.h"
+#include "engine/render/ImageFile.h"
 
 extern char** environ;
 
@@ -336,8 +337,11 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
             }
         }
         md += "\nWireframe frames (first frame of the flight, each policy at its headline knob): ";
-        for (terrain::LodPolicy p : kPolicies)
-            if (headline(summaries, p)) md += "[" + policyName(p) + "](" + stem + "_wireframe_" + policyName(p) + ".png) ";
+        for (const WireframeFrame& w : run.wireframes) {
+            const std::string png = stem + "_wireframe_" + policyName(w.policy) + ".png";
+            if (auto s = render::writeRgba8(dir / png, w.image); !s) return s;
+            md += "[" + policyName(w.policy) + "](" + png + ") ";
+        }
         md += "\n\n";
     }
     if (auto s = writeText(dir / "results.json", json.dump(2) + "\n"); !s) return s;

@@ -331,7 +331,7 @@ std::vector<char> drawablePatches(const PatchTree& tree, int level) {
 // regular grid of 2m segments is its four children's grids of m (finer: the level below, and its
 // grid), so those counts are taken from the children instead of measured again.
 ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
-                       unsigned threads, const ErrorBounds* finer, const PatchGrid* finerGrid) {
+                       int measuredSegments, unsigned threads, const ErrorBounds* finer, const PatchGrid* finerGrid) {
     ErrorBounds e;
     e.maxSegments = maxSegments;
     const EdgeIds edges{grid.patchesX, grid.patchesZ};
@@ -368,7 +368,8 @@ ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable,
         const int texels = static_cast<int>(h.size()) - 1;
         for (int s = 1; s <= maxSegments; ++s)
             e.edgeError[static_cast<std::size_t>(id) * maxSegments + s - 1] =
-                s <= texels || s % texels == 0 ? polylineError(h, s) : std::numeric_limits<float>::infinity();
+                s <= measuredSegments && (s <= texels || s % texels == 0) ? polylineError(h, s)
+                                                                           : std::numeric_limits<float>::infinity();
     });
     parallelFor(grid.patchCount(), threads, [&](int p) {
         if (!drawable[std::size_t(p)]) return;
@@ -386,7 +387,7 @@ ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable,
         }
         const int w = b.x1 - b.x0, d = b.z1 - b.z0;
         const Moments moments(map, b);
-        for (int s = 1; s <= maxSegments; ++s) {
+        for (int s = 1; s <= measuredSegments; ++s) {
             const std::size_t at = static_cast<std::size_t>(p) * maxSegments + s - 1;
             const auto quarter = [&](int q) -> float& { return e.quarterError[(static_cast<std::size_t>(p) * 4 + q) * maxSegments + s - 1]; };
             if (s > std::max(w, d)) {
@@ -435,8 +436,11 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     ErrorBounds finer;
     for (int k = 0; k < tree.levelCount(); ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
-        ErrorBounds level = buildLevel(grid, drawablePatches(tree, k), map, maxSegments, threads, k > 0 ? &finer : nullptr,
-                                       k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr);
+        // Above the levels with exact rings a drawn patch reads no count past kSplitLevel: the
+        // selection splits a patch that needs more, and only asks whether one does.
+        const int measured = k > 0 && grid.patchTexels > kExactRingTexels ? std::min(maxSegments, kSplitLevel) : maxSegments;
+        ErrorBounds level = buildLevel(grid, drawablePatches(tree, k), map, maxSegments, measured, threads,
+                                       k > 0 ? &finer : nullptr, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr);
         e.edges.push_back({grid.patchesX, grid.patchesZ});
         e.edgeBase.push_back(edges);
         edges += e.edges.back().count();

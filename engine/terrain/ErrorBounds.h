@@ -30,7 +30,10 @@ struct EdgeIds {
 };
 
 /// Every table holds all levels of a PatchTree, level after level: a patch's row is its
-/// PatchTree::global() index, an edge's its level's edgeBase plus its EdgeIds number.
+/// PatchTree::global() index, an edge's its level's edgeBase plus its EdgeIds number. Levels of
+/// patches larger than kExactRingTexels (never with exact rings) are measured up to kSplitLevel
+/// segments, +infinity past it: the selection splits such a patch when any of its levels exceeds
+/// that, so its drawn patches never read further.
 inline constexpr int kExactRingTexels = 64;
 
 struct ErrorBounds {

@@ -209,6 +209,10 @@ LevelPicker::LevelPicker(const PatchTree& tree, const Heightmap& map, const LodP
       mExact(bounds && bounds->exactRings() && params.spacing == Spacing::Equal) {
     TESSERA_CHECK(bounds || (params.policy != LodPolicy::ErrorBounded && !params.cull),
                   "LevelPicker: %s and culling need error bounds", std::string(lodPolicyName(params.policy)).c_str());
+    if (params.cull) mCulled.assign(static_cast<std::size_t>(tree.patchCount()), -1);
+    if (params.policy != LodPolicy::ErrorBounded) return;
+    mInterior.assign(static_cast<std::size_t>(tree.patchCount()), std::nanf(""));
+    mEdge.assign(bounds->edgeError.size() / static_cast<std::size_t>(bounds->maxSegments), std::nanf(""));
 }
 
 glm::vec3 LevelPicker::cornerModel(const PatchGrid& grid, int patch, int corner) const {
@@ -216,17 +220,21 @@ glm::vec3 LevelPicker::cornerModel(const PatchGrid& grid, int patch, int corner)
     return {t.x * mTexel.x, mMap.at(int(t.x), int(t.y)), t.y * mTexel.y};
 }
 
-// The interior level of a patch; 1 outside the level's grid.
+// The interior level of a patch; 1 outside the level's grid, and for a patch cut short above the
+// base: it is never drawn, so the side facing it is always a join to finer patches (and only the
+// selection's join-free cost estimate would read it).
 float LevelPicker::interiorLevel(int level, int qx, int qz) const {
     const PatchGrid& grid = mTree.levels[std::size_t(level)];
-    if (qx < 0 || qz < 0 || qx >= grid.patchesX || qz >= grid.patchesZ) return 1.0f;
+    if (qx < 0 || qz < 0 || qx >= grid.patchesX || qz >= grid.patchesZ || !mTree.complete(level, qx, qz)) return 1.0f;
     const int q = qz * grid.patchesX + qx, g = mTree.global(level, qx, qz);
-    if (exact(level)) return chooseQuarterLevel(*mBounds, g, quarterDepths(*mBounds, grid, q, g, mTexel, mView, mParams), mParams);
+    float& known = mInterior[std::size_t(g)];
+    if (!std::isnan(known)) return known;
+    if (exact(level)) return known = chooseQuarterLevel(*mBounds, g, quarterDepths(*mBounds, grid, q, g, mTexel, mView, mParams), mParams);
     const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4], hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
     const float* qb = &mBounds->patchBounds[static_cast<std::size_t>(g) * 8];
     const float depth = boxDepth({lo.x * mTexel.x, qb[0], lo.y * mTexel.y}, {hi.x * mTexel.x, qb[1], hi.y * mTexel.y}, mView, mParams);
     const std::size_t row = static_cast<std::size_t>(g) * mBounds->maxSegments;
-    return chooseErrorLevel(&mBounds->interiorError[row], &mBounds->ringWindowError[row], depth, mParams);
+    return known = chooseErrorLevel(&mBounds->interiorError[row], &mBounds->ringWindowError[row], depth, mParams);
 }
 
 namespace {
@@ -247,10 +255,12 @@ float LevelPicker::edgeLevel(int level, int px, int pz, int side) const {
     glm::vec3 a = cornerModel(grid, q, kEdgeCorners[side][0]), b = cornerModel(grid, q, kEdgeCorners[side][1]);
     if (mParams.policy == LodPolicy::ErrorBounded) {
         const int id = mBounds->edgeId(level, mBounds->edges[std::size_t(level)].ofPatch(px, pz)[std::size_t(side)]);
+        float& known = mEdge[std::size_t(id)];
+        if (!std::isnan(known)) return known;
         canonical(a, b);
         const float* range = &mBounds->edgeMinMax[static_cast<std::size_t>(id) * 2];
         const float d = boxDepth({a.x, range[0], a.z}, {b.x, range[1], b.z}, mView, mParams);
-        return chooseErrorLevel(&mBounds->edgeError[static_cast<std::size_t>(id) * mBounds->maxSegments], nullptr, d, mParams);
+        return known = chooseErrorLevel(&mBounds->edgeError[static_cast<std::size_t>(id) * mBounds->maxSegments], nullptr, d, mParams);
     }
     const glm::vec3 wa(mView.modelToWorld * glm::vec4(a, 1.0f)), wb(mView.modelToWorld * glm::vec4(b, 1.0f));
     if (mParams.policy == LodPolicy::Distance) return distanceEdgeLevel(wa, wb, mView.cameraWorld, mParams.knob, mParams.maxLevel);
@@ -260,13 +270,16 @@ float LevelPicker::edgeLevel(int level, int px, int pz, int side) const {
 
 bool LevelPicker::culled(int level, int px, int pz) const {
     const PatchGrid& grid = mTree.levels[std::size_t(level)];
-    const int q = pz * grid.patchesX + px;
-    const float* pb = &mBounds->patchBounds[static_cast<std::size_t>(mTree.global(level, px, pz)) * 8];
+    const int q = pz * grid.patchesX + px, g = mTree.global(level, px, pz);
+    std::int8_t& known = mCulled[std::size_t(g)];
+    if (known >= 0) return known;
+    const float* pb = &mBounds->patchBounds[static_cast<std::size_t>(g) * 8];
     const glm::vec3 lo = cornerModel(grid, q, 0), hi = cornerModel(grid, q, 2);
     glm::vec3 box[8];
     // Corner order makes box[0] the low corner and box[7] the high one.
     for (int i = 0; i < 8; ++i) box[i] = glm::vec3((i & 1) ? hi.x : lo.x, (i & 2) ? pb[1] : pb[0], (i & 4) ? hi.z : lo.z);
-    return terrain::culled(box, pb, mView);
+    known = terrain::culled(box, pb, mView);
+    return known;
 }
 
 QuadLevels LevelPicker::levels(const PatchNode& node) const {
@@ -330,13 +343,15 @@ int LevelPicker::maxJoinLevel() const {
 
 int LevelPicker::fineJoinLevel(const PatchNode& coarse, int side) const {
     const int k = coarse.level - 1, facing = (side + 2) % 4;  // the fine patches' side that faces the coarse one
-    const auto [a, b] = finerAcross(coarse.px, coarse.pz, side);
-    float level = std::max(edgeLevel(k, a[0], a[1], facing), edgeLevel(k, b[0], b[1], facing));
-    if (mParams.policy == LodPolicy::ErrorBounded)
-        level = std::max({level, interiorLevel(k, a[0], a[1]), interiorLevel(k, b[0], b[1]),
-                          interiorLevel(coarse.level, coarse.px, coarse.pz) * 0.5f});
-    else
-        level = std::max(level, edgeLevel(coarse.level, coarse.px, coarse.pz, side) * 0.5f);
+    const bool bounded = mParams.policy == LodPolicy::ErrorBounded;
+    // What each drawn patch asks of the join; a culled one draws nothing and asks nothing.
+    const auto drawn = [&](int level, int px, int pz) { return !mParams.cull || !culled(level, px, pz); };
+    float level = 0.0f;
+    for (const auto& [x, z] : finerAcross(coarse.px, coarse.pz, side))
+        if (drawn(k, x, z)) level = std::max({level, edgeLevel(k, x, z, facing), bounded ? interiorLevel(k, x, z) : 0.0f});
+    if (drawn(coarse.level, coarse.px, coarse.pz))
+        level = std::max(level, (bounded ? interiorLevel(coarse.level, coarse.px, coarse.pz)
+                                         : edgeLevel(coarse.level, coarse.px, coarse.pz, side)) * 0.5f);
     return withParity(std::max(1, static_cast<int>(std::ceil(level))), mParams.spacing, 1);
 }
 

@@ -3,6 +3,7 @@
 // alone, in a canonical end-point order, so both patches sharing an edge agree.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -85,13 +86,14 @@ public:
     /// The levels the control shader gives a drawn patch, its joins applied.
     QuadLevels levels(const PatchNode& node) const;
     /// The outer level f that both fine sides of a 2:1 join take, the coarse side being `side` of
-    /// `coarse` (level >= 1): enough for each fine side and for the coarse patch's interior, and
-    /// an integer of the spacing's parity. It may exceed maxJoinLevel(); the caller splits then.
+    /// `coarse` (level >= 1): enough for each fine side and for the coarse patch's interior (of
+    /// those not culled), and an integer of the spacing's parity. It may exceed maxJoinLevel(); the caller splits then.
     int fineJoinLevel(const PatchNode& coarse, int side) const;
     /// The largest fine join level whose coarse side (coarseJoinLevel) is still drawable.
     int maxJoinLevel() const;
     /// The coarse side's outer level for fine sides of f.
     int coarseJoinLevel(int f) const { return mParams.spacing == Spacing::FractionalOdd ? 2 * f + 1 : 2 * f; }
+    /// Whether the patch is culled (with params().cull only).
     bool culled(int level, int px, int pz) const;
     const LodParams& params() const { return mParams; }
 
@@ -106,6 +108,11 @@ private:
     LodView mView;
     const ErrorBounds* mBounds;
     glm::vec2 mTexel;
+    // Error-bounded: interior levels by global patch and edge levels by global edge, found once a
+    // frame (each is read by up to five patches and by the selection's cost of every candidate);
+    // NaN until then.
+    mutable std::vector<float> mInterior, mEdge;
+    mutable std::vector<std::int8_t> mCulled;  // with culling, by global patch: -1 not yet known
     bool mExact;  // the exact-ring rule where a level has rings (ErrorBounds::exactRings(level))
     bool exact(int level) const { return mExact && mBounds->exactRings(level); }
 };

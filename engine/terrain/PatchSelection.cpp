@@ -56,7 +56,7 @@ public:
             const QuadLevels l = mPicker.levels({level, px, pz, {0, 0, 0, 0}});
             const LodParams& p = mPicker.params();
             const float highest = std::max({l.outer[0], l.outer[1], l.outer[2], l.outer[3], l.inner[0], l.inner[1]});
-            c = highest <= kSplitLevel ? predictQuadTriangles(l, p.spacing, static_cast<int>(p.maxLevel)) : -1;
+            c = highest <= float(kSplitLevel) ? predictQuadTriangles(l, p.spacing, static_cast<int>(p.maxLevel)) : -1;
         }
         return c;
     }
@@ -68,6 +68,8 @@ private:
     std::vector<std::int64_t> mCost;
 };
 
+constexpr std::int64_t kFewestQuadTriangles = 2;
+
 // A patch is kept when it costs no more than its four children would, each drawn itself.
 bool keep(const PatchTree& tree, const LevelPicker& picker, Costs& costs, int level, int px, int pz) {
     if (level == 0) return true;
@@ -75,6 +77,12 @@ bool keep(const PatchTree& tree, const LevelPicker& picker, Costs& costs, int le
     if (picker.params().cull && picker.culled(level, px, pz)) return true;
     const std::int64_t own = costs(level, px, pz);
     if (own < 0) return false;
+    // A child drawn at all draws at least the two triangles of a quad at level 1: when that
+    // already costs as much, the children's levels need not be asked.
+    std::int64_t fewest = 0;
+    for (int i = 0; i < 4; ++i)
+        if (!picker.params().cull || !picker.culled(level - 1, px * 2 + (i & 1), pz * 2 + (i >> 1))) fewest += kFewestQuadTriangles;
+    if (own <= fewest) return true;
     std::int64_t children = 0;
     for (int i = 0; i < 4; ++i) {
         const std::int64_t c = costs(level - 1, px * 2 + (i & 1), pz * 2 + (i >> 1));

@@ -11,10 +11,6 @@
 
 namespace tessera::terrain {
 
-/// A patch is split while its highest level exceeds this, so coarse patches keep room for the
-/// levels their finer neighbours ask of the joins.
-inline constexpr float kSplitLevel = 16.0f;
-
 /// Every base patch, no joins: the fixed grid (uniform LOD, or a one-level tree).
 std::vector<PatchNode> basePatches(const PatchTree& tree);
 

@@ -14,6 +14,10 @@ namespace tessera::terrain {
 /// At most this many levels (the control shader's level table has this many rows).
 inline constexpr int kMaxPatchLevels = 8;
 
+/// A patch above the base is split while its highest level exceeds this (PatchSelection), so
+/// coarse patches keep room for the levels their finer neighbours ask of the joins.
+inline constexpr int kSplitLevel = 16;
+
 /// A drawn patch: its level and place in the tree, and how each side (GL outer order: [0] u=0,
 /// [1] v=0, [2] u=1, [3] v=1) meets its neighbour: 0 where the neighbour has the same size or
 /// there is none; n > 0 where this is the coarse side of a 2:1 join, drawn with outer level n;

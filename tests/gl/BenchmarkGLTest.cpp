@@ -2,6 +2,7 @@
 // report folder holds every file with the documented columns and keys.
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -53,4 +54,17 @@ TEST_F(BenchmarkGLTest, SameKnobsAndFlightGiveTheSameTrianglesAndAFullReport) {
     EXPECT_TRUE(json["headline"]["hills"].contains("error-bounded"));
     EXPECT_TRUE(fs::exists(dir / "report.md"));
     EXPECT_TRUE(fs::exists(dir / "hills_plots.gnuplot"));
+    // A wireframe per policy with a headline, at three times the frame size.
+    int headlines = 0;
+    for (const std::string policy : {"distance", "error-bounded"}) {
+        if (json["headline"]["hills"][policy].is_null()) continue;
+        ++headlines;
+        EXPECT_TRUE(fs::exists(dir / ("hills_wireframe_" + policy + ".png"))) << policy;
+    }
+    EXPECT_GT(headlines, 0);
+    ASSERT_EQ(int(a.value().wireframes.size()), headlines);
+    for (const auto& w : a.value().wireframes) {
+        EXPECT_EQ(w.image.width, 3 * c.width);
+        EXPECT_EQ(w.image.pixels.size(), std::size_t(9 * c.width * c.height * 4));
+    }
 }

@@ -2,6 +2,7 @@
 // and a fraction of it finer, shared edges once.
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -138,5 +139,45 @@ TEST(ErrorBoundsTest, CoarseLevelsEqualTheSameGridMeasuredAlone) {
             }
         }
         EXPECT_GT(compared, 500) << "level " << k;
+    }
+}
+
+// Patches larger than kExactRingTexels are measured up to kSplitLevel segments (the selection
+// splits any that needs more): those entries equal the same grid measured alone, with every count,
+// and the rest are infinite.
+TEST(ErrorBoundsTest, LevelsBeyondExactRingsAreMeasuredUpToTheSplitLevel) {
+    const int size = 2 * 4 * kExactRingTexels + 1;
+    std::vector<float> v(std::size_t(size) * size);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = float((i * 7919) % 23) + 0.3f * float(i % std::size_t(size));
+    const Heightmap map = fromRows(size, size, v);
+    const PatchTree tree = PatchTree::build(size, size, kExactRingTexels / 2, 4);
+    const ErrorBounds all = ErrorBounds::build(tree, map, 64, 2);
+    for (int k = 2; k < 4; ++k) {
+        const ErrorBounds own = ErrorBounds::build(PatchTree::build(size, size, kExactRingTexels << (k - 1), 1), map, 64, 2);
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        ASSERT_GT(grid.patchTexels, kExactRingTexels);
+        for (int p = 0; p < grid.patchCount(); ++p) {
+            const auto g = static_cast<std::size_t>(tree.patchBase[std::size_t(k)] + p);
+            for (int s = 1; s <= 64; ++s) {
+                const std::size_t a = g * 64 + std::size_t(s - 1), b = std::size_t(p) * 64 + std::size_t(s - 1);
+                const std::string what = "level " + std::to_string(k) + " patch " + std::to_string(p) + " s " + std::to_string(s);
+                if (s > kSplitLevel) {
+                    EXPECT_TRUE(std::isinf(all.interiorError[a]) && std::isinf(all.ringWindowError[a])) << what;
+                    continue;
+                }
+                EXPECT_NEAR(all.interiorError[a], own.interiorError[b], 1e-4f) << what;
+                EXPECT_NEAR(all.ringWindowError[a], own.ringWindowError[b], 1e-4f) << what;
+            }
+        }
+        const EdgeIds& edges = all.edges[std::size_t(k)];
+        for (int id = 0; id < edges.count(); ++id)
+            for (int s = 1; s <= 64; ++s) {
+                const float a = all.edge(all.edgeId(k, id), s), b = own.edge(id, s);
+                if (s > kSplitLevel) {
+                    EXPECT_TRUE(std::isinf(a)) << "level " << k << " edge " << id << " s " << s;
+                } else {
+                    EXPECT_FLOAT_EQ(a, b) << "level " << k << " edge " << id << " s " << s;
+                }
+            }
     }
 }

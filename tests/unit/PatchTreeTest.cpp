@@ -71,7 +71,7 @@ TEST(PatchTreeTest, LevelsDoubleAndOnlyWholePatchesAreCompleteAboveTheBase) {
 TEST(PatchTreeTest, SelectionTilesTheMapWithNeighboursWithinOneLevelAndConsistentJoins) {
     const PatchTree tree = PatchTree::build(513, 385, 16, PatchTree::fittingLevels(513, 385, 16));
     const PatchGrid& base = tree.levels.front();
-    int joins = 0, mixedFrames = 0;
+    int joins = 0, mixedFrames = 0, beyondRings = 0;
     for (const Heightmap& map : {ridges(513, 385), roughBlock(513, 385)}) {
         const ErrorBounds bounds = ErrorBounds::build(tree, map, 64, 2);
         for (LodPolicy policy : {LodPolicy::Distance, LodPolicy::EdgePixels, LodPolicy::ErrorBounded})
@@ -92,6 +92,16 @@ TEST(PatchTreeTest, SelectionTilesTheMapWithNeighboursWithinOneLevelAndConsisten
                         const PatchNode& n = nodes[i];
                         levelsSeen |= 1 << n.level;
                         EXPECT_TRUE(tree.complete(n.level, n.px, n.pz)) << what;
+                        if (policy == LodPolicy::ErrorBounded && tree.levels[std::size_t(n.level)].patchTexels > kExactRingTexels) {
+                            // Such levels are tabulated up to kSplitLevel (ErrorBounds.h): what is drawn reads no further.
+                            ++beyondRings;
+                            const QuadLevels l = picker.levels(n);
+                            EXPECT_LE(l.inner[0], float(kSplitLevel)) << what;
+                            for (int side = 0; side < 4; ++side)
+                                if (n.join[std::size_t(side)] == 0) {
+                                    EXPECT_LE(l.outer[std::size_t(side)], float(kSplitLevel)) << what;
+                                }
+                        }
                         if (i > 0) {
                             EXPECT_LE(n.level, nodes[i - 1].level) << what << ": coarse patches are drawn first";
                         }
@@ -134,6 +144,7 @@ TEST(PatchTreeTest, SelectionTilesTheMapWithNeighboursWithinOneLevelAndConsisten
                 }
     }
     EXPECT_GT(joins, 100);
+    EXPECT_GT(beyondRings, 0) << "error-bounded patches of more than kExactRingTexels";
     // 27 of the 54 frames when written: the checks above must see deep trees, not just 2:1 grids.
     EXPECT_GE(mixedFrames, 10) << "frames with three or more patch sizes";
 }
@@ -150,4 +161,48 @@ TEST(PatchTreeTest, UniformLodAndOneLevelTreesDrawTheBaseGrid) {
     const auto coarse = selectPatches(tree, LevelPicker(tree, map, far, viewFrom({600, 30000, 600}, {640, 0, 640}), nullptr));
     ASSERT_EQ(coarse.size(), 4u);
     EXPECT_TRUE(std::all_of(coarse.begin(), coarse.end(), [](const PatchNode& n) { return n.level == 2; }));
+}
+
+// 169 texels leave cut-short patches above the base, which are never drawn: the side facing one is
+// always a join to finer patches. On a flat map seen from far away every whole patch needs one
+// segment, so error-bounded LOD must draw the coarsest cover there is, as distance LOD does, and
+// not refine the whole patches beside the cut-short ones on their account.
+TEST(PatchTreeTest, CutShortPatchesDoNotRefineTheirNeighbours) {
+    const Heightmap map = tessera::test::syntheticMap(169, 169, [](int, int) { return 50.0f; }, "flat");
+    const PatchTree tree = PatchTree::build(169, 169, 16, 3);
+    const ErrorBounds bounds = ErrorBounds::build(tree, map, 64, 1);
+    const LodView view = viewFrom({800, 40000, 800}, {840, 0, 840});
+    const LodParams bounded{LodPolicy::ErrorBounded, 1.0f, 64.0f, 400.0f, Spacing::Equal, false, 1.2f};
+    const LodParams distance{LodPolicy::Distance, 8.0f, 64.0f, 400.0f, Spacing::Equal, false, 1.2f};
+    const auto expected = selectPatches(tree, LevelPicker(tree, map, distance, view, nullptr));
+    const auto nodes = selectPatches(tree, LevelPicker(tree, map, bounded, view, &bounds));
+    // 169 = 10 whole base patches and a cut one: 2 x 2 of 64 texels, then 32s and 16s along the cut.
+    const auto atLevel = [](const std::vector<PatchNode>& n, int level) {
+        return std::count_if(n.begin(), n.end(), [&](const PatchNode& p) { return p.level == level; });
+    };
+    ASSERT_EQ(atLevel(expected, 2), 4);
+    for (int level = 0; level < 3; ++level) EXPECT_EQ(atLevel(nodes, level), atLevel(expected, level)) << "patches of level " << level;
+    EXPECT_TRUE(nodes == expected) << "the same patches, joins and order";
+}
+
+// A culled patch draws nothing, so it asks nothing of a join: a rough coarse patch behind the
+// camera leaves the flat fine patches in front of it at one segment along their side.
+TEST(PatchTreeTest, ACulledCoarsePatchAsksNothingOfItsJoin) {
+    const Heightmap map = tessera::test::syntheticMap(
+        129, 129, [](int x, int z) { return x < 32 ? 40.0f * float((x * 7919 + z * 104729) % 13) : 0.0f; }, "rough west");
+    const PatchTree tree = PatchTree::build(129, 129, 16, 2);
+    const ErrorBounds bounds = ErrorBounds::build(tree, map, 64, 1);
+    for (const bool cull : {false, true}) {
+        const LodParams p{LodPolicy::ErrorBounded, 1.0f, 64.0f, 400.0f, Spacing::Equal, cull, 1.2f};
+        // At x = 350 m looking east: the coarse patch over x < 320 m lies behind the camera.
+        const LevelPicker picker(tree, map, p, viewFrom({350, 60, 640}, {1200, 0, 640}), &bounds);
+        const PatchNode coarse{1, 0, 2, {0, 0, 0, 0}};
+        if (cull) {
+            ASSERT_TRUE(picker.culled(1, 0, 2));
+            ASSERT_FALSE(picker.culled(0, 2, 4));
+            EXPECT_EQ(picker.fineJoinLevel(coarse, 2), 1);
+        } else {
+            EXPECT_GT(picker.fineJoinLevel(coarse, 2), 4) << "the rough patch's own interior, when it is drawn";
+        }
+    }
 }
