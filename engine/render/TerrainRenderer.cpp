@@ -157,7 +157,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     const bool capture = settings.key.effects & kEffectLevelCapture;
     const terrain::LodParams lod = lodParams(camera, settings);
     const terrain::LodView view = lodView(camera, settings);
-    std::vector<terrain::PatchNode> drawn = selectPatches(camera, settings);
+    std::vector<terrain::PatchNode> drawn = selectPatches(lod, view);
     if (lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull || settings.key.effects & kEffectWorldPosition) {
         errorBounds(readsExactRings(lod));
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mEdgeErrors.id());
@@ -294,10 +294,13 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
 }
 
 std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const math::Camera& camera, const TerrainSettings& settings) {
-    const terrain::LodParams lod = lodParams(camera, settings);
+    return selectPatches(lodParams(camera, settings), lodView(camera, settings));
+}
+
+std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const terrain::LodParams& lod, const terrain::LodView& view) {
     if (mTree.levelCount() == 1 || lod.policy == terrain::LodPolicy::Uniform) return terrain::basePatches(mTree);
     const bool bounds = lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull;
-    const terrain::LevelPicker picker(mTree, *mMap, lod, lodView(camera, settings), bounds ? &errorBounds(readsExactRings(lod)) : nullptr);
+    const terrain::LevelPicker picker(mTree, *mMap, lod, view, bounds ? &errorBounds(readsExactRings(lod)) : nullptr);
     return terrain::selectPatches(mTree, picker);
 }
 

@@ -119,6 +119,7 @@ public:
 
 private:
     void drawPatches(const gl::Program& program) const;
+    std::vector<terrain::PatchNode> selectPatches(const terrain::LodParams& lod, const terrain::LodView& view);
     /// Makes `drawn` the frame's patches, uploading them where they changed.
     void uploadPatches(std::vector<terrain::PatchNode> drawn);
 

@@ -269,6 +269,7 @@ float LevelPicker::edgeLevel(int level, int px, int pz, int side) const {
 }
 
 bool LevelPicker::culled(int level, int px, int pz) const {
+    if (!mParams.cull) return false;
     const PatchGrid& grid = mTree.levels[std::size_t(level)];
     const int q = pz * grid.patchesX + px, g = mTree.global(level, px, pz);
     std::int8_t& known = mCulled[std::size_t(g)];
@@ -286,7 +287,7 @@ QuadLevels LevelPicker::levels(const PatchNode& node) const {
     const PatchGrid& grid = mTree.levels[std::size_t(node.level)];
     const int px = node.px, pz = node.pz, patch = pz * grid.patchesX + px;
     QuadLevels l;
-    if (mParams.cull && culled(node.level, px, pz)) {
+    if (culled(node.level, px, pz)) {
         l.outer = {0.0f, 0.0f, 0.0f, 0.0f};
         l.inner = {0.0f, 0.0f};
         return l;
@@ -345,11 +346,10 @@ int LevelPicker::fineJoinLevel(const PatchNode& coarse, int side) const {
     const int k = coarse.level - 1, facing = (side + 2) % 4;  // the fine patches' side that faces the coarse one
     const bool bounded = mParams.policy == LodPolicy::ErrorBounded;
     // What each drawn patch asks of the join; a culled one draws nothing and asks nothing.
-    const auto drawn = [&](int level, int px, int pz) { return !mParams.cull || !culled(level, px, pz); };
     float level = 0.0f;
     for (const auto& [x, z] : finerAcross(coarse.px, coarse.pz, side))
-        if (drawn(k, x, z)) level = std::max({level, edgeLevel(k, x, z, facing), bounded ? interiorLevel(k, x, z) : 0.0f});
-    if (drawn(coarse.level, coarse.px, coarse.pz))
+        if (!culled(k, x, z)) level = std::max({level, edgeLevel(k, x, z, facing), bounded ? interiorLevel(k, x, z) : 0.0f});
+    if (!culled(coarse.level, coarse.px, coarse.pz))
         level = std::max(level, (bounded ? interiorLevel(coarse.level, coarse.px, coarse.pz)
                                          : edgeLevel(coarse.level, coarse.px, coarse.pz, side)) * 0.5f);
     return withParity(std::max(1, static_cast<int>(std::ceil(level))), mParams.spacing, 1);

@@ -93,7 +93,7 @@ public:
     int maxJoinLevel() const;
     /// The coarse side's outer level for fine sides of f.
     int coarseJoinLevel(int f) const { return mParams.spacing == Spacing::FractionalOdd ? 2 * f + 1 : 2 * f; }
-    /// Whether the patch is culled (with params().cull only).
+    /// Whether the patch is culled: always false without params().cull.
     bool culled(int level, int px, int pz) const;
     const LodParams& params() const { return mParams; }
 

@@ -74,14 +74,14 @@ constexpr std::int64_t kFewestQuadTriangles = 2;
 bool keep(const PatchTree& tree, const LevelPicker& picker, Costs& costs, int level, int px, int pz) {
     if (level == 0) return true;
     if (!tree.complete(level, px, pz)) return false;
-    if (picker.params().cull && picker.culled(level, px, pz)) return true;
+    if (picker.culled(level, px, pz)) return true;
     const std::int64_t own = costs(level, px, pz);
     if (own < 0) return false;
     // A child drawn at all draws at least the two triangles of a quad at level 1: when that
     // already costs as much, the children's levels need not be asked.
     std::int64_t fewest = 0;
     for (int i = 0; i < 4; ++i)
-        if (!picker.params().cull || !picker.culled(level - 1, px * 2 + (i & 1), pz * 2 + (i >> 1))) fewest += kFewestQuadTriangles;
+        if (!picker.culled(level - 1, px * 2 + (i & 1), pz * 2 + (i >> 1))) fewest += kFewestQuadTriangles;
     if (own <= fewest) return true;
     std::int64_t children = 0;
     for (int i = 0; i < 4; ++i) {
