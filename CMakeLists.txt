@@ -53,7 +53,7 @@ function(tessera_module name)
   target_link_libraries(tessera_${name} PUBLIC ${M_DEPS} PRIVATE tessera_warnings)
 endfunction()
 
-tessera_module(core SOURCES engine/core/Error.cpp)
+tessera_module(core SOURCES engine/core/Error.cpp engine/core/Names.cpp)
 tessera_module(math
   SOURCES engine/math/Perspective.cpp engine/math/Camera.cpp engine/math/MatrixStack.cpp engine/math/SceneNode.cpp
   DEPS tessera_core glm::glm)
@@ -75,7 +75,7 @@ tessera_module(gl
 target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 tessera_module(render
   SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp
-          engine/render/ImageFile.cpp engine/render/Accuracy.cpp engine/render/RingCapture.cpp
+          engine/render/ImageFile.cpp engine/render/Accuracy.cpp engine/render/RingCapture.cpp engine/render/FramePlan.cpp
   DEPS tessera_gl tessera_terrain tessera_math PkgConfig::OIIO)
 
 tessera_module(bench
@@ -97,7 +97,7 @@ tessera_module(fly
   DEPS tessera_bench tessera_imgui)
 
 add_executable(tessera tessera/main.cpp tessera/CommandOptions.cpp tessera/RenderCommand.cpp tessera/BenchCommand.cpp
-               tessera/FlyCommand.cpp)
+               tessera/FlyCommand.cpp tessera/PlanCommand.cpp)
 # Each command keeps its options and run() in an anonymous namespace: no unity build here.
 set_target_properties(tessera PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(tessera PRIVATE tessera_fly tessera_scene CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)

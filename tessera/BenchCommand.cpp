@@ -50,7 +50,7 @@ int run(BenchOptions& o) {
     const auto size = parseSize("--size", o.size);
     if (!size) return report(size.error());
     const auto spacing = terrain::parseSpacing(o.spacing);
-    if (!spacing) return report({core::ErrorCode::Usage, "--spacing '" + o.spacing + "' is not equal, fractional_even or fractional_odd"});
+    if (!spacing) return report({core::ErrorCode::Usage, "--spacing '" + o.spacing + "' is not " + terrain::spacingNames()});
     if (o.frames < 1 || o.warmup < 0)
         return report({core::ErrorCode::InvalidValue, "--frames must be at least 1 and --warmup at least 0"});
 
@@ -74,7 +74,7 @@ int run(BenchOptions& o) {
     for (const std::string& name : o.policies) {
         const auto policy = terrain::parseLodPolicy(name);
         if (!policy)
-            return report({core::ErrorCode::Usage, "--policies: '" + name + "' is not uniform, distance, edge-pixels or error-bounded"});
+            return report({core::ErrorCode::Usage, "--policies: '" + name + "' is not " + terrain::lodPolicyNames()});
         const auto index = static_cast<std::size_t>(*policy);
         bench::PolicySweep sweep{*policy, custom[index]->empty() ? defaults[index].knobs : *custom[index]};
         for (float k : sweep.knobs)
@@ -107,7 +107,7 @@ int run(BenchOptions& o) {
             auto result = bench::runBenchmark(m, name, flights[i], config, info, progressBar);
             if (!result) return report(result.error());
             // Popping once per map, on its first flight.
-            for (terrain::Spacing spacing : {terrain::Spacing::Equal, terrain::Spacing::FractionalEven, terrain::Spacing::FractionalOdd}) {
+            for (terrain::Spacing spacing : terrain::kSpacings) {
                 if (o.poppingSteps < 1 || i > 0) break;
                 bench::BenchConfig popping = config;
                 popping.spacing = spacing;
@@ -146,8 +146,10 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     cmd->add_option("--frames", o.frames, "measured frames along the flight per configuration")->capture_default_str();
     cmd->add_option("--warmup", o.warmup, "unmeasured frames before each configuration")->capture_default_str();
     cmd->add_option("--size", o.size, "frame size WxH")->capture_default_str();
-    cmd->add_option("--spacing", o.spacing, "equal, fractional_even or fractional_odd")->capture_default_str();
-    cmd->add_option("--policies", o.policies, "comma-separated policies")->delimiter(',')->capture_default_str();
+    cmd->add_option("--spacing", o.spacing, terrain::spacingNames())->capture_default_str();
+    cmd->add_option("--policies", o.policies, "comma-separated policies: " + terrain::lodPolicyNames())
+        ->delimiter(',')
+        ->capture_default_str();
     cmd->add_option("--uniform-levels", o.uniformLevels, "uniform levels to sweep (default 2,4,8,16,32)")->delimiter(',');
     cmd->add_option("--distance-scales", o.distanceScales, "distance scales (default 32..512)")->delimiter(',');
     cmd->add_option("--edge-pixels", o.edgePixels, "pixels per segment (default 16,8,4,2,1)")->delimiter(',');

@@ -84,14 +84,13 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
     if (!size) return size.error();
     std::tie(sc.width, sc.height) = size.value();
     const auto shading = render::parseShading(o.shading);
-    if (!shading) return core::Error{core::ErrorCode::Usage, "--shading '" + o.shading + "' is not phong, gouraud or gooch"};
+    if (!shading) return core::Error{core::ErrorCode::Usage, "--shading '" + o.shading + "' is not " + render::shadingNames()};
     const auto spacing = terrain::parseSpacing(o.spacing);
     if (!spacing)
-        return core::Error{core::ErrorCode::Usage, "--spacing '" + o.spacing + "' is not equal, fractional_even or fractional_odd"};
+        return core::Error{core::ErrorCode::Usage, "--spacing '" + o.spacing + "' is not " + terrain::spacingNames()};
     const auto policy = terrain::parseLodPolicy(o.policy);
     if (!policy)
-        return core::Error{core::ErrorCode::Usage,
-                           "--policy '" + o.policy + "' is not uniform, distance, edge-pixels or error-bounded"};
+        return core::Error{core::ErrorCode::Usage, "--policy '" + o.policy + "' is not " + terrain::lodPolicyNames()};
     if (!(o.knob > 0.0f) || !std::isfinite(o.knob))
         return core::makeError(core::ErrorCode::InvalidValue, "--knob " + std::to_string(o.knob) + " must be positive and finite");
     sc.key = {*shading, *spacing, *policy, sc.key.effects};  // the scene's default effects
@@ -214,10 +213,9 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     cmd->add_option("--target", o.target, "point looked at X,Y,Z (default: the terrain's centre)");
     cmd->add_option("--fov", o.fov, "vertical field of view in degrees, in (0, 180)")->capture_default_str();
     cmd->add_option("--size", o.size, "frame size WxH in pixels")->capture_default_str();
-    cmd->add_option("--shading", o.shading, "phong, gouraud or gooch")->capture_default_str();
-    cmd->add_option("--spacing", o.spacing, "equal, fractional_even or fractional_odd")->capture_default_str();
-    cmd->add_option("--policy", o.policy, "LOD policy: uniform, distance, edge-pixels or error-bounded")
-        ->capture_default_str();
+    cmd->add_option("--shading", o.shading, render::shadingNames())->capture_default_str();
+    cmd->add_option("--spacing", o.spacing, terrain::spacingNames())->capture_default_str();
+    cmd->add_option("--policy", o.policy, "LOD policy: " + terrain::lodPolicyNames())->capture_default_str();
     cmd->add_option("--knob", o.knob,
                     "the policy's knob: uniform level, distance scale, pixels per segment, or max error in pixels")
         ->capture_default_str();

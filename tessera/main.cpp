@@ -1,4 +1,4 @@
-// The tessera command: headless render, the LOD benchmark, and flying in a window.
+// The tessera command: headless render, the LOD benchmark, flying in a window, and frame plans.
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -7,6 +7,7 @@
 #include "tessera/BenchCommand.h"
 #include "tessera/CommandOptions.h"
 #include "tessera/FlyCommand.h"
+#include "tessera/PlanCommand.h"
 #include "tessera/RenderCommand.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
     const auto render = tessera::cli::addRenderCommand(app);
     const auto bench = tessera::cli::addBenchCommand(app);
     const auto fly = tessera::cli::addFlyCommand(app);
+    const auto plan = tessera::cli::addPlanCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -25,7 +27,7 @@ int main(int argc, char** argv) {
         if (e.get_exit_code() == 0) return app.exit(e);
         return tessera::cli::report({tessera::core::ErrorCode::Usage, std::string(e.what()) + " (see --help)"});
     }
-    for (const auto& command : {render, bench, fly})
+    for (const auto& command : {render, bench, fly, plan})
         if (const int status = command(); status >= 0) return status;
     return 2;
 }

@@ -269,8 +269,12 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     run.rtinErrorM = c.targetPx * run.nearestApproachM / (focal * terrain::offAxisFactor(c.fovYDegrees, double(c.width) / c.height));
     run.rtinTriangles = rtin.triangles(run.rtinErrorM);
     run.rtinBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rtinStart).count();
-    // Whatever tables the frames needed (the exact rings only under equal spacing).
-    run.boundsBuildMs = r.errorBounds().buildMs;
+    // Whatever the frames needed: the patch bounds alone, or the error tables with them (the exact
+    // rings only under equal spacing).
+    if (const terrain::ErrorBounds* b = r.builtErrorBounds()) {
+        run.boundsBuildMs = b->buildMs;
+        run.errorTables = b->hasTables();
+    }
 
     const auto summaries = summarize(run);
     for (const auto& sweep : c.sweeps)

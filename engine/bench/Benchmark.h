@@ -88,7 +88,8 @@ struct HeightmapRun {
     std::vector<PoppingResult> popping;  // distance LOD, per spacing mode, when measured
     std::vector<FrameRecord> frames;
     double floorMaxPx = 0.0;     // the full-resolution reference's own max error over the flight
-    double boundsBuildMs = 0.0;  // building the error tables
+    double boundsBuildMs = 0.0;  // building the patch bounds, and the error tables where a policy read them
+    bool errorTables = false;    // the error tables were built (an error-bounded sweep ran)
     int patches = 0;  // base patches
     int patchTexels = 0;
     int patchLevels = 1;  // sizes in the tree: patchTexels << 0 .. patchLevels - 1

@@ -218,8 +218,8 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
                                                             std::to_string(run.patchTexels << (run.patchLevels - 1))
                                                       : "";
         md += "## " + run.name + "\n\nFlight: " + run.flight + ". " + std::to_string(run.patches) + " base patches of " +
-              std::to_string(run.patchTexels) + " texels" + sizes + "; error tables built in " + num(run.boundsBuildMs, 1) +
-              " ms. Full-resolution floor (the reference's own max error, one segment per texel): " +
+              std::to_string(run.patchTexels) + " texels" + sizes + (run.errorTables ? "; error tables" : "; patch bounds") +
+              " built in " + num(run.boundsBuildMs, 1) + " ms. Full-resolution floor (the reference's own max error, one segment per texel): " +
               num(run.floorMaxPx, 3) + " px" +
               (run.aboveFloor ? ", above the target, so each policy is asked for the target above each frame's floor"
                               : "") +

@@ -48,11 +48,11 @@ std::string_view keyHelp() {
 bool applyKey(FlySettings& s, int key) {
     switch (key) {
         case GLFW_KEY_F1: s.showHelp = !s.showHelp; return true;
-        case GLFW_KEY_F2: s.shading = next(s.shading, 3); return true;
-        case GLFW_KEY_F3: s.spacing = next(s.spacing, 3); return true;
+        case GLFW_KEY_F2: s.shading = next(s.shading, render::kShadingCount); return true;
+        case GLFW_KEY_F3: s.spacing = next(s.spacing, terrain::kSpacingCount); return true;
         case GLFW_KEY_F4: s.wireframe = !s.wireframe; return true;
         case GLFW_KEY_F5: s.lodColour = !s.lodColour; return true;
-        case GLFW_KEY_F6: s.policy = next(s.policy, 4); return true;
+        case GLFW_KEY_F6: s.policy = next(s.policy, terrain::kLodPolicyCount); return true;
         case GLFW_KEY_EQUAL:
         case GLFW_KEY_KP_ADD: s.knob() *= 1.25f; return true;
         case GLFW_KEY_MINUS:

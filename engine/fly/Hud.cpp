@@ -53,12 +53,12 @@ void Hud::draw(const HudStats& s, FlySettings& settings) {
     ImGui::Text("camera %.0f, %.0f, %.0f m", s.position.x, s.position.y, s.position.z);
     ImGui::Text("altitude %.1f m above ground   speed %.0f m/s", s.altitude, s.speed);
     ImGui::Separator();
-    combo("LOD policy", settings.policy, 4, terrain::lodPolicyName);
+    combo("LOD policy", settings.policy, terrain::kLodPolicyCount, terrain::lodPolicyName);
     const std::string knob(terrain::lodKnobName(settings.policy));
     float& k = settings.knob();
     ImGui::SliderFloat(knob.c_str(), &k, 0.05f, 4096.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
-    combo("spacing", settings.spacing, 3, terrain::spacingName);
-    combo("shading", settings.shading, 3, render::shadingName);
+    combo("spacing", settings.spacing, terrain::kSpacingCount, terrain::spacingName);
+    combo("shading", settings.shading, render::kShadingCount, render::shadingName);
     ImGui::Checkbox("wireframe (F4)", &settings.wireframe);
     ImGui::Checkbox("LOD colouring (F5)", &settings.lodColour);
     ImGui::TextDisabled("F1: keys");

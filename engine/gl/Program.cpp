@@ -43,47 +43,60 @@ std::string infoLog(GLuint id, Get get, GetLog getLog) {
 
 }  // namespace
 
-core::Result<Program> Program::build(const ProgramDesc& desc) {
-    Program program;
-    program.mLabel = desc.label;
-    program.mProgram = ProgramObject::create(desc.label);
-    std::vector<Shader> shaders;
-    for (Stage stage : desc.stages) {
-        const StageInfo info = stageInfo(stage);
-        std::vector<std::string> defines{info.define};
-        defines.insert(defines.end(), desc.defines.begin(), desc.defines.end());
-        auto source = loadShaderSource(desc.file, defines);
-        if (!source) return source.error();
-        Shader shader = Shader::create(desc.label + " " + info.define, info.type);
-        const char* text = source.value().text.c_str();
-        glShaderSource(shader.id(), 1, &text, nullptr);
-        glCompileShader(shader.id());
-        GLint ok = GL_FALSE;
-        glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
-        if (!ok) {
-            const std::string log = infoLog(shader.id(), glGetShaderiv, glGetShaderInfoLog);
-            return core::makeError(core::ErrorCode::ShaderFailed,
-                                   "program '" + desc.label + "': " + info.define + " failed to compile\ndefines: " +
-                                       joined(defines) + "\n" + source.value().numbered() + "driver log:\n" +
-                                       source.value().annotateLog(log));
-        }
-        glAttachShader(program.id(), shader.id());
-        shaders.push_back(std::move(shader));
+core::Result<Shader> Program::compileStage(const std::string& label, const std::string& file, Stage stage,
+                                           const std::vector<std::string>& stageDefines) {
+    const StageInfo info = stageInfo(stage);
+    std::vector<std::string> defines{info.define};
+    defines.insert(defines.end(), stageDefines.begin(), stageDefines.end());
+    auto source = loadShaderSource(file, defines);
+    if (!source) return source.error();
+    Shader shader = Shader::create(label + " " + info.define, info.type);
+    const char* text = source.value().text.c_str();
+    glShaderSource(shader.id(), 1, &text, nullptr);
+    glCompileShader(shader.id());
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        const std::string log = infoLog(shader.id(), glGetShaderiv, glGetShaderInfoLog);
+        return core::makeError(core::ErrorCode::ShaderFailed, "program '" + label + "': " + info.define +
+                                                                  " failed to compile\ndefines: " + joined(defines) + "\n" +
+                                                                  source.value().numbered() + "driver log:\n" +
+                                                                  source.value().annotateLog(log));
     }
-    if (!desc.feedbackVaryings.empty()) {
+    return shader;
+}
+
+core::Result<Program> Program::link(const std::string& label, const std::vector<const Shader*>& shaders,
+                                    const std::vector<std::string>& feedbackVaryings) {
+    Program program;
+    program.mLabel = label;
+    program.mProgram = ProgramObject::create(label);
+    for (const Shader* s : shaders) glAttachShader(program.id(), s->id());
+    if (!feedbackVaryings.empty()) {
         std::vector<const char*> names;
-        for (const std::string& v : desc.feedbackVaryings) names.push_back(v.c_str());
+        for (const std::string& v : feedbackVaryings) names.push_back(v.c_str());
         glTransformFeedbackVaryings(program.id(), static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
     }
     glLinkProgram(program.id());
     GLint linked = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);
-    for (const Shader& s : shaders) glDetachShader(program.id(), s.id());
+    for (const Shader* s : shaders) glDetachShader(program.id(), s->id());
     if (!linked)
-        return core::makeError(core::ErrorCode::ShaderFailed,
-                               "program '" + desc.label + "' failed to link (defines: " + joined(desc.defines) +
-                                   ")\n" + infoLog(program.id(), glGetProgramiv, glGetProgramInfoLog));
+        return core::makeError(core::ErrorCode::ShaderFailed, "program '" + label + "' failed to link\n" +
+                                                                  infoLog(program.id(), glGetProgramiv, glGetProgramInfoLog));
     return program;
+}
+
+core::Result<Program> Program::build(const ProgramDesc& desc) {
+    std::vector<Shader> shaders;
+    std::vector<const Shader*> attached;
+    for (Stage stage : desc.stages) {
+        auto shader = compileStage(desc.label, desc.file, stage, desc.defines);
+        if (!shader) return shader.error();
+        shaders.push_back(std::move(shader).value());
+    }
+    for (const Shader& s : shaders) attached.push_back(&s);
+    return link(desc.label, attached, desc.feedbackVaryings);
 }
 
 GLint Program::uniform(const std::string& name) const {

@@ -31,6 +31,13 @@ public:
     /// Compiles and links. On failure, ShaderFailed carries the label, defines, numbered source and
     /// the driver's log with file names.
     static core::Result<Program> build(const ProgramDesc& desc);
+    /// One stage of `file` under STAGE_* and `defines`, for programs that share stages (a cache
+    /// compiles a stage once per distinct preamble).
+    static core::Result<Shader> compileStage(const std::string& label, const std::string& file, Stage stage,
+                                             const std::vector<std::string>& defines);
+    /// Links compiled stages; they stay the caller's.
+    static core::Result<Program> link(const std::string& label, const std::vector<const Shader*>& shaders,
+                                      const std::vector<std::string>& feedbackVaryings);
 
     GLuint id() const { return mProgram.id(); }
     /// Location of a uniform, -1 when the program does not use it.

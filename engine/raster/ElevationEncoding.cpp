@@ -3,6 +3,8 @@
 
 #include <array>
 
+#include "engine/core/Names.h"
+
 namespace tessera::raster {
 namespace {
 
@@ -15,19 +17,8 @@ constexpr std::array kNames = {
 }  // namespace
 
 std::string_view encodingName(Encoding e) { return kNames[static_cast<std::size_t>(e)]; }
-
-std::optional<Encoding> parseEncoding(std::string_view name) {
-    for (std::size_t i = 0; i < kNames.size(); ++i)
-        if (kNames[i] == name) return static_cast<Encoding>(i);
-    return std::nullopt;
-}
-
-std::string encodingNames() {
-    std::string s;
-    for (std::size_t i = 0; i < kNames.size(); ++i)
-        s += (i == 0 ? "" : i + 1 == kNames.size() ? " or " : ", ") + std::string(kNames[i]);
-    return s;
-}
+std::optional<Encoding> parseEncoding(std::string_view name) { return core::parseNamed<Encoding>(kNames, name); }
+std::string encodingNames() { return core::nameList(kNames); }
 
 double decodeElevation(Encoding e, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     if (e == Encoding::Terrarium) return r * 256.0 + g + b / 256.0 - 32768.0;

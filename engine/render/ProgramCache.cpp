@@ -6,11 +6,23 @@ namespace tessera::render {
 core::Result<const gl::Program*> ProgramCache::get(const RenderKey& key) {
     if (auto it = mPrograms.find(key.bits()); it != mPrograms.end()) return it->second.get();
     using gl::Stage;
+    const std::string label = "terrain " + key.name();
+    std::vector<const gl::Shader*> shaders;
+    for (Stage stage : {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Fragment}) {
+        const std::vector<std::string> defines = key.defines(stage);
+        std::string id = std::to_string(static_cast<int>(stage));
+        for (const std::string& d : defines) id += "|" + d;
+        auto it = mStages.find(id);
+        if (it == mStages.end()) {
+            auto shader = gl::Program::compileStage(label, "terrain/terrain.glsl", stage, defines);
+            if (!shader) return shader.error();
+            it = mStages.emplace(id, std::move(shader).value()).first;
+        }
+        shaders.push_back(&it->second);
+    }
     std::vector<std::string> feedback;
     if (key.effects & kEffectVertexCapture) feedback = {"SurfaceData.world", "SurfaceData.normal"};
-    auto program = gl::Program::build({"terrain " + key.name(), "terrain/terrain.glsl", key.defines(),
-                                       {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Fragment},
-                                       feedback});
+    auto program = gl::Program::link(label, shaders, feedback);
     if (!program) return program.error();
     auto stored = std::make_unique<gl::Program>(std::move(program).value());
     const gl::Program* p = stored.get();

@@ -1,29 +1,37 @@
-// Render key names, bits and defines.
+// Render key names, bits and per-stage defines, from the registries.
 #include "engine/render/RenderKey.h"
+
+#include <array>
+#include <span>
+
+#include "engine/core/Names.h"
 
 namespace tessera::render {
 namespace {
 
-constexpr Shading kShadings[] = {Shading::Phong, Shading::Gouraud, Shading::Gooch};
-constexpr terrain::Spacing kSpacings[] = {terrain::Spacing::Equal, terrain::Spacing::FractionalEven,
-                                          terrain::Spacing::FractionalOdd};
-constexpr terrain::LodPolicy kPolicies[] = {terrain::LodPolicy::Uniform, terrain::LodPolicy::Distance,
-                                            terrain::LodPolicy::EdgePixels, terrain::LodPolicy::ErrorBounded};
+constexpr std::string_view kShadingNames[] = {
+#define TESSERA_SHADING_NAME(e, name, stages) name,
+    TESSERA_SHADINGS(TESSERA_SHADING_NAME)
+#undef TESSERA_SHADING_NAME
+};
+constexpr unsigned kShadingStages[] = {
+#define TESSERA_SHADING_STAGES(e, name, stages) stages,
+    TESSERA_SHADINGS(TESSERA_SHADING_STAGES)
+#undef TESSERA_SHADING_STAGES
+};
+// The tessellator's spacing is a layout qualifier of the evaluation stage; the policy is the
+// control stage's.
+constexpr unsigned kSpacingStages = kTessEvaluation, kPolicyStages = kTessControl;
 
-struct EffectInfo {
-    Effect bit;
-    const char* define;
-    const char* suffix;
-};
-constexpr EffectInfo kEffects[] = {
-    {kEffectLevelCapture, "EFFECT_LEVEL_CAPTURE", "levels"},
-    {kEffectCulling, "EFFECT_CULLING", "cull"},
-    {kEffectWorldPosition, "EFFECT_WORLD_POSITION", "world"},
-    {kEffectLodColour, "EFFECT_LOD_COLOUR", "lodcolour"},
-    {kEffectWireframe, "EFFECT_WIREFRAME", "wireframe"},
-    {kEffectVertexCapture, "EFFECT_VERTEX_CAPTURE", "vertices"},
-    {kEffectEdgeNudge, "EFFECT_EDGE_NUDGE", "nudge"},
-};
+constexpr auto kPublicEffectNames = [] {
+    std::array<std::string_view, kEffectCount> names{};
+    std::size_t n = 0;
+    for (const EffectInfo& e : kEffects)
+        if (e.isPublic) names[n++] = e.name;
+    return std::pair{names, n};
+}();
+
+std::span<const std::string_view> publicNames() { return {kPublicEffectNames.first.data(), kPublicEffectNames.second}; }
 
 std::string upper(std::string_view s) {
     std::string out;
@@ -33,20 +41,17 @@ std::string upper(std::string_view s) {
 
 }  // namespace
 
-std::string_view shadingName(Shading shading) {
-    switch (shading) {
-        case Shading::Phong: return "phong";
-        case Shading::Gouraud: return "gouraud";
-        case Shading::Gooch: return "gooch";
-    }
-    return "phong";
-}
+std::string_view shadingName(Shading shading) { return kShadingNames[static_cast<std::size_t>(shading)]; }
+std::optional<Shading> parseShading(std::string_view name) { return core::parseNamed<Shading>(kShadingNames, name); }
+std::string shadingNames() { return core::nameList(kShadingNames); }
 
-std::optional<Shading> parseShading(std::string_view name) {
-    for (Shading s : kShadings)
-        if (shadingName(s) == name) return s;
+std::optional<Effect> parsePublicEffect(std::string_view name) {
+    for (const EffectInfo& e : kEffects)
+        if (e.isPublic && e.name == name) return e.bit;
     return std::nullopt;
 }
+
+std::string publicEffectNames() { return core::nameList(publicNames()); }
 
 std::uint32_t RenderKey::bits() const {
     return static_cast<std::uint32_t>(shading) | static_cast<std::uint32_t>(spacing) << 2 |
@@ -57,17 +62,22 @@ std::string RenderKey::name() const {
     std::string n = std::string(shadingName(shading)) + "/" + std::string(terrain::spacingName(spacing)) + "/" +
                     std::string(terrain::lodPolicyName(policy));
     for (const EffectInfo& e : kEffects)
-        if (effects & e.bit) n += std::string("+") + e.suffix;
+        if (effects & e.bit) n += "+" + std::string(e.name);
     return n;
 }
 
-std::vector<std::string> RenderKey::defines() const {
+std::vector<std::string> RenderKey::defines(gl::Stage stage) const { return definesIn(stageBit(stage)); }
+
+std::vector<std::string> RenderKey::defines() const { return definesIn(~0u); }
+
+std::vector<std::string> RenderKey::definesIn(unsigned stages) const {
     std::vector<std::string> d;
-    if (!(effects & kEffectWireframe)) d.push_back("SHADING_" + upper(shadingName(shading)));
-    d.push_back("SPACING " + std::string(terrain::spacingName(spacing)) + "_spacing");
-    d.push_back("LOD_" + upper(terrain::lodPolicyName(policy)));
+    if (!(effects & kEffectWireframe) && (kShadingStages[static_cast<std::size_t>(shading)] & stages))
+        d.push_back("SHADING_" + upper(shadingName(shading)));
+    if (kSpacingStages & stages) d.push_back("SPACING " + std::string(terrain::spacingName(spacing)) + "_spacing");
+    if (kPolicyStages & stages) d.push_back("LOD_" + upper(terrain::lodPolicyName(policy)));
     for (const EffectInfo& e : kEffects)
-        if (effects & e.bit) d.emplace_back(e.define);
+        if ((effects & e.bit) && (e.stages & stages)) d.emplace_back(e.define);
     return d;
 }
 
@@ -77,8 +87,8 @@ RenderKey RenderKey::wireframeOverlay() const {
 
 std::vector<RenderKey> RenderKey::all() {
     std::vector<RenderKey> keys;
-    for (terrain::Spacing sp : kSpacings)
-        for (terrain::LodPolicy p : kPolicies) {
+    for (terrain::Spacing sp : terrain::kSpacings)
+        for (terrain::LodPolicy p : terrain::kLodPolicies) {
             for (Shading s : kShadings)
                 for (std::uint32_t e = 0; e < kEffectWireframe; ++e) keys.push_back({s, sp, p, e});
             for (std::uint32_t cull : {0u, std::uint32_t(kEffectCulling)})

@@ -1,34 +1,105 @@
-// What a frame asks for, as a key: it decides the #define preamble and so which program runs,
-// which passes run and which buffers exist.
+// What a frame asks for, as a key: it decides the #define preamble of each stage and so which
+// program runs, which passes run and which buffers exist (FramePlan).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "engine/gl/Program.h"
 #include "engine/terrain/LodPolicy.h"
 #include "engine/terrain/TessLevels.h"
 
 namespace tessera::render {
 
-enum class Shading { Phong, Gouraud, Gooch };
+/// The stages a registry entry's define reaches: it is in no other stage's preamble, so changing
+/// it compiles only these again (as Filament filters its variants per stage).
+constexpr unsigned stageBit(gl::Stage s) { return 1u << static_cast<unsigned>(s); }
+inline constexpr unsigned kTessControl = stageBit(gl::Stage::TessControl);
+inline constexpr unsigned kTessEvaluation = stageBit(gl::Stage::TessEvaluation);
+inline constexpr unsigned kFragment = stageBit(gl::Stage::Fragment);
+
+// X(enumerator, name, stages): the define is SHADING_ and the name in capitals. Gouraud lights
+// the tessellated vertices, so it reaches the evaluation stage too.
+#define TESSERA_SHADINGS(X)                                 \
+    X(Phong, "phong", kFragment)                            \
+    X(Gouraud, "gouraud", kTessEvaluation | kFragment)      \
+    X(Gooch, "gooch", kFragment)
+
+enum class Shading {
+#define TESSERA_SHADING_ENUM(e, name, stages) e,
+    TESSERA_SHADINGS(TESSERA_SHADING_ENUM)
+#undef TESSERA_SHADING_ENUM
+};
+inline constexpr Shading kShadings[] = {
+#define TESSERA_SHADING_VALUE(e, name, stages) Shading::e,
+    TESSERA_SHADINGS(TESSERA_SHADING_VALUE)
+#undef TESSERA_SHADING_VALUE
+};
+inline constexpr int kShadingCount = static_cast<int>(std::size(kShadings));
 
 std::string_view shadingName(Shading shading);
 std::optional<Shading> parseShading(std::string_view name);
+/// "phong, gouraud or gooch".
+std::string shadingNames();
 
-/// Effect bits; a bit that is not set compiles, allocates and runs nothing.
-enum Effect : std::uint32_t {
-    kEffectLevelCapture = 1u << 0,   // the control shader writes its levels to a buffer
-    kEffectCulling = 1u << 1,        // frustum and back-facing patches get outer level 0
-    kEffectWorldPosition = 1u << 2,  // a second colour target receives the surface's world position
-    kEffectLodColour = 1u << 3,      // each patch tinted by its level
-    kEffectWireframe = 1u << 4,      // the overlay pass: flat line colour, no lighting
-    kEffectVertexCapture = 1u << 5,  // transform feedback keeps every tessellated vertex's world position
-    kEffectEdgeNudge = 1u << 6,      // the common-edge test: vertices nudged by the parity of their bits
-    kEffectCount = 7,
+/// What an effect needs beyond its define; the frame planner turns these into resources.
+enum Need : unsigned {
+    kNeedPatchBounds = 1u << 0,   // the patches' height ranges and normal cones
+    kNeedLevelBuffer = 1u << 1,   // a buffer the control shader writes its levels to
+    kNeedVertexBuffer = 1u << 2,  // a transform feedback buffer for every tessellated vertex
+    kNeedWorldTarget = 1u << 3,   // a second colour target for the surface's world position
+    kNeedOverlayPass = 1u << 4,   // a pass over the frame with the effect's own program
 };
+
+// X(enumerator, name, define, stages, needs, public): public effects are the ones a scene names in
+// `[render] effects`; the others are the tests' and the benchmark's instruments.
+#define TESSERA_EFFECTS(X)                                                                                          \
+    X(LevelCapture, "level-capture", "EFFECT_LEVEL_CAPTURE", kTessControl, kNeedLevelBuffer, false)                 \
+    X(Culling, "culling", "EFFECT_CULLING", kTessControl, kNeedPatchBounds, true)                                   \
+    X(WorldPosition, "world-position", "EFFECT_WORLD_POSITION", kTessEvaluation | kFragment,                        \
+      kNeedWorldTarget | kNeedPatchBounds, false)                                                                   \
+    X(LodColour, "lod-colour", "EFFECT_LOD_COLOUR", kTessControl | kTessEvaluation | kFragment, 0u, true)           \
+    X(Wireframe, "wireframe", "EFFECT_WIREFRAME", kTessEvaluation | kFragment, kNeedOverlayPass, true)              \
+    X(VertexCapture, "vertex-capture", "EFFECT_VERTEX_CAPTURE", 0u, kNeedVertexBuffer, false)                       \
+    X(EdgeNudge, "edge-nudge", "EFFECT_EDGE_NUDGE", kTessEvaluation, 0u, false)
+
+enum class EffectIndex {
+#define TESSERA_EFFECT_INDEX(e, name, define, stages, needs, isPublic) e,
+    TESSERA_EFFECTS(TESSERA_EFFECT_INDEX)
+#undef TESSERA_EFFECT_INDEX
+};
+
+/// Effect bits; a bit that is not set compiles, allocates and runs nothing. Wireframe in a
+/// program's key is the overlay pass's flat line colour (RenderKey::wireframeOverlay()).
+enum Effect : std::uint32_t {
+#define TESSERA_EFFECT_BIT(e, name, define, stages, needs, isPublic) kEffect##e = 1u << static_cast<unsigned>(EffectIndex::e),
+    TESSERA_EFFECTS(TESSERA_EFFECT_BIT)
+#undef TESSERA_EFFECT_BIT
+};
+
+struct EffectInfo {
+    Effect bit;
+    std::string_view name;
+    std::string_view define;
+    unsigned stages;
+    unsigned needs;
+    bool isPublic;
+};
+inline constexpr EffectInfo kEffects[] = {
+#define TESSERA_EFFECT_INFO(e, name, define, stages, needs, isPublic) {kEffect##e, name, define, stages, needs, isPublic},
+    TESSERA_EFFECTS(TESSERA_EFFECT_INFO)
+#undef TESSERA_EFFECT_INFO
+};
+inline constexpr int kEffectCount = static_cast<int>(std::size(kEffects));
+
+/// The effect a scene names `name` (public effects only).
+std::optional<Effect> parsePublicEffect(std::string_view name);
+/// "culling, lod-colour or wireframe".
+std::string publicEffectNames();
 
 struct RenderKey {
     Shading shading = Shading::Phong;
@@ -38,9 +109,11 @@ struct RenderKey {
 
     /// Packed for the program cache: 2 bits each for shading, spacing and policy, then effects.
     std::uint32_t bits() const;
-    /// e.g. "phong/fractional_odd/distance+levels+cull".
+    /// e.g. "phong/fractional_odd/distance+level-capture+culling".
     std::string name() const;
-    /// The preamble: SHADING_*, SPACING, LOD_*, EFFECT_*.
+    /// One stage's preamble: SHADING_*, SPACING, LOD_*, EFFECT_*, each only where it reaches.
+    std::vector<std::string> defines(gl::Stage stage) const;
+    /// Every stage's, in registry order, once each.
     std::vector<std::string> defines() const;
     /// The key of the wireframe overlay pass drawn over a frame of this key.
     RenderKey wireframeOverlay() const;
@@ -48,6 +121,9 @@ struct RenderKey {
     /// capture goes with level capture and Phong, and the edge nudge with Phong and optionally
     /// culling, for the shared-edge tests).
     static std::vector<RenderKey> all();
+
+private:
+    std::vector<std::string> definesIn(unsigned stages) const;
 };
 
 }  // namespace tessera::render

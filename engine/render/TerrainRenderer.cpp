@@ -34,7 +34,7 @@ core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& 
     if (levels == 0) levels = terrain::PatchTree::fittingLevels(map.width(), map.height(), patchTexels);
     r.mTree = terrain::PatchTree::build(map.width(), map.height(), patchTexels, levels);
 
-    r.mHeight = gl::Texture::create("heightmap " + map.name(), GL_TEXTURE_2D);
+    r.mHeight = gl::Texture::create(std::string(frameBufferName(FrameBuffer::Heightmap)) + " " + map.name(), GL_TEXTURE_2D);
     glTextureStorage2D(r.mHeight.id(), 1, GL_R32F, map.width(), map.height());
     glTextureSubImage2D(r.mHeight.id(), 0, 0, 0, map.width(), map.height(), GL_RED, GL_FLOAT, map.metres().data());
     glTextureParameteri(r.mHeight.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -44,14 +44,14 @@ core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& 
 
     std::vector<glm::vec2> corners;
     for (const terrain::PatchGrid& grid : r.mTree.levels) corners.insert(corners.end(), grid.corners.begin(), grid.corners.end());
-    r.mCorners = gl::Buffer::create("patch corners");
+    r.mCorners = gl::Buffer::create(frameBufferName(FrameBuffer::PatchCorners));
     glNamedBufferStorage(r.mCorners.id(), static_cast<GLsizeiptr>(corners.size() * sizeof(glm::vec2)), corners.data(), 0);
-    // A frame draws at most one patch per base patch.
-    const auto most = static_cast<GLsizeiptr>(r.mTree.levels.front().patchCount());
-    r.mNodes = gl::Buffer::create("drawn patches");
-    glNamedBufferStorage(r.mNodes.id(), kNodeHeaderBytes + most * kNodeBytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
-    r.mIndices = gl::Buffer::create("drawn patch corners");
-    glNamedBufferStorage(r.mIndices.id(), most * 4 * static_cast<GLsizeiptr>(sizeof(GLuint)), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    // Sized as every plan sizes them (planFrame()): they exist in every frame.
+    const FramePlan plan = r.plan({});
+    r.mNodes = gl::Buffer::create(frameBufferName(FrameBuffer::DrawnPatches));
+    glNamedBufferStorage(r.mNodes.id(), plan.bytes(FrameBuffer::DrawnPatches), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    r.mIndices = gl::Buffer::create(frameBufferName(FrameBuffer::DrawnPatchCorners));
+    glNamedBufferStorage(r.mIndices.id(), plan.bytes(FrameBuffer::DrawnPatchCorners), nullptr, GL_DYNAMIC_STORAGE_BIT);
     r.mVao = gl::VertexArray::create("patch tree");
     glVertexArrayVertexBuffer(r.mVao.id(), 0, r.mCorners.id(), 0, sizeof(glm::vec2));
     glEnableVertexArrayAttrib(r.mVao.id(), 0);
@@ -70,27 +70,46 @@ bool readsExactRings(const terrain::LodParams& lod) {
 }
 
 template <class T>
-gl::Buffer storage(const char* label, const std::vector<T>& data) {
-    gl::Buffer b = gl::Buffer::create(label);
+gl::Buffer storage(FrameBuffer id, const std::vector<T>& data) {
+    gl::Buffer b = gl::Buffer::create(frameBufferName(id));
     glNamedBufferStorage(b.id(), static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(), 0);
     return b;
 }
 
 }  // namespace
 
-const terrain::ErrorBounds& TerrainRenderer::errorBounds(bool exactRings) {
+FramePlan TerrainRenderer::plan(const TerrainSettings& settings) const {
+    FrameRequest r;
+    r.key = settings.key;
+    r.wireframeOverlay = settings.wireframeOverlay;
+    r.mapWidth = mMap->width();
+    r.mapHeight = mMap->height();
+    r.tree = &mTree;
+    r.maxTessLevel = mInfo.maxTessLevel;
+    return planFrame(r);
+}
+
+const terrain::ErrorBounds& TerrainRenderer::patchBounds() {
     if (!mBounds) {
+        mBounds = terrain::ErrorBounds::buildPatchBounds(mTree, *mMap);
+        mPatchBounds = storage(FrameBuffer::PatchBounds, mBounds->patchBounds);
+    }
+    return *mBounds;
+}
+
+const terrain::ErrorBounds& TerrainRenderer::errorBounds(bool exactRings) {
+    if (!mBounds || !mBounds->hasTables()) {
         mBounds = terrain::ErrorBounds::build(mTree, *mMap, mInfo.maxTessLevel);
-        mEdgeErrors = storage("edge error table", mBounds->edgeError);
-        mEdgeRanges = storage("edge height ranges", mBounds->edgeMinMax);
-        mInteriorErrors = storage("interior error table", mBounds->interiorError);
-        mPatchBounds = storage("patch bounds", mBounds->patchBounds);
-        mRingWindowErrors = storage("ring window bounds", mBounds->ringWindowError);
+        mEdgeErrors = storage(FrameBuffer::EdgeErrors, mBounds->edgeError);
+        mEdgeRanges = storage(FrameBuffer::EdgeRanges, mBounds->edgeMinMax);
+        mInteriorErrors = storage(FrameBuffer::InteriorErrors, mBounds->interiorError);
+        mPatchBounds = storage(FrameBuffer::PatchBounds, mBounds->patchBounds);
+        mRingWindowErrors = storage(FrameBuffer::RingWindowErrors, mBounds->ringWindowError);
         std::vector<float> quarters = mBounds->quarterError;
         quarters.insert(quarters.end(), mBounds->quarterMinMax.begin(), mBounds->quarterMinMax.end());
-        mQuarters = storage("patch quarter errors and heights", quarters);
+        mQuarters = storage(FrameBuffer::Quarters, quarters);
         // An empty buffer cannot be bound; one unused float stands in until the rings are measured.
-        mRingErrors = storage("exact ring errors", std::vector<float>(1, 0.0f));
+        mRingErrors = storage(FrameBuffer::RingErrors, std::vector<float>(1, 0.0f));
     }
     if (exactRings && !mBounds->exactRings()) {
         // This driver's own transition rings, for the strips up to kMaxExactInner segments deep
@@ -100,7 +119,7 @@ const terrain::ErrorBounds& TerrainRenderer::errorBounds(bool exactRings) {
         const auto rings = captureRingPatterns(mInfo, std::min(largest - 1, kMaxExactInner));
         TESSERA_CHECK(rings, "ring capture: %s", rings ? "" : rings.error().message.c_str());
         mBounds->addRings(mTree, *mMap, rings.value());
-        mRingErrors = storage("exact ring errors", mBounds->ringError);
+        mRingErrors = storage(FrameBuffer::RingErrors, mBounds->ringError);
     }
     return *mBounds;
 }
@@ -145,76 +164,64 @@ terrain::LodView TerrainRenderer::lodView(const math::Camera& camera, const Terr
 
 core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const TerrainSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
-    auto program = mPrograms.get(settings.key);
-    if (!program) return program.error();
-    const gl::Program* overlay = nullptr;
-    if (settings.wireframeOverlay) {
-        auto o = mPrograms.get(settings.key.wireframeOverlay());
-        if (!o) return o.error();
-        overlay = o.value();
-    }
-    const gl::Program& p = *program.value();
-    const bool capture = settings.key.effects & kEffectLevelCapture;
+    const FramePlan plan = this->plan(settings);
     const terrain::LodParams lod = lodParams(camera, settings);
     const terrain::LodView view = lodView(camera, settings);
-    std::vector<terrain::PatchNode> drawn = selectPatches(lod, view);
-    if (lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull || settings.key.effects & kEffectWorldPosition) {
-        errorBounds(readsExactRings(lod));
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mEdgeErrors.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mEdgeRanges.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, mInteriorErrors.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, mPatchBounds.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, mRingWindowErrors.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, mRingErrors.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, mQuarters.id());
+    // The planned buffers, created the first time a frame plans them.
+    if (plan.has(FrameBuffer::EdgeErrors)) errorBounds(readsExactRings(lod));
+    else if (plan.has(FrameBuffer::PatchBounds)) patchBounds();
+    if (plan.has(FrameBuffer::LevelCapture) && !mLevelCapture) {
+        mLevelCapture = gl::Buffer::create(frameBufferName(FrameBuffer::LevelCapture));
+        glNamedBufferStorage(mLevelCapture.id(), plan.bytes(FrameBuffer::LevelCapture), nullptr, GL_DYNAMIC_STORAGE_BIT);
     }
-    uploadPatches(std::move(drawn));  // after the tables, whose edge numbering it passes on
-
-    setUniforms(p, settings.key, camera, settings, lod, view);
-    if (overlay) setUniforms(*overlay, settings.key.wireframeOverlay(), camera, settings, lod, view);
-
-    if (capture) {
-        if (!mLevelCapture) {
-            mLevelCapture = gl::Buffer::create("tessellation level capture");
-            glNamedBufferStorage(mLevelCapture.id(),
-                                 static_cast<GLsizeiptr>(sizeof(float) * 6 * mTree.levels.front().patchCount()), nullptr,
-                                 GL_DYNAMIC_STORAGE_BIT);
-        }
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mLevelCapture.id());
+    if (plan.has(FrameBuffer::VertexCapture) && !mVertexCapture) {
+        mVertexCapture = gl::Buffer::create(frameBufferName(FrameBuffer::VertexCapture));
+        glNamedBufferStorage(mVertexCapture.id(), plan.bytes(FrameBuffer::VertexCapture), nullptr, 0);
     }
-
-    const bool vertices = settings.key.effects & kEffectVertexCapture;
-    if (vertices) {
-        if (!mVertexCapture) {
-            const auto perPatch = static_cast<GLsizeiptr>(2 * mInfo.maxTessLevel * mInfo.maxTessLevel * 3 * sizeof(CapturedVertex));
-            mVertexCapture = gl::Buffer::create("tessellated vertex capture");
-            glNamedBufferStorage(mVertexCapture.id(), perPatch * mTree.levels.front().patchCount(), nullptr, 0);
-        }
-        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, mVertexCapture.id());
+    std::vector<const gl::Program*> programs;
+    for (const PlannedProgram& planned : plan.programs) {
+        auto program = mPrograms.get(planned.key);
+        if (!program) return program.error();
+        programs.push_back(program.value());
+        setUniforms(*program.value(), planned.key, camera, settings, lod, view);
     }
+    uploadPatches(selectPatches(lod, view));  // after the bounds, whose edge numbering it passes on
+    if (plan.has(FrameBuffer::PatchBounds)) {
+        const gl::Buffer* tables[] = {&mEdgeErrors, &mEdgeRanges, &mInteriorErrors, &mPatchBounds,
+                                      &mRingWindowErrors, &mRingErrors, &mQuarters};
+        for (GLuint binding = 1; binding <= 7; ++binding) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, tables[binding - 1]->id());
+    }
+    if (plan.has(FrameBuffer::LevelCapture)) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mLevelCapture.id());
+    const bool vertices = plan.has(FrameBuffer::VertexCapture);
+    if (vertices) glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, mVertexCapture.id());
+
     const bool reversed = camera.desc().depth == math::DepthMode::ReversedZ;
     glEnable(GL_DEPTH_TEST);
     glClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
     glDepthFunc(reversed ? GL_GREATER : GL_LESS);
-    glUseProgram(p.id());
     glBindTextureUnit(0, mHeight.id());
     glBindVertexArray(mVao.id());
     glPatchParameteri(GL_PATCH_VERTICES, 4);
-    mQueries.begin();
-    if (vertices) glBeginTransformFeedback(GL_TRIANGLES);
-    drawPatches(p);
-    if (vertices) glEndTransformFeedback();
-    mQueries.end();
-    if (overlay) {
-        glUseProgram(overlay->id());
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        glEnable(GL_POLYGON_OFFSET_LINE);
-        // Pulled towards the camera: smaller depth, or larger with reversed-Z.
-        glPolygonOffset(reversed ? 1.0f : -1.0f, reversed ? 1.0f : -1.0f);
-        glDepthFunc(reversed ? GL_GEQUAL : GL_LEQUAL);
-        drawPatches(*overlay);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-        glDisable(GL_POLYGON_OFFSET_LINE);
+    for (std::size_t i = 0; i < plan.passes.size(); ++i) {
+        const gl::Program& p = *programs[i];
+        glUseProgram(p.id());
+        if (plan.passes[i].id == FramePass::Terrain) {
+            mQueries.begin();
+            if (vertices) glBeginTransformFeedback(GL_TRIANGLES);
+            drawPatches(p);
+            if (vertices) glEndTransformFeedback();
+            mQueries.end();
+        } else {
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            glEnable(GL_POLYGON_OFFSET_LINE);
+            // Pulled towards the camera: smaller depth, or larger with reversed-Z.
+            glPolygonOffset(reversed ? 1.0f : -1.0f, reversed ? 1.0f : -1.0f);
+            glDepthFunc(reversed ? GL_GEQUAL : GL_LEQUAL);
+            drawPatches(p);
+            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+            glDisable(GL_POLYGON_OFFSET_LINE);
+            glDepthFunc(reversed ? GL_GREATER : GL_LESS);
+        }
     }
     glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     glDepthFunc(GL_LESS);
@@ -225,7 +232,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats.patches = static_cast<int>(mDrawn.size());
     stats.counts = mQueries.read();
-    if (capture) {
+    if (plan.has(FrameBuffer::LevelCapture)) {
         glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
         const auto levels = capturedLevels();
         stats.predictedFromLevels = terrain::predictTriangles(levels, settings.key.spacing, maxLevel());
@@ -299,8 +306,10 @@ std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const math::Camer
 
 std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const terrain::LodParams& lod, const terrain::LodView& view) {
     if (mTree.levelCount() == 1 || lod.policy == terrain::LodPolicy::Uniform) return terrain::basePatches(mTree);
-    const bool bounds = lod.policy == terrain::LodPolicy::ErrorBounded || lod.cull;
-    const terrain::LevelPicker picker(mTree, *mMap, lod, view, bounds ? &errorBounds(readsExactRings(lod)) : nullptr);
+    const terrain::ErrorBounds* bounds = lod.policy == terrain::LodPolicy::ErrorBounded ? &errorBounds(readsExactRings(lod))
+                                         : lod.cull                                       ? &patchBounds()
+                                                                                          : nullptr;
+    const terrain::LevelPicker picker(mTree, *mMap, lod, view, bounds);
     return terrain::selectPatches(mTree, picker);
 }
 

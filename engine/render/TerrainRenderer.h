@@ -12,6 +12,7 @@
 #include "engine/gl/GlObject.h"
 #include "engine/gl/PipelineQueries.h"
 #include "engine/math/Camera.h"
+#include "engine/render/FramePlan.h"
 #include "engine/render/ProgramCache.h"
 #include "engine/render/RenderKey.h"
 #include "engine/terrain/ErrorBounds.h"
@@ -61,6 +62,7 @@ struct CapturedVertex {
     glm::vec3 world;
     glm::vec3 normal;
 };
+static_assert(sizeof(CapturedVertex) == kCapturedVertexBytes, "the planner sizes the vertex capture by it");
 
 struct FrameStats {
     int patches = 0;
@@ -98,13 +100,19 @@ public:
     const terrain::Heightmap& heightmap() const { return *mMap; }
     int maxLevel() const { return mInfo.maxTessLevel; }
     std::size_t compiledPrograms() const { return mPrograms.size(); }
+    std::size_t compiledStages() const { return mPrograms.compiledStages(); }
 
     /// The CPU twin's view of a frame: the same parameters and spaces the shaders get.
     terrain::LodParams lodParams(const math::Camera& camera, const TerrainSettings& settings) const;
     static terrain::LodView lodView(const math::Camera& camera, const TerrainSettings& settings);
+    /// What a frame of `settings` compiles, allocates and runs, into the caller's framebuffer
+    /// (draw() follows it; no targets: the caller owns them).
+    FramePlan plan(const TerrainSettings& settings) const;
     /// Error tables and patch bounds, built (timed, on all cores) the first time a frame needs
     /// them; the exact ring tables too when asked (the first error-bounded frame at equal spacing).
     const terrain::ErrorBounds& errorBounds(bool exactRings = false);
+    /// The patch bounds alone (culling, the world-position check), unless the tables exist already.
+    const terrain::ErrorBounds& patchBounds();
     /// Null until a frame or a caller asked for them.
     const terrain::ErrorBounds* builtErrorBounds() const { return mBounds ? &*mBounds : nullptr; }
 
@@ -132,15 +140,11 @@ private:
     gl::Buffer mCorners;
     gl::Buffer mNodes, mIndices;  // the frame's patches (PatchNodes in the shaders) and their corners' indices
     gl::VertexArray mVao;
-    gl::Buffer mLevelCapture;  // created on the first frame that asks for it
-    gl::Buffer mVertexCapture;  // likewise, sized for every patch at the maximum level
-    std::optional<terrain::ErrorBounds> mBounds;  // likewise, for error-bounded LOD and culling
+    // Created by the first frame whose plan has them (planFrame()).
+    gl::Buffer mLevelCapture, mVertexCapture;
+    std::optional<terrain::ErrorBounds> mBounds;  // patch bounds, and the error tables for error-bounded LOD
     gl::Buffer mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds, mRingWindowErrors, mRingErrors,
         mQuarters;
-    static constexpr int kMaxExactInner = 24;
-    // PatchNodes: a row of 4 ints per tree level, then 8 per drawn patch (terrain.glsl).
-    static constexpr GLsizeiptr kNodeHeaderBytes = terrain::kMaxPatchLevels * 4 * sizeof(GLint);
-    static constexpr GLsizeiptr kNodeBytes = 8 * sizeof(GLint);
     gl::PipelineQueries mQueries;
     ProgramCache mPrograms;
 };

@@ -182,11 +182,9 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
         return r.error("[render] size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is outside 1..16384");
     if (s.msaa < 0 || s.msaa > 64) return r.error("[render] msaa " + std::to_string(s.msaa) + " is outside 0..64");
-    TESSERA_TRY(r.named(t, "render", "shading", render::parseShading, "phong, gouraud or gooch", s.key.shading));
-    TESSERA_TRY(r.named(t, "render", "spacing", terrain::parseSpacing, "equal, fractional_even or fractional_odd",
-                        s.key.spacing));
-    TESSERA_TRY(r.named(t, "render", "policy", terrain::parseLodPolicy,
-                        "uniform, distance, edge-pixels or error-bounded", s.key.policy));
+    TESSERA_TRY(r.named(t, "render", "shading", render::parseShading, render::shadingNames().c_str(), s.key.shading));
+    TESSERA_TRY(r.named(t, "render", "spacing", terrain::parseSpacing, terrain::spacingNames().c_str(), s.key.spacing));
+    TESSERA_TRY(r.named(t, "render", "policy", terrain::parseLodPolicy, terrain::lodPolicyNames().c_str(), s.key.policy));
     TESSERA_TRY(r.number(t, "render", "knob", s.knob));
     if (!(s.knob > 0.0f)) return r.error("[render] knob " + std::to_string(s.knob) + " must be positive");
     TESSERA_TRY(r.boolean(t, "render", "wireframe", s.wireframe));
@@ -197,9 +195,11 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
         for (const toml::node& n : *a) {
             const auto name = n.value<std::string>();
             if (!name) return r.error("[render] effects must be an array of names");
-            if (*name == "culling") s.key.effects |= render::kEffectCulling;
-            else if (*name == "lod-colour") s.key.effects |= render::kEffectLodColour;
-            else return r.error("[render] effect '" + *name + "' is not culling or lod-colour");
+            const auto effect = render::parsePublicEffect(*name);
+            if (!effect) return r.error("[render] effect '" + *name + "' is not " + render::publicEffectNames());
+            // The wireframe is its own pass over the frame, not a variant of the terrain's program.
+            if (*effect == render::kEffectWireframe) s.wireframe = true;
+            else s.key.effects |= *effect;
         }
     }
     return core::Ok{};

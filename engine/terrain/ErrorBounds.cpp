@@ -458,6 +458,28 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     return e;
 }
 
+ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap& map, unsigned threads) {
+    const auto start = std::chrono::steady_clock::now();
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    ErrorBounds e;
+    e.maxSegments = 0;
+    e.patchBounds.assign(static_cast<std::size_t>(tree.patchCount()) * 8, 0.0f);
+    int edges = 0;
+    for (int k = 0; k < tree.levelCount(); ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        e.edges.push_back({grid.patchesX, grid.patchesZ});
+        e.edgeBase.push_back(edges);
+        edges += e.edges.back().count();
+        const std::vector<char> drawable = drawablePatches(tree, k);
+        float* out = &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
+        parallelFor(grid.patchCount(), threads, [&](int p) {
+            if (drawable[std::size_t(p)]) measureBounds(map, box(grid, p), out + static_cast<std::size_t>(p) * 8);
+        });
+    }
+    e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return e;
+}
+
 void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());

@@ -69,11 +69,16 @@ struct ErrorBounds {
     /// Built on `threads` threads (0: hardware concurrency); rings: the driver's patterns, or null.
     static ErrorBounds build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads = 0,
                              const RingPatterns* rings = nullptr);
+    /// The patch bounds alone (culling and the world-position check read nothing else), with the
+    /// edge numbering; the error tables stay empty.
+    static ErrorBounds buildPatchBounds(const PatchTree& tree, const Heightmap& map, unsigned threads = 0);
     /// Adds the exact ring tables (equal spacing reads them) to tables built without.
     void addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads = 0);
     /// The global number of edge `id` (EdgeIds) of `level`.
     int edgeId(int level, int id) const { return edgeBase[std::size_t(level)] + id; }
     bool exactRings() const { return !ringError.empty(); }
+    /// The error tables were built (build()), not the patch bounds alone.
+    bool hasTables() const { return !interiorError.empty(); }
     bool exactRings(int level) const { return level < ringLevels; }
 
     float edge(int id, int segments) const { return edgeError[static_cast<std::size_t>(id) * maxSegments + segments - 1]; }

@@ -8,12 +8,21 @@
 #include <glm/geometric.hpp>
 
 #include "engine/core/Check.h"
+#include "engine/core/Names.h"
 
 namespace tessera::terrain {
 namespace {
 
-constexpr LodPolicy kPolicies[] = {LodPolicy::Uniform, LodPolicy::Distance, LodPolicy::EdgePixels,
-                                   LodPolicy::ErrorBounded};
+constexpr std::string_view kPolicyNames[] = {
+#define TESSERA_LOD_POLICY_NAME(e, name, knob) name,
+    TESSERA_LOD_POLICIES(TESSERA_LOD_POLICY_NAME)
+#undef TESSERA_LOD_POLICY_NAME
+};
+constexpr std::string_view kKnobNames[] = {
+#define TESSERA_LOD_POLICY_KNOB(e, name, knob) knob,
+    TESSERA_LOD_POLICIES(TESSERA_LOD_POLICY_KNOB)
+#undef TESSERA_LOD_POLICY_KNOB
+};
 
 float clampLevel(float level, float maxLevel) { return std::clamp(level, 1.0f, maxLevel); }
 
@@ -153,31 +162,10 @@ bool culled(const glm::vec3 local[8], const float* bounds, const LodView& v) {
 
 }  // namespace
 
-std::string_view lodPolicyName(LodPolicy policy) {
-    switch (policy) {
-        case LodPolicy::Uniform: return "uniform";
-        case LodPolicy::Distance: return "distance";
-        case LodPolicy::EdgePixels: return "edge-pixels";
-        case LodPolicy::ErrorBounded: return "error-bounded";
-    }
-    return "distance";
-}
-
-std::optional<LodPolicy> parseLodPolicy(std::string_view name) {
-    for (LodPolicy p : kPolicies)
-        if (lodPolicyName(p) == name) return p;
-    return std::nullopt;
-}
-
-std::string_view lodKnobName(LodPolicy policy) {
-    switch (policy) {
-        case LodPolicy::Uniform: return "level";
-        case LodPolicy::Distance: return "lod scale";
-        case LodPolicy::EdgePixels: return "pixels per segment";
-        case LodPolicy::ErrorBounded: return "max error (px)";
-    }
-    return "knob";
-}
+std::string_view lodPolicyName(LodPolicy policy) { return kPolicyNames[static_cast<std::size_t>(policy)]; }
+std::optional<LodPolicy> parseLodPolicy(std::string_view name) { return core::parseNamed<LodPolicy>(kPolicyNames, name); }
+std::string lodPolicyNames() { return core::nameList(kPolicyNames); }
+std::string_view lodKnobName(LodPolicy policy) { return kKnobNames[static_cast<std::size_t>(policy)]; }
 
 LevelRange levelRange(Spacing spacing, int maxLevel) {
     switch (spacing) {

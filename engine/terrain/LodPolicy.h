@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -18,11 +19,31 @@
 
 namespace tessera::terrain {
 
-enum class LodPolicy { Uniform, Distance, EdgePixels, ErrorBounded };
+// X(enumerator, name, what the knob means): the registry that parsing, help texts, reports and the
+// shaders' LOD_* define (the name in capitals) come from.
+#define TESSERA_LOD_POLICIES(X)                           \
+    X(Uniform, "uniform", "level")                        \
+    X(Distance, "distance", "lod scale")                  \
+    X(EdgePixels, "edge-pixels", "pixels per segment")    \
+    X(ErrorBounded, "error-bounded", "max error (px)")
 
-/// "uniform", "distance", "edge-pixels", "error-bounded".
+enum class LodPolicy {
+#define TESSERA_LOD_POLICY_ENUM(e, name, knob) e,
+    TESSERA_LOD_POLICIES(TESSERA_LOD_POLICY_ENUM)
+#undef TESSERA_LOD_POLICY_ENUM
+};
+
+inline constexpr LodPolicy kLodPolicies[] = {
+#define TESSERA_LOD_POLICY_VALUE(e, name, knob) LodPolicy::e,
+    TESSERA_LOD_POLICIES(TESSERA_LOD_POLICY_VALUE)
+#undef TESSERA_LOD_POLICY_VALUE
+};
+inline constexpr int kLodPolicyCount = static_cast<int>(std::size(kLodPolicies));
+
 std::string_view lodPolicyName(LodPolicy policy);
 std::optional<LodPolicy> parseLodPolicy(std::string_view name);
+/// "uniform, distance, edge-pixels or error-bounded".
+std::string lodPolicyNames();
 /// What the knob means for each policy, for help texts and reports.
 std::string_view lodKnobName(LodPolicy policy);
 

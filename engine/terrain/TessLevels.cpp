@@ -1,21 +1,21 @@
-// Spacing names.
+// Spacing names, from the registry.
 #include "engine/terrain/TessLevels.h"
 
+#include "engine/core/Names.h"
+
 namespace tessera::terrain {
+namespace {
 
-std::string_view spacingName(Spacing spacing) {
-    switch (spacing) {
-        case Spacing::Equal: return "equal";
-        case Spacing::FractionalEven: return "fractional_even";
-        case Spacing::FractionalOdd: return "fractional_odd";
-    }
-    return "equal";
-}
+constexpr std::string_view kNames[] = {
+#define TESSERA_SPACING_NAME(e, name) name,
+    TESSERA_SPACINGS(TESSERA_SPACING_NAME)
+#undef TESSERA_SPACING_NAME
+};
 
-std::optional<Spacing> parseSpacing(std::string_view name) {
-    for (Spacing s : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd})
-        if (spacingName(s) == name) return s;
-    return std::nullopt;
-}
+}  // namespace
+
+std::string_view spacingName(Spacing spacing) { return kNames[static_cast<std::size_t>(spacing)]; }
+std::optional<Spacing> parseSpacing(std::string_view name) { return core::parseNamed<Spacing>(kNames, name); }
+std::string spacingNames() { return core::nameList(kNames); }
 
 }  // namespace tessera::terrain

@@ -3,15 +3,35 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace tessera::terrain {
 
-enum class Spacing { Equal, FractionalEven, FractionalOdd };
+// X(enumerator, name): the registry that parsing, help texts, errors and the shaders' layout
+// qualifier (name + "_spacing") come from.
+#define TESSERA_SPACINGS(X)              \
+    X(Equal, "equal")                    \
+    X(FractionalEven, "fractional_even") \
+    X(FractionalOdd, "fractional_odd")
 
-/// "equal", "fractional_even", "fractional_odd".
+enum class Spacing {
+#define TESSERA_SPACING_ENUM(e, name) e,
+    TESSERA_SPACINGS(TESSERA_SPACING_ENUM)
+#undef TESSERA_SPACING_ENUM
+};
+
+inline constexpr Spacing kSpacings[] = {
+#define TESSERA_SPACING_VALUE(e, name) Spacing::e,
+    TESSERA_SPACINGS(TESSERA_SPACING_VALUE)
+#undef TESSERA_SPACING_VALUE
+};
+inline constexpr int kSpacingCount = static_cast<int>(std::size(kSpacings));
+
 std::string_view spacingName(Spacing spacing);
 std::optional<Spacing> parseSpacing(std::string_view name);
+/// "equal, fractional_even or fractional_odd".
+std::string spacingNames();
 
 /// GL quad convention: outer[0] is the u=0 edge, [1] v=0, [2] u=1, [3] v=1;
 /// inner[0] subdivides along u, inner[1] along v.

@@ -1,12 +1,9 @@
 // Tessellated heightfield terrain, every stage of the program behind STAGE_* defines.
 // Outer levels come from each edge alone (lod.glsl), so neighbouring patches agree and the
 // surface is watertight; positions are `precise` so both patches evaluate shared edges bit-identically.
-#if !defined(SPACING)
-#error "SPACING must be defined: equal_spacing, fractional_even_spacing or fractional_odd_spacing"
-#endif
-#if !defined(SHADING_PHONG) && !defined(SHADING_GOURAUD) && !defined(SHADING_GOOCH) && !defined(EFFECT_WIREFRAME)
-#error "one of SHADING_PHONG, SHADING_GOURAUD, SHADING_GOOCH (or EFFECT_WIREFRAME) must be defined"
-#endif
+// Each stage gets only the defines that reach it (engine/render/RenderKey.h): the policy the
+// control stage, the spacing the evaluation stage, the shading model the fragment stage (and the
+// evaluation stage for Gouraud).
 
 uniform sampler2D u_height;  // metres; texel (i, j) is the height at texel position (i, j)
 uniform vec2 u_mapSize;      // width, height in texels
@@ -127,7 +124,10 @@ void main() {
 #endif
 
 #ifdef STAGE_TESS_EVALUATION
-#ifndef EFFECT_WIREFRAME
+#if !defined(SPACING)
+#error "SPACING must be defined: equal_spacing, fractional_even_spacing or fractional_odd_spacing"
+#endif
+#ifdef SHADING_GOURAUD
 #include "render/shading.glsl"
 #endif
 layout(quads, SPACING, ccw) in;
@@ -242,6 +242,9 @@ void main() {
 #endif
 
 #ifdef STAGE_FRAGMENT
+#if !defined(SHADING_PHONG) && !defined(SHADING_GOURAUD) && !defined(SHADING_GOOCH) && !defined(EFFECT_WIREFRAME)
+#error "one of SHADING_PHONG, SHADING_GOURAUD, SHADING_GOOCH (or EFFECT_WIREFRAME) must be defined"
+#endif
 #if !defined(EFFECT_WIREFRAME) && !defined(SHADING_GOURAUD)
 #include "render/shading.glsl"
 #endif

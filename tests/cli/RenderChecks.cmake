@@ -1,5 +1,5 @@
-# `tessera render` end to end: a frame with statistics, the same frame from options and from a
-# scene file, and the exit status and message of each kind of bad input.
+# `tessera render` end to end: a frame with statistics, the shipped scene's plan, the same frame
+# from options and from a scene file, and the exit status and message of each kind of bad input.
 # Run with -DTESSERA=... -DHEIGHTMAPS=... -DSCRATCH=... ; the work folder is this run's own (ctest
 # may run two builds' checks at once), removed on success and kept, with its path printed, on failure.
 string(TIMESTAMP stamp "%Y%m%d%H%M%S%f")
@@ -41,6 +41,27 @@ if(NOT generated EQUAL predicted OR generated LESS 1)
 endif()
 if(NOT EXISTS ${WORK}/frame.exr)
   fail("no EXR written")
+endif()
+
+# The shipped scene's frame plan: every documented key, and the terrain pass drawn by its program.
+expect_run(0 "wrote ${WORK}/plan.json" plan --scene ${HEIGHTMAPS}/hills_257.toml --out ${WORK}/plan.json)
+file(READ ${WORK}/plan.json plan)
+foreach(key programs targets buffers simulation passes)
+  string(JSON type ERROR_VARIABLE missing TYPE "${plan}" ${key})
+  if(missing OR NOT type STREQUAL "ARRAY")
+    fail("the plan lacks the array '${key}': ${plan}")
+  endif()
+endforeach()
+string(JSON pass GET "${plan}" passes 0 name)
+string(JSON program GET "${plan}" passes 0 program)
+string(JSON programName GET "${plan}" programs 0 name)
+string(JSON key GET "${plan}" programs 0 key)
+string(JSON control GET "${plan}" programs 0 defines tess_control)
+string(JSON bytes GET "${plan}" buffers 0 bytes)
+string(JSON samples GET "${plan}" targets 2 samples)
+if(NOT pass STREQUAL "terrain" OR NOT program STREQUAL programName OR NOT key STREQUAL "phong/fractional_odd/error-bounded+culling"
+   OR NOT control MATCHES "EFFECT_CULLING" OR NOT bytes EQUAL 264196 OR NOT samples EQUAL 4)
+  fail("unexpected plan: ${plan}")
 endif()
 
 # The same frame from the options and from a scene file that names only what the options name:

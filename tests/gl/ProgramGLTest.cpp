@@ -34,6 +34,30 @@ TEST_F(ProgramGLTest, EveryRenderKeyCompilesAndLinks) {
     EXPECT_EQ(cache.size(), render::RenderKey::all().size());
 }
 
+// A stage is compiled once per distinct preamble: a variant compiles only the stages its
+// defines reach (RenderKeyTest checks the preambles themselves).
+TEST_F(ProgramGLTest, AVariantCompilesOnlyTheStagesItChanges) {
+    render::ProgramCache cache;
+    render::RenderKey key{render::Shading::Phong, terrain::Spacing::Equal, terrain::LodPolicy::Distance, 0};
+    ASSERT_TRUE(cache.get(key));
+    EXPECT_EQ(cache.compiledStages(), 4u);
+    const auto add = [&](render::RenderKey k, std::size_t more) {
+        const std::size_t before = cache.compiledStages();
+        const auto p = cache.get(k);
+        ASSERT_TRUE(p) << p.error().message;
+        EXPECT_EQ(cache.compiledStages() - before, more) << k.name();
+    };
+    key.effects = render::kEffectCulling;
+    add(key, 1);  // the control stage
+    key.shading = render::Shading::Gooch;
+    add(key, 1);  // the fragment stage
+    key.effects |= render::kEffectWorldPosition;
+    add(key, 2);  // evaluation and fragment
+    key.spacing = terrain::Spacing::FractionalOdd;
+    add(key, 1);  // evaluation
+    EXPECT_EQ(cache.size(), 5u);
+}
+
 // A renamed uniform must not fail silently: for every key, the names the renderer sets for a frame
 // are exactly the program's active uniforms (none set that the program lacks, none left unset).
 // setUniforms() is where draw() sets them; calling it without drawing spares llvmpipe compiling

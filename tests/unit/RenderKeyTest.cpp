@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/render/RenderKey.h"
+#include "engine/scene/Scene.h"
 
 using namespace tessera::render;
 using tessera::terrain::LodPolicy;
@@ -31,7 +32,7 @@ TEST(RenderKeyTest, DefinesNameOnlyWhatTheKeyAsksFor) {
                             kEffectLevelCapture | kEffectCulling};
     EXPECT_EQ(capture.defines(), (std::vector<std::string>{"SHADING_GOURAUD", "SPACING equal_spacing",
                                                            "LOD_ERROR_BOUNDED", "EFFECT_LEVEL_CAPTURE", "EFFECT_CULLING"}));
-    EXPECT_EQ(capture.name(), "gouraud/equal/error-bounded+levels+cull");
+    EXPECT_EQ(capture.name(), "gouraud/equal/error-bounded+level-capture+culling");
 }
 
 TEST(RenderKeyTest, WireframeOverlayKeepsTessellationAndDropsShading) {
@@ -52,4 +53,57 @@ TEST(RenderKeyTest, NamesRoundTrip) {
     EXPECT_FALSE(parseShading("flat"));
     EXPECT_FALSE(tessera::terrain::parseSpacing("pow2"));
     EXPECT_FALSE(tessera::terrain::parseLodPolicy("screen"));
+}
+
+// Each define goes only to the stages it reaches (the registry's stage column), so a variant that
+// only changes the fragment stage leaves the tessellation stages' preambles, and their compiled
+// shaders, as they were.
+TEST(RenderKeyTest, EachDefineReachesOnlyItsStages) {
+    using tessera::gl::Stage;
+    const RenderKey k{Shading::Gouraud, Spacing::Equal, LodPolicy::ErrorBounded,
+                      kEffectLevelCapture | kEffectCulling | kEffectLodColour | kEffectWorldPosition};
+    using V = std::vector<std::string>;
+    EXPECT_EQ(k.defines(Stage::Vertex), V{});
+    EXPECT_EQ(k.defines(Stage::TessControl),
+              (V{"LOD_ERROR_BOUNDED", "EFFECT_LEVEL_CAPTURE", "EFFECT_CULLING", "EFFECT_LOD_COLOUR"}));
+    EXPECT_EQ(k.defines(Stage::TessEvaluation),
+              (V{"SHADING_GOURAUD", "SPACING equal_spacing", "EFFECT_WORLD_POSITION", "EFFECT_LOD_COLOUR"}));
+    EXPECT_EQ(k.defines(Stage::Fragment), (V{"SHADING_GOURAUD", "EFFECT_WORLD_POSITION", "EFFECT_LOD_COLOUR"}));
+
+    const RenderKey phong{Shading::Phong, Spacing::FractionalOdd, LodPolicy::Distance, 0};
+    RenderKey gooch = phong, culled = phong;
+    gooch.shading = Shading::Gooch;
+    culled.effects = kEffectCulling;
+    for (Stage s : {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation})
+        EXPECT_EQ(gooch.defines(s), phong.defines(s)) << int(s);
+    EXPECT_NE(gooch.defines(Stage::Fragment), phong.defines(Stage::Fragment));
+    for (Stage s : {Stage::Vertex, Stage::TessEvaluation, Stage::Fragment}) EXPECT_EQ(culled.defines(s), phong.defines(s)) << int(s);
+    EXPECT_NE(culled.defines(Stage::TessControl), phong.defines(Stage::TessControl));
+}
+
+// Names, choice lists and counts come from the registries; instruments are not scene effects.
+TEST(RenderKeyTest, RegistriesGiveNamesChoicesAndCounts) {
+    EXPECT_EQ(shadingNames(), "phong, gouraud or gooch");
+    EXPECT_EQ(tessera::terrain::spacingNames(), "equal, fractional_even or fractional_odd");
+    EXPECT_EQ(tessera::terrain::lodPolicyNames(), "uniform, distance, edge-pixels or error-bounded");
+    EXPECT_EQ(publicEffectNames(), "culling, lod-colour or wireframe");
+    EXPECT_EQ(parsePublicEffect("lod-colour"), kEffectLodColour);
+    EXPECT_FALSE(parsePublicEffect("level-capture"));
+    EXPECT_FALSE(parsePublicEffect("edge-nudge"));
+    EXPECT_EQ(kShadingCount, 3);
+    EXPECT_EQ(tessera::terrain::kSpacingCount, 3);
+    EXPECT_EQ(tessera::terrain::kLodPolicyCount, 4);
+    for (int i = 0; i < kEffectCount; ++i) EXPECT_EQ(kEffects[i].bit, 1u << i) << kEffects[i].name;
+    // A scene's unknown effect names the file, the key and the valid names.
+    const auto bad = tessera::scene::parseScene(
+        "tessera_scene = 1\n[terrain]\nheightmap = \"h.png\"\n[render]\neffects = [\"level-capture\"]\n", "s.toml", ".");
+    ASSERT_FALSE(bad);
+    EXPECT_NE(bad.error().message.find("scene 's.toml': [render] effect 'level-capture' is not culling, lod-colour or wireframe"),
+              std::string::npos)
+        << bad.error().message;
+    const auto wire = tessera::scene::parseScene(
+        "tessera_scene = 1\n[terrain]\nheightmap = \"h.png\"\n[render]\neffects = [\"wireframe\"]\n", "s.toml", ".");
+    ASSERT_TRUE(wire) << wire.error().message;
+    EXPECT_TRUE(wire.value().wireframe);
+    EXPECT_EQ(wire.value().key.effects, 0u);
 }

@@ -1,0 +1,117 @@
+// The frame planner.
+#include "engine/render/FramePlan.h"
+
+#include <algorithm>
+
+#include "engine/terrain/ErrorBounds.h"
+#include "engine/terrain/RingPatterns.h"
+
+namespace tessera::render {
+namespace {
+
+constexpr std::string_view kBufferNames[] = {
+#define TESSERA_FRAME_BUFFER_NAME(e, name) name,
+    TESSERA_FRAME_BUFFERS(TESSERA_FRAME_BUFFER_NAME)
+#undef TESSERA_FRAME_BUFFER_NAME
+};
+
+// What the frame's effects need, from the registry, and what error-bounded LOD needs itself.
+unsigned needsOf(const FrameRequest& r) {
+    unsigned needs = r.wireframeOverlay ? kNeedOverlayPass : 0u;
+    for (const EffectInfo& e : kEffects)
+        if (r.key.effects & e.bit) needs |= e.needs;
+    if (r.key.policy == terrain::LodPolicy::ErrorBounded) needs |= kNeedPatchBounds;
+    return needs;
+}
+
+PlannedProgram program(std::string name, const RenderKey& key) {
+    PlannedProgram p{std::move(name), key, {}};
+    for (std::size_t i = 0; i < std::size(kPlannedStages); ++i) p.defines[i] = key.defines(kPlannedStages[i]);
+    return p;
+}
+
+// The error tables' sizes (ErrorBounds): per edge and per patch of every level, a row of
+// maxTessLevel floats; the exact rings for the levels up to kExactRingTexels, under equal spacing.
+void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
+    const terrain::PatchTree& tree = *r.tree;
+    std::int64_t edges = 0;
+    for (const terrain::PatchGrid& g : tree.levels) edges += terrain::EdgeIds{g.patchesX, g.patchesZ}.count();
+    const std::int64_t patches = tree.patchCount(), row = r.maxTessLevel, f = 4;
+    out.push_back({FrameBuffer::EdgeErrors, edges * row * f});
+    out.push_back({FrameBuffer::EdgeRanges, edges * 2 * f});
+    out.push_back({FrameBuffer::InteriorErrors, patches * row * f});
+    out.push_back({FrameBuffer::RingWindowErrors, patches * row * f});
+    out.push_back({FrameBuffer::Quarters, (patches * 4 * row + patches * 8) * f});
+    if (r.key.spacing != terrain::Spacing::Equal) {
+        out.push_back({FrameBuffer::RingErrors, f});  // one unused float: an empty buffer cannot be bound
+        return;
+    }
+    int ringLevels = 0;
+    while (ringLevels < tree.levelCount() && tree.levels[std::size_t(ringLevels)].patchTexels <= terrain::kExactRingTexels)
+        ++ringLevels;
+    const std::int64_t ringPatches = ringLevels < tree.levelCount() ? tree.patchBase[std::size_t(ringLevels)] : patches;
+    const int largest = std::min(tree.levels.back().patchTexels, terrain::kExactRingTexels);
+    const std::int64_t pairs = std::int64_t(std::min(largest - 1, kMaxExactInner)) * terrain::RingPatterns::pairsPerInner();
+    out.push_back({FrameBuffer::RingErrors, ringPatches * 4 * pairs * f});
+}
+
+}  // namespace
+
+std::string_view frameBufferName(FrameBuffer b) { return kBufferNames[static_cast<std::size_t>(b)]; }
+
+std::string_view framePassName(FramePass p) { return p == FramePass::Terrain ? "terrain" : "wireframe overlay"; }
+
+bool FramePlan::has(FrameBuffer b) const {
+    return std::any_of(buffers.begin(), buffers.end(), [b](const PlannedBuffer& x) { return x.id == b; });
+}
+
+bool FramePlan::has(FramePass p) const {
+    return std::any_of(passes.begin(), passes.end(), [p](const PlannedPass& x) { return x.id == p; });
+}
+
+std::int64_t FramePlan::bytes(FrameBuffer b) const {
+    for (const PlannedBuffer& x : buffers)
+        if (x.id == b) return x.bytes;
+    return 0;
+}
+
+FramePlan planFrame(const FrameRequest& r) {
+    FramePlan plan;
+    const unsigned needs = needsOf(r);
+
+    plan.programs.push_back(program("terrain", r.key));
+    plan.passes.push_back({FramePass::Terrain, "terrain"});
+    if (needs & kNeedOverlayPass) {
+        plan.programs.push_back(program("wireframe overlay", r.key.wireframeOverlay()));
+        plan.passes.push_back({FramePass::WireframeOverlay, "wireframe overlay"});
+    }
+
+    if (r.width > 0 && r.height > 0) {
+        const std::string depth = r.floatDepth ? "DEPTH_COMPONENT32F" : "DEPTH_COMPONENT24";
+        plan.targets.push_back({"colour", "RGBA16F", r.width, r.height, 0});
+        if (r.msaa > 0) plan.targets.push_back({"colour (multisampled)", "RGBA16F", r.width, r.height, r.msaa});
+        plan.targets.push_back({"depth", depth, r.width, r.height, r.msaa});
+        if (needs & kNeedWorldTarget) plan.targets.push_back({"world position", "RGBA32F", r.width, r.height, 0});
+    }
+
+    if (r.tree) {
+        const terrain::PatchTree& tree = *r.tree;
+        const std::int64_t base = tree.levels.front().patchCount(), patches = tree.patchCount();
+        plan.buffers.push_back({FrameBuffer::Heightmap, std::int64_t(r.mapWidth) * r.mapHeight * 4});
+        plan.buffers.push_back({FrameBuffer::PatchCorners, patches * 4 * 8});
+        // A frame draws at most one patch per base patch.
+        plan.buffers.push_back({FrameBuffer::DrawnPatches, kNodeHeaderBytes + base * kNodeBytes});
+        plan.buffers.push_back({FrameBuffer::DrawnPatchCorners, base * 4 * 4});
+        if (needs & kNeedPatchBounds) plan.buffers.push_back({FrameBuffer::PatchBounds, patches * 8 * 4});
+        if (r.key.policy == terrain::LodPolicy::ErrorBounded) planErrorTables(r, plan.buffers);
+        if (needs & kNeedLevelBuffer) plan.buffers.push_back({FrameBuffer::LevelCapture, base * 6 * 4});
+        if (needs & kNeedVertexBuffer) {
+            // Every patch at the maximum level: 2 L^2 triangles of 3 vertices.
+            const std::int64_t l = r.maxTessLevel;
+            plan.buffers.push_back({FrameBuffer::VertexCapture, base * 2 * l * l * 3 * kCapturedVertexBytes});
+        }
+    }
+    return plan;
+}
+
+}  // namespace tessera::render

@@ -1,0 +1,107 @@
+// The frame planner: from what a scene asks for and the context's limits, everything a frame will
+// compile, allocate and run, decided before any GL call (and so printable: `tessera plan`). The
+// renderer creates exactly the planned buffers and runs exactly the planned passes; what the plan
+// does not name does not exist.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/render/RenderKey.h"
+#include "engine/terrain/PatchTree.h"
+
+namespace tessera::render {
+
+// X(enumerator, name): every GPU buffer (and texture) a frame can have, in creation order.
+#define TESSERA_FRAME_BUFFERS(X)                           \
+    X(Heightmap, "heightmap texture")                      \
+    X(PatchCorners, "patch corners")                       \
+    X(DrawnPatches, "drawn patches")                       \
+    X(DrawnPatchCorners, "drawn patch corners")            \
+    X(PatchBounds, "patch bounds")                         \
+    X(EdgeErrors, "edge error table")                      \
+    X(EdgeRanges, "edge height ranges")                    \
+    X(InteriorErrors, "interior error table")              \
+    X(RingWindowErrors, "ring window bounds")              \
+    X(Quarters, "patch quarter errors and heights")        \
+    X(RingErrors, "exact ring errors")                     \
+    X(LevelCapture, "tessellation level capture")          \
+    X(VertexCapture, "tessellated vertex capture")
+
+enum class FrameBuffer {
+#define TESSERA_FRAME_BUFFER_ENUM(e, name) e,
+    TESSERA_FRAME_BUFFERS(TESSERA_FRAME_BUFFER_ENUM)
+#undef TESSERA_FRAME_BUFFER_ENUM
+};
+std::string_view frameBufferName(FrameBuffer b);
+
+enum class FramePass { Terrain, WireframeOverlay };
+std::string_view framePassName(FramePass p);
+
+/// What the plan depends on: the frame's program key and overlay, its target, and the terrain's
+/// shape and the context's limits (not the heights: sizes never depend on them).
+struct FrameRequest {
+    RenderKey key;  // the terrain pass's program (without the wireframe bit)
+    bool wireframeOverlay = false;
+    int width = 0, height = 0;  // the target; 0: the caller's framebuffer, not planned
+    int msaa = 0;
+    bool floatDepth = false;  // reversed-Z
+    int mapWidth = 0, mapHeight = 0;
+    const terrain::PatchTree* tree = nullptr;
+    int maxTessLevel = 64;
+};
+
+struct PlannedProgram {
+    std::string name;  // the pass that uses it
+    RenderKey key;
+    /// Per stage: the preamble RenderKey::defines(stage) gives (vertex, control, evaluation, fragment).
+    std::array<std::vector<std::string>, 4> defines;
+};
+
+struct PlannedTarget {
+    std::string name;
+    std::string format;
+    int width = 0, height = 0, samples = 0;
+};
+
+struct PlannedBuffer {
+    FrameBuffer id;
+    std::int64_t bytes = 0;
+};
+
+struct PlannedPass {
+    FramePass id;
+    std::string program;  // PlannedProgram::name
+};
+
+struct FramePlan {
+    std::vector<PlannedProgram> programs;
+    std::vector<PlannedTarget> targets;
+    std::vector<PlannedBuffer> buffers;
+    std::vector<std::string> simulation;  // none yet: no effect simulates anything
+    std::vector<PlannedPass> passes;
+
+    bool has(FrameBuffer b) const;
+    bool has(FramePass p) const;
+    std::int64_t bytes(FrameBuffer b) const;  // 0 when not planned
+};
+
+/// Sizes the renderer allocates by: a tessellated vertex as transform feedback captures it (world
+/// position and normal), the drawn-patch list's header (4 ints per tree level) and its rows (8
+/// ints per patch), and the deepest transition strip whose rings are captured and measured.
+inline constexpr std::int64_t kCapturedVertexBytes = 6 * 4;
+inline constexpr std::int64_t kNodeHeaderBytes = terrain::kMaxPatchLevels * 4 * 4;
+inline constexpr std::int64_t kNodeBytes = 8 * 4;
+inline constexpr int kMaxExactInner = 24;
+
+/// Pure: no GL, no heights.
+FramePlan planFrame(const FrameRequest& request);
+
+/// The stage order of PlannedProgram::defines.
+inline constexpr gl::Stage kPlannedStages[] = {gl::Stage::Vertex, gl::Stage::TessControl, gl::Stage::TessEvaluation,
+                                               gl::Stage::Fragment};
+
+}  // namespace tessera::render

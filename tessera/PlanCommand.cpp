@@ -1,0 +1,94 @@
+// `tessera plan --scene FILE`: the frame plan of a scene (render::planFrame) as JSON on stdout.
+// The heightmap is read for its size and the context only for its limits; nothing is drawn.
+#include "tessera/PlanCommand.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/gl/HeadlessContext.h"
+#include "engine/render/FramePlan.h"
+#include "engine/scene/Scene.h"
+#include "tessera/CommandOptions.h"
+
+namespace tessera::cli {
+namespace {
+
+const char* kStageNames[] = {"vertex", "tess_control", "tess_evaluation", "fragment"};
+
+nlohmann::json planJson(const render::FramePlan& plan) {
+    nlohmann::json j;
+    j["programs"] = nlohmann::json::array();
+    for (const render::PlannedProgram& p : plan.programs) {
+        nlohmann::json defines;
+        for (std::size_t i = 0; i < p.defines.size(); ++i) defines[kStageNames[i]] = p.defines[i];
+        j["programs"].push_back({{"name", p.name}, {"key", p.key.name()}, {"defines", defines}});
+    }
+    j["targets"] = nlohmann::json::array();
+    for (const render::PlannedTarget& t : plan.targets)
+        j["targets"].push_back(
+            {{"name", t.name}, {"format", t.format}, {"width", t.width}, {"height", t.height}, {"samples", t.samples}});
+    j["buffers"] = nlohmann::json::array();
+    for (const render::PlannedBuffer& b : plan.buffers)
+        j["buffers"].push_back({{"name", render::frameBufferName(b.id)}, {"bytes", b.bytes}});
+    j["simulation"] = nlohmann::json::array();
+    for (const std::string& s : plan.simulation) j["simulation"].push_back({{"name", s}});
+    j["passes"] = nlohmann::json::array();
+    for (const render::PlannedPass& p : plan.passes)
+        j["passes"].push_back({{"name", render::framePassName(p.id)}, {"program", p.program}});
+    return j;
+}
+
+int run(const std::string& scenePath, const std::string& out) {
+    auto sc = scene::loadScene(scenePath);
+    if (!sc) return report(sc.error());
+    auto context = gl::HeadlessContext::create({});
+    if (!context) return report(context.error());
+    const gl::ContextInfo& info = context.value().info();
+    terrain::HeightmapOptions options = sc.value().heightmapOptions;
+    options.maxSize = info.maxTextureSize;
+    auto map = loadHeightmap(sc.value().heightmap, options);
+    if (!map) {
+        core::Error e = map.error();
+        e.message = "scene '" + scenePath + "': " + e.message;
+        return report(e);
+    }
+    const scene::Scene& s = sc.value();
+    const int levels = s.patchLevels > 0 ? s.patchLevels
+                                         : terrain::PatchTree::fittingLevels(map.value().width(), map.value().height(), s.patchTexels);
+    const terrain::PatchTree tree = terrain::PatchTree::build(map.value().width(), map.value().height(), s.patchTexels, levels);
+    render::FrameRequest r;
+    r.key = s.key;
+    r.wireframeOverlay = s.wireframe;
+    r.width = s.width;
+    r.height = s.height;
+    r.msaa = s.msaa;
+    r.floatDepth = s.camera.depth == math::DepthMode::ReversedZ;
+    r.mapWidth = map.value().width();
+    r.mapHeight = map.value().height();
+    r.tree = &tree;
+    r.maxTessLevel = info.maxTessLevel;
+    const std::string json = planJson(render::planFrame(r)).dump(2) + "\n";
+    if (out.empty()) {
+        std::fputs(json.c_str(), stdout);
+        return 0;
+    }
+    std::ofstream file(out);
+    file << json;
+    if (!file) return report({core::ErrorCode::OutputFailed, "cannot write '" + out + "'"});
+    std::printf("wrote %s\n", out.c_str());
+    return 0;
+}
+
+}  // namespace
+
+std::function<int()> addPlanCommand(CLI::App& app) {
+    auto paths = std::make_shared<std::pair<std::string, std::string>>();
+    CLI::App* cmd = app.add_subcommand("plan", "print what a scene's frame compiles, allocates and runs, as JSON");
+    cmd->add_option("--scene", paths->first, "the scene file (TOML, tessera_scene = 1)")->required();
+    cmd->add_option("--out", paths->second, "write the plan to this file instead of standard output");
+    return [cmd, paths] { return cmd->parsed() ? run(paths->first, paths->second) : -1; };
+}
+
+}  // namespace tessera::cli

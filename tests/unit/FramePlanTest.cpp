@@ -1,0 +1,166 @@
+// The frame planner, without a context: a scene naming one effect plans exactly that effect's
+// defines (in exactly its stages), targets, buffers and passes, and a scene without it none of them.
+// The expectations are written out here, not read from the registry, so a wrong registry row fails.
+#include <algorithm>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "engine/render/FramePlan.h"
+
+using namespace tessera;
+using render::FrameBuffer;
+using render::FramePass;
+
+namespace {
+
+terrain::PatchTree tree() { return terrain::PatchTree::build(129, 129, 16, 3); }
+
+render::FrameRequest request(const terrain::PatchTree& t) {
+    render::FrameRequest r;
+    r.key = {render::Shading::Phong, terrain::Spacing::FractionalOdd, terrain::LodPolicy::Distance, 0};
+    r.width = 320;
+    r.height = 240;
+    r.mapWidth = r.mapHeight = 129;
+    r.tree = &t;
+    r.maxTessLevel = 64;
+    return r;
+}
+
+std::set<FrameBuffer> buffers(const render::FramePlan& p) {
+    std::set<FrameBuffer> s;
+    for (const auto& b : p.buffers) s.insert(b.id);
+    return s;
+}
+
+std::set<std::string> targets(const render::FramePlan& p) {
+    std::set<std::string> s;
+    for (const auto& t : p.targets) s.insert(t.name);
+    return s;
+}
+
+template <class T>
+std::set<T> minus(const std::set<T>& a, const std::set<T>& b) {
+    std::set<T> d;
+    std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::inserter(d, d.end()));
+    return d;
+}
+
+struct EffectCase {
+    render::Effect bit;
+    const char* define;
+    std::set<int> stages;  // indices into kPlannedStages: 0 vertex, 1 control, 2 evaluation, 3 fragment
+    std::set<FrameBuffer> buffers;
+    std::set<std::string> targets;
+};
+
+}  // namespace
+
+TEST(FramePlanTest, AFrameWithoutEffectsPlansOnlyTheTerrainPass) {
+    const auto t = tree();
+    const auto plan = render::planFrame(request(t));
+    ASSERT_EQ(plan.programs.size(), 1u);
+    EXPECT_EQ(plan.programs[0].key.name(), "phong/fractional_odd/distance");
+    EXPECT_EQ(plan.programs[0].defines[0], std::vector<std::string>{});
+    EXPECT_EQ(plan.programs[0].defines[1], std::vector<std::string>{"LOD_DISTANCE"});
+    EXPECT_EQ(plan.programs[0].defines[2], std::vector<std::string>{"SPACING fractional_odd_spacing"});
+    EXPECT_EQ(plan.programs[0].defines[3], std::vector<std::string>{"SHADING_PHONG"});
+    ASSERT_EQ(plan.passes.size(), 1u);
+    EXPECT_EQ(plan.passes[0].id, FramePass::Terrain);
+    EXPECT_EQ(buffers(plan), (std::set<FrameBuffer>{FrameBuffer::Heightmap, FrameBuffer::PatchCorners, FrameBuffer::DrawnPatches,
+                                                    FrameBuffer::DrawnPatchCorners}));
+    // 129^2 float heights; 64 + 16 + 4 patches of 4 corners; 64 base patches of 8 ints after the header.
+    EXPECT_EQ(plan.bytes(FrameBuffer::Heightmap), 129 * 129 * 4);
+    EXPECT_EQ(plan.bytes(FrameBuffer::PatchCorners), 84 * 4 * 8);
+    EXPECT_EQ(plan.bytes(FrameBuffer::DrawnPatches), 8 * 16 + 64 * 32);
+    EXPECT_EQ(plan.bytes(FrameBuffer::DrawnPatchCorners), 64 * 16);
+    EXPECT_EQ(targets(plan), (std::set<std::string>{"colour", "depth"}));
+    EXPECT_TRUE(plan.simulation.empty());
+}
+
+TEST(FramePlanTest, EachEffectPlansExactlyItsDefinesBuffersTargetsAndNothingElse) {
+    const auto t = tree();
+    const render::FrameRequest base = request(t);
+    const auto without = render::planFrame(base);
+    const EffectCase cases[] = {
+        {render::kEffectCulling, "EFFECT_CULLING", {1}, {FrameBuffer::PatchBounds}, {}},
+        {render::kEffectLodColour, "EFFECT_LOD_COLOUR", {1, 2, 3}, {}, {}},
+        {render::kEffectLevelCapture, "EFFECT_LEVEL_CAPTURE", {1}, {FrameBuffer::LevelCapture}, {}},
+        {render::kEffectWorldPosition, "EFFECT_WORLD_POSITION", {2, 3}, {FrameBuffer::PatchBounds}, {"world position"}},
+        {render::kEffectVertexCapture, "EFFECT_VERTEX_CAPTURE", {}, {FrameBuffer::VertexCapture}, {}},
+        {render::kEffectEdgeNudge, "EFFECT_EDGE_NUDGE", {2}, {}, {}},
+    };
+    for (const EffectCase& c : cases) {
+        render::FrameRequest r = base;
+        r.key.effects = c.bit;
+        const auto with = render::planFrame(r);
+        const std::string name(r.key.name());
+        ASSERT_EQ(with.programs.size(), 1u) << name;
+        for (int s = 0; s < 4; ++s) {
+            std::vector<std::string> expected = without.programs[0].defines[std::size_t(s)];
+            if (c.stages.count(s)) expected.emplace_back(c.define);
+            EXPECT_EQ(with.programs[0].defines[std::size_t(s)], expected) << name << " stage " << s;
+        }
+        EXPECT_EQ(minus(buffers(with), buffers(without)), c.buffers) << name;
+        EXPECT_TRUE(minus(buffers(without), buffers(with)).empty()) << name;
+        EXPECT_EQ(minus(targets(with), targets(without)), c.targets) << name;
+        EXPECT_EQ(with.passes.size(), 1u) << name;
+    }
+    // Sizes: 84 patches of 8 floats; 64 base patches of 6 levels; every base patch at level 64
+    // as 2 * 64^2 triangles of 3 vertices of 24 bytes.
+    render::FrameRequest all = base;
+    all.key.effects = render::kEffectCulling | render::kEffectLevelCapture | render::kEffectVertexCapture;
+    const auto plan = render::planFrame(all);
+    EXPECT_EQ(plan.bytes(FrameBuffer::PatchBounds), 84 * 8 * 4);
+    EXPECT_EQ(plan.bytes(FrameBuffer::LevelCapture), 64 * 6 * 4);
+    EXPECT_EQ(plan.bytes(FrameBuffer::VertexCapture), std::int64_t(64) * 2 * 64 * 64 * 3 * 24);
+}
+
+TEST(FramePlanTest, TheWireframeIsASecondPassWithItsOwnProgram) {
+    const auto t = tree();
+    render::FrameRequest r = request(t);
+    r.key.effects = render::kEffectCulling | render::kEffectLodColour;
+    r.wireframeOverlay = true;
+    const auto plan = render::planFrame(r);
+    ASSERT_EQ(plan.passes.size(), 2u);
+    EXPECT_EQ(plan.passes[1].id, FramePass::WireframeOverlay);
+    ASSERT_EQ(plan.programs.size(), 2u);
+    EXPECT_EQ(plan.programs[1].name, plan.passes[1].program);
+    // Line colour only: no shading model, no tint; culling stays, so it draws the same patches.
+    EXPECT_EQ(plan.programs[1].key.name(), "phong/fractional_odd/distance+culling+wireframe");
+    EXPECT_EQ(plan.programs[1].defines[3], std::vector<std::string>{"EFFECT_WIREFRAME"});
+    r.wireframeOverlay = false;
+    EXPECT_EQ(render::planFrame(r).passes.size(), 1u);
+}
+
+TEST(FramePlanTest, ErrorBoundedLodPlansItsTablesAndEqualSpacingItsExactRings) {
+    const auto t = tree();
+    render::FrameRequest r = request(t);
+    r.key.policy = terrain::LodPolicy::ErrorBounded;
+    const std::set<FrameBuffer> tables{FrameBuffer::PatchBounds, FrameBuffer::EdgeErrors,     FrameBuffer::EdgeRanges,
+                                       FrameBuffer::InteriorErrors, FrameBuffer::RingWindowErrors, FrameBuffer::Quarters,
+                                       FrameBuffer::RingErrors};
+    const auto fractional = render::planFrame(r);
+    EXPECT_EQ(minus(buffers(fractional), buffers(render::planFrame(request(t)))), tables);
+    // Edges: 8 x 9 + 9 x 8 at the base, 4 x 5 x 2 and 2 x 3 x 2 above; rows of 64 floats.
+    EXPECT_EQ(fractional.bytes(FrameBuffer::EdgeErrors), (144 + 40 + 12) * 64 * 4);
+    EXPECT_EQ(fractional.bytes(FrameBuffer::RingErrors), 4);  // unread without equal spacing
+    r.key.spacing = terrain::Spacing::Equal;
+    // All three levels (16..64 texels) have exact rings: 84 patches, 4 sides, inner levels up to
+    // kMaxExactInner (24, under the largest patch's 63) with 17 outer levels each.
+    EXPECT_EQ(render::planFrame(r).bytes(FrameBuffer::RingErrors), 84 * 4 * 24 * 17 * 4);
+}
+
+TEST(FramePlanTest, MultisamplingPlansAMultisampledColourAndDepth) {
+    const auto t = tree();
+    render::FrameRequest r = request(t);
+    r.msaa = 4;
+    r.floatDepth = true;
+    const auto plan = render::planFrame(r);
+    ASSERT_EQ(plan.targets.size(), 3u);
+    EXPECT_EQ(plan.targets[1].name, "colour (multisampled)");
+    EXPECT_EQ(plan.targets[1].samples, 4);
+    EXPECT_EQ(plan.targets[2].format, "DEPTH_COMPONENT32F");
+    EXPECT_EQ(plan.targets[2].samples, 4);
+    EXPECT_EQ(plan.targets[0].samples, 0);  // the resolve target read back
+}
