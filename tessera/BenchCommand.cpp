@@ -13,16 +13,19 @@
 #include "engine/bench/Report.h"
 #include "engine/gl/HeadlessContext.h"
 #include "engine/math/Perspective.h"
+#include "engine/scene/Scene.h"
 #include "tessera/CommandOptions.h"
 
 namespace tessera::cli {
 namespace {
 
 struct BenchOptions {
+    std::string scene;
     std::vector<std::string> heightmaps;
     TerrainOptions terrain;
     std::string flight;
     std::vector<std::string> flights{"overview", "low"};
+    std::vector<std::string> effects;
     double targetPx = 1.0;
     bool search = true;
     int frames = 24;
@@ -69,6 +72,11 @@ int run(BenchOptions& o) {
     for (const std::string& f : o.flights)
         if (f != "overview" && f != "low")
             return report({core::ErrorCode::Usage, "--flights: '" + f + "' is not overview or low"});
+    for (const std::string& name : o.effects) {
+        const auto effect = render::parsePublicEffect(name);
+        if (!effect) return report({core::ErrorCode::Usage, "--effects: '" + name + "' is not " + render::publicEffectNames()});
+        config.effects.push_back(*effect);
+    }
     const auto defaults = bench::BenchConfig::defaultSweeps();
     const std::vector<float>* custom[] = {&o.uniformLevels, &o.distanceScales, &o.edgePixels, &o.errorTargets};
     for (const std::string& name : o.policies) {
@@ -83,13 +91,36 @@ int run(BenchOptions& o) {
         config.sweeps.push_back(sweep);
     }
 
+    // A scene gives the map and how its frames look: size, shading, spacing, effects, patches.
+    std::optional<scene::Scene> sc;
+    std::vector<std::string> files = o.heightmaps;
+    if (!o.scene.empty()) {
+        auto loaded = scene::loadScene(o.scene);
+        if (!loaded) return report(loaded.error());
+        sc = std::move(loaded).value();
+        files = {sc->heightmap.string()};
+        config.width = sc->width;
+        config.height = sc->height;
+        config.fovYDegrees = sc->camera.fovYDegrees;
+        config.shading = sc->key.shading;
+        config.spacing = sc->key.spacing;
+        config.frameEffects = sc->key.effects;
+        config.params = sc->params;
+        config.patchTexels = sc->patchTexels;
+        config.patchLevels = sc->patchLevels;
+    } else if (files.empty()) {
+        return report({core::ErrorCode::Usage, "bench: --heightmap or --scene is required"});
+    }
+
     auto context = gl::HeadlessContext::create({false});
     if (!context) return report(context.error());
     const gl::ContextInfo& info = context.value().info();
 
     std::vector<bench::HeightmapRun> runs;
-    for (const std::string& file : o.heightmaps) {
-        auto map = loadHeightmap(file, heightmapOptions(o.terrain, info.maxTextureSize));
+    for (const std::string& file : files) {
+        terrain::HeightmapOptions mapOptions = sc ? sc->heightmapOptions : heightmapOptions(o.terrain, info.maxTextureSize);
+        mapOptions.maxSize = info.maxTextureSize;
+        auto map = loadHeightmap(file, mapOptions);
         if (!map) return report(map.error());
         const terrain::Heightmap& m = map.value();
         const double focal = math::focalPixels(config.height, config.fovYDegrees);
@@ -131,7 +162,10 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     auto options = std::make_shared<BenchOptions>();
     BenchOptions& o = *options;
     CLI::App* cmd = app.add_subcommand("bench", "run the offline LOD benchmark over a flight and write a report");
-    cmd->add_option("--heightmap", o.heightmaps, "heightmap image; repeat for several (same scale options)")->required();
+    cmd->add_option("--scene", o.scene,
+                    "a scene file (TOML): its map, frame size, field of view, shading, spacing, effects and patches "
+                    "instead of the options (policies, knobs and flights stay the options')");
+    cmd->add_option("--heightmap", o.heightmaps, "heightmap image; repeat for several (same scale options)");
     addHeightScaleOptions(*cmd, o.terrain);
     cmd->add_option("--patch-texels", o.patchTexels,
                     "patch side in texels; default: 16, so the maximum level gives 4 segments per texel near the camera");
@@ -156,6 +190,9 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     cmd->add_option("--error-targets", o.errorTargets, "error-bounded targets in pixels (default 8,4,2,1,0.5)")->delimiter(',');
     cmd->add_option("--popping-frames", o.poppingSteps,
                     "frames of the popping measure per spacing mode (0: skip it)")->capture_default_str();
+    cmd->add_option("--effects", o.effects,
+                    "effects whose cost to measure against the same flight without them: " + render::publicEffectNames())
+        ->delimiter(',');
     cmd->add_option("--out", o.out, "report folder")->capture_default_str();
     return [cmd, options] { return cmd->parsed() ? run(*options) : -1; };
 }

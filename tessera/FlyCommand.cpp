@@ -16,6 +16,7 @@
 #include "engine/gl/TopDownRows.h"
 #include "engine/gl/Window.h"
 #include "engine/render/ImageFile.h"
+#include "engine/scene/Scene.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "tessera/CommandOptions.h"
 
@@ -23,6 +24,7 @@ namespace tessera::cli {
 namespace {
 
 struct FlyOptions {
+    std::string scene;
     TerrainOptions terrain;
     std::string play, record, screenshot, inject;
     int frames = 0;
@@ -77,20 +79,32 @@ render::Rgba8Image readWindow(int width, int height) {
 }
 
 int run(const FlyOptions& o) {
-    const auto size = parseSize("--size", o.size);
+    // A scene gives the terrain, the window's size and samples, the first view and the settings.
+    std::optional<scene::Scene> sc;
+    if (!o.scene.empty()) {
+        auto loaded = scene::loadScene(o.scene);
+        if (!loaded) return report(loaded.error());
+        sc = std::move(loaded).value();
+    } else if (o.terrain.heightmap.empty()) {
+        return report({core::ErrorCode::Usage, "fly: --heightmap or --scene is required"});
+    }
+    auto size = sc ? core::Result<std::pair<int, int>>(std::pair{sc->width, sc->height}) : parseSize("--size", o.size);
     if (!size) return report(size.error());
     auto injected = parseInjected(o.inject);
     if (!injected) return report(injected.error());
     if (o.frames < 0 || o.fixedStep < 0.0 || !std::isfinite(o.fixedStep))
         return report({core::ErrorCode::InvalidValue, "--frames and --fixed-step must not be negative"});
 
-    auto window = gl::Window::create({size.value().first, size.value().second, "Tessera: fly", o.glDebug, o.msaa});
+    auto window = gl::Window::create({size.value().first, size.value().second, "Tessera: fly", o.glDebug, sc ? sc->msaa : o.msaa});
     if (!window) return report(window.error());
     const gl::ContextInfo& info = window.value().info();
-    auto map = loadHeightmap(o.terrain.heightmap, heightmapOptions(o.terrain, info.maxTextureSize));
+    terrain::HeightmapOptions mapOptions = sc ? sc->heightmapOptions : heightmapOptions(o.terrain, info.maxTextureSize);
+    mapOptions.maxSize = info.maxTextureSize;
+    auto map = loadHeightmap(sc ? sc->heightmap : std::filesystem::path(o.terrain.heightmap), mapOptions);
     if (!map) return report(map.error());
     const terrain::Heightmap& m = map.value();
-    auto renderer = render::TerrainRenderer::create(m, info, o.terrain.patchTexels, o.terrain.patchLevels);
+    auto renderer = render::TerrainRenderer::create(m, info, sc ? sc->patchTexels : o.terrain.patchTexels,
+                                                    sc ? sc->patchLevels : o.terrain.patchLevels);
     if (!renderer) return report(renderer.error());
 
     std::optional<bench::FlightPath> path;
@@ -109,9 +123,24 @@ int run(const FlyOptions& o) {
     glfwSetScrollCallback(w, onScroll);
     fly::Hud hud(w);  // after our callbacks, so ImGui chains to them
 
-    const math::CameraDesc start = terrain::overviewCamera(m, double(size.value().first) / size.value().second, 50.0);
-    fly::FlyCamera camera(start.eye, start.target, std::max(terrain::worldExtent(m).x, terrain::worldExtent(m).z) * 0.05);
+    math::CameraDesc start = terrain::overviewCamera(m, double(size.value().first) / size.value().second,
+                                                     sc ? sc->camera.fovYDegrees : 50.0);
     fly::FlySettings settings;
+    if (sc) {
+        if (sc->eye) start.eye = *sc->eye;
+        if (sc->target) start.target = *sc->target;
+        settings.shading = sc->key.shading;
+        settings.spacing = sc->key.spacing;
+        settings.policy = sc->key.policy;
+        settings.knob() = sc->knob;
+        settings.effects = sc->key.effects & ~std::uint32_t(render::kEffectEdges);
+        if (sc->key.effects & render::kEffectEdges)
+            std::fprintf(stderr, "tessera: fly draws into the window, and the edges pass reads an offscreen target: "
+                                 "flying without 'edges' (render and bench draw it)\n");
+        settings.wireframe = sc->wireframe;
+        settings.params = sc->params;
+    }
+    fly::FlyCamera camera(start.eye, start.target, std::max(terrain::worldExtent(m).x, terrain::worldExtent(m).z) * 0.05);
     fly::FlightRecorder recorder;
     const glm::vec3 light = terrain::northWestLight(m);
 
@@ -213,7 +242,10 @@ std::function<int()> addFlyCommand(CLI::App& app) {
     auto options = std::make_shared<FlyOptions>();
     FlyOptions& o = *options;
     CLI::App* cmd = app.add_subcommand("fly", "fly over a heightmap in a window, with a HUD of live LOD statistics");
+    cmd->add_option("--scene", o.scene,
+                    "a scene file (TOML): its terrain, window size, samples, first view, LOD and effects instead of the options");
     addTerrainOptions(*cmd, o.terrain);
+    cmd->get_option("--heightmap")->required(false);  // unless --scene: checked in run()
     cmd->add_option("--play", o.play, "fly this flight path and exit at its end");
     cmd->add_option("--record", o.record, "record the flight to this file (the format the benchmark reads)");
     cmd->add_option("--frames", o.frames, "exit after N frames (flying the played path, or the default path)");

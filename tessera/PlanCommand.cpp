@@ -23,7 +23,8 @@ nlohmann::json planJson(const render::FramePlan& plan) {
     for (const render::PlannedProgram& p : plan.programs) {
         nlohmann::json defines;
         for (std::size_t i = 0; i < p.defines.size(); ++i) defines[kStageNames[i]] = p.defines[i];
-        j["programs"].push_back({{"name", p.name}, {"key", p.key.name()}, {"defines", defines}});
+        j["programs"].push_back(
+            {{"name", p.name}, {"key", p.family == "terrain" ? p.key.name() : p.family}, {"defines", defines}});
     }
     j["targets"] = nlohmann::json::array();
     for (const render::PlannedTarget& t : plan.targets)
@@ -37,6 +38,7 @@ nlohmann::json planJson(const render::FramePlan& plan) {
     j["passes"] = nlohmann::json::array();
     for (const render::PlannedPass& p : plan.passes)
         j["passes"].push_back({{"name", render::framePassName(p.id)}, {"program", p.program}});
+    j["output"] = {{"width", plan.outputWidth}, {"height", plan.outputHeight}, {"supersample", plan.supersample}};
     return j;
 }
 
@@ -64,6 +66,7 @@ int run(const std::string& scenePath, const std::string& out) {
     r.width = s.width;
     r.height = s.height;
     r.msaa = s.msaa;
+    r.supersample = s.supersample;
     r.floatDepth = s.camera.depth == math::DepthMode::ReversedZ;
     r.mapWidth = map.value().width();
     r.mapHeight = map.value().height();

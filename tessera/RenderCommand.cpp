@@ -13,6 +13,7 @@
 #include "engine/gl/HeadlessContext.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/render/ImageFile.h"
+#include "engine/render/Supersample.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/scene/Scene.h"
 #include "engine/terrain/OverviewCamera.h"
@@ -35,6 +36,7 @@ struct RenderOptions {
     std::string policy = "distance";
     float knob = scene::Scene{}.knob;
     int msaa = scene::Scene{}.msaa;
+    int supersample = scene::Scene{}.supersample;
     std::string out = "out/render.png";
     std::string exr;
     std::string stats;
@@ -96,6 +98,7 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
     sc.key = {*shading, *spacing, *policy, sc.key.effects};  // the scene's default effects
     sc.knob = o.knob;
     sc.msaa = o.msaa;
+    sc.supersample = o.supersample;
     sc.wireframe = o.wireframe;
     sc.heightmap = o.terrain.heightmap;
     sc.heightmapOptions = heightmapOptions(o.terrain, 16384);
@@ -153,7 +156,9 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto renderer = render::TerrainRenderer::create(map.value(), info, sc.patchTexels, sc.patchLevels);
     if (!renderer) return fail(renderer.error());
     const bool reversed = desc.depth == math::DepthMode::ReversedZ;
-    auto target = gl::OffscreenTarget::create(sc.width, sc.height, sc.msaa, false, reversed);
+    const int n = sc.supersample;
+    auto target = gl::OffscreenTarget::create(sc.width * n, sc.height * n, sc.msaa, false, reversed,
+                                              sc.key.effects & render::kEffectEdges);
     if (!target) return report(target.error());
 
     render::TerrainSettings settings;
@@ -162,6 +167,9 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     settings.knob = sc.knob;
     settings.viewportHeight = sc.height;
     settings.wireframeOverlay = sc.wireframe;
+    settings.params = sc.params;
+    settings.params.contourWidthPx *= float(n);  // pixels of the output
+    settings.params.edgeWidthPx *= n;
     settings.modelToWorld = glm::translate(glm::dmat4(1.0), worldOffset);
     settings.shading.lightPosition = glm::dvec3(terrain::northWestLight(map.value())) + worldOffset;
 
@@ -170,11 +178,15 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto stats = renderer.value().draw(camera.value(), settings);
     if (!stats) return report(stats.error());
 
-    const render::Rgba8Image image{target.value().width(), target.value().height(), target.value().readRgba8()};
+    // Supersampled: the box-filtered resolve; else the target's own 8-bit read-back.
+    const std::vector<float> resolved = n > 1 ? render::boxDownsample(target.value().readRgbaFloat(), sc.width, sc.height, n)
+                                              : std::vector<float>();
+    const render::Rgba8Image image = n > 1 ? render::toRgba8(resolved, sc.width, sc.height)
+                                           : render::Rgba8Image{sc.width, sc.height, target.value().readRgba8()};
     if (auto s = render::writeRgba8(o.out, image); !s) return report(s.error());
     std::printf("wrote %s\n", o.out.c_str());
     if (!o.exr.empty()) {
-        if (auto s = render::writeRgbaFloat(o.exr, image.width, image.height, target.value().readRgbaFloat()); !s)
+        if (auto s = render::writeRgbaFloat(o.exr, image.width, image.height, n > 1 ? resolved : target.value().readRgbaFloat()); !s)
             return report(s.error());
         std::printf("wrote %s\n", o.exr.c_str());
     }
@@ -224,6 +236,10 @@ std::function<int()> addRenderCommand(CLI::App& app) {
                     "place the terrain at X,Y,Z in the world (eye and target move with it); drawn camera-relative");
     cmd->add_flag("--reversed-z", o.reversedZ, "reversed-Z depth: [0, 1] clip range, 32-bit float depth, GL_GREATER");
     cmd->add_option("--msaa", o.msaa, "MSAA samples, 0 for none")->capture_default_str();
+    cmd->add_option("--supersample", o.supersample,
+                    "draw at N times the size in each direction and box-filter down (LOD stays the output's)")
+        ->check(CLI::Range(1, 8))
+        ->capture_default_str();
     cmd->add_option("--out", o.out, "PNG to write")->capture_default_str();
     cmd->add_option("--exr", o.exr, "also write the frame as float OpenEXR here");
     cmd->add_option("--stats", o.stats, "write JSON statistics here (turns on level capture)");

@@ -19,7 +19,6 @@
 namespace tessera::bench {
 namespace {
 
-constexpr float kSky[3] = {0.62f, 0.74f, 0.86f};
 
 core::Result<math::Camera> cameraAt(const FlightPath& flight, int frame, const BenchConfig& c,
                                     const terrain::Heightmap& map) {
@@ -67,6 +66,7 @@ render::TerrainSettings settingsFor(const BenchConfig& c, const terrain::Heightm
     s.knob = knob;
     s.viewportHeight = c.height;
     s.shading.lightPosition = terrain::northWestLight(map);
+    s.params = c.params;
     return s;
 }
 
@@ -111,7 +111,8 @@ core::Result<render::Rgba8Image> wireframeFrame(render::TerrainRenderer& r, cons
     if (!target) return target.error();
     target.value().bind();
     target.value().clear(kSky[0], kSky[1], kSky[2]);
-    auto s = settingsFor(c, map, policy, knob, render::kEffectCulling);
+    // Multisampled, so without the edges pass (which reads single-sampled edge data).
+    auto s = settingsFor(c, map, policy, knob, c.frameEffects & ~std::uint32_t(render::kEffectEdges));
     s.wireframeOverlay = true;
     if (auto st = r.draw(camera, s); !st) return st.error();
     return render::Rgba8Image{c.width * kScale, c.height * kScale, target.value().readRgba8()};
@@ -131,11 +132,14 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     auto& r = rig.value().renderer;
     auto& measured = rig.value().target;
     // The timed frame draws into a target like a user's: colour and depth, no world positions.
-    auto timedTarget = gl::OffscreenTarget::create(c.width, c.height, 0, false);
+    bool edges = c.frameEffects & render::kEffectEdges;
+    for (render::Effect e : c.effects) edges = edges || e == render::kEffectEdges;
+    auto timedTarget = gl::OffscreenTarget::create(c.width, c.height, 0, false, false, edges);
     if (!timedTarget) return timedTarget.error();
     auto& timed = timedTarget.value();
-    const auto userEffects = render::kEffectCulling;
-    const auto measuringEffects = render::kEffectLevelCapture | render::kEffectCulling | render::kEffectWorldPosition;
+    const std::uint32_t userEffects = c.frameEffects;
+    const std::uint32_t measuringEffects =
+        render::kEffectLevelCapture | render::kEffectWorldPosition | (c.frameEffects & render::kEffectCulling);
 
     int configs = 0;
     for (const auto& s : c.sweeps) configs += static_cast<int>(s.knobs.size());
@@ -283,6 +287,16 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             if (!image) return image.error();
             run.wireframes.push_back({sweep.policy, std::move(image).value()});
         }
+    if (!c.effects.empty() && !c.sweeps.empty()) {
+        const PolicySweep& first = c.sweeps.front();
+        const auto h = headline(summaries, first.policy);
+        run.effectPolicy = first.policy;
+        run.effectKnob = h ? h->knob : first.knobs.front();
+        auto costs = measureEffectCosts(r, timed, cameras, settingsFor(c, map, run.effectPolicy, run.effectKnob, userEffects),
+                                        c.effects, c.warmup);
+        if (!costs) return costs.error();
+        run.effectCosts = std::move(costs).value();
+    }
     return run;
 }
 

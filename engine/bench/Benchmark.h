@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/bench/EffectCost.h"
 #include "engine/bench/FlightPath.h"
 #include "engine/core/Result.h"
 #include "engine/gl/ContextInfo.h"
@@ -43,12 +44,20 @@ struct BenchConfig {
     int patchLevels = 0;
     double targetPx = 1.0;  // the headline's error target
     bool search = true;     // bisect for the cheapest knob meeting targetPx (else the sweep's best)
+    /// Public effects whose cost is measured (measureEffectCosts()), at the first sweep's headline.
+    std::vector<render::Effect> effects;
+    /// The effects every timed frame draws with, as a user's frame (a scene's `effects`), and
+    /// their parameters. The measuring draw keeps their culling, so it draws the same patches.
+    std::uint32_t frameEffects = render::kEffectCulling;
+    render::EffectParams params;
 
     /// The default sweeps: uniform levels, distance scales, pixels per segment, error targets.
     static std::vector<PolicySweep> defaultSweeps();
 };
 
 inline constexpr int kDefaultPatchTexels = 16;
+/// The clear colour of every frame the benchmark draws.
+inline constexpr float kSky[3] = {0.62f, 0.74f, 0.86f};
 
 struct FrameRecord {
     std::string heightmap;  // the run's name
@@ -102,6 +111,11 @@ struct HeightmapRun {
     std::int64_t rtinTriangles = 0;
     double rtinBuildMs = 0.0;
     std::vector<WireframeFrame> wireframes;  // each policy that meets the target, at its headline knob
+    /// BenchConfig::effects, measured at effectPolicy and effectKnob: the first sweep's headline
+    /// knob, or its first knob when none met the target.
+    std::vector<EffectCost> effectCosts;
+    terrain::LodPolicy effectPolicy = terrain::LodPolicy::Distance;
+    float effectKnob = 0.0f;
 };
 
 /// Progress: (done, total, what).

@@ -289,6 +289,26 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
                       "floor*\n";
         }
         md += "\n(s): a knob the search tried.\n\n";
+        if (!run.effectCosts.empty()) {
+            md += "### Effect costs\n\nEach effect against the same flight without it, at " + policyName(run.effectPolicy) +
+                  " " + num(run.effectKnob, 3) + " with the frames' own effects (one among them: against them without "
+                  "it): the frames drawn "
+                  "alternately without and with it, timed as above (wall until glFinish, GPU query), so the "
+                  "differences include the control and evaluation stages on drivers that run them inside the draw "
+                  "call. Memory: the buffers its frame plan adds.\n\n| effect | wall ms without | wall ms with | "
+                  "wall ms cost | GPU ms cost | memory bytes |\n|---|---|---|---|---|---|\n";
+            for (const EffectCost& e : run.effectCosts) {
+                md += "| " + e.name + " | " + num(e.wallMsWithout, 2) + " | " + num(e.wallMsWith, 2) + " | " +
+                      num(e.wallMsWith - e.wallMsWithout, 2) + " | " + num(e.gpuMsWith - e.gpuMsWithout, 3) + " | " +
+                      std::to_string(e.bytes) + " |\n";
+                json["runs"][run.name]["effects"].push_back(
+                    {{"name", e.name}, {"policy", policyName(run.effectPolicy)}, {"knob", run.effectKnob},
+                     {"wall_ms_without", e.wallMsWithout}, {"wall_ms_with", e.wallMsWith},
+                     {"wall_ms_cost", e.wallMsWith - e.wallMsWithout}, {"gpu_ms_without", e.gpuMsWithout},
+                     {"gpu_ms_with", e.gpuMsWith}, {"gpu_ms_cost", e.gpuMsWith - e.gpuMsWithout}, {"bytes", e.bytes}});
+            }
+            md += "\n";
+        }
 
         // Plot data: one block per policy (gnuplot's index), columns knob, triangles, gpu, cpu, wall,
         // err; in order of triangles, so the sweep's and the search's knobs draw one curve.

@@ -18,9 +18,8 @@ E next(E value, int count) {
 
 render::TerrainSettings FlySettings::renderSettings(int viewportHeight, const glm::vec3& light) const {
     render::TerrainSettings s;
-    std::uint32_t effects = render::kEffectLevelCapture | render::kEffectCulling;
-    if (lodColour) effects |= render::kEffectLodColour;
-    s.key = {shading, spacing, policy, effects};
+    s.key = {shading, spacing, policy, effects | render::kEffectLevelCapture};
+    s.params = params;
     s.knob = knobs[static_cast<std::size_t>(policy)];
     s.viewportHeight = viewportHeight;
     s.wireframeOverlay = wireframe;
@@ -40,6 +39,8 @@ std::string_view keyHelp() {
            "F4           wireframe overlay\n"
            "F5           LOD colouring (each patch tinted by its level)\n"
            "F6           next LOD policy\n"
+           "F7 / F8 / F9 materials / contour lines / fog\n"
+           "F10          culling\n"
            "+ / -        raise / lower the policy's knob\n"
            "F12          save a screenshot PNG\n"
            "Esc          quit\n";
@@ -51,7 +52,11 @@ bool applyKey(FlySettings& s, int key) {
         case GLFW_KEY_F2: s.shading = next(s.shading, render::kShadingCount); return true;
         case GLFW_KEY_F3: s.spacing = next(s.spacing, terrain::kSpacingCount); return true;
         case GLFW_KEY_F4: s.wireframe = !s.wireframe; return true;
-        case GLFW_KEY_F5: s.lodColour = !s.lodColour; return true;
+        case GLFW_KEY_F5: s.effects ^= render::kEffectLodColour; return true;
+        case GLFW_KEY_F7: s.effects ^= render::kEffectMaterials; return true;
+        case GLFW_KEY_F8: s.effects ^= render::kEffectContours; return true;
+        case GLFW_KEY_F9: s.effects ^= render::kEffectFog; return true;
+        case GLFW_KEY_F10: s.effects ^= render::kEffectCulling; return true;
         case GLFW_KEY_F6: s.policy = next(s.policy, terrain::kLodPolicyCount); return true;
         case GLFW_KEY_EQUAL:
         case GLFW_KEY_KP_ADD: s.knob() *= 1.25f; return true;

@@ -16,12 +16,14 @@ struct FlySettings {
     terrain::Spacing spacing = terrain::Spacing::FractionalOdd;
     render::Shading shading = render::Shading::Phong;
     bool wireframe = false;
-    bool lodColour = false;
+    /// The public effects but the wireframe (its own pass, above): render::kEffect* bits.
+    std::uint32_t effects = render::kEffectCulling;
+    render::EffectParams params;
     bool showHelp = false;
     bool screenshot = false;  // set by the key, cleared once saved
 
     float& knob() { return knobs[static_cast<std::size_t>(policy)]; }
-    /// The renderer's settings: level capture for the HUD's counts, culling on.
+    /// The renderer's settings: the effects, and level capture for the HUD's counts.
     render::TerrainSettings renderSettings(int viewportHeight, const glm::vec3& light) const;
 };
 

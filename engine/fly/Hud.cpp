@@ -59,8 +59,14 @@ void Hud::draw(const HudStats& s, FlySettings& settings) {
     ImGui::SliderFloat(knob.c_str(), &k, 0.05f, 4096.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
     combo("spacing", settings.spacing, terrain::kSpacingCount, terrain::spacingName);
     combo("shading", settings.shading, render::kShadingCount, render::shadingName);
-    ImGui::Checkbox("wireframe (F4)", &settings.wireframe);
-    ImGui::Checkbox("LOD colouring (F5)", &settings.lodColour);
+    // Every effect a scene can name; the frame's plan follows the next draw.
+    for (const render::EffectInfo& e : render::kEffects) {
+        // The edges pass reads an offscreen target's edge data; the window has none.
+        if (!e.isPublic || e.bit == render::kEffectEdges) continue;
+        const std::string name(e.name);
+        if (e.bit == render::kEffectWireframe) ImGui::Checkbox(name.c_str(), &settings.wireframe);
+        else ImGui::CheckboxFlags(name.c_str(), &settings.effects, e.bit);
+    }
     ImGui::TextDisabled("F1: keys");
     ImGui::End();
     if (settings.showHelp) {

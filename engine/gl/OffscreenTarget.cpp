@@ -10,7 +10,7 @@
 namespace tessera::gl {
 
 core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int samples, bool worldPosition,
-                                                        bool floatDepth) {
+                                                        bool floatDepth, bool edgeData) {
     GLint maxSize = 0, maxSamples = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -23,6 +23,8 @@ core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int
                                                                   " is outside 0.." + std::to_string(maxSamples));
     if (worldPosition && samples > 0)
         return core::makeError(core::ErrorCode::InvalidValue, "a world-position target must be single-sampled");
+    if (edgeData && samples > 0)
+        return core::makeError(core::ErrorCode::InvalidValue, "an edge-data target must be single-sampled (the edges pass reads it)");
     OffscreenTarget t;
     t.mWidth = width;
     t.mHeight = height;
@@ -50,8 +52,16 @@ core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int
         t.mWorld = Texture::create("offscreen world position", GL_TEXTURE_2D);
         glTextureStorage2D(t.mWorld.id(), 1, GL_RGBA32F, width, height);
         glNamedFramebufferTexture(t.mDraw.id(), GL_COLOR_ATTACHMENT1, t.mWorld.id(), 0);
-        const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-        glNamedFramebufferDrawBuffers(t.mDraw.id(), 2, buffers);
+    }
+    if (edgeData) {
+        t.mEdgeData = Texture::create("offscreen edge data", GL_TEXTURE_2D);
+        glTextureStorage2D(t.mEdgeData.id(), 1, GL_RGBA32F, width, height);
+        glNamedFramebufferTexture(t.mDraw.id(), GL_COLOR_ATTACHMENT2, t.mEdgeData.id(), 0);
+    }
+    if (worldPosition || edgeData) {
+        const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, worldPosition ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE),
+                                  edgeData ? GLenum(GL_COLOR_ATTACHMENT2) : GLenum(GL_NONE)};
+        glNamedFramebufferDrawBuffers(t.mDraw.id(), edgeData ? 3 : 2, buffers);
     }
     if (glCheckNamedFramebufferStatus(t.mDraw.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return core::makeError(core::ErrorCode::InvalidValue, "offscreen framebuffer " + size + " is incomplete");
@@ -73,6 +83,7 @@ void OffscreenTarget::clear(float r, float g, float b, float depth) const {
     const float colour[] = {r, g, b, 1.0f}, zero[] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearNamedFramebufferfv(mDraw.id(), GL_COLOR, 0, colour);
     if (mWorld) glClearNamedFramebufferfv(mDraw.id(), GL_COLOR, 1, zero);
+    if (mEdgeData) glClearNamedFramebufferfv(mDraw.id(), GL_COLOR, 2, zero);
     glClearNamedFramebufferfv(mDraw.id(), GL_DEPTH, 0, &depth);
 }
 

@@ -16,13 +16,14 @@ public:
     /// worldPosition adds a RGBA32F target at colour attachment 1 (single-sampled only: resolving
     /// would average positions).
     /// floatDepth: a 32-bit float depth buffer (reversed-Z) instead of 24-bit fixed point.
+    /// edgeData adds a RGBA32F target at colour attachment 2 for the edges pass (single-sampled only).
     static core::Result<OffscreenTarget> create(int width, int height, int samples, bool worldPosition = false,
-                                                bool floatDepth = false);
+                                                bool floatDepth = false, bool edgeData = false);
 
     /// Binds for drawing and sets the viewport.
     void bind() const;
-    /// Clears colour to `rgb`, world position to zero (uncovered) and depth to `depth` (the far
-    /// plane's: math::farDepth()).
+    /// Clears colour to `rgb`, world position and edge data to zero (uncovered) and depth to
+    /// `depth` (the far plane's: math::farDepth()).
     void clear(float r, float g, float b, float depth = 1.0f) const;
     /// World positions, alpha 1 or more where the surface covers the pixel (the terrain shader's
     /// EFFECT_WORLD_POSITION says what 2 means); rows top to bottom.
@@ -48,6 +49,7 @@ private:
     Framebuffer mResolve;
     Texture mColor;
     Texture mWorld;  // only with worldPosition
+    Texture mEdgeData;  // only with edgeData
 };
 
 }  // namespace tessera::gl

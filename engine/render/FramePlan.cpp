@@ -25,7 +25,7 @@ unsigned needsOf(const FrameRequest& r) {
 }
 
 PlannedProgram program(std::string name, const RenderKey& key) {
-    PlannedProgram p{std::move(name), key, {}};
+    PlannedProgram p{std::move(name), "terrain", key, {}};
     for (std::size_t i = 0; i < std::size(kPlannedStages); ++i) p.defines[i] = key.defines(kPlannedStages[i]);
     return p;
 }
@@ -59,7 +59,14 @@ void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
 
 std::string_view frameBufferName(FrameBuffer b) { return kBufferNames[static_cast<std::size_t>(b)]; }
 
-std::string_view framePassName(FramePass p) { return p == FramePass::Terrain ? "terrain" : "wireframe overlay"; }
+std::string_view framePassName(FramePass p) {
+    switch (p) {
+        case FramePass::Terrain: return "terrain";
+        case FramePass::Edges: return "edges";
+        case FramePass::WireframeOverlay: return "wireframe overlay";
+    }
+    return "terrain";
+}
 
 bool FramePlan::has(FrameBuffer b) const {
     return std::any_of(buffers.begin(), buffers.end(), [b](const PlannedBuffer& x) { return x.id == b; });
@@ -81,6 +88,10 @@ FramePlan planFrame(const FrameRequest& r) {
 
     plan.programs.push_back(program("terrain", r.key));
     plan.passes.push_back({FramePass::Terrain, "terrain"});
+    if (needs & kNeedEdgePass) {
+        plan.programs.push_back({"edges", std::string(kEdgesProgram), {}, {}});
+        plan.passes.push_back({FramePass::Edges, "edges"});
+    }
     if (needs & kNeedOverlayPass) {
         plan.programs.push_back(program("wireframe overlay", r.key.wireframeOverlay()));
         plan.passes.push_back({FramePass::WireframeOverlay, "wireframe overlay"});
@@ -88,10 +99,15 @@ FramePlan planFrame(const FrameRequest& r) {
 
     if (r.width > 0 && r.height > 0) {
         const std::string depth = r.floatDepth ? "DEPTH_COMPONENT32F" : "DEPTH_COMPONENT24";
-        plan.targets.push_back({"colour", "RGBA16F", r.width, r.height, 0});
-        if (r.msaa > 0) plan.targets.push_back({"colour (multisampled)", "RGBA16F", r.width, r.height, r.msaa});
-        plan.targets.push_back({"depth", depth, r.width, r.height, r.msaa});
-        if (needs & kNeedWorldTarget) plan.targets.push_back({"world position", "RGBA32F", r.width, r.height, 0});
+        const int w = r.width * r.supersample, h = r.height * r.supersample;
+        plan.targets.push_back({"colour", "RGBA16F", w, h, 0});
+        if (r.msaa > 0) plan.targets.push_back({"colour (multisampled)", "RGBA16F", w, h, r.msaa});
+        plan.targets.push_back({"depth", depth, w, h, r.msaa});
+        if (needs & kNeedWorldTarget) plan.targets.push_back({"world position", "RGBA32F", w, h, 0});
+        if (needs & kNeedEdgeData) plan.targets.push_back({"edge data", "RGBA32F", w, h, 0});
+        plan.outputWidth = r.width;
+        plan.outputHeight = r.height;
+        plan.supersample = r.supersample;
     }
 
     if (r.tree) {

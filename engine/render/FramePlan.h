@@ -38,7 +38,7 @@ enum class FrameBuffer {
 };
 std::string_view frameBufferName(FrameBuffer b);
 
-enum class FramePass { Terrain, WireframeOverlay };
+enum class FramePass { Terrain, Edges, WireframeOverlay };
 std::string_view framePassName(FramePass p);
 
 /// What the plan depends on: the frame's program key and overlay, its target, and the terrain's
@@ -48,6 +48,7 @@ struct FrameRequest {
     bool wireframeOverlay = false;
     int width = 0, height = 0;  // the target; 0: the caller's framebuffer, not planned
     int msaa = 0;
+    int supersample = 1;      // the targets are this many times the size; the output is width x height
     bool floatDepth = false;  // reversed-Z
     int mapWidth = 0, mapHeight = 0;
     const terrain::PatchTree* tree = nullptr;
@@ -56,7 +57,8 @@ struct FrameRequest {
 
 struct PlannedProgram {
     std::string name;  // the pass that uses it
-    RenderKey key;
+    std::string family;  // "terrain" (shaders/terrain/terrain.glsl, by key) or "edges" (shaders/render/edges.glsl)
+    RenderKey key;       // terrain only
     /// Per stage: the preamble RenderKey::defines(stage) gives (vertex, control, evaluation, fragment).
     std::array<std::vector<std::string>, 4> defines;
 };
@@ -83,6 +85,8 @@ struct FramePlan {
     std::vector<PlannedBuffer> buffers;
     std::vector<std::string> simulation;  // none yet: no effect simulates anything
     std::vector<PlannedPass> passes;
+    /// The image handed out: the targets' size, or (supersampling) their box-filtered resolve.
+    int outputWidth = 0, outputHeight = 0, supersample = 1;
 
     bool has(FrameBuffer b) const;
     bool has(FramePass p) const;
@@ -96,6 +100,9 @@ inline constexpr std::int64_t kCapturedVertexBytes = 6 * 4;
 inline constexpr std::int64_t kNodeHeaderBytes = terrain::kMaxPatchLevels * 4 * 4;
 inline constexpr std::int64_t kNodeBytes = 8 * 4;
 inline constexpr int kMaxExactInner = 24;
+
+/// The edges pass's program: a full-screen triangle, no variants.
+inline constexpr std::string_view kEdgesProgram = "edges";
 
 /// Pure: no GL, no heights.
 FramePlan planFrame(const FrameRequest& request);

@@ -96,6 +96,12 @@ std::vector<RenderKey> RenderKey::all() {
             keys.push_back({Shading::Phong, sp, p, kEffectVertexCapture | kEffectLevelCapture});
             for (std::uint32_t cull : {0u, std::uint32_t(kEffectCulling)})
                 keys.push_back({Shading::Phong, sp, p, kEffectEdgeNudge | cull});
+            if (sp != terrain::Spacing::FractionalOdd) continue;
+            constexpr std::uint32_t kSurface = kEffectMaterials | kEffectContours | kEffectFog | kEffectEdges;
+            for (Shading s : kShadings)
+                for (std::uint32_t e : {std::uint32_t(kEffectMaterials), std::uint32_t(kEffectContours), std::uint32_t(kEffectFog),
+                                        std::uint32_t(kEffectEdges), kSurface | kEffectLodColour | kEffectCulling})
+                    keys.push_back({s, sp, p, e});
         }
     return keys;
 }

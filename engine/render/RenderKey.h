@@ -53,10 +53,13 @@ enum Need : unsigned {
     kNeedVertexBuffer = 1u << 2,  // a transform feedback buffer for every tessellated vertex
     kNeedWorldTarget = 1u << 3,   // a second colour target for the surface's world position
     kNeedOverlayPass = 1u << 4,   // a pass over the frame with the effect's own program
+    kNeedEdgeData = 1u << 5,      // a colour target of normals and depths for an image-space pass
+    kNeedEdgePass = 1u << 6,      // the edge-detection pass (shaders/render/edges.glsl) over it
 };
 
 // X(enumerator, name, define, stages, needs, public): public effects are the ones a scene names in
-// `[render] effects`; the others are the tests' and the benchmark's instruments.
+// `[render] effects`; the others are the tests' and the benchmark's instruments. Materials reach
+// the evaluation stage for Gouraud, which lights the tessellated vertices there.
 #define TESSERA_EFFECTS(X)                                                                                          \
     X(LevelCapture, "level-capture", "EFFECT_LEVEL_CAPTURE", kTessControl, kNeedLevelBuffer, false)                 \
     X(Culling, "culling", "EFFECT_CULLING", kTessControl, kNeedPatchBounds, true)                                   \
@@ -65,7 +68,11 @@ enum Need : unsigned {
     X(LodColour, "lod-colour", "EFFECT_LOD_COLOUR", kTessControl | kTessEvaluation | kFragment, 0u, true)           \
     X(Wireframe, "wireframe", "EFFECT_WIREFRAME", kTessEvaluation | kFragment, kNeedOverlayPass, true)              \
     X(VertexCapture, "vertex-capture", "EFFECT_VERTEX_CAPTURE", 0u, kNeedVertexBuffer, false)                       \
-    X(EdgeNudge, "edge-nudge", "EFFECT_EDGE_NUDGE", kTessEvaluation, 0u, false)
+    X(EdgeNudge, "edge-nudge", "EFFECT_EDGE_NUDGE", kTessEvaluation, 0u, false)                                    \
+    X(Materials, "materials", "EFFECT_MATERIALS", kTessEvaluation | kFragment, 0u, true)                            \
+    X(Contours, "contours", "EFFECT_CONTOURS", kFragment, 0u, true)                                                 \
+    X(Fog, "fog", "EFFECT_FOG", kFragment, 0u, true)                                                                \
+    X(Edges, "edges", "EFFECT_EDGES", kFragment, kNeedEdgeData | kNeedEdgePass, true)
 
 enum class EffectIndex {
 #define TESSERA_EFFECT_INDEX(e, name, define, stages, needs, isPublic) e,
@@ -117,9 +124,11 @@ struct RenderKey {
     std::vector<std::string> defines() const;
     /// The key of the wireframe overlay pass drawn over a frame of this key.
     RenderKey wireframeOverlay() const;
-    /// Every valid key (the overlay pass takes no shading and no other effect but culling; vertex
-    /// capture goes with level capture and Phong, and the edge nudge with Phong and optionally
-    /// culling, for the shared-edge tests).
+    /// Every key the renderer draws with, for the tests that compile them all: each combination of
+    /// the effects that reach the tessellation stages for every shading, spacing and policy; the
+    /// overlay pass (no shading and no other effect but culling); vertex capture with level capture
+    /// and Phong, and the edge nudge with Phong and optionally culling (the shared-edge tests); and
+    /// the surface effects, which reach no control stage, alone and together under one spacing.
     static std::vector<RenderKey> all();
 
 private:

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include <glm/ext/matrix_transform.hpp>
@@ -180,6 +181,15 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     }
     std::vector<const gl::Program*> programs;
     for (const PlannedProgram& planned : plan.programs) {
+        if (planned.family == kEdgesProgram) {
+            if (!mEdgesProgram) {
+                auto edges = gl::Program::build({"edges", "render/edges.glsl", {}, {gl::Stage::Vertex, gl::Stage::Fragment}, {}});
+                if (!edges) return edges.error();
+                mEdgesProgram = std::make_unique<gl::Program>(std::move(edges).value());
+            }
+            programs.push_back(mEdgesProgram.get());
+            continue;
+        }
         auto program = mPrograms.get(planned.key);
         if (!program) return program.error();
         programs.push_back(program.value());
@@ -211,6 +221,8 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
             drawPatches(p);
             if (vertices) glEndTransformFeedback();
             mQueries.end();
+        } else if (plan.passes[i].id == FramePass::Edges) {
+            if (auto s = drawEdges(p, settings.params); !s) return s.error();
         } else {
             glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
             glEnable(GL_POLYGON_OFFSET_LINE);
@@ -293,10 +305,22 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         p.set("u_goochAlpha", s.goochAlpha);
         p.set("u_goochBeta", s.goochBeta);
     } else {
-        p.set("u_cameraPosition", view.drawEye);
         p.set("u_ambient", s.ambient);
         p.set("u_specular", s.specular);
         p.set("u_shininess", s.shininess);
+    }
+    const EffectParams& e = settings.params;
+    if (key.shading != Shading::Gooch || key.effects & kEffectFog) p.set("u_cameraPosition", view.drawEye);
+    if (key.effects & kEffectContours) {
+        p.set("u_contourInterval", e.contourInterval);
+        p.set("u_contourWidthPx", e.contourWidthPx);
+        p.set("u_contourPrefilter", e.contourPrefilter ? 1 : 0);
+    }
+    if (key.effects & kEffectFog) {
+        p.set("u_fogDensity", e.fogDensity);
+        p.set("u_fogFalloff", e.fogFalloff);
+        p.set("u_fogColour", e.fogColour);
+        p.set("u_fogOriginHeight", static_cast<float>(view.origin.y));
     }
 }
 
@@ -337,6 +361,44 @@ void TerrainRenderer::uploadPatches(std::vector<terrain::PatchNode> drawn) {
     }
     glNamedBufferSubData(mNodes.id(), 0, static_cast<GLsizeiptr>(nodes.size() * sizeof(GLint)), nodes.data());
     glNamedBufferSubData(mIndices.id(), 0, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data());
+}
+
+core::Status TerrainRenderer::drawEdges(const gl::Program& p, const EffectParams& params) const {
+    // The edge data is the bound framebuffer's colour attachment 2 (gl::OffscreenTarget's edgeData).
+    GLint fbo = 0, edgeData = 0, type = GL_NONE;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+    if (fbo != 0) {
+        glGetNamedFramebufferAttachmentParameteriv(GLuint(fbo), GL_COLOR_ATTACHMENT2, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+        if (type == GL_TEXTURE)
+            glGetNamedFramebufferAttachmentParameteriv(GLuint(fbo), GL_COLOR_ATTACHMENT2, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
+                                                       &edgeData);
+    }
+    if (edgeData == 0)
+        return core::makeError(core::ErrorCode::InvalidValue,
+                               "the edges effect draws into an offscreen target with edge data (colour attachment 2); "
+                               "this framebuffer has none");
+    // Reads attachment 2 while writing attachment 0 alone, so no texel is both read and written;
+    // sets and restores its own state.
+    GLint drawBuffers[3];
+    for (int i = 0; i < 3; ++i) glGetIntegerv(GL_DRAW_BUFFER0 + i, &drawBuffers[i]);
+    const GLenum colourOnly = GL_COLOR_ATTACHMENT0;
+    glNamedFramebufferDrawBuffers(GLuint(fbo), 1, &colourOnly);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glBindTextureUnit(1, GLuint(edgeData));
+    p.set("u_edgeData", 1);
+    p.set("u_edgeWidthPx", params.edgeWidthPx);
+    p.set("u_creaseCos", std::cos(params.edgeCreaseDegrees * 3.14159265f / 180.0f));
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindTextureUnit(1, 0);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    const GLenum restored[] = {GLenum(drawBuffers[0]), GLenum(drawBuffers[1]), GLenum(drawBuffers[2])};
+    glNamedFramebufferDrawBuffers(GLuint(fbo), 3, restored);
+    return core::Ok{};
 }
 
 void TerrainRenderer::drawPatches(const gl::Program& program) const {

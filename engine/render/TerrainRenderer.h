@@ -1,6 +1,7 @@
 // Draws a heightmap as GL_PATCHES over the patches of its tree the frame selects, and reports the counters.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "engine/gl/GlObject.h"
 #include "engine/gl/PipelineQueries.h"
 #include "engine/math/Camera.h"
+#include "engine/render/EffectParams.h"
 #include "engine/render/FramePlan.h"
 #include "engine/render/ProgramCache.h"
 #include "engine/render/RenderKey.h"
@@ -50,6 +52,7 @@ struct TerrainSettings {
     /// the popping measure draws this frame's view with the previous frame's levels.
     std::optional<math::Camera> lodCamera;
     ShadingParams shading;
+    EffectParams params;  // read by the effects the key names
     /// kEffectEdgeNudge only: the nudge in texels, and the deliberate one-bit break (a negative control).
     struct EdgeNudge {
         float texels = 1.0f;
@@ -99,7 +102,7 @@ public:
     const terrain::PatchTree& tree() const { return mTree; }
     const terrain::Heightmap& heightmap() const { return *mMap; }
     int maxLevel() const { return mInfo.maxTessLevel; }
-    std::size_t compiledPrograms() const { return mPrograms.size(); }
+    std::size_t compiledPrograms() const { return mPrograms.size() + (mEdgesProgram ? 1 : 0); }
     std::size_t compiledStages() const { return mPrograms.compiledStages(); }
 
     /// The CPU twin's view of a frame: the same parameters and spaces the shaders get.
@@ -127,6 +130,8 @@ public:
 
 private:
     void drawPatches(const gl::Program& program) const;
+    /// The edges pass over the bound framebuffer's edge data (shaders/render/edges.glsl).
+    core::Status drawEdges(const gl::Program& program, const EffectParams& params) const;
     std::vector<terrain::PatchNode> selectPatches(const terrain::LodParams& lod, const terrain::LodView& view);
     /// Makes `drawn` the frame's patches, uploading them where they changed.
     void uploadPatches(std::vector<terrain::PatchNode> drawn);
@@ -147,6 +152,7 @@ private:
         mQuarters;
     gl::PipelineQueries mQueries;
     ProgramCache mPrograms;
+    std::unique_ptr<gl::Program> mEdgesProgram;  // built by the first frame that plans the edges pass
 };
 
 }  // namespace tessera::render

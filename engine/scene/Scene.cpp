@@ -175,13 +175,18 @@ core::Status readCamera(const Reader& r, const toml::table& t, Scene& s) {
 }
 
 core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
-    TESSERA_TRY(r.keys(t, "[render]", {"width", "height", "msaa", "shading", "spacing", "policy", "knob", "effects", "wireframe"}));
+    TESSERA_TRY(r.keys(t, "[render]", {"width", "height", "msaa", "supersample", "shading", "spacing", "policy", "knob", "effects", "wireframe"}));
     TESSERA_TRY(r.number(t, "render", "width", s.width));
     TESSERA_TRY(r.number(t, "render", "height", s.height));
     TESSERA_TRY(r.number(t, "render", "msaa", s.msaa));
     if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
         return r.error("[render] size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is outside 1..16384");
     if (s.msaa < 0 || s.msaa > 64) return r.error("[render] msaa " + std::to_string(s.msaa) + " is outside 0..64");
+    TESSERA_TRY(r.number(t, "render", "supersample", s.supersample));
+    if (s.supersample < 1 || s.supersample > 8)
+        return r.error("[render] supersample " + std::to_string(s.supersample) + " is outside 1..8");
+    if (std::int64_t(s.width) * s.supersample > 16384 || std::int64_t(s.height) * s.supersample > 16384)
+        return r.error("[render] supersample " + std::to_string(s.supersample) + " makes the drawn size exceed 16384");
     TESSERA_TRY(r.named(t, "render", "shading", render::parseShading, render::shadingNames().c_str(), s.key.shading));
     TESSERA_TRY(r.named(t, "render", "spacing", terrain::parseSpacing, terrain::spacingNames().c_str(), s.key.spacing));
     TESSERA_TRY(r.named(t, "render", "policy", terrain::parseLodPolicy, terrain::lodPolicyNames().c_str(), s.key.policy));
@@ -205,6 +210,51 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     return core::Ok{};
 }
 
+// A surface effect's own table: its keys checked, and given only when `effects` names the effect
+// (a fog table without the fog would be silently ignored otherwise).
+core::Result<const toml::table*> effectTable(const Reader& r, const toml::table& root, const char* name, render::Effect effect,
+                                             const Scene& s, const std::set<std::string>& keys) {
+    auto t = r.table(root, name, false);
+    if (!t) return t.error();
+    if (!t.value()) return t;
+    if (!(s.key.effects & effect))
+        return r.error("[" + std::string(name) + "] is given but [render] effects does not name '" + name + "'");
+    if (auto k = r.keys(*t.value(), "[" + std::string(name) + "]", keys); !k) return k.error();
+    return t;
+}
+
+core::Status readContours(const Reader& r, const toml::table& t, render::EffectParams& p) {
+    TESSERA_TRY(r.number(t, "contours", "interval", p.contourInterval));
+    if (!(p.contourInterval > 0.0f)) return r.error("[contours] interval " + std::to_string(p.contourInterval) + " must be positive (metres)");
+    TESSERA_TRY(r.number(t, "contours", "width", p.contourWidthPx));
+    if (!(p.contourWidthPx > 0.0f && p.contourWidthPx <= 64.0f))
+        return r.error("[contours] width " + std::to_string(p.contourWidthPx) + " is outside (0, 64] pixels");
+    return core::Ok{};
+}
+
+core::Status readFog(const Reader& r, const toml::table& t, render::EffectParams& p) {
+    TESSERA_TRY(r.number(t, "fog", "density", p.fogDensity));
+    if (!(p.fogDensity >= 0.0f)) return r.error("[fog] density " + std::to_string(p.fogDensity) + " must be at least 0 (per metre)");
+    TESSERA_TRY(r.number(t, "fog", "height_falloff", p.fogFalloff));
+    if (!(p.fogFalloff >= 0.0f))
+        return r.error("[fog] height_falloff " + std::to_string(p.fogFalloff) + " must be at least 0 (per metre)");
+    glm::dvec3 colour(p.fogColour);
+    TESSERA_TRY(r.vec3(t, "fog", "colour", colour));
+    for (int i = 0; i < 3; ++i)
+        if (!(colour[i] >= 0.0 && colour[i] <= 1.0)) return r.error("[fog] colour components must lie in [0, 1]");
+    p.fogColour = glm::vec3(colour);
+    return core::Ok{};
+}
+
+core::Status readEdges(const Reader& r, const toml::table& t, render::EffectParams& p) {
+    TESSERA_TRY(r.number(t, "edges", "crease_angle", p.edgeCreaseDegrees));
+    if (!(p.edgeCreaseDegrees > 0.0f && p.edgeCreaseDegrees < 180.0f))
+        return r.error("[edges] crease_angle " + std::to_string(p.edgeCreaseDegrees) + " is outside (0, 180) degrees");
+    TESSERA_TRY(r.number(t, "edges", "width", p.edgeWidthPx));
+    if (p.edgeWidthPx < 1 || p.edgeWidthPx > 8) return r.error("[edges] width " + std::to_string(p.edgeWidthPx) + " is outside 1..8 pixels");
+    return core::Ok{};
+}
+
 }  // namespace
 
 core::Result<Scene> parseScene(std::string_view text, const std::string& source, const std::filesystem::path& baseDir) {
@@ -217,7 +267,7 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
         return r.error(core::ErrorCode::FileCorrupt, "line " + std::to_string(at.line) + ", column " + std::to_string(at.column) + ": " +
                        std::string(e.description()));
     }
-    TESSERA_TRY(r.keys(root, "the file", {"tessera_scene", "terrain", "camera", "render"}));
+    TESSERA_TRY(r.keys(root, "the file", {"tessera_scene", "terrain", "camera", "render", "contours", "fog", "edges"}));
     const toml::node* version = root.get("tessera_scene");
     // is_integer() first: toml++ 3.3 converts a float to int64 without a range check (UB at 1e300).
     if (!version || !version->is_integer() || version->value<std::int64_t>() != std::optional<std::int64_t>(1))
@@ -233,6 +283,18 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
     auto render = r.table(root, "render", false);
     if (!render) return render.error();
     if (render.value()) TESSERA_TRY(readRender(r, *render.value(), s));
+    auto contours = effectTable(r, root, "contours", render::kEffectContours, s, {"interval", "width"});
+    if (!contours) return contours.error();
+    if (contours.value()) TESSERA_TRY(readContours(r, *contours.value(), s.params));
+    auto fog = effectTable(r, root, "fog", render::kEffectFog, s, {"density", "height_falloff", "colour"});
+    if (!fog) return fog.error();
+    if (fog.value()) TESSERA_TRY(readFog(r, *fog.value(), s.params));
+    auto edges = effectTable(r, root, "edges", render::kEffectEdges, s, {"crease_angle", "width"});
+    if (!edges) return edges.error();
+    if (edges.value()) TESSERA_TRY(readEdges(r, *edges.value(), s.params));
+    if ((s.key.effects & render::kEffectEdges) && s.msaa > 0)
+        return r.error("[render] effects name 'edges': the edges pass reads single-sampled targets: set [render] msaa = 0 "
+                       "(supersample smooths instead)");
     return s;
 }
 

@@ -13,6 +13,7 @@
 
 #include "engine/core/Result.h"
 #include "engine/math/Camera.h"
+#include "engine/render/EffectParams.h"
 #include "engine/render/RenderKey.h"
 #include "engine/terrain/Heightmap.h"
 
@@ -34,6 +35,9 @@ struct Scene {
     math::CameraDesc camera{.fovYDegrees = 50.0};
     bool nearFarSet = false;  // near/far given in the file, else taken from the overview camera
     int width = 640, height = 480, msaa = 4;
+    /// Drawn at this many times the size in each direction and box-filtered down; LOD is chosen for
+    /// the output size, so the triangles do not change with it.
+    int supersample = 1;
     /// Shading, spacing, policy, effects (culling, lod-colour). Culling is on unless the file's
     /// `effects` list leaves it out: the same default as the command line, so a frame is the same
     /// whichever way it was described.
@@ -41,6 +45,8 @@ struct Scene {
                           render::kEffectCulling};
     float knob = 256.0f;
     bool wireframe = false;
+    /// [contours] and [fog]: given only with the effect they belong to.
+    render::EffectParams params;
 };
 
 /// Parses TOML text; `source` names it in errors, relative heightmap paths resolve against `baseDir`.

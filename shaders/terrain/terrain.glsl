@@ -252,6 +252,11 @@ in SurfaceData {
 #include "terrain/surface_data.glsl"
 } i_surface;
 layout(location = 0) out vec4 o_colour;
+#ifdef EFFECT_EDGES
+// For the edges pass (shaders/render/edges.glsl): the unit world normal and the view depth
+// (1 / gl_FragCoord.w, the clip w of a perspective projection).
+layout(location = 2) out vec4 o_edgeData;
+#endif
 #ifdef EFFECT_WORLD_POSITION
 // Alpha 1 marks covered pixels, 2 those whose interpolated position lies outside their own patch's
 // box: the rasterizer extrapolated a sliver triangle's attributes (render::pixelErrors() reports
@@ -266,6 +271,58 @@ const float kPatchSlackMetres = 1e-2;
 vec3 lodTint(float t) { return clamp(vec3(2.0 * t - 0.5, 1.5 - abs(2.0 * t - 1.0) * 1.5, 1.0 - 2.0 * t), 0.15, 1.0); }
 #endif
 
+#ifdef EFFECT_CONTOURS
+uniform float u_contourInterval;  // metres of height between lines
+uniform float u_contourWidthPx;   // line width in pixels
+uniform bool u_contourPrefilter;  // false: point-sampled (the antialiasing test's foil)
+// How much of the pixel the contour lines cover. The lines are a pulse train in height h: 1 within
+// W/2 of every multiple of the interval I, W being the width in pixels times |grad h| (metres per
+// pixel across the lines), so they keep their pixel width at any distance. Prefiltered: the
+// train's exact mean over the pixel's square, across which h is linear in the screen, h0 + a u +
+// b v (a, b = |dFdx h|, |dFdy h|, u and v in [-1/2, 1/2]): the second difference of the train's
+// second antiderivative at the square's corners over a b (analytic box prefiltering, as in Ebert
+// et al., "Texturing and Modeling", and Quilez's filtered grids); a square that h crosses along
+// one axis only takes the first antiderivative's difference.
+// y from the start of a period: F(y) = floor(y / I) W + min(mod(y, I), W), and pulseG its integral.
+float pulseF(float y, float I, float W) { return floor(y / I) * W + min(mod(y, I), W); }
+float pulseG(float y, float I, float W) {
+    float n = floor(y / I), r = y - n * I;
+    return I * W * n * (n - 1.0) * 0.5 + n * (W * I - 0.5 * W * W) + n * W * r +
+           (r <= W ? 0.5 * r * r : 0.5 * W * W + W * (r - W));
+}
+float contourCoverage(float h) {
+    float a = abs(dFdx(h)), b = abs(dFdy(h));
+    // Lines wider than their interval merge: the surface is all line (and the antiderivatives below
+    // assume W <= I).
+    float I = u_contourInterval, W = min(u_contourWidthPx * max(length(vec2(a, b)), 1e-6), I);
+    float c = h + 0.5 * W;  // the train shifted so that each line starts a period
+    if (!u_contourPrefilter) return mod(c, I) < W ? 1.0 : 0.0;
+    float lo = c - 0.5 * (a + b), base = floor(lo / I) * I;  // corners from the period below: small values
+    if (min(a, b) < 1e-2 * max(a, b)) {
+        float m = max(max(a, b), 1e-6);
+        return clamp((pulseF(c + 0.5 * m - base, I, W) - pulseF(c - 0.5 * m - base, I, W)) / m, 0.0, 1.0);
+    }
+    float y00 = lo - base, y10 = y00 + a, y01 = y00 + b, y11 = y00 + a + b;
+    return clamp((pulseG(y11, I, W) - pulseG(y10, I, W) - pulseG(y01, I, W) + pulseG(y00, I, W)) / (a * b), 0.0, 1.0);
+}
+#endif
+
+#ifdef EFFECT_FOG
+uniform float u_fogDensity;      // per metre, at height 0
+uniform float u_fogFalloff;      // per metre of height
+uniform vec3 u_fogColour;
+uniform float u_fogOriginHeight;  // the true height of the shaders' world origin (camera-relative: the eye's)
+// Exponential height fog, density d exp(-k y), integrated along the ray from the eye (Quilez,
+// "better fog"): optical depth d L exp(-k y_eye) (1 - exp(-k dy)) / (k dy).
+vec3 fogged(vec3 colour, vec3 world) {
+    float yEye = u_cameraPosition.y + u_fogOriginHeight, dy = world.y - u_cameraPosition.y;
+    float kdy = u_fogFalloff * dy;
+    float shape = abs(kdy) < 1e-4 ? 1.0 : (1.0 - exp(-kdy)) / kdy;
+    float depth = u_fogDensity * length(world - u_cameraPosition) * exp(-u_fogFalloff * yEye) * shape;
+    return mix(colour, u_fogColour, 1.0 - exp(-depth));
+}
+#endif
+
 void main() {
 #ifdef EFFECT_WIREFRAME
     o_colour = vec4(0.04, 0.05, 0.08, 1.0);
@@ -278,7 +335,16 @@ void main() {
 #ifdef EFFECT_LOD_COLOUR
     colour *= lodTint(i_surface.lodLevel);
 #endif
+#ifdef EFFECT_CONTOURS
+    colour = mix(colour, vec3(0.24, 0.16, 0.09), contourCoverage(i_surface.height));
+#endif
+#ifdef EFFECT_FOG
+    colour = fogged(colour, i_surface.world);
+#endif
     o_colour = vec4(colour, 1.0);
+#ifdef EFFECT_EDGES
+    o_edgeData = vec4(normalize(i_surface.normal), 1.0 / gl_FragCoord.w);
+#endif
 #endif
 #ifdef EFFECT_WORLD_POSITION
     vec2 t = i_surface.texel;

@@ -43,6 +43,23 @@ if(NOT EXISTS ${WORK}/frame.exr)
   fail("no EXR written")
 endif()
 
+# Supersampling draws at 2x and resolves to the output size, with the same triangles: LOD is the
+# output's (edge-pixels, whose levels follow the viewport, would double them if it saw the 2x).
+foreach(n 1 2)
+  expect_run(0 "wrote ${WORK}/super${n}.png" render --heightmap ${HILLS} --size 160x120 --msaa 0 --policy edge-pixels
+             --knob 4 --supersample ${n} --out ${WORK}/super${n}.png --stats ${WORK}/super${n}.json)
+  file(READ ${WORK}/super${n}.json superStats)
+  string(JSON superGenerated${n} GET "${superStats}" primitives_generated)
+endforeach()
+if(NOT superGenerated2 EQUAL superGenerated1)
+  fail("supersampling changed the triangles: ${superGenerated2} against ${superGenerated1}")
+endif()
+file(READ ${WORK}/super2.png header LIMIT 24 HEX)
+string(SUBSTRING "${header}" 32 16 size)
+if(NOT size STREQUAL "000000a000000078")
+  fail("the supersampled PNG is not 160x120 (IHDR size ${size})")
+endif()
+
 # The shipped scene's frame plan: every documented key, and the terrain pass drawn by its program.
 expect_run(0 "wrote ${WORK}/plan.json" plan --scene ${HEIGHTMAPS}/hills_257.toml --out ${WORK}/plan.json)
 file(READ ${WORK}/plan.json plan)

@@ -1,4 +1,5 @@
-// Reviewed golden frames of the shipped terrain: each shading model, and the other two spacings.
+// Reviewed golden frames of the shipped terrain: each shading model, the other two spacings, and
+// each surface effect.
 // TESSERA_UPDATE_GOLDENS=1 rewrites them (then look at every one before committing).
 #include <cstdlib>
 #include <filesystem>
@@ -30,7 +31,18 @@ struct GoldenCase {
     int maxDelta;
     double meanDelta;
     int maxBadPixels;
+    render::EffectParams params{};
 };
+
+// The surface effects' frames: contours every 100 m (12 lines over the hills), and a fog thick
+// enough to grey the far side of the map.
+render::EffectParams surfaceParams() {
+    render::EffectParams p;
+    p.contourInterval = 100.0f;
+    p.fogDensity = 2e-4f;
+    p.fogFalloff = 5e-4f;
+    return p;
+}
 
 const GoldenCase kCases[] = {
     {"phong_fractional_odd", {Shading::Phong, Spacing::FractionalOdd, LodPolicy::Distance, 0}, 48, 0.5, 138},
@@ -38,6 +50,17 @@ const GoldenCase kCases[] = {
     {"gooch_fractional_odd", {Shading::Gooch, Spacing::FractionalOdd, LodPolicy::Distance, 0}, 48, 0.5, 138},
     {"phong_equal", {Shading::Phong, Spacing::Equal, LodPolicy::Distance, 0}, 48, 0.5, 138},
     {"phong_fractional_even", {Shading::Phong, Spacing::FractionalEven, LodPolicy::Distance, 0}, 48, 0.5, 138},
+    {"materials", {Shading::Phong, Spacing::FractionalOdd, LodPolicy::Distance, render::kEffectMaterials}, 48, 0.5, 138},
+    {"materials_gouraud", {Shading::Gouraud, Spacing::FractionalOdd, LodPolicy::Distance, render::kEffectMaterials}, 48, 0.5,
+     138},
+    {"contours", {Shading::Phong, Spacing::FractionalOdd, LodPolicy::Distance, render::kEffectContours}, 48, 0.5, 138,
+     surfaceParams()},
+    {"fog", {Shading::Phong, Spacing::FractionalOdd, LodPolicy::Distance, render::kEffectFog}, 48, 0.5, 138, surfaceParams()},
+    {"edges_gooch", {Shading::Gooch, Spacing::FractionalOdd, LodPolicy::Distance, render::kEffectEdges}, 48, 0.5, 138},
+    {"surface_effects_gooch",
+     {Shading::Gooch, Spacing::FractionalOdd, LodPolicy::Distance,
+      render::kEffectMaterials | render::kEffectContours | render::kEffectFog | render::kEffectEdges},
+     48, 0.5, 138, surfaceParams()},
 };
 constexpr int kBadThreshold = 8;
 
@@ -53,7 +76,7 @@ TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
     ASSERT_TRUE(map) << map.error().message;
     auto renderer = render::TerrainRenderer::create(map.value(), test::contextInfo(), 32);
     ASSERT_TRUE(renderer) << renderer.error().message;
-    auto target = gl::OffscreenTarget::create(192, 144, 0);
+    auto target = gl::OffscreenTarget::create(192, 144, 0, false, false, c.key.effects & render::kEffectEdges);
     ASSERT_TRUE(target);
     const auto camera = math::Camera::create(terrain::overviewCamera(map.value(), 192.0 / 144.0, 50.0)).value();
     render::TerrainSettings settings;
@@ -61,10 +84,10 @@ TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
     settings.knob = 128.0f;
     settings.viewportHeight = 144;
     settings.shading.lightPosition = terrain::northWestLight(map.value());
+    settings.params = c.params;
 
     target.value().bind();
-    glClearColor(0.62f, 0.74f, 0.86f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    target.value().clear(0.62f, 0.74f, 0.86f);  // edge data to zero: no surface
     ASSERT_TRUE(renderer.value().draw(camera, settings));
     const render::Rgba8Image actual{192, 144, target.value().readRgba8()};
     // A frame of sky alone, or of nothing, must neither pass nor become a golden: this render

@@ -24,7 +24,8 @@ struct Frame {
 };
 
 Frame drawOnce(const terrain::Heightmap& map, const render::TerrainSettings& s, render::TerrainRenderer* keep = nullptr) {
-    auto target = gl::OffscreenTarget::create(160, 120, 0, s.key.effects & render::kEffectWorldPosition);
+    auto target = gl::OffscreenTarget::create(160, 120, 0, s.key.effects & render::kEffectWorldPosition, false,
+                                              s.key.effects & render::kEffectEdges);
     EXPECT_TRUE(target) << target.error().message;
     target.value().bind();
     target.value().clear(0.0f, 0.0f, 0.0f);

@@ -68,7 +68,9 @@ TEST(FlySettingsTest, KeysToggleAndCycleEverySetting) {
     EXPECT_TRUE(fly::applyKey(s, GLFW_KEY_F4));
     EXPECT_TRUE(s.wireframe);
     EXPECT_TRUE(fly::applyKey(s, GLFW_KEY_F5));
-    EXPECT_TRUE(s.lodColour);
+    EXPECT_TRUE(s.effects & render::kEffectLodColour);
+    for (int key : {GLFW_KEY_F7, GLFW_KEY_F8, GLFW_KEY_F9, GLFW_KEY_F10}) EXPECT_TRUE(fly::applyKey(s, key));
+    EXPECT_EQ(s.effects, render::kEffectLodColour | render::kEffectMaterials | render::kEffectContours | render::kEffectFog);
     const auto shading = s.shading;
     for (int i = 0; i < 3; ++i) fly::applyKey(s, GLFW_KEY_F2);
     EXPECT_EQ(s.shading, shading);
@@ -80,7 +82,7 @@ TEST(FlySettingsTest, KeysToggleAndCycleEverySetting) {
     EXPECT_FALSE(fly::applyKey(s, GLFW_KEY_W));
     const auto r = s.renderSettings(480, {0, 0, 0});
     EXPECT_TRUE(r.wireframeOverlay);
-    EXPECT_TRUE(r.key.effects & render::kEffectLodColour);
+    EXPECT_EQ(r.key.effects, s.effects | render::kEffectLevelCapture);
     EXPECT_EQ(fly::keyCode("F12"), GLFW_KEY_F12);
     EXPECT_EQ(fly::keyCode("W"), GLFW_KEY_W);
     EXPECT_FALSE(fly::keyCode("F13"));

@@ -133,6 +133,24 @@ TEST(FramePlanTest, TheWireframeIsASecondPassWithItsOwnProgram) {
     EXPECT_EQ(render::planFrame(r).passes.size(), 1u);
 }
 
+TEST(FramePlanTest, EdgesAreAPassOverTheirOwnTargetAfterTheTerrain) {
+    const auto t = tree();
+    render::FrameRequest r = request(t);
+    r.key.effects = render::kEffectEdges;
+    r.wireframeOverlay = true;
+    const auto plan = render::planFrame(r);
+    ASSERT_EQ(plan.passes.size(), 3u);
+    EXPECT_EQ(plan.passes[0].id, FramePass::Terrain);
+    EXPECT_EQ(plan.passes[1].id, FramePass::Edges);  // before the overlay, whose lines are not surface edges
+    EXPECT_EQ(plan.passes[2].id, FramePass::WireframeOverlay);
+    ASSERT_EQ(plan.programs.size(), 3u);
+    EXPECT_EQ(plan.programs[1].family, "edges");
+    EXPECT_EQ(plan.programs[0].defines[3], (std::vector<std::string>{"SHADING_PHONG", "EFFECT_EDGES"}));
+    EXPECT_EQ(plan.programs[0].defines[2], std::vector<std::string>{"SPACING fractional_odd_spacing"});
+    EXPECT_EQ(minus(targets(plan), targets(render::planFrame(request(t)))), std::set<std::string>{"edge data"});
+    EXPECT_EQ(buffers(plan), buffers(render::planFrame(request(t))));
+}
+
 TEST(FramePlanTest, ErrorBoundedLodPlansItsTablesAndEqualSpacingItsExactRings) {
     const auto t = tree();
     render::FrameRequest r = request(t);
@@ -163,4 +181,20 @@ TEST(FramePlanTest, MultisamplingPlansAMultisampledColourAndDepth) {
     EXPECT_EQ(plan.targets[2].format, "DEPTH_COMPONENT32F");
     EXPECT_EQ(plan.targets[2].samples, 4);
     EXPECT_EQ(plan.targets[0].samples, 0);  // the resolve target read back
+}
+
+TEST(FramePlanTest, SupersamplingDrawsLargerTargetsForTheSameOutput) {
+    const auto t = tree();
+    render::FrameRequest r = request(t);
+    r.supersample = 3;
+    const auto plan = render::planFrame(r);
+    for (const auto& target : plan.targets) {
+        EXPECT_EQ(target.width, 960) << target.name;
+        EXPECT_EQ(target.height, 720) << target.name;
+    }
+    EXPECT_EQ(plan.outputWidth, 320);
+    EXPECT_EQ(plan.outputHeight, 240);
+    EXPECT_EQ(plan.supersample, 3);
+    // The program and buffers are the output's: LOD does not see the factor.
+    EXPECT_EQ(buffers(plan), buffers(render::planFrame(request(t))));
 }

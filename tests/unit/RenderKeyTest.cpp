@@ -12,8 +12,9 @@ using tessera::terrain::Spacing;
 
 TEST(RenderKeyTest, AllKeysHaveDistinctBitsAndNames) {
     const auto keys = RenderKey::all();
-    // 3 spacings x 4 policies x (3 shadings x 16 effect sets + 2 wireframe overlays + vertex capture).
-    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 5u));
+    // 3 spacings x 4 policies x (3 shadings x 16 effect sets + 2 wireframe overlays + vertex capture
+    // + 2 edge nudges), and for one spacing 4 policies x 3 shadings x 5 surface-effect sets.
+    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 5u) + 4u * 3u * 5u);
     std::set<std::uint32_t> bits;
     std::set<std::string> names;
     for (const auto& k : keys) {
@@ -86,7 +87,7 @@ TEST(RenderKeyTest, RegistriesGiveNamesChoicesAndCounts) {
     EXPECT_EQ(shadingNames(), "phong, gouraud or gooch");
     EXPECT_EQ(tessera::terrain::spacingNames(), "equal, fractional_even or fractional_odd");
     EXPECT_EQ(tessera::terrain::lodPolicyNames(), "uniform, distance, edge-pixels or error-bounded");
-    EXPECT_EQ(publicEffectNames(), "culling, lod-colour or wireframe");
+    EXPECT_EQ(publicEffectNames(), "culling, lod-colour, wireframe, materials, contours, fog or edges");
     EXPECT_EQ(parsePublicEffect("lod-colour"), kEffectLodColour);
     EXPECT_FALSE(parsePublicEffect("level-capture"));
     EXPECT_FALSE(parsePublicEffect("edge-nudge"));
@@ -98,7 +99,7 @@ TEST(RenderKeyTest, RegistriesGiveNamesChoicesAndCounts) {
     const auto bad = tessera::scene::parseScene(
         "tessera_scene = 1\n[terrain]\nheightmap = \"h.png\"\n[render]\neffects = [\"level-capture\"]\n", "s.toml", ".");
     ASSERT_FALSE(bad);
-    EXPECT_NE(bad.error().message.find("scene 's.toml': [render] effect 'level-capture' is not culling, lod-colour or wireframe"),
+    EXPECT_NE(bad.error().message.find("scene 's.toml': [render] effect 'level-capture' is not culling, lod-colour, wireframe, materials, contours, fog or edges"),
               std::string::npos)
         << bad.error().message;
     const auto wire = tessera::scene::parseScene(
