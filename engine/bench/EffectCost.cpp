@@ -15,12 +15,6 @@ render::TerrainSettings with(render::TerrainSettings s, render::Effect e, bool o
     return s;
 }
 
-std::int64_t plannedBytes(const render::FramePlan& p) {
-    std::int64_t b = 0;
-    for (const render::PlannedBuffer& x : p.buffers) b += x.bytes;
-    return b;
-}
-
 }  // namespace
 
 core::Result<std::vector<EffectCost>> measureEffectCosts(render::TerrainRenderer& r, const gl::OffscreenTarget& timed,
@@ -33,7 +27,7 @@ core::Result<std::vector<EffectCost>> measureEffectCosts(render::TerrainRenderer
         EffectCost cost;
         for (const render::EffectInfo& info : render::kEffects)
             if (info.bit == e) cost.name = std::string(info.name);
-        cost.bytes = plannedBytes(r.plan(on)) - plannedBytes(r.plan(off));
+        cost.bytes = r.plan(on, timed.width(), timed.height()).totalBytes() - r.plan(off, timed.width(), timed.height()).totalBytes();
         const auto draw = [&](const math::Camera& camera, const render::TerrainSettings& s, double* wallMs,
                               double* gpuMs) -> core::Status {
             timed.bind();

@@ -21,7 +21,7 @@ struct EffectCost {
     /// alternate, so drift in the machine's speed falls on both.
     double wallMsWithout = 0.0, wallMsWith = 0.0;
     double gpuMsWithout = 0.0, gpuMsWith = 0.0;
-    std::int64_t bytes = 0;  // the buffers its plan adds (no public effect adds a target)
+    std::int64_t bytes = 0;  // the buffers and targets (at the benchmark's size) its plan adds
 };
 
 /// The public effects, each measured against `base` without it (with it for culling, which the

@@ -295,7 +295,7 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
                   "it): the frames drawn "
                   "alternately without and with it, timed as above (wall until glFinish, GPU query), so the "
                   "differences include the control and evaluation stages on drivers that run them inside the draw "
-                  "call. Memory: the buffers its frame plan adds.\n\n| effect | wall ms without | wall ms with | "
+                  "call. Memory: the buffers and targets its frame plan adds.\n\n| effect | wall ms without | wall ms with | "
                   "wall ms cost | GPU ms cost | memory bytes |\n|---|---|---|---|---|---|\n";
             for (const EffectCost& e : run.effectCosts) {
                 md += "| " + e.name + " | " + num(e.wallMsWithout, 2) + " | " + num(e.wallMsWith, 2) + " | " +

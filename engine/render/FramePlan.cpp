@@ -76,6 +76,18 @@ bool FramePlan::has(FramePass p) const {
     return std::any_of(passes.begin(), passes.end(), [p](const PlannedPass& x) { return x.id == p; });
 }
 
+std::int64_t PlannedTarget::bytes() const {
+    const std::int64_t perSample = format == "RGBA32F" ? 16 : format == "RGBA16F" ? 8 : 4;
+    return std::int64_t(width) * height * std::max(1, samples) * perSample;
+}
+
+std::int64_t FramePlan::totalBytes() const {
+    std::int64_t total = 0;
+    for (const PlannedBuffer& b : buffers) total += b.bytes;
+    for (const PlannedTarget& t : targets) total += t.bytes();
+    return total;
+}
+
 std::int64_t FramePlan::bytes(FrameBuffer b) const {
     for (const PlannedBuffer& x : buffers)
         if (x.id == b) return x.bytes;

@@ -65,8 +65,10 @@ struct PlannedProgram {
 
 struct PlannedTarget {
     std::string name;
-    std::string format;
+    std::string format;  // RGBA16F, RGBA32F, DEPTH_COMPONENT24 or DEPTH_COMPONENT32F
     int width = 0, height = 0, samples = 0;
+    /// Its memory: every sample of every pixel (a 24-bit depth takes 4 bytes).
+    std::int64_t bytes() const;
 };
 
 struct PlannedBuffer {
@@ -91,6 +93,8 @@ struct FramePlan {
     bool has(FrameBuffer b) const;
     bool has(FramePass p) const;
     std::int64_t bytes(FrameBuffer b) const;  // 0 when not planned
+    /// Every planned buffer and target.
+    std::int64_t totalBytes() const;
 };
 
 /// Sizes the renderer allocates by: a tessellated vertex as transform feedback captures it (world

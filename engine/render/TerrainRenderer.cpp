@@ -79,8 +79,12 @@ gl::Buffer storage(FrameBuffer id, const std::vector<T>& data) {
 
 }  // namespace
 
-FramePlan TerrainRenderer::plan(const TerrainSettings& settings) const {
+FramePlan TerrainRenderer::plan(const TerrainSettings& settings) const { return plan(settings, 0, 0); }
+
+FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int height) const {
     FrameRequest r;
+    r.width = width;
+    r.height = height;
     r.key = settings.key;
     r.wireframeOverlay = settings.wireframeOverlay;
     r.mapWidth = mMap->width();

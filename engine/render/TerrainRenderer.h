@@ -111,6 +111,8 @@ public:
     /// What a frame of `settings` compiles, allocates and runs, into the caller's framebuffer
     /// (draw() follows it; no targets: the caller owns them).
     FramePlan plan(const TerrainSettings& settings) const;
+    /// The same with the targets of a width x height frame.
+    FramePlan plan(const TerrainSettings& settings, int width, int height) const;
     /// Error tables and patch bounds, built (timed, on all cores) the first time a frame needs
     /// them; the exact ring tables too when asked (the first error-bounded frame at equal spacing).
     const terrain::ErrorBounds& errorBounds(bool exactRings = false);

@@ -181,6 +181,9 @@ TEST(FramePlanTest, MultisamplingPlansAMultisampledColourAndDepth) {
     EXPECT_EQ(plan.targets[2].format, "DEPTH_COMPONENT32F");
     EXPECT_EQ(plan.targets[2].samples, 4);
     EXPECT_EQ(plan.targets[0].samples, 0);  // the resolve target read back
+    // 320 x 240 pixels: 8 bytes of colour, 4 x 8 of multisampled colour, 4 x 4 of depth.
+    EXPECT_EQ(plan.targets[1].bytes(), 320 * 240 * 4 * 8);
+    EXPECT_EQ(plan.totalBytes() - render::planFrame(request(t)).totalBytes(), 320 * 240 * (4 * 8 + 4 * 4 - 4));
 }
 
 TEST(FramePlanTest, SupersamplingDrawsLargerTargetsForTheSameOutput) {
