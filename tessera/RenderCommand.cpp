@@ -193,8 +193,8 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     if (!o.stats.empty()) {
         const auto& r = renderer.value();
         const auto cpuLevels =
-            terrain::computeLevels(r.tree(), r.drawnPatches(), map.value(), r.lodParams(camera.value(), settings),
-                                   render::TerrainRenderer::lodView(camera.value(), settings), r.builtErrorBounds());
+            terrain::computeLevels(r.tree(), r.drawnPatches(), map.value(), render::lodParams(camera.value(), settings, r.maxLevel()),
+                                   render::lodView(camera.value(), settings), r.builtErrorBounds());
         auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
         json["heightmap"] = heightmapJson(map.value(), worldOffset);
         std::ofstream file(o.stats);

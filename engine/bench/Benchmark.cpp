@@ -177,7 +177,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         if (auto s = r.draw(cameras[frame], full); !s) return s.error();
         Reference ref{measured.readWorldPosition(), {c.width, c.height, measured.readRgba8()}, 0.0};
         ref.floorMaxPx = render::measureScreenError(ref.world, measured.readDepth(), c.width, c.height,
-                                                    render::TerrainRenderer::lodView(cameras[frame], full), map).maxPx;
+                                                    render::lodView(cameras[frame], full), map).maxPx;
         run.floorMaxPx = std::max(run.floorMaxPx, ref.floorMaxPx);
         references.push_back(std::move(ref));
         if (progress) progress(++done, total, name + " reference");
@@ -208,7 +208,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             if (!instrumented) return instrumented.error();
             const std::vector<float> world = measured.readWorldPosition();
             const auto err = render::measureScreenError(world, measured.readDepth(), c.width, c.height,
-                                                        render::TerrainRenderer::lodView(camera, settings), map);
+                                                        render::lodView(camera, settings), map);
             const auto coverage = render::compareCoverage(world, references[frame].world, c.width, c.height);
             const double quality = render::psnr({c.width, c.height, measured.readRgba8()}, references[frame].colour);
             const auto& st = stats.value();

@@ -25,7 +25,7 @@ core::Result<PoppingResult> measurePopping(const terrain::Heightmap& map, const 
         auto drawn = s;
         drawn.lodCamera.reset();
         const auto e = render::pixelErrors(t.readWorldPosition(), t.readDepth(), c.width, c.height,
-                                           render::TerrainRenderer::lodView(camera, drawn), map);
+                                           render::lodView(camera, drawn), map);
         std::vector<float> guarded = e.signedPx;
         for (std::size_t i = 0; i < guarded.size(); ++i)
             if (e.artefact[i]) guarded[i] = std::numeric_limits<float>::quiet_NaN();

@@ -43,7 +43,7 @@ struct PixelErrors {
 
 /// worldRgba: OffscreenTarget::readWorldPosition() of a frame (width x height, top row first)
 /// drawn with kEffectWorldPosition, in the frame's shader world; depth: readDepth() of the same
-/// frame, or empty to skip the check along the ray; view: TerrainRenderer::lodView() of that
+/// frame, or empty to skip the check along the ray; view: render::lodView() of that
 /// frame, whose worldToClip is the drawing camera's when no LOD camera was set.
 /// A pixel is an artefact when its world point projects outside its own pixel, lies at another
 /// depth along its ray than the depth buffer's, or lies outside the patch that drew it (world

@@ -6,9 +6,6 @@
 #include <cmath>
 #include <string>
 
-#include <glm/ext/matrix_transform.hpp>
-#include <glm/matrix.hpp>
-
 #include "engine/core/Check.h"
 #include "engine/math/Perspective.h"
 #include "engine/render/RingCapture.h"
@@ -129,48 +126,10 @@ const terrain::ErrorBounds& TerrainRenderer::errorBounds(bool exactRings) {
     return *mBounds;
 }
 
-terrain::LodParams TerrainRenderer::lodParams(const math::Camera& camera, const TerrainSettings& s) const {
-    terrain::LodParams p;
-    p.policy = s.key.policy;
-    p.knob = s.knob;
-    p.maxLevel = static_cast<float>(mInfo.maxTessLevel);
-    const math::Camera& lod = s.lodCamera ? *s.lodCamera : camera;
-    p.focalPx = static_cast<float>(math::focalPixels(s.viewportHeight, lod.desc().fovYDegrees));
-    p.cornerSecant = std::sqrt(terrain::offAxisFactor(lod.desc().fovYDegrees, lod.desc().aspect));
-    p.spacing = s.key.spacing;
-    p.cull = s.key.effects & kEffectCulling;
-    return p;
-}
-
-terrain::LodView TerrainRenderer::lodView(const math::Camera& camera, const TerrainSettings& s) {
-    const math::Camera& lod = s.lodCamera ? *s.lodCamera : camera;
-    const glm::dvec3 eye = camera.desc().eye, lodEye = lod.desc().eye;
-    terrain::LodView v;
-    if (s.cameraRelative) {
-        // Composed in double, rounded to float last: magnitudes are those of the view, not the world.
-        v.origin = eye;
-        v.modelToWorld = glm::mat4(glm::translate(glm::dmat4(1.0), -eye) * s.modelToWorld);
-        v.worldToCamera = camera.eyeToCamera();
-        v.worldToClip = glm::mat4(glm::dmat4(lod.cameraToClassicClip()) * lod.worldToCameraD() *
-                                  glm::translate(glm::dmat4(1.0), eye));
-    } else {
-        v.modelToWorld = glm::mat4(s.modelToWorld);
-        v.worldToCamera = camera.worldToCamera();
-        v.worldToClip = lod.cameraToClassicClip() * lod.worldToCamera();
-    }
-    v.drawEye = glm::vec3(eye - v.origin);
-    v.cameraToScreen = camera.cameraToScreen();
-    v.reversedZ = camera.desc().depth == math::DepthMode::ReversedZ;
-    v.cameraWorld = glm::vec3(lodEye - v.origin);
-    v.cameraModel = glm::vec3(glm::inverse(s.modelToWorld) * glm::dvec4(lodEye, 1.0));
-    v.forwardModel = glm::vec3(glm::normalize(glm::inverse(s.modelToWorld) * glm::dvec4(lod.desc().target - lodEye, 0.0)));
-    return v;
-}
-
 core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const TerrainSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
     const FramePlan plan = this->plan(settings);
-    const terrain::LodParams lod = lodParams(camera, settings);
+    const terrain::LodParams lod = lodParams(camera, settings, mInfo.maxTessLevel);
     const terrain::LodView view = lodView(camera, settings);
     // The planned buffers, created the first time a frame plans them.
     if (plan.has(FrameBuffer::EdgeErrors)) errorBounds(readsExactRings(lod));
@@ -329,7 +288,7 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
 }
 
 std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const math::Camera& camera, const TerrainSettings& settings) {
-    return selectPatches(lodParams(camera, settings), lodView(camera, settings));
+    return selectPatches(lodParams(camera, settings, mInfo.maxTessLevel), lodView(camera, settings));
 }
 
 std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const terrain::LodParams& lod, const terrain::LodView& view) {

@@ -5,7 +5,6 @@
 #include <optional>
 #include <vector>
 
-#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "engine/core/Result.h"
@@ -13,10 +12,11 @@
 #include "engine/gl/GlObject.h"
 #include "engine/gl/PipelineQueries.h"
 #include "engine/math/Camera.h"
-#include "engine/render/EffectParams.h"
 #include "engine/render/FramePlan.h"
+#include "engine/render/LodInputs.h"
 #include "engine/render/ProgramCache.h"
 #include "engine/render/RenderKey.h"
+#include "engine/render/TerrainSettings.h"
 #include "engine/terrain/ErrorBounds.h"
 #include "engine/terrain/LodPolicy.h"
 #include "engine/terrain/Heightmap.h"
@@ -25,42 +25,7 @@
 
 namespace tessera::render {
 
-struct ShadingParams {
-    glm::dvec3 lightPosition{0.0, 1000.0, 0.0};  // world space
-    float ambient = 0.25f;
-    float specular = 0.2f;
-    float shininess = 24.0f;
-    // Gooch et al. 1998: k_cool = (0,0,b) + alpha kd, k_warm = (y,y,0) + beta kd.
-    glm::vec3 goochCool{0.0f, 0.0f, 0.4f};
-    glm::vec3 goochWarm{0.4f, 0.4f, 0.0f};
-    float goochAlpha = 0.2f;
-    float goochBeta = 0.6f;
-};
-
-struct TerrainSettings {
-    RenderKey key;
-    float knob = 256.0f;  // the policy's knob (terrain::LodParams::knob)
-    int viewportHeight = 480;  // pixels, for the projected-size policies
-    bool wireframeOverlay = false;
-    /// Where the terrain lies in the world, in double: it may be millions of metres out.
-    glm::dmat4 modelToWorld{1.0};
-    /// Camera-relative transforms (true): model to eye-centred world is composed in double on the
-    /// CPU and only then rounded to float. False is the naive float path (float world matrices
-    /// multiplied on the GPU), kept so tests can show what it loses far from the origin.
-    bool cameraRelative = true;
-    /// Levels chosen (and patches culled) as if seen from this camera instead of the drawing one:
-    /// the popping measure draws this frame's view with the previous frame's levels.
-    std::optional<math::Camera> lodCamera;
-    ShadingParams shading;
-    EffectParams params;  // read by the effects the key names
-    /// kEffectEdgeNudge only: the nudge in texels, and the deliberate one-bit break (a negative control).
-    struct EdgeNudge {
-        float texels = 1.0f;
-        bool breakLowestBit = false;
-    } edgeNudge;
-};
-
-/// A tessellated vertex as the evaluation shader wrote it (the frame's shader world, see lodView()).
+/// A tessellated vertex as the evaluation shader wrote it (the frame's shader world, see render::lodView()).
 struct CapturedVertex {
     glm::vec3 world;
     glm::vec3 normal;
@@ -105,9 +70,6 @@ public:
     std::size_t compiledPrograms() const { return mPrograms.size() + (mEdgesProgram ? 1 : 0); }
     std::size_t compiledStages() const { return mPrograms.compiledStages(); }
 
-    /// The CPU twin's view of a frame: the same parameters and spaces the shaders get.
-    terrain::LodParams lodParams(const math::Camera& camera, const TerrainSettings& settings) const;
-    static terrain::LodView lodView(const math::Camera& camera, const TerrainSettings& settings);
     /// What a frame of `settings` compiles, allocates and runs, into the caller's framebuffer
     /// (draw() follows it; no targets: the caller owns them).
     FramePlan plan(const TerrainSettings& settings) const;
@@ -124,7 +86,7 @@ public:
     /// The compiled program of a key (compiled on first use), for tests that inspect it.
     core::Result<const gl::Program*> program(const RenderKey& key) { return mPrograms.get(key); }
     /// Sets every uniform a frame of `camera` and `settings` gives the program of `key` (draw()
-    /// sets all of them through here), `lod` and `view` being lodParams() and lodView() of that
+    /// sets all of them through here), `lod` and `view` being render::lodParams() and lodView() of that
     /// frame: exactly those the program uses, each named under the same conditions as its
     /// declaration in the shaders (ProgramGLTest compares the two for every key).
     void setUniforms(const gl::Program& p, const RenderKey& key, const math::Camera& camera,

@@ -101,8 +101,8 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
             const render::FrameStats stats = draw(c, s);
             EXPECT_EQ(stats.counts.primitivesGenerated, stats.predictedFromLevels.value_or(-1)) << terrain::lodPolicyName(policy);
             const auto gpu = mRenderer->capturedLevels();
-            const auto cpu = terrain::computeLevels(mRenderer->tree(), mRenderer->drawnPatches(), mTerrain->map, mRenderer->lodParams(c, s),
-                                                    render::TerrainRenderer::lodView(c, s), mRenderer->builtErrorBounds());
+            const auto cpu = terrain::computeLevels(mRenderer->tree(), mRenderer->drawnPatches(), mTerrain->map, render::lodParams(c, s, mRenderer->maxLevel()),
+                                                    render::lodView(c, s), mRenderer->builtErrorBounds());
             // The core issue's tolerance: 1e-5 relative for the continuous policies. Error-bounded
             // picks integers by comparing a product with the target, so a product within rounding
             // of the target may flip one level: at most 1% of them may differ, by one step.
@@ -174,7 +174,7 @@ void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::
                 ASSERT_TRUE(r.value().draw(c, full));
                 const auto reference = mTarget->readWorldPosition();
                 const auto floor = render::measureScreenError(reference, mTarget->readDepth(), kWidth, kHeight,
-                                                              render::TerrainRenderer::lodView(c, full), map);
+                                                              render::lodView(c, full), map);
                 ASSERT_GT(floor.coveredPixels, kWidth * kHeight / 10) << what;
                 for (float target : targets) {
                     auto bounded = settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling);
@@ -183,7 +183,7 @@ void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::
                     ASSERT_TRUE(r.value().draw(c, bounded));
                     const auto world = mTarget->readWorldPosition();
                     const auto e = render::measureScreenError(world, mTarget->readDepth(), kWidth, kHeight,
-                                                              render::TerrainRenderer::lodView(c, bounded), map);
+                                                              render::lodView(c, bounded), map);
                     // The guarded maximum (artefacts apart); 0.05 px for float rounding of world
                     // positions (~1e-3 m at 100 km).
                     EXPECT_LE(e.maxPx, target + floor.maxPx + 0.05)

@@ -76,8 +76,8 @@ TEST_F(ProgramGLTest, TheRendererSetsExactlyEachProgramsActiveUniforms) {
         s.viewportHeight = 16;
         const auto program = renderer.value().program(key);
         ASSERT_TRUE(program) << program.error().message;
-        renderer.value().setUniforms(*program.value(), key, camera, s, renderer.value().lodParams(camera, s),
-                                     render::TerrainRenderer::lodView(camera, s));
+        renderer.value().setUniforms(*program.value(), key, camera, s, render::lodParams(camera, s, renderer.value().maxLevel()),
+                                     render::lodView(camera, s));
         const auto set = program.value()->requestedUniforms(), active = program.value()->activeUniforms();
         std::vector<std::string> unused, unset;
         std::set_difference(set.begin(), set.end(), active.begin(), active.end(), std::back_inserter(unused));

@@ -102,8 +102,8 @@ TEST_P(TerrainFrameGLTest, CpuTwinLevelsMatchTheGpuAndPredictTheTotal) {
             const math::Camera c = camera(v);
             const render::FrameStats s = draw(c);
             const auto gpu = mRenderer->capturedLevels();
-            const auto cpu = terrain::computeLevels(mRenderer->tree(), mRenderer->drawnPatches(), *mMap, mRenderer->lodParams(c, mSettings),
-                                                    render::TerrainRenderer::lodView(c, mSettings),
+            const auto cpu = terrain::computeLevels(mRenderer->tree(), mRenderer->drawnPatches(), *mMap, render::lodParams(c, mSettings, mRenderer->maxLevel()),
+                                                    render::lodView(c, mSettings),
                                                     mRenderer->builtErrorBounds());
             ASSERT_EQ(gpu.size(), cpu.size());
             // Same float expressions on both sides; llvmpipe may fuse a multiply-add or round a

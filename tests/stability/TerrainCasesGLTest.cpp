@@ -97,7 +97,7 @@ TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErro
         target.value().clear(0.0f, 0.0f, 0.0f);
         ASSERT_TRUE(r.draw(camera.value(), full));
         const auto floor = render::measureScreenError(target.value().readWorldPosition(), target.value().readDepth(), kWidth, kHeight,
-                                                      render::TerrainRenderer::lodView(camera.value(), full), map);
+                                                      render::lodView(camera.value(), full), map);
         auto bounded = full;
         bounded.key.policy = LodPolicy::ErrorBounded;
         bounded.key.effects |= render::kEffectCulling;
@@ -105,7 +105,7 @@ TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErro
         target.value().clear(0.0f, 0.0f, 0.0f);
         ASSERT_TRUE(r.draw(camera.value(), bounded));
         const auto e = render::measureScreenError(target.value().readWorldPosition(), target.value().readDepth(), kWidth, kHeight,
-                                                  render::TerrainRenderer::lodView(camera.value(), bounded), map);
+                                                  render::lodView(camera.value(), bounded), map);
         // The measure must see the terrain: the reference covers a twentieth of the frame or more
         // (the 30 m strips, seen along their length, cover 5 to 8%; the others over half), and the
         // bounded frame the same pixels but for its silhouette (a pixel row along the horizon or
