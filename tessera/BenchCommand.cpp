@@ -118,9 +118,8 @@ int run(BenchOptions& o) {
 
     std::vector<bench::HeightmapRun> runs;
     for (const std::string& file : files) {
-        terrain::HeightmapOptions mapOptions = sc ? sc->heightmapOptions : heightmapOptions(o.terrain, info.maxTextureSize);
-        mapOptions.maxSize = info.maxTextureSize;
-        auto map = loadHeightmap(file, mapOptions);
+        auto map = sc ? loadSceneHeightmap(*sc, info.maxTextureSize)
+                      : loadHeightmap(file, heightmapOptions(o.terrain, info.maxTextureSize));
         if (!map) return report(map.error());
         const terrain::Heightmap& m = map.value();
         const double focal = math::focalPixels(config.height, config.fovYDegrees);

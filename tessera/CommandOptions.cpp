@@ -78,6 +78,14 @@ core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path
     return map;
 }
 
+core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& sc, int maxTextureSize) {
+    terrain::HeightmapOptions options = sc.heightmapOptions;
+    options.maxSize = maxTextureSize;
+    auto map = loadHeightmap(sc.heightmap, options);
+    if (!map && !sc.source.empty()) return core::Error{map.error().code, "scene '" + sc.source + "': " + map.error().message};
+    return map;
+}
+
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text) {
     const auto parts = split(text, ',');
     glm::dvec3 v;

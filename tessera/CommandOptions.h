@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "engine/core/Result.h"
+#include "engine/scene/Scene.h"
 #include "engine/terrain/Heightmap.h"
 
 namespace tessera::cli {
@@ -34,6 +35,9 @@ terrain::HeightmapOptions heightmapOptions(const TerrainOptions& options, int ma
 /// Loads a heightmap, printing its warnings and its description (size, spacing and where the
 /// spacing came from, voids filled) to standard error.
 core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path, const terrain::HeightmapOptions& options);
+/// The scene's heightmap within the context's texture limit, as loadHeightmap(); an error names
+/// the scene file it came from (none for a scene made from options).
+core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxTextureSize);
 
 /// "X,Y,Z" with finite numbers; InvalidValue names the option.
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text);

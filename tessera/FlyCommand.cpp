@@ -98,9 +98,8 @@ int run(const FlyOptions& o) {
     auto window = gl::Window::create({size.value().first, size.value().second, "Tessera: fly", o.glDebug, sc ? sc->msaa : o.msaa});
     if (!window) return report(window.error());
     const gl::ContextInfo& info = window.value().info();
-    terrain::HeightmapOptions mapOptions = sc ? sc->heightmapOptions : heightmapOptions(o.terrain, info.maxTextureSize);
-    mapOptions.maxSize = info.maxTextureSize;
-    auto map = loadHeightmap(sc ? sc->heightmap : std::filesystem::path(o.terrain.heightmap), mapOptions);
+    auto map = sc ? loadSceneHeightmap(*sc, info.maxTextureSize)
+                  : loadHeightmap(o.terrain.heightmap, heightmapOptions(o.terrain, info.maxTextureSize));
     if (!map) return report(map.error());
     const terrain::Heightmap& m = map.value();
     auto renderer = render::TerrainRenderer::create(m, info, sc ? sc->patchTexels : o.terrain.patchTexels,

@@ -48,18 +48,10 @@ int run(const std::string& scenePath, const std::string& out) {
     auto context = gl::HeadlessContext::create({});
     if (!context) return report(context.error());
     const gl::ContextInfo& info = context.value().info();
-    terrain::HeightmapOptions options = sc.value().heightmapOptions;
-    options.maxSize = info.maxTextureSize;
-    auto map = loadHeightmap(sc.value().heightmap, options);
-    if (!map) {
-        core::Error e = map.error();
-        e.message = "scene '" + scenePath + "': " + e.message;
-        return report(e);
-    }
+    auto map = loadSceneHeightmap(sc.value(), info.maxTextureSize);
+    if (!map) return report(map.error());
     const scene::Scene& s = sc.value();
-    const int levels = s.patchLevels > 0 ? s.patchLevels
-                                         : terrain::PatchTree::fittingLevels(map.value().width(), map.value().height(), s.patchTexels);
-    const terrain::PatchTree tree = terrain::PatchTree::build(map.value().width(), map.value().height(), s.patchTexels, levels);
+    const terrain::PatchTree tree = terrain::PatchTree::build(map.value().width(), map.value().height(), s.patchTexels, s.patchLevels);
     render::FrameRequest r;
     r.key = s.key;
     r.wireframeOverlay = s.wireframe;

@@ -130,10 +130,8 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     if (!context) return report(context.error());
     const gl::ContextInfo& info = context.value().info();
 
-    terrain::HeightmapOptions mapOptions = sc.heightmapOptions;
-    mapOptions.maxSize = info.maxTextureSize;
-    auto map = loadHeightmap(sc.heightmap, mapOptions);
-    if (!map) return fail(map.error());
+    auto map = loadSceneHeightmap(sc, info.maxTextureSize);
+    if (!map) return report(map.error());
     const glm::dvec3 worldOffset = sc.worldOffset ? *sc.worldOffset : map.value().placement();
 
     // The overview camera in model space, then everything moved by the world offset.

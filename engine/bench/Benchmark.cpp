@@ -70,6 +70,17 @@ render::TerrainSettings settingsFor(const BenchConfig& c, const terrain::Heightm
     return s;
 }
 
+core::Result<TimedFrame> drawTimed(render::TerrainRenderer& r, const gl::OffscreenTarget& target, const math::Camera& camera,
+                                   const render::TerrainSettings& settings) {
+    target.bind();
+    target.clear(kSky[0], kSky[1], kSky[2]);
+    const auto start = std::chrono::steady_clock::now();
+    auto stats = r.draw(camera, settings);
+    if (!stats) return stats.error();
+    glFinish();
+    return TimedFrame{stats.value(), std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
+}
+
 core::Result<MeasuringRig> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& c,
                                             const gl::ContextInfo& info, int patchTexels) {
     auto renderer = render::TerrainRenderer::create(map, info, patchTexels, c.patchLevels);
@@ -162,11 +173,9 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     // Warm-up: compile every program and let the driver settle before anything is measured.
     for (const auto& sweep : c.sweeps)
         for (float knob : sweep.knobs)
-            for (int w = 0; w < c.warmup; ++w) {
-                timed.bind();
-                timed.clear(kSky[0], kSky[1], kSky[2]);
-                if (auto s = r.draw(cameras.front(), settingsFor(c, map, sweep.policy, knob, userEffects)); !s) return s.error();
-            }
+            for (int w = 0; w < c.warmup; ++w)
+                if (auto s = drawTimed(r, timed, cameras.front(), settingsFor(c, map, sweep.policy, knob, userEffects)); !s)
+                    return s.error();
 
     std::vector<Reference> references;
     for (int frame = 0; frame < c.frames; ++frame) {
@@ -192,14 +201,9 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         std::vector<FrameRecord> records;
         for (int frame = 0; frame < c.frames; ++frame) {
             const math::Camera& camera = cameras[frame];
-            timed.bind();
-            timed.clear(kSky[0], kSky[1], kSky[2]);
-            const auto wallStart = std::chrono::steady_clock::now();
-            auto stats = r.draw(camera, settingsFor(c, map, policy, knob, userEffects));
-            if (!stats) return stats.error();
-            glFinish();
-            const double wallMs =
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart).count();
+            auto timedFrame = drawTimed(r, timed, camera, settingsFor(c, map, policy, knob, userEffects));
+            if (!timedFrame) return timedFrame.error();
+            const double wallMs = timedFrame.value().wallMs;
 
             measured.bind();
             measured.clear(kSky[0], kSky[1], kSky[2]);
@@ -211,7 +215,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
                                                         render::lodView(camera, settings), map);
             const auto coverage = render::compareCoverage(world, references[frame].world, c.width, c.height);
             const double quality = render::psnr({c.width, c.height, measured.readRgba8()}, references[frame].colour);
-            const auto& st = stats.value();
+            const auto& st = timedFrame.value().stats;
             FrameRecord f{name, policy, knob, frame, st.counts.primitivesGenerated,
                           instrumented.value().patchesCulled.value_or(0), st.counts.gpuMs, st.cpuMs, wallMs, err.maxPx,
                           err.p99Px, err.meanPx, quality};

@@ -141,6 +141,15 @@ struct MeasuringRig {
     render::TerrainRenderer renderer;
     gl::OffscreenTarget target;
 };
+/// A frame as a user draws it: into `target` cleared to the sky, timed from the draw call until
+/// glFinish returns (FrameRecord::wallMs).
+struct TimedFrame {
+    render::FrameStats stats;
+    double wallMs = 0.0;
+};
+core::Result<TimedFrame> drawTimed(render::TerrainRenderer& renderer, const gl::OffscreenTarget& target,
+                                   const math::Camera& camera, const render::TerrainSettings& settings);
+
 /// Whether a configuration's frames meet the target: the guarded max error of every frame at most
 /// targetPx, or, where the full-resolution reference itself misses it (aboveFloor), at most
 /// targetPx above that frame's reference.

@@ -1,13 +1,30 @@
-// The names of a registry (an X-macro's name column): lookup, and the choice list that help texts
-// and error messages print, so no list of names is copied by hand.
+// Registries: X-macro lists X(enumerator, name, ...), one row per entry. Their first two columns,
+// the names' lookup, and the choice list that help texts and error messages print, so no list of
+// names is copied by hand.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
+// Expansions of a registry's rows: the enumerator (for the enum), the name (for its names array),
+// and one count per row (for the number of entries).
+#define TESSERA_REGISTRY_ENUMERATOR(e, ...) e,
+#define TESSERA_REGISTRY_NAME(e, name, ...) name,
+#define TESSERA_REGISTRY_COUNT(...) +1
+
 namespace tessera::core {
+
+/// Every value of an enum whose enumerators are 0..N-1, in order.
+template <class Enum, int N>
+constexpr std::array<Enum, N> enumerators() {
+    std::array<Enum, N> values{};
+    for (int i = 0; i < N; ++i) values[std::size_t(i)] = static_cast<Enum>(i);
+    return values;
+}
 
 /// The index of `name` among `names`.
 std::optional<std::size_t> findName(std::span<const std::string_view> names, std::string_view name);

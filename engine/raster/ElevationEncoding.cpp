@@ -1,18 +1,11 @@
 // Colour-encoded elevation (Terrarium, Mapbox Terrain-RGB).
 #include "engine/raster/ElevationEncoding.h"
 
-#include <array>
-
-#include "engine/core/Names.h"
 
 namespace tessera::raster {
 namespace {
 
-constexpr std::array kNames = {
-#define TESSERA_ENCODING_NAME(e, name) std::string_view(name),
-    TESSERA_ENCODINGS(TESSERA_ENCODING_NAME)
-#undef TESSERA_ENCODING_NAME
-};
+constexpr std::string_view kNames[] = {TESSERA_ENCODINGS(TESSERA_REGISTRY_NAME)};
 
 }  // namespace
 

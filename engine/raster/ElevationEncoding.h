@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "engine/core/Names.h"
+
 namespace tessera::raster {
 
 // X(enumerator, name): the registry that parsing, the options' help and errors come from.
@@ -16,11 +18,7 @@ namespace tessera::raster {
     X(Terrarium, "terrarium") \
     X(Mapbox, "mapbox")
 
-enum class Encoding {
-#define TESSERA_ENCODING_ENUM(e, name) e,
-    TESSERA_ENCODINGS(TESSERA_ENCODING_ENUM)
-#undef TESSERA_ENCODING_ENUM
-};
+enum class Encoding { TESSERA_ENCODINGS(TESSERA_REGISTRY_ENUMERATOR) };
 
 std::string_view encodingName(Encoding e);
 std::optional<Encoding> parseEncoding(std::string_view name);

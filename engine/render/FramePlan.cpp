@@ -9,11 +9,7 @@
 namespace tessera::render {
 namespace {
 
-constexpr std::string_view kBufferNames[] = {
-#define TESSERA_FRAME_BUFFER_NAME(e, name) name,
-    TESSERA_FRAME_BUFFERS(TESSERA_FRAME_BUFFER_NAME)
-#undef TESSERA_FRAME_BUFFER_NAME
-};
+constexpr std::string_view kBufferNames[] = {TESSERA_FRAME_BUFFERS(TESSERA_REGISTRY_NAME)};
 
 // What the frame's effects need, from the registry, and what error-bounded LOD needs itself.
 unsigned needsOf(const FrameRequest& r) {
@@ -46,16 +42,17 @@ void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
         out.push_back({FrameBuffer::RingErrors, f});  // one unused float: an empty buffer cannot be bound
         return;
     }
-    int ringLevels = 0;
-    while (ringLevels < tree.levelCount() && tree.levels[std::size_t(ringLevels)].patchTexels <= terrain::kExactRingTexels)
-        ++ringLevels;
+    const int ringLevels = terrain::exactRingLevels(tree);
     const std::int64_t ringPatches = ringLevels < tree.levelCount() ? tree.patchBase[std::size_t(ringLevels)] : patches;
-    const int largest = std::min(tree.levels.back().patchTexels, terrain::kExactRingTexels);
-    const std::int64_t pairs = std::int64_t(std::min(largest - 1, kMaxExactInner)) * terrain::RingPatterns::pairsPerInner();
+    const std::int64_t pairs = std::int64_t(exactRingInner(tree)) * terrain::RingPatterns::pairsPerInner();
     out.push_back({FrameBuffer::RingErrors, ringPatches * 4 * pairs * f});
 }
 
 }  // namespace
+
+int exactRingInner(const terrain::PatchTree& tree) {
+    return std::min(std::min(tree.levels.back().patchTexels, terrain::kExactRingTexels) - 1, kMaxExactInner);
+}
 
 std::string_view frameBufferName(FrameBuffer b) { return kBufferNames[static_cast<std::size_t>(b)]; }
 

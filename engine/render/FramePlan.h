@@ -31,11 +31,7 @@ namespace tessera::render {
     X(LevelCapture, "tessellation level capture")          \
     X(VertexCapture, "tessellated vertex capture")
 
-enum class FrameBuffer {
-#define TESSERA_FRAME_BUFFER_ENUM(e, name) e,
-    TESSERA_FRAME_BUFFERS(TESSERA_FRAME_BUFFER_ENUM)
-#undef TESSERA_FRAME_BUFFER_ENUM
-};
+enum class FrameBuffer { TESSERA_FRAME_BUFFERS(TESSERA_REGISTRY_ENUMERATOR) };
 std::string_view frameBufferName(FrameBuffer b);
 
 enum class FramePass { Terrain, Edges, WireframeOverlay };
@@ -104,6 +100,10 @@ inline constexpr std::int64_t kCapturedVertexBytes = 6 * 4;
 inline constexpr std::int64_t kNodeHeaderBytes = terrain::kMaxPatchLevels * 4 * 4;
 inline constexpr std::int64_t kNodeBytes = 8 * 4;
 inline constexpr int kMaxExactInner = 24;
+/// The deepest strip whose rings are captured over this tree: kMaxExactInner, or less where its
+/// largest exact-ring patch is narrower (deeper strips rise to the patch's size, where no texel
+/// lies inside one).
+int exactRingInner(const terrain::PatchTree& tree);
 
 /// The edges pass's program: a full-screen triangle, no variants.
 inline constexpr std::string_view kEdgesProgram = "edges";

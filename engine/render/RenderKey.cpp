@@ -4,16 +4,10 @@
 #include <array>
 #include <span>
 
-#include "engine/core/Names.h"
-
 namespace tessera::render {
 namespace {
 
-constexpr std::string_view kShadingNames[] = {
-#define TESSERA_SHADING_NAME(e, name, stages) name,
-    TESSERA_SHADINGS(TESSERA_SHADING_NAME)
-#undef TESSERA_SHADING_NAME
-};
+constexpr std::string_view kShadingNames[] = {TESSERA_SHADINGS(TESSERA_REGISTRY_NAME)};
 constexpr unsigned kShadingStages[] = {
 #define TESSERA_SHADING_STAGES(e, name, stages) stages,
     TESSERA_SHADINGS(TESSERA_SHADING_STAGES)

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/Names.h"
 #include "engine/gl/Program.h"
 #include "engine/terrain/LodPolicy.h"
 #include "engine/terrain/TessLevels.h"
@@ -29,17 +30,9 @@ inline constexpr unsigned kFragment = stageBit(gl::Stage::Fragment);
     X(Gouraud, "gouraud", kTessEvaluation | kFragment)      \
     X(Gooch, "gooch", kFragment)
 
-enum class Shading {
-#define TESSERA_SHADING_ENUM(e, name, stages) e,
-    TESSERA_SHADINGS(TESSERA_SHADING_ENUM)
-#undef TESSERA_SHADING_ENUM
-};
-inline constexpr Shading kShadings[] = {
-#define TESSERA_SHADING_VALUE(e, name, stages) Shading::e,
-    TESSERA_SHADINGS(TESSERA_SHADING_VALUE)
-#undef TESSERA_SHADING_VALUE
-};
-inline constexpr int kShadingCount = static_cast<int>(std::size(kShadings));
+enum class Shading { TESSERA_SHADINGS(TESSERA_REGISTRY_ENUMERATOR) };
+inline constexpr int kShadingCount = 0 TESSERA_SHADINGS(TESSERA_REGISTRY_COUNT);
+inline constexpr auto kShadings = core::enumerators<Shading, kShadingCount>();
 
 std::string_view shadingName(Shading shading);
 std::optional<Shading> parseShading(std::string_view name);
@@ -74,11 +67,7 @@ enum Need : unsigned {
     X(Fog, "fog", "EFFECT_FOG", kFragment, 0u, true)                                                                \
     X(Edges, "edges", "EFFECT_EDGES", kFragment, kNeedEdgeData | kNeedEdgePass, true)
 
-enum class EffectIndex {
-#define TESSERA_EFFECT_INDEX(e, name, define, stages, needs, isPublic) e,
-    TESSERA_EFFECTS(TESSERA_EFFECT_INDEX)
-#undef TESSERA_EFFECT_INDEX
-};
+enum class EffectIndex { TESSERA_EFFECTS(TESSERA_REGISTRY_ENUMERATOR) };
 
 /// Effect bits; a bit that is not set compiles, allocates and runs nothing. Wireframe in a
 /// program's key is the overlay pass's flat line colour (RenderKey::wireframeOverlay()).

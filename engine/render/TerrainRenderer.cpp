@@ -29,7 +29,6 @@ core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& 
     TerrainRenderer r;
     r.mMap = &map;
     r.mInfo = info;
-    if (levels == 0) levels = terrain::PatchTree::fittingLevels(map.width(), map.height(), patchTexels);
     r.mTree = terrain::PatchTree::build(map.width(), map.height(), patchTexels, levels);
 
     r.mHeight = gl::Texture::create(std::string(frameBufferName(FrameBuffer::Heightmap)) + " " + map.name(), GL_TEXTURE_2D);
@@ -114,11 +113,9 @@ const terrain::ErrorBounds& TerrainRenderer::errorBounds(bool exactRings) {
         mRingErrors = storage(FrameBuffer::RingErrors, std::vector<float>(1, 0.0f));
     }
     if (exactRings && !mBounds->exactRings()) {
-        // This driver's own transition rings, for the strips up to kMaxExactInner segments deep
-        // (deeper ones rise to the patch's size, where no texel lies inside a strip). Only equal
-        // spacing reads them, so they are measured the first time such a frame asks.
-        const int largest = std::min(mTree.levels.back().patchTexels, terrain::kExactRingTexels);
-        const auto rings = captureRingPatterns(mInfo, std::min(largest - 1, kMaxExactInner));
+        // This driver's own transition rings, for the strips up to exactRingInner() deep. Only
+        // equal spacing reads them, so they are measured the first time such a frame asks.
+        const auto rings = captureRingPatterns(mInfo, exactRingInner(mTree));
         TESSERA_CHECK(rings, "ring capture: %s", rings ? "" : rings.error().message.c_str());
         mBounds->addRings(mTree, *mMap, rings.value());
         mRingErrors = storage(FrameBuffer::RingErrors, mBounds->ringError);

@@ -210,17 +210,19 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     return core::Ok{};
 }
 
-// A surface effect's own table: its keys checked, and given only when `effects` names the effect
-// (a fog table without the fog would be silently ignored otherwise).
-core::Result<const toml::table*> effectTable(const Reader& r, const toml::table& root, const char* name, render::Effect effect,
-                                             const Scene& s, const std::set<std::string>& keys) {
+// A surface effect's own table, read by `read` into the scene's parameters: its keys checked, and
+// given only when `effects` names the effect (a fog table without the fog would be silently
+// ignored otherwise).
+template <class Read>
+core::Status readEffectTable(const Reader& r, const toml::table& root, const char* name, render::Effect effect, Scene& s,
+                             const std::set<std::string>& keys, Read read) {
     auto t = r.table(root, name, false);
     if (!t) return t.error();
-    if (!t.value()) return t;
+    if (!t.value()) return core::Ok{};
     if (!(s.key.effects & effect))
         return r.error("[" + std::string(name) + "] is given but [render] effects does not name '" + name + "'");
-    if (auto k = r.keys(*t.value(), "[" + std::string(name) + "]", keys); !k) return k.error();
-    return t;
+    TESSERA_TRY(r.keys(*t.value(), "[" + std::string(name) + "]", keys));
+    return read(r, *t.value(), s.params);
 }
 
 core::Status readContours(const Reader& r, const toml::table& t, render::EffectParams& p) {
@@ -283,15 +285,9 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
     auto render = r.table(root, "render", false);
     if (!render) return render.error();
     if (render.value()) TESSERA_TRY(readRender(r, *render.value(), s));
-    auto contours = effectTable(r, root, "contours", render::kEffectContours, s, {"interval", "width"});
-    if (!contours) return contours.error();
-    if (contours.value()) TESSERA_TRY(readContours(r, *contours.value(), s.params));
-    auto fog = effectTable(r, root, "fog", render::kEffectFog, s, {"density", "height_falloff", "colour"});
-    if (!fog) return fog.error();
-    if (fog.value()) TESSERA_TRY(readFog(r, *fog.value(), s.params));
-    auto edges = effectTable(r, root, "edges", render::kEffectEdges, s, {"crease_angle", "width"});
-    if (!edges) return edges.error();
-    if (edges.value()) TESSERA_TRY(readEdges(r, *edges.value(), s.params));
+    TESSERA_TRY(readEffectTable(r, root, "contours", render::kEffectContours, s, {"interval", "width"}, readContours));
+    TESSERA_TRY(readEffectTable(r, root, "fog", render::kEffectFog, s, {"density", "height_falloff", "colour"}, readFog));
+    TESSERA_TRY(readEffectTable(r, root, "edges", render::kEffectEdges, s, {"crease_angle", "width"}, readEdges));
     if ((s.key.effects & render::kEffectEdges) && s.msaa > 0)
         return r.error("[render] effects name 'edges': the edges pass reads single-sampled targets: set [render] msaa = 0 "
                        "(supersample smooths instead)");

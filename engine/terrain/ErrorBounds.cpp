@@ -426,6 +426,12 @@ void append(std::vector<T>& to, const std::vector<T>& from) {
 
 }  // namespace
 
+int exactRingLevels(const PatchTree& tree) {
+    int levels = 0;
+    while (levels < tree.levelCount() && tree.levels[std::size_t(levels)].patchTexels <= kExactRingTexels) ++levels;
+    return levels;
+}
+
 ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads,
                                const RingPatterns* rings) {
     const auto start = std::chrono::steady_clock::now();
@@ -485,8 +491,7 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     ringPairs = rings.pairCount();
     ringMaxInner = rings.maxInner;
-    ringLevels = 0;
-    while (ringLevels < tree.levelCount() && tree.levels[std::size_t(ringLevels)].patchTexels <= kExactRingTexels) ++ringLevels;
+    ringLevels = exactRingLevels(tree);
     const int patches = ringLevels < tree.levelCount() ? tree.patchBase[std::size_t(ringLevels)] : tree.patchCount();
     ringError.assign(static_cast<std::size_t>(patches) * 4 * ringPairs, std::numeric_limits<float>::infinity());
     for (int k = 0; k < ringLevels; ++k) {

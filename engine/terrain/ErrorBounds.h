@@ -36,6 +36,10 @@ struct EdgeIds {
 /// that, so its drawn patches never read further.
 inline constexpr int kExactRingTexels = 64;
 
+/// The tree levels from the base up whose patches are at most kExactRingTexels: those whose
+/// transition rings are tabulated exactly (ErrorBounds::ringLevels).
+int exactRingLevels(const PatchTree& tree);
+
 struct ErrorBounds {
     int maxSegments = 0;
     std::vector<EdgeIds> edges;  // per level

@@ -8,16 +8,11 @@
 #include <glm/geometric.hpp>
 
 #include "engine/core/Check.h"
-#include "engine/core/Names.h"
 
 namespace tessera::terrain {
 namespace {
 
-constexpr std::string_view kPolicyNames[] = {
-#define TESSERA_LOD_POLICY_NAME(e, name, knob) name,
-    TESSERA_LOD_POLICIES(TESSERA_LOD_POLICY_NAME)
-#undef TESSERA_LOD_POLICY_NAME
-};
+constexpr std::string_view kPolicyNames[] = {TESSERA_LOD_POLICIES(TESSERA_REGISTRY_NAME)};
 constexpr std::string_view kKnobNames[] = {
 #define TESSERA_LOD_POLICY_KNOB(e, name, knob) knob,
     TESSERA_LOD_POLICIES(TESSERA_LOD_POLICY_KNOB)

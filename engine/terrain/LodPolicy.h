@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/Names.h"
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -27,18 +29,9 @@ namespace tessera::terrain {
     X(EdgePixels, "edge-pixels", "pixels per segment")    \
     X(ErrorBounded, "error-bounded", "max error (px)")
 
-enum class LodPolicy {
-#define TESSERA_LOD_POLICY_ENUM(e, name, knob) e,
-    TESSERA_LOD_POLICIES(TESSERA_LOD_POLICY_ENUM)
-#undef TESSERA_LOD_POLICY_ENUM
-};
-
-inline constexpr LodPolicy kLodPolicies[] = {
-#define TESSERA_LOD_POLICY_VALUE(e, name, knob) LodPolicy::e,
-    TESSERA_LOD_POLICIES(TESSERA_LOD_POLICY_VALUE)
-#undef TESSERA_LOD_POLICY_VALUE
-};
-inline constexpr int kLodPolicyCount = static_cast<int>(std::size(kLodPolicies));
+enum class LodPolicy { TESSERA_LOD_POLICIES(TESSERA_REGISTRY_ENUMERATOR) };
+inline constexpr int kLodPolicyCount = 0 TESSERA_LOD_POLICIES(TESSERA_REGISTRY_COUNT);
+inline constexpr auto kLodPolicies = core::enumerators<LodPolicy, kLodPolicyCount>();
 
 std::string_view lodPolicyName(LodPolicy policy);
 std::optional<LodPolicy> parseLodPolicy(std::string_view name);

@@ -13,7 +13,8 @@ bool PatchTree::complete(int level, int px, int pz) const {
 }
 
 PatchTree PatchTree::build(int width, int height, int basePatchTexels, int levelCount) {
-    TESSERA_CHECK(levelCount >= 1 && levelCount <= kMaxPatchLevels, "PatchTree::build(): %d levels", levelCount);
+    TESSERA_CHECK(levelCount >= 0 && levelCount <= kMaxPatchLevels, "PatchTree::build(): %d levels", levelCount);
+    if (levelCount == 0) levelCount = fittingLevels(width, height, basePatchTexels);
     PatchTree t;
     t.mWidth = width;
     t.mHeight = height;

@@ -53,7 +53,7 @@ struct PatchTree {
     /// Level 0 always; above it, whether the patch lies wholly inside the map (none is cut short).
     bool complete(int level, int px, int pz) const;
 
-    /// `levelCount` levels over a width x height map (1: the fixed grid).
+    /// `levelCount` levels over a width x height map (1: the fixed grid; 0: fittingLevels()).
     static PatchTree build(int width, int height, int basePatchTexels, int levelCount);
     /// The most levels whose largest patch still fits inside the map, up to kMaxPatchLevels.
     static int fittingLevels(int width, int height, int basePatchTexels);

@@ -1,16 +1,10 @@
 // Spacing names, from the registry.
 #include "engine/terrain/TessLevels.h"
 
-#include "engine/core/Names.h"
-
 namespace tessera::terrain {
 namespace {
 
-constexpr std::string_view kNames[] = {
-#define TESSERA_SPACING_NAME(e, name) name,
-    TESSERA_SPACINGS(TESSERA_SPACING_NAME)
-#undef TESSERA_SPACING_NAME
-};
+constexpr std::string_view kNames[] = {TESSERA_SPACINGS(TESSERA_REGISTRY_NAME)};
 
 }  // namespace
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "engine/core/Names.h"
+
 namespace tessera::terrain {
 
 // X(enumerator, name): the registry that parsing, help texts, errors and the shaders' layout
@@ -15,18 +17,9 @@ namespace tessera::terrain {
     X(FractionalEven, "fractional_even") \
     X(FractionalOdd, "fractional_odd")
 
-enum class Spacing {
-#define TESSERA_SPACING_ENUM(e, name) e,
-    TESSERA_SPACINGS(TESSERA_SPACING_ENUM)
-#undef TESSERA_SPACING_ENUM
-};
-
-inline constexpr Spacing kSpacings[] = {
-#define TESSERA_SPACING_VALUE(e, name) Spacing::e,
-    TESSERA_SPACINGS(TESSERA_SPACING_VALUE)
-#undef TESSERA_SPACING_VALUE
-};
-inline constexpr int kSpacingCount = static_cast<int>(std::size(kSpacings));
+enum class Spacing { TESSERA_SPACINGS(TESSERA_REGISTRY_ENUMERATOR) };
+inline constexpr int kSpacingCount = 0 TESSERA_SPACINGS(TESSERA_REGISTRY_COUNT);
+inline constexpr auto kSpacings = core::enumerators<Spacing, kSpacingCount>();
 
 std::string_view spacingName(Spacing spacing);
 std::optional<Spacing> parseSpacing(std::string_view name);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/gl/OffscreenTarget.h"
+#include "engine/render/Supersample.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "tests/gl/GlTestEnvironment.h"
@@ -21,7 +22,7 @@ constexpr int kWidth = 192, kHeight = 144, kSuper = 4;
 
 class ContourAntialiasingGLTest : public test::GlTest {};
 
-// The frame at `scale` times the size, RGB as floats in 0..1, rows top to bottom.
+// The frame at `scale` times the size, its 8-bit RGBA as floats in 0..1, rows top to bottom.
 std::vector<float> frame(render::TerrainRenderer& r, const math::Camera& camera, bool contours, bool prefilter, int scale) {
     auto target = gl::OffscreenTarget::create(kWidth * scale, kHeight * scale, 0);
     EXPECT_TRUE(target) << target.error().message;
@@ -37,10 +38,9 @@ std::vector<float> frame(render::TerrainRenderer& r, const math::Camera& camera,
     s.params.contourPrefilter = prefilter;
     EXPECT_TRUE(r.draw(camera, s));
     const std::vector<std::uint8_t> rgba = target.value().readRgba8();
-    std::vector<float> rgb;
-    for (std::size_t i = 0; i < rgba.size(); i += 4)
-        for (int c = 0; c < 3; ++c) rgb.push_back(rgba[i + c] / 255.0f);
-    return rgb;
+    std::vector<float> out(rgba.size());
+    for (std::size_t i = 0; i < rgba.size(); ++i) out[i] = rgba[i] / 255.0f;
+    return out;
 }
 
 // Lines only: with minus without, per channel.
@@ -50,20 +50,12 @@ std::vector<float> lines(const std::vector<float>& with, const std::vector<float
     return d;
 }
 
-std::vector<float> boxDown(const std::vector<float>& hi) {
-    std::vector<float> lo(std::size_t(kWidth) * kHeight * 3, 0.0f);
-    for (int y = 0; y < kHeight * kSuper; ++y)
-        for (int x = 0; x < kWidth * kSuper; ++x)
-            for (int c = 0; c < 3; ++c)
-                lo[(std::size_t(y / kSuper) * kWidth + x / kSuper) * 3 + c] +=
-                    hi[(std::size_t(y) * kWidth * kSuper + x) * 3 + c] / float(kSuper * kSuper);
-    return lo;
-}
-
+// Over the colour channels (alpha is 1 everywhere, so the lines leave it at 0).
 double meanAbs(const std::vector<float>& a, const std::vector<float>& b) {
     double sum = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) sum += std::fabs(a[i] - b[i]);
-    return sum / double(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (i % 4 != 3) sum += std::fabs(a[i] - b[i]);
+    return sum / double(a.size() / 4 * 3);
 }
 
 }  // namespace
@@ -75,7 +67,8 @@ TEST_F(ContourAntialiasingGLTest, PrefilteredLinesAreCloserToTheSupersampledRefe
     // The overview looks across the map to its far edge, where lines crowd together.
     const auto camera = math::Camera::create(terrain::overviewCamera(map, double(kWidth) / kHeight, 50.0)).value();
     auto& r = renderer.value();
-    const auto reference = boxDown(lines(frame(r, camera, true, false, kSuper), frame(r, camera, false, false, kSuper)));
+    const auto reference = render::boxDownsample(lines(frame(r, camera, true, false, kSuper), frame(r, camera, false, false, kSuper)),
+                                                 kWidth, kHeight, kSuper);
     const auto plain = frame(r, camera, false, false, 1);
     const double point = meanAbs(lines(frame(r, camera, true, false, 1), plain), reference);
     const double prefiltered = meanAbs(lines(frame(r, camera, true, true, 1), plain), reference);
