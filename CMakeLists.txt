@@ -66,7 +66,7 @@ tessera_module(terrain
           engine/terrain/ContainerCheck.cpp
           engine/terrain/PatchGrid.cpp engine/terrain/PatchTree.cpp engine/terrain/PatchSelection.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
           engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
-          engine/terrain/RingStencils.cpp
+          engine/terrain/RingStencils.cpp engine/terrain/Terrain.cpp
   DEPS tessera_core tessera_math tessera_raster)
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/DriverResidency.cpp engine/gl/HeadlessContext.cpp
@@ -76,7 +76,7 @@ target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJE
 tessera_module(render
   SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp
           engine/render/ImageFile.cpp engine/render/Accuracy.cpp engine/render/RingCapture.cpp engine/render/FramePlan.cpp
-          engine/render/Supersample.cpp engine/render/LodInputs.cpp
+          engine/render/Supersample.cpp engine/render/LodInputs.cpp engine/render/Present.cpp
   DEPS tessera_gl tessera_terrain tessera_math PkgConfig::OIIO)
 
 tessera_module(bench

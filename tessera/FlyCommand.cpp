@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
@@ -15,7 +16,9 @@
 #include "engine/fly/Hud.h"
 #include "engine/gl/TopDownRows.h"
 #include "engine/gl/Window.h"
+#include "engine/gl/OffscreenTarget.h"
 #include "engine/render/ImageFile.h"
+#include "engine/render/Present.h"
 #include "engine/scene/Scene.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "tessera/CommandOptions.h"
@@ -102,8 +105,11 @@ int run(const FlyOptions& o) {
                   : loadHeightmap(o.terrain.heightmap, heightmapOptions(o.terrain, info.maxTextureSize));
     if (!map) return report(map.error());
     const terrain::Heightmap& m = map.value();
-    auto renderer = render::TerrainRenderer::create(m, info, sc ? sc->patchTexels : o.terrain.patchTexels,
-                                                    sc ? sc->patchLevels : o.terrain.patchLevels);
+    auto terrainData = terrain::Terrain::create(m, sc ? sc->patchTexels : o.terrain.patchTexels,
+                                            sc ? sc->patchLevels : o.terrain.patchLevels, info.maxTessLevel);
+    if (!terrainData) return report(terrainData.error());
+    render::ProgramCache programs;
+    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs);
     if (!renderer) return report(renderer.error());
 
     std::optional<bench::FlightPath> path;
@@ -132,16 +138,18 @@ int run(const FlyOptions& o) {
         settings.spacing = sc->key.spacing;
         settings.policy = sc->key.policy;
         settings.knob() = sc->knob;
-        settings.effects = sc->key.effects & ~std::uint32_t(render::kEffectEdges);
-        if (sc->key.effects & render::kEffectEdges)
-            std::fprintf(stderr, "tessera: fly draws into the window, and the edges pass reads an offscreen target: "
-                                 "flying without 'edges' (render and bench draw it)\n");
+        settings.effects = sc->key.effects;
         settings.wireframe = sc->wireframe;
         settings.params = sc->params;
     }
     fly::FlyCamera camera(start.eye, start.target, std::max(terrain::worldExtent(m).x, terrain::worldExtent(m).z) * 0.05);
     fly::FlightRecorder recorder;
     const glm::vec3 light = terrain::northWestLight(m);
+
+    const int factor = sc ? sc->supersample : 1, windowSamples = sc ? sc->msaa : o.msaa;
+    const render::PresentPass present = render::PresentPass::create();
+    std::optional<gl::OffscreenTarget> offscreen;  // only while the frame needs it
+    bool offscreenEdges = false;
 
     const auto began = std::chrono::steady_clock::now();
     double flightTime = 0.0, lastReal = 0.0;
@@ -189,12 +197,37 @@ int run(const FlyOptions& o) {
         auto cam = math::Camera::create(desc);
         if (!cam) return report(cam.error());
 
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glViewport(0, 0, width, height);
-        glClearColor(0.62f, 0.74f, 0.86f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        auto stats = renderer.value().draw(cam.value(), settings.renderSettings(height, light));
+        render::TerrainSettings frameSettings = settings.renderSettings(height, light);
+        frameSettings.params.contourWidthPx *= float(factor);  // pixels of the window
+        frameSettings.params.edgeWidthPx *= factor;
+        // The edges pass reads the frame's edge data and supersampling draws larger than the
+        // window: both draw offscreen, then present into the window.
+        const bool edges = frameSettings.key.effects & render::kEffectEdges;
+        if (edges || factor > 1) {
+            if (!offscreen || offscreen->width() != width * factor || offscreen->height() != height * factor ||
+                offscreenEdges != edges) {
+                auto t = gl::OffscreenTarget::create(width * factor, height * factor, edges ? 0 : windowSamples, false,
+                                                     desc.depth == math::DepthMode::ReversedZ, edges);
+                if (!t) return report(t.error());
+                offscreen = std::move(t).value();
+                offscreenEdges = edges;
+            }
+            offscreen->bind();
+            offscreen->clear(0.62f, 0.74f, 0.86f, math::farDepth(desc.depth));
+        } else {
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, width, height);
+            glClearColor(0.62f, 0.74f, 0.86f, 1.0f);
+            glClearDepth(math::farDepth(desc.depth));
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        }
+        auto stats = renderer.value().draw(cam.value(), frameSettings);
         if (!stats) return report(stats.error());
+        if (edges || factor > 1) {
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, width, height);
+            if (auto s = present.draw(programs, *offscreen, factor); !s) return report(s.error());
+        }
         const auto& st = stats.value();
         fly::HudStats hs;
         hs.gpuMs = st.counts.gpuMs;

@@ -9,6 +9,7 @@
 
 #include "engine/gl/HeadlessContext.h"
 #include "engine/render/FramePlan.h"
+#include "engine/terrain/Terrain.h"
 #include "engine/scene/Scene.h"
 #include "tessera/CommandOptions.h"
 
@@ -51,7 +52,8 @@ int run(const std::string& scenePath, const std::string& out) {
     auto map = loadSceneHeightmap(sc.value(), info.maxTextureSize);
     if (!map) return report(map.error());
     const scene::Scene& s = sc.value();
-    const terrain::PatchTree tree = terrain::PatchTree::build(map.value().width(), map.value().height(), s.patchTexels, s.patchLevels);
+    const auto terrainData = terrain::Terrain::create(map.value(), s.patchTexels, s.patchLevels, info.maxTessLevel);
+    if (!terrainData) return report(terrainData.error());
     render::FrameRequest r;
     r.key = s.key;
     r.wireframeOverlay = s.wireframe;
@@ -62,7 +64,7 @@ int run(const std::string& scenePath, const std::string& out) {
     r.floatDepth = s.camera.depth == math::DepthMode::ReversedZ;
     r.mapWidth = map.value().width();
     r.mapHeight = map.value().height();
-    r.tree = &tree;
+    r.tree = &terrainData.value().tree();
     r.maxTessLevel = info.maxTessLevel;
     const std::string json = planJson(render::planFrame(r)).dump(2) + "\n";
     if (out.empty()) {

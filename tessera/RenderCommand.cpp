@@ -151,7 +151,10 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto camera = math::Camera::create(desc);
     if (!camera) return fail(camera.error());
 
-    auto renderer = render::TerrainRenderer::create(map.value(), info, sc.patchTexels, sc.patchLevels);
+    auto terrainData = terrain::Terrain::create(map.value(), sc.patchTexels, sc.patchLevels, info.maxTessLevel);
+    if (!terrainData) return fail(terrainData.error());
+    render::ProgramCache programs;
+    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs);
     if (!renderer) return fail(renderer.error());
     const bool reversed = desc.depth == math::DepthMode::ReversedZ;
     const int n = sc.supersample;
@@ -190,9 +193,8 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     }
     if (!o.stats.empty()) {
         const auto& r = renderer.value();
-        const auto cpuLevels =
-            terrain::computeLevels(r.tree(), r.drawnPatches(), map.value(), render::lodParams(camera.value(), settings, r.maxLevel()),
-                                   render::lodView(camera.value(), settings), r.builtErrorBounds());
+        const auto cpuLevels = terrainData.value().levels(r.drawnPatches(), render::lodParams(camera.value(), settings, r.maxLevel()),
+                                                      render::lodView(camera.value(), settings));
         auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
         json["heightmap"] = heightmapJson(map.value(), worldOffset);
         std::ofstream file(o.stats);

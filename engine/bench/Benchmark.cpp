@@ -81,14 +81,18 @@ core::Result<TimedFrame> drawTimed(render::TerrainRenderer& r, const gl::Offscre
     return TimedFrame{stats.value(), std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
 }
 
-core::Result<MeasuringRig> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& c,
-                                            const gl::ContextInfo& info, int patchTexels) {
-    auto renderer = render::TerrainRenderer::create(map, info, patchTexels, c.patchLevels);
-    if (!renderer) return renderer.error();
+core::Result<std::unique_ptr<MeasuringRig>> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& c,
+                                                             const gl::ContextInfo& info, int patchTexels) {
+    auto terrain = terrain::Terrain::create(map, patchTexels, c.patchLevels, info.maxTessLevel);
+    if (!terrain) return terrain.error();
     auto target = gl::OffscreenTarget::create(c.width, c.height, 0, true);
     if (!target) return target.error();
-    target.value().bind();
-    return MeasuringRig{std::move(renderer).value(), std::move(target).value()};
+    auto rig = std::make_unique<MeasuringRig>(MeasuringRig{std::move(terrain).value(), {}, {}, std::move(target).value()});
+    auto renderer = render::TerrainRenderer::create(rig->terrain, info, rig->programs);
+    if (!renderer) return renderer.error();
+    rig->renderer = std::move(renderer).value();
+    rig->target.bind();
+    return rig;
 }
 
 int patchTexelsFor(const BenchConfig& c, const gl::ContextInfo& info) {
@@ -140,8 +144,8 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
                                    std::to_string(info.maxTessLevel) + ": full resolution would be out of reach");
     auto rig = makeMeasuringRig(map, c, info, patchTexels);
     if (!rig) return rig.error();
-    auto& r = rig.value().renderer;
-    auto& measured = rig.value().target;
+    auto& r = rig.value()->renderer;
+    auto& measured = rig.value()->target;
     // The timed frame draws into a target like a user's: colour and depth, no world positions.
     bool edges = c.frameEffects & render::kEffectEdges;
     for (render::Effect e : c.effects) edges = edges || e == render::kEffectEdges;
@@ -159,9 +163,9 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     HeightmapRun run;
     run.name = name;
     run.flight = flight.name();
-    run.patches = r.tree().levels.front().patchCount();
+    run.patches = r.terrain().tree().levels.front().patchCount();
     run.patchTexels = patchTexels;
-    run.patchLevels = r.tree().levelCount();
+    run.patchLevels = r.terrain().tree().levelCount();
 
     std::vector<math::Camera> cameras;
     for (int frame = 0; frame < c.frames; ++frame) {
@@ -279,7 +283,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     run.rtinBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rtinStart).count();
     // Whatever the frames needed: the patch bounds alone, or the error tables with them (the exact
     // rings only under equal spacing).
-    if (const terrain::ErrorBounds* b = r.builtErrorBounds()) {
+    if (const terrain::ErrorBounds* b = r.terrain().bounds()) {
         run.boundsBuildMs = b->buildMs;
         run.errorTables = b->hasTables();
     }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -136,8 +137,11 @@ render::TerrainSettings settingsFor(const BenchConfig& config, const terrain::He
 /// Patch size in texels: the configured one, or the spacing's largest level.
 int patchTexelsFor(const BenchConfig& config, const gl::ContextInfo& info);
 
-/// A renderer and, bound, a single-sampled target with world positions at the benchmark's size.
+/// A terrain, its renderer and, bound, a single-sampled target with world positions at the
+/// benchmark's size. The renderer refers to the terrain and the programs: the rig stays in place.
 struct MeasuringRig {
+    terrain::Terrain terrain;
+    render::ProgramCache programs;
     render::TerrainRenderer renderer;
     gl::OffscreenTarget target;
 };
@@ -154,7 +158,7 @@ core::Result<TimedFrame> drawTimed(render::TerrainRenderer& renderer, const gl::
 /// targetPx, or, where the full-resolution reference itself misses it (aboveFloor), at most
 /// targetPx above that frame's reference.
 bool meetsTarget(const std::vector<FrameRecord>& frames, double targetPx, bool aboveFloor);
-core::Result<MeasuringRig> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& config,
+core::Result<std::unique_ptr<MeasuringRig>> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& config,
                                             const gl::ContextInfo& info, int patchTexels);
 
 }  // namespace tessera::bench

@@ -15,8 +15,8 @@ core::Result<PoppingResult> measurePopping(const terrain::Heightmap& map, const 
                                            float knob, int steps) {
     auto rig = makeMeasuringRig(map, c, info, patchTexelsFor(c, info));
     if (!rig) return rig.error();
-    auto& r = rig.value().renderer;
-    auto& t = rig.value().target;
+    auto& r = rig.value()->renderer;
+    auto& t = rig.value()->target;
     const double dt = flight.duration() / 600.0;
     const auto deviation = [&](const math::Camera& camera, const render::TerrainSettings& s) -> core::Result<std::vector<float>> {
         t.clear(0.0f, 0.0f, 0.0f);

@@ -41,6 +41,7 @@ std::string_view keyHelp() {
            "F6           next LOD policy\n"
            "F7 / F8 / F9 materials / contour lines / fog\n"
            "F10          culling\n"
+           "F11          illustration edges (silhouettes and creases)\n"
            "+ / -        raise / lower the policy's knob\n"
            "F12          save a screenshot PNG\n"
            "Esc          quit\n";
@@ -57,6 +58,7 @@ bool applyKey(FlySettings& s, int key) {
         case GLFW_KEY_F8: s.effects ^= render::kEffectContours; return true;
         case GLFW_KEY_F9: s.effects ^= render::kEffectFog; return true;
         case GLFW_KEY_F10: s.effects ^= render::kEffectCulling; return true;
+        case GLFW_KEY_F11: s.effects ^= render::kEffectEdges; return true;
         case GLFW_KEY_F6: s.policy = next(s.policy, terrain::kLodPolicyCount); return true;
         case GLFW_KEY_EQUAL:
         case GLFW_KEY_KP_ADD: s.knob() *= 1.25f; return true;

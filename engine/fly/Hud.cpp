@@ -61,8 +61,7 @@ void Hud::draw(const HudStats& s, FlySettings& settings) {
     combo("shading", settings.shading, render::kShadingCount, render::shadingName);
     // Every effect a scene can name; the frame's plan follows the next draw.
     for (const render::EffectInfo& e : render::kEffects) {
-        // The edges pass reads an offscreen target's edge data; the window has none.
-        if (!e.isPublic || e.bit == render::kEffectEdges) continue;
+        if (!e.isPublic) continue;
         const std::string name(e.name);
         if (e.bit == render::kEffectWireframe) ImGui::Checkbox(name.c_str(), &settings.wireframe);
         else ImGui::CheckboxFlags(name.c_str(), &settings.effects, e.bit);

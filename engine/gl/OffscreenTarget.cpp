@@ -79,6 +79,11 @@ void OffscreenTarget::resolve() const {
                                GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
+GLuint OffscreenTarget::colourTexture() const {
+    resolve();
+    return mColor.id();
+}
+
 void OffscreenTarget::clear(float r, float g, float b, float depth) const {
     const float colour[] = {r, g, b, 1.0f}, zero[] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearNamedFramebufferfv(mDraw.id(), GL_COLOR, 0, colour);

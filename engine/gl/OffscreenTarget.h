@@ -35,6 +35,10 @@ public:
     /// Window depth, one value a pixel, rows top to bottom (single-sampled targets only).
     std::vector<float> readDepth() const;
 
+    /// The colour as a single-sampled texture (resolved first when multisampled), for a pass
+    /// that reads the frame (render::present()).
+    GLuint colourTexture() const;
+
     int width() const { return mWidth; }
     int height() const { return mHeight; }
 

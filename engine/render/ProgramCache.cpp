@@ -30,4 +30,11 @@ core::Result<const gl::Program*> ProgramCache::get(const RenderKey& key) {
     return p;
 }
 
+core::Result<const gl::Program*> ProgramCache::fixed(const gl::ProgramDesc& desc) {
+    if (auto it = mFixed.find(desc.label); it != mFixed.end()) return it->second.get();
+    auto program = gl::Program::build(desc);
+    if (!program) return program.error();
+    return mFixed.emplace(desc.label, std::make_unique<gl::Program>(std::move(program).value())).first->second.get();
+}
+
 }  // namespace tessera::render

@@ -13,23 +13,22 @@
 
 namespace tessera::render {
 
-core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& map, const gl::ContextInfo& info,
-                                                      int patchTexels, int levels) {
+core::Result<TerrainRenderer> TerrainRenderer::create(terrain::Terrain& terrain, const gl::ContextInfo& info,
+                                                      ProgramCache& programs) {
+    const terrain::Heightmap& map = terrain.heightmap();
     if (map.width() > info.maxTextureSize || map.height() > info.maxTextureSize)
         return core::makeError(core::ErrorCode::ImageTooLarge,
                                "heightmap '" + map.name() + "': " + std::to_string(map.width()) + "x" +
                                    std::to_string(map.height()) + " exceeds GL_MAX_TEXTURE_SIZE " +
                                    std::to_string(info.maxTextureSize));
-    if (patchTexels < 1)
+    if (terrain.maxSegments() != info.maxTessLevel)
         return core::makeError(core::ErrorCode::InvalidValue,
-                               "patch size " + std::to_string(patchTexels) + " texels must be at least 1");
-    if (levels < 0 || levels > terrain::kMaxPatchLevels)
-        return core::makeError(core::ErrorCode::InvalidValue, "patch levels " + std::to_string(levels) + " must be 0 (as many as fit) to " +
-                                                                  std::to_string(terrain::kMaxPatchLevels));
+                               "terrain tables for " + std::to_string(terrain.maxSegments()) +
+                                   " segments, but this context's GL_MAX_TESS_GEN_LEVEL is " + std::to_string(info.maxTessLevel));
     TerrainRenderer r;
-    r.mMap = &map;
+    r.mTerrain = &terrain;
     r.mInfo = info;
-    r.mTree = terrain::PatchTree::build(map.width(), map.height(), patchTexels, levels);
+    r.mPrograms = &programs;
 
     r.mHeight = gl::Texture::create(std::string(frameBufferName(FrameBuffer::Heightmap)) + " " + map.name(), GL_TEXTURE_2D);
     glTextureStorage2D(r.mHeight.id(), 1, GL_R32F, map.width(), map.height());
@@ -40,7 +39,7 @@ core::Result<TerrainRenderer> TerrainRenderer::create(const terrain::Heightmap& 
     glTextureParameteri(r.mHeight.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
     std::vector<glm::vec2> corners;
-    for (const terrain::PatchGrid& grid : r.mTree.levels) corners.insert(corners.end(), grid.corners.begin(), grid.corners.end());
+    for (const terrain::PatchGrid& grid : terrain.tree().levels) corners.insert(corners.end(), grid.corners.begin(), grid.corners.end());
     r.mCorners = gl::Buffer::create(frameBufferName(FrameBuffer::PatchCorners));
     glNamedBufferStorage(r.mCorners.id(), static_cast<GLsizeiptr>(corners.size() * sizeof(glm::vec2)), corners.data(), 0);
     // Sized as every plan sizes them (planFrame()): they exist in every frame.
@@ -83,44 +82,40 @@ FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int 
     r.height = height;
     r.key = settings.key;
     r.wireframeOverlay = settings.wireframeOverlay;
-    r.mapWidth = mMap->width();
-    r.mapHeight = mMap->height();
-    r.tree = &mTree;
+    r.mapWidth = mTerrain->heightmap().width();
+    r.mapHeight = mTerrain->heightmap().height();
+    r.tree = &mTerrain->tree();
     r.maxTessLevel = mInfo.maxTessLevel;
     return planFrame(r);
 }
 
-const terrain::ErrorBounds& TerrainRenderer::patchBounds() {
-    if (!mBounds) {
-        mBounds = terrain::ErrorBounds::buildPatchBounds(mTree, *mMap);
-        mPatchBounds = storage(FrameBuffer::PatchBounds, mBounds->patchBounds);
+void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodParams& lod) {
+    if (plan.has(FrameBuffer::EdgeErrors)) {
+        const terrain::ErrorBounds& b = mTerrain->errorTables();
+        if (readsExactRings(lod) && !b.exactRings()) {
+            // This driver's own transition rings, for the strips up to exactRingInner() deep. Only
+            // equal spacing reads them, so they are measured the first time such a frame asks.
+            const auto rings = captureRingPatterns(mInfo, exactRingInner(mTerrain->tree()));
+            TESSERA_CHECK(rings, "ring capture: %s", rings ? "" : rings.error().message.c_str());
+            mTerrain->addRings(rings.value());
+        }
+    } else if (plan.has(FrameBuffer::PatchBounds)) {
+        mTerrain->patchBounds();
     }
-    return *mBounds;
-}
-
-const terrain::ErrorBounds& TerrainRenderer::errorBounds(bool exactRings) {
-    if (!mBounds || !mBounds->hasTables()) {
-        mBounds = terrain::ErrorBounds::build(mTree, *mMap, mInfo.maxTessLevel);
-        mEdgeErrors = storage(FrameBuffer::EdgeErrors, mBounds->edgeError);
-        mEdgeRanges = storage(FrameBuffer::EdgeRanges, mBounds->edgeMinMax);
-        mInteriorErrors = storage(FrameBuffer::InteriorErrors, mBounds->interiorError);
-        mPatchBounds = storage(FrameBuffer::PatchBounds, mBounds->patchBounds);
-        mRingWindowErrors = storage(FrameBuffer::RingWindowErrors, mBounds->ringWindowError);
-        std::vector<float> quarters = mBounds->quarterError;
-        quarters.insert(quarters.end(), mBounds->quarterMinMax.begin(), mBounds->quarterMinMax.end());
-        mQuarters = storage(FrameBuffer::Quarters, quarters);
-        // An empty buffer cannot be bound; one unused float stands in until the rings are measured.
-        mRingErrors = storage(FrameBuffer::RingErrors, std::vector<float>(1, 0.0f));
-    }
-    if (exactRings && !mBounds->exactRings()) {
-        // This driver's own transition rings, for the strips up to exactRingInner() deep. Only
-        // equal spacing reads them, so they are measured the first time such a frame asks.
-        const auto rings = captureRingPatterns(mInfo, exactRingInner(mTree));
-        TESSERA_CHECK(rings, "ring capture: %s", rings ? "" : rings.error().message.c_str());
-        mBounds->addRings(mTree, *mMap, rings.value());
-        mRingErrors = storage(FrameBuffer::RingErrors, mBounds->ringError);
-    }
-    return *mBounds;
+    const terrain::ErrorBounds* b = mTerrain->bounds();
+    if (!b || mBoundsVersion == mTerrain->boundsVersion()) return;
+    mBoundsVersion = mTerrain->boundsVersion();
+    mPatchBounds = storage(FrameBuffer::PatchBounds, b->patchBounds);
+    if (!b->hasTables()) return;
+    mEdgeErrors = storage(FrameBuffer::EdgeErrors, b->edgeError);
+    mEdgeRanges = storage(FrameBuffer::EdgeRanges, b->edgeMinMax);
+    mInteriorErrors = storage(FrameBuffer::InteriorErrors, b->interiorError);
+    mRingWindowErrors = storage(FrameBuffer::RingWindowErrors, b->ringWindowError);
+    std::vector<float> quarters = b->quarterError;
+    quarters.insert(quarters.end(), b->quarterMinMax.begin(), b->quarterMinMax.end());
+    mQuarters = storage(FrameBuffer::Quarters, quarters);
+    // An empty buffer cannot be bound; one unused float stands in until the rings are measured.
+    mRingErrors = storage(FrameBuffer::RingErrors, b->exactRings() ? b->ringError : std::vector<float>(1, 0.0f));
 }
 
 core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const TerrainSettings& settings) {
@@ -129,8 +124,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     const terrain::LodParams lod = lodParams(camera, settings, mInfo.maxTessLevel);
     const terrain::LodView view = lodView(camera, settings);
     // The planned buffers, created the first time a frame plans them.
-    if (plan.has(FrameBuffer::EdgeErrors)) errorBounds(readsExactRings(lod));
-    else if (plan.has(FrameBuffer::PatchBounds)) patchBounds();
+    prepareBounds(plan, lod);
     if (plan.has(FrameBuffer::LevelCapture) && !mLevelCapture) {
         mLevelCapture = gl::Buffer::create(frameBufferName(FrameBuffer::LevelCapture));
         glNamedBufferStorage(mLevelCapture.id(), plan.bytes(FrameBuffer::LevelCapture), nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -142,20 +136,17 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     std::vector<const gl::Program*> programs;
     for (const PlannedProgram& planned : plan.programs) {
         if (planned.family == kEdgesProgram) {
-            if (!mEdgesProgram) {
-                auto edges = gl::Program::build({"edges", "render/edges.glsl", {}, {gl::Stage::Vertex, gl::Stage::Fragment}, {}});
-                if (!edges) return edges.error();
-                mEdgesProgram = std::make_unique<gl::Program>(std::move(edges).value());
-            }
-            programs.push_back(mEdgesProgram.get());
+            auto edges = mPrograms->fixed({std::string(kEdgesProgram), "render/edges.glsl", {}, {gl::Stage::Vertex, gl::Stage::Fragment}, {}});
+            if (!edges) return edges.error();
+            programs.push_back(edges.value());
             continue;
         }
-        auto program = mPrograms.get(planned.key);
+        auto program = mPrograms->get(planned.key);
         if (!program) return program.error();
         programs.push_back(program.value());
         setUniforms(*program.value(), planned.key, camera, settings, lod, view);
     }
-    uploadPatches(selectPatches(lod, view));  // after the bounds, whose edge numbering it passes on
+    uploadPatches(mTerrain->select(lod, view));  // after the bounds, whose edge numbering it passes on
     if (plan.has(FrameBuffer::PatchBounds)) {
         const gl::Buffer* tables[] = {&mEdgeErrors, &mEdgeRanges, &mInteriorErrors, &mPatchBounds,
                                       &mRingWindowErrors, &mRingErrors, &mQuarters};
@@ -220,9 +211,11 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     using terrain::LodPolicy;
     const bool errorBounded = key.policy == LodPolicy::ErrorBounded;
     const bool culling = key.effects & kEffectCulling, nudge = key.effects & kEffectEdgeNudge;
+    const terrain::Heightmap& map = mTerrain->heightmap();
+    const terrain::ErrorBounds* bounds = mTerrain->bounds();
     p.set("u_height", 0);
-    p.set("u_mapSize", glm::vec2(mMap->width(), mMap->height()));
-    p.set("u_texelSize", mMap->spacing());
+    p.set("u_mapSize", glm::vec2(map.width(), map.height()));
+    p.set("u_texelSize", map.spacing());
     p.set("u_modelToWorld", view.modelToWorld);
     p.set("u_worldToCamera", view.worldToCamera);
     p.set("u_cameraToScreen", camera.cameraToScreen());
@@ -238,14 +231,14 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         const terrain::LevelRange range = terrain::levelRange(key.spacing, mInfo.maxTessLevel);
         p.set("u_cornerSecant", lod.cornerSecant);
         p.set("u_forwardModel", view.forwardModel);
-        const bool exact = mBounds && mBounds->exactRings() && key.spacing == terrain::Spacing::Equal;
-        p.set("u_ringLevels", exact ? mBounds->ringLevels : 0);
-        p.set("u_ringPairs", mBounds ? mBounds->ringPairs : 0);
-        p.set("u_ringMaxInner", mBounds ? mBounds->ringMaxInner : 0);
+        const bool exact = bounds && bounds->exactRings() && key.spacing == terrain::Spacing::Equal;
+        p.set("u_ringLevels", exact ? bounds->ringLevels : 0);
+        p.set("u_ringPairs", bounds ? bounds->ringPairs : 0);
+        p.set("u_ringMaxInner", bounds ? bounds->ringMaxInner : 0);
         p.set("u_ringBand", terrain::kRingBand);
-        p.set("u_quarterRanges", mBounds ? static_cast<int>(mBounds->quarterError.size()) : 0);
+        p.set("u_quarterRanges", bounds ? static_cast<int>(bounds->quarterError.size()) : 0);
         p.set("u_maxSegments", mInfo.maxTessLevel);
-        p.set("u_patchTexels", mTree.basePatchTexels());
+        p.set("u_patchTexels", mTerrain->tree().basePatchTexels());
         p.set("u_levelFirst", range.first);
         p.set("u_levelLast", range.last);
         p.set("u_levelStep", range.step);
@@ -257,7 +250,7 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     if (key.effects & kEffectWireframe) return;  // flat line colour: no lighting
     const ShadingParams& s = settings.shading;
     p.set("u_normalMatrix", math::normalMatrix(view.modelToWorld));
-    p.set("u_heightRange", glm::vec2(mMap->minHeight(), mMap->maxHeight()));
+    p.set("u_heightRange", glm::vec2(map.minHeight(), map.maxHeight()));
     p.set("u_lightPosition", glm::vec3(s.lightPosition - view.origin));
     if (key.shading == Shading::Gooch) {
         p.set("u_goochCool", s.goochCool);
@@ -284,39 +277,28 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     }
 }
 
-std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const math::Camera& camera, const TerrainSettings& settings) {
-    return selectPatches(lodParams(camera, settings, mInfo.maxTessLevel), lodView(camera, settings));
-}
-
-std::vector<terrain::PatchNode> TerrainRenderer::selectPatches(const terrain::LodParams& lod, const terrain::LodView& view) {
-    if (mTree.levelCount() == 1 || lod.policy == terrain::LodPolicy::Uniform) return terrain::basePatches(mTree);
-    const terrain::ErrorBounds* bounds = lod.policy == terrain::LodPolicy::ErrorBounded ? &errorBounds(readsExactRings(lod))
-                                         : lod.cull                                       ? &patchBounds()
-                                                                                          : nullptr;
-    const terrain::LevelPicker picker(mTree, *mMap, lod, view, bounds);
-    return terrain::selectPatches(mTree, picker);
-}
-
 void TerrainRenderer::uploadPatches(std::vector<terrain::PatchNode> drawn) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, mNodes.id());
     // A frame that draws what the last one drew (always, for the fixed grid) uploads nothing.
-    if (drawn == mDrawn && mUploadedWithTables == bool(mBounds)) return;
+    if (drawn == mDrawn && mDrawnVersion == mTerrain->boundsVersion()) return;
     mDrawn = std::move(drawn);
-    mUploadedWithTables = bool(mBounds);
+    mDrawnVersion = mTerrain->boundsVersion();
+    const terrain::PatchTree& tree = mTerrain->tree();
+    const terrain::ErrorBounds* bounds = mTerrain->bounds();
     std::vector<GLint> nodes(kNodeHeaderBytes / sizeof(GLint), 0);
-    for (int k = 0; k < mTree.levelCount(); ++k) {
-        const terrain::PatchGrid& grid = mTree.levels[std::size_t(k)];
+    for (int k = 0; k < tree.levelCount(); ++k) {
+        const terrain::PatchGrid& grid = tree.levels[std::size_t(k)];
         const auto row = nodes.begin() + k * 4;
         row[0] = grid.patchesX;
         row[1] = grid.patchesZ;
-        row[2] = mTree.patchBase[std::size_t(k)];
-        row[3] = mBounds ? mBounds->edgeBase[std::size_t(k)] : 0;
+        row[2] = tree.patchBase[std::size_t(k)];
+        row[3] = bounds ? bounds->edgeBase[std::size_t(k)] : 0;
     }
     std::vector<GLuint> indices;
     indices.reserve(mDrawn.size() * 4);
     for (const terrain::PatchNode& n : mDrawn) {
         nodes.insert(nodes.end(), {n.level, n.px, n.pz, 0, n.join[0], n.join[1], n.join[2], n.join[3]});
-        const auto first = static_cast<GLuint>(mTree.global(n.level, n.px, n.pz)) * 4;
+        const auto first = static_cast<GLuint>(tree.global(n.level, n.px, n.pz)) * 4;
         indices.insert(indices.end(), {first, first + 1, first + 2, first + 3});
     }
     glNamedBufferSubData(mNodes.id(), 0, static_cast<GLsizeiptr>(nodes.size() * sizeof(GLint)), nodes.data());

@@ -1,7 +1,6 @@
 // Draws a heightmap as GL_PATCHES over the patches of its tree the frame selects, and reports the counters.
 #pragma once
 
-#include <memory>
 #include <optional>
 #include <vector>
 
@@ -17,11 +16,11 @@
 #include "engine/render/ProgramCache.h"
 #include "engine/render/RenderKey.h"
 #include "engine/render/TerrainSettings.h"
-#include "engine/terrain/ErrorBounds.h"
 #include "engine/terrain/LodPolicy.h"
 #include "engine/terrain/Heightmap.h"
 #include "engine/terrain/PatchSelection.h"
 #include "engine/terrain/PatchTree.h"
+#include "engine/terrain/Terrain.h"
 
 namespace tessera::render {
 
@@ -43,12 +42,14 @@ struct FrameStats {
     double cpuMs = 0.0;
 };
 
+/// The terrain pass: draws a terrain::Terrain through the programs of its context's cache. It
+/// keeps the GPU copies of the terrain's data (heights, corners, bounds) and the frame's buffers;
+/// the terrain and the cache must outlive it and stay where they are.
 class TerrainRenderer {
 public:
-    /// Uploads the heightmap (InvalidValue if it exceeds GL_MAX_TEXTURE_SIZE) and builds a tree of
-    /// `levels` patch sizes from patchTexels up (1: the fixed grid; 0: as many as fit the map).
-    static core::Result<TerrainRenderer> create(const terrain::Heightmap& map, const gl::ContextInfo& info,
-                                                int patchTexels, int levels = 1);
+    /// Uploads the heightmap (ImageTooLarge if it exceeds GL_MAX_TEXTURE_SIZE); the terrain's
+    /// tables must be sized for this context's GL_MAX_TESS_GEN_LEVEL.
+    static core::Result<TerrainRenderer> create(terrain::Terrain& terrain, const gl::ContextInfo& info, ProgramCache& programs);
 
     /// Draws into the bound framebuffer (depth test on, clip control and depth function from the
     /// camera's depth mode) and waits for the counters; the wireframe overlay, when asked, is drawn
@@ -58,33 +59,19 @@ public:
     std::vector<terrain::QuadLevels> capturedLevels() const;
     /// The patches the last frame drew, in draw order.
     const std::vector<terrain::PatchNode>& drawnPatches() const { return mDrawn; }
-    /// The patches a frame of `camera` and `settings` draws (what draw() selects).
-    std::vector<terrain::PatchNode> selectPatches(const math::Camera& camera, const TerrainSettings& settings);
     /// The triangles' vertices of the last frame drawn with kEffectVertexCapture, three per
     /// triangle, patch after patch in draw order.
     std::vector<CapturedVertex> capturedVertices(std::int64_t triangles) const;
 
-    const terrain::PatchTree& tree() const { return mTree; }
-    const terrain::Heightmap& heightmap() const { return *mMap; }
+    const terrain::Terrain& terrain() const { return *mTerrain; }
     int maxLevel() const { return mInfo.maxTessLevel; }
-    std::size_t compiledPrograms() const { return mPrograms.size() + (mEdgesProgram ? 1 : 0); }
-    std::size_t compiledStages() const { return mPrograms.compiledStages(); }
 
     /// What a frame of `settings` compiles, allocates and runs, into the caller's framebuffer
     /// (draw() follows it; no targets: the caller owns them).
     FramePlan plan(const TerrainSettings& settings) const;
     /// The same with the targets of a width x height frame.
     FramePlan plan(const TerrainSettings& settings, int width, int height) const;
-    /// Error tables and patch bounds, built (timed, on all cores) the first time a frame needs
-    /// them; the exact ring tables too when asked (the first error-bounded frame at equal spacing).
-    const terrain::ErrorBounds& errorBounds(bool exactRings = false);
-    /// The patch bounds alone (culling, the world-position check), unless the tables exist already.
-    const terrain::ErrorBounds& patchBounds();
-    /// Null until a frame or a caller asked for them.
-    const terrain::ErrorBounds* builtErrorBounds() const { return mBounds ? &*mBounds : nullptr; }
 
-    /// The compiled program of a key (compiled on first use), for tests that inspect it.
-    core::Result<const gl::Program*> program(const RenderKey& key) { return mPrograms.get(key); }
     /// Sets every uniform a frame of `camera` and `settings` gives the program of `key` (draw()
     /// sets all of them through here), `lod` and `view` being render::lodParams() and lodView() of that
     /// frame: exactly those the program uses, each named under the same conditions as its
@@ -93,30 +80,32 @@ public:
                      const TerrainSettings& settings, const terrain::LodParams& lod, const terrain::LodView& view) const;
 
 private:
+    /// Builds what the frame's plan reads of the terrain (the driver's rings too, measured here)
+    /// and uploads what changed.
+    void prepareBounds(const FramePlan& plan, const terrain::LodParams& lod);
     void drawPatches(const gl::Program& program) const;
     /// The edges pass over the bound framebuffer's edge data (shaders/render/edges.glsl).
     core::Status drawEdges(const gl::Program& program, const EffectParams& params) const;
-    std::vector<terrain::PatchNode> selectPatches(const terrain::LodParams& lod, const terrain::LodView& view);
     /// Makes `drawn` the frame's patches, uploading them where they changed.
     void uploadPatches(std::vector<terrain::PatchNode> drawn);
 
-    const terrain::Heightmap* mMap = nullptr;
+    terrain::Terrain* mTerrain = nullptr;
     gl::ContextInfo mInfo;
-    terrain::PatchTree mTree;
-    std::vector<terrain::PatchNode> mDrawn;
-    bool mUploadedWithTables = false;  // mDrawn went up with the error tables' edge numbering
+    ProgramCache* mPrograms = nullptr;
+    // The terrain's data on the GPU.
     gl::Texture mHeight;
     gl::Buffer mCorners;
-    gl::Buffer mNodes, mIndices;  // the frame's patches (PatchNodes in the shaders) and their corners' indices
-    gl::VertexArray mVao;
-    // Created by the first frame whose plan has them (planFrame()).
-    gl::Buffer mLevelCapture, mVertexCapture;
-    std::optional<terrain::ErrorBounds> mBounds;  // patch bounds, and the error tables for error-bounded LOD
     gl::Buffer mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds, mRingWindowErrors, mRingErrors,
         mQuarters;
+    int mBoundsVersion = 0;  // the terrain's bounds these buffers hold
+    // The frame's patches (PatchNodes in the shaders) and their corners' indices.
+    gl::Buffer mNodes, mIndices;
+    gl::VertexArray mVao;
+    std::vector<terrain::PatchNode> mDrawn;
+    int mDrawnVersion = -1;  // the bounds version mNodes went up with (their edge numbering)
+    // Created by the first frame whose plan has them (planFrame()).
+    gl::Buffer mLevelCapture, mVertexCapture;
     gl::PipelineQueries mQueries;
-    ProgramCache mPrograms;
-    std::unique_ptr<gl::Program> mEdgesProgram;  // built by the first frame that plans the edges pass
 };
 
 }  // namespace tessera::render

@@ -3,13 +3,7 @@
 // black over the frame where the surface ends (silhouettes) or folds (creases). An image-space
 // pass rather than back faces in heavy black: core-profile GL has no wide lines, back faces give
 // silhouettes only, and a heightfield's ridges are creases seen from the front.
-#ifdef STAGE_VERTEX
-// One triangle covering the viewport, from gl_VertexID alone.
-void main() {
-    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
-}
-#endif
+#include "render/fullscreen.glsl"
 
 #ifdef STAGE_FRAGMENT
 uniform sampler2D u_edgeData;  // xyz: unit world normal; w: view depth, 0 where no surface was drawn

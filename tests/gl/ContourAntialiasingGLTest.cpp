@@ -62,11 +62,11 @@ double meanAbs(const std::vector<float>& a, const std::vector<float>& b) {
 
 TEST_F(ContourAntialiasingGLTest, PrefilteredLinesAreCloserToTheSupersampledReference) {
     const terrain::Heightmap map = test::shippedHills();
-    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 32);
+    auto renderer = test::terrainRig(map, 32);
     ASSERT_TRUE(renderer) << renderer.error().message;
     // The overview looks across the map to its far edge, where lines crowd together.
     const auto camera = math::Camera::create(terrain::overviewCamera(map, double(kWidth) / kHeight, 50.0)).value();
-    auto& r = renderer.value();
+    auto& r = renderer.value()->renderer;
     const auto reference = render::boxDownsample(lines(frame(r, camera, true, false, kSuper), frame(r, camera, false, false, kSuper)),
                                                  kWidth, kHeight, kSuper);
     const auto plain = frame(r, camera, false, false, 1);

@@ -13,9 +13,26 @@
 namespace tessera::test {
 namespace {
 std::optional<gl::HeadlessContext> gContext;
+std::optional<render::ProgramCache> gPrograms;  // emptied before the context goes
 }  // namespace
 
 const gl::ContextInfo& contextInfo() { return gContext->info(); }
+
+render::ProgramCache& programs() {
+    if (!gPrograms) gPrograms.emplace();
+    return *gPrograms;
+}
+
+core::Result<std::unique_ptr<TerrainRig>> terrainRig(const terrain::Heightmap& map, int patchTexels, int levels,
+                                                     render::ProgramCache* cache) {
+    auto terrain = terrain::Terrain::create(map, patchTexels, levels, contextInfo().maxTessLevel);
+    if (!terrain) return terrain.error();
+    auto rig = std::make_unique<TerrainRig>(TerrainRig{std::move(terrain).value(), {}});
+    auto renderer = render::TerrainRenderer::create(rig->terrain, contextInfo(), cache ? *cache : programs());
+    if (!renderer) return renderer.error();
+    rig->renderer = std::move(renderer).value();
+    return rig;
+}
 
 void GlTest::SetUp() { gl::resetDebugErrorCount(); }
 void GlTest::TearDown() { EXPECT_EQ(gl::debugErrorCount(), 0) << "GL errors were reported (see stderr)"; }
@@ -39,6 +56,7 @@ int main(int argc, char** argv) {
     }
     tessera::test::gContext.emplace(std::move(context).value());
     const int status = RUN_ALL_TESTS();
+    tessera::test::gPrograms.reset();
     tessera::test::gContext.reset();
     return status;
 }

@@ -4,12 +4,30 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
+#include "engine/core/Result.h"
 #include "engine/gl/ContextInfo.h"
+#include "engine/render/ProgramCache.h"
+#include "engine/render/TerrainRenderer.h"
+#include "engine/terrain/Terrain.h"
 #include "engine/terrain/TessLevels.h"
 
 namespace tessera::test {
 
 const gl::ContextInfo& contextInfo();
+/// The context's program cache, shared by every test (as by every renderer on one context).
+render::ProgramCache& programs();
+
+/// A terrain and its renderer on the shared cache, kept in place (the renderer refers to the terrain).
+struct TerrainRig {
+    terrain::Terrain terrain;
+    render::TerrainRenderer renderer;
+};
+/// A rig over `map` (which must outlive it) with `levels` patch sizes from patchTexels up, on
+/// `cache` (programs() unless given: a test that counts GL objects brings its own).
+core::Result<std::unique_ptr<TerrainRig>> terrainRig(const terrain::Heightmap& map, int patchTexels, int levels = 1,
+                                                     render::ProgramCache* cache = nullptr);
 
 class GlTest : public ::testing::Test {
 protected:

@@ -74,7 +74,7 @@ TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
     const GoldenCase& c = GetParam();
     auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", terrain::squareTexels(0.02, 0.0, 30.0, 16384));
     ASSERT_TRUE(map) << map.error().message;
-    auto renderer = render::TerrainRenderer::create(map.value(), test::contextInfo(), 32);
+    auto renderer = test::terrainRig(map.value(), 32);
     ASSERT_TRUE(renderer) << renderer.error().message;
     auto target = gl::OffscreenTarget::create(192, 144, 0, false, false, c.key.effects & render::kEffectEdges);
     ASSERT_TRUE(target);
@@ -88,7 +88,7 @@ TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
 
     target.value().bind();
     target.value().clear(0.62f, 0.74f, 0.86f);  // edge data to zero: no surface
-    ASSERT_TRUE(renderer.value().draw(camera, settings));
+    ASSERT_TRUE(renderer.value()->renderer.draw(camera, settings));
     const render::Rgba8Image actual{192, 144, target.value().readRgba8()};
     // A frame of sky alone, or of nothing, must neither pass nor become a golden: this render
     // shows both terrain and sky (the clear colour 0.62, 0.74, 0.86 is 158, 189, 219).

@@ -2,6 +2,8 @@
 // buffers and textures, the compiled programs and stages, and the renderer's fixed few (vertex
 // array, queries), whatever the effects; and the planned sizes of the error tables are the sizes
 // of the tables built.
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include "engine/gl/GlObject.h"
@@ -20,23 +22,29 @@ class PlanGLTest : public test::GlTest {};
 struct Frame {
     render::FramePlan plan;
     int created = 0;  // live GL objects the renderer and its frame added
-    std::size_t programs = 0, stages = 0;
+    std::size_t programs = 0, stages = 0;  // in the cache after the frame
+    std::optional<terrain::ErrorBounds> bounds;
 };
 
-Frame drawOnce(const terrain::Heightmap& map, const render::TerrainSettings& s, render::TerrainRenderer* keep = nullptr) {
+// One frame of a new renderer over `map` on `programs` (a fresh cache unless given).
+Frame drawOnce(const terrain::Heightmap& map, const render::TerrainSettings& s, render::ProgramCache* shared = nullptr) {
     auto target = gl::OffscreenTarget::create(160, 120, 0, s.key.effects & render::kEffectWorldPosition, false,
                                               s.key.effects & render::kEffectEdges);
     EXPECT_TRUE(target) << target.error().message;
     target.value().bind();
     target.value().clear(0.0f, 0.0f, 0.0f);
     const int before = gl::liveObjectCount();
-    auto r = render::TerrainRenderer::create(map, test::contextInfo(), 16, 0);
+    render::ProgramCache own;
+    render::ProgramCache& programs = shared ? *shared : own;
+    auto t = terrain::Terrain::create(map, 16, 0, test::contextInfo().maxTessLevel);
+    EXPECT_TRUE(t) << t.error().message;
+    auto r = render::TerrainRenderer::create(t.value(), test::contextInfo(), programs);
     EXPECT_TRUE(r) << r.error().message;
     const auto camera = math::Camera::create(terrain::overviewCamera(map, 4.0 / 3.0, 50.0)).value();
     const auto stats = r.value().draw(camera, s);
     EXPECT_TRUE(stats) << stats.error().message;
-    Frame f{r.value().plan(s), gl::liveObjectCount() - before, r.value().compiledPrograms(), r.value().compiledStages()};
-    if (keep) *keep = std::move(r).value();
+    Frame f{r.value().plan(s), gl::liveObjectCount() - before, programs.size(), programs.compiledStages(), {}};
+    if (t.value().bounds()) f.bounds = *t.value().bounds();
     return f;
 }
 
@@ -80,10 +88,9 @@ TEST_F(PlanGLTest, PlannedTableSizesAreTheBuiltTables) {
         s.key = {render::Shading::Phong, spacing, terrain::LodPolicy::ErrorBounded, render::kEffectCulling};
         s.knob = 2.0f;
         s.viewportHeight = 120;
-        render::TerrainRenderer r;
-        const Frame f = drawOnce(map, s, &r);
-        const terrain::ErrorBounds* b = r.builtErrorBounds();
-        ASSERT_TRUE(b && b->hasTables());
+        const Frame f = drawOnce(map, s);
+        ASSERT_TRUE(f.bounds && f.bounds->hasTables());
+        const terrain::ErrorBounds* b = &*f.bounds;
         using render::FrameBuffer;
         const auto bytes = [](const std::vector<float>& v) { return std::int64_t(v.size() * sizeof(float)); };
         EXPECT_EQ(f.plan.bytes(FrameBuffer::PatchBounds), bytes(b->patchBounds));
@@ -94,4 +101,23 @@ TEST_F(PlanGLTest, PlannedTableSizesAreTheBuiltTables) {
         EXPECT_EQ(f.plan.bytes(FrameBuffer::Quarters), bytes(b->quarterError) + bytes(b->quarterMinMax));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::RingErrors), spacing == terrain::Spacing::Equal ? bytes(b->ringError) : 4);
     }
+}
+
+// One cache per context: a second renderer (another terrain, the same frame) compiles and links
+// nothing, and adds only its own buffers, vertex array and queries.
+TEST_F(PlanGLTest, RenderersOnOneContextShareItsPrograms) {
+    const terrain::Heightmap map = test::shippedHills();
+    render::TerrainSettings s;
+    s.key = {render::Shading::Gooch, terrain::Spacing::FractionalEven, terrain::LodPolicy::Distance, render::kEffectEdges};
+    s.knob = 64.0f;
+    s.viewportHeight = 120;
+    render::ProgramCache programs;
+    const Frame first = drawOnce(map, s, &programs);
+    ASSERT_EQ(first.programs, 2u);  // the terrain program and the edges pass
+    const int stages = int(first.stages), linked = int(first.programs);
+    const Frame second = drawOnce(map, s, &programs);
+    EXPECT_EQ(second.programs, first.programs);
+    EXPECT_EQ(second.stages, first.stages);
+    // The edges program's own two stages are deleted once linked, so only the terrain stages stay.
+    EXPECT_EQ(second.created, first.created - linked - stages);
 }

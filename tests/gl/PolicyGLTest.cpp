@@ -45,9 +45,9 @@ protected:
     void SetUp() override {
         test::GlTest::SetUp();
         mTerrain.emplace(test::realOrShipped());
-        auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), 64);
+        auto r = test::terrainRig(mTerrain->map, 64);
         ASSERT_TRUE(r) << r.error().message;
-        mRenderer.emplace(std::move(r).value());
+        mRig = std::move(r).value();
         auto t = gl::OffscreenTarget::create(kWidth, kHeight, 0, true);
         ASSERT_TRUE(t) << t.error().message;
         mTarget.emplace(std::move(t).value());
@@ -56,7 +56,7 @@ protected:
 
     render::FrameStats draw(const math::Camera& camera, const render::TerrainSettings& s) {
         mTarget->clear(0.6f, 0.7f, 0.8f);
-        auto stats = mRenderer->draw(camera, s);
+        auto stats = mRig->renderer.draw(camera, s);
         EXPECT_TRUE(stats) << stats.error().message;
         return stats ? stats.value() : render::FrameStats{};
     }
@@ -75,7 +75,7 @@ protected:
                             std::initializer_list<std::pair<int, int>> trees, std::initializer_list<float> targets);
 
     std::optional<test::TestTerrain> mTerrain;
-    std::optional<render::TerrainRenderer> mRenderer;
+    std::unique_ptr<test::TerrainRig> mRig;
     std::optional<gl::OffscreenTarget> mTarget;
 };
 
@@ -88,9 +88,9 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
     // The fixture's fixed grid, then a tree of sizes from 16 texels up with its 2:1 joins.
     for (int levels : {1, 0}) {
     if (levels == 0) {
-        auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), 16, 0);
+        auto r = test::terrainRig(mTerrain->map, 16, 0);
         ASSERT_TRUE(r) << r.error().message;
-        mRenderer.emplace(std::move(r).value());
+        mRig = std::move(r).value();
     }
     // Equal spacing takes error-bounded LOD's exact-ring rule, the fractional ones its window rule.
     for (Spacing spacing : {Spacing::Equal, Spacing::FractionalOdd})
@@ -100,9 +100,9 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
             s.key.spacing = spacing;
             const render::FrameStats stats = draw(c, s);
             EXPECT_EQ(stats.counts.primitivesGenerated, stats.predictedFromLevels.value_or(-1)) << terrain::lodPolicyName(policy);
-            const auto gpu = mRenderer->capturedLevels();
-            const auto cpu = terrain::computeLevels(mRenderer->tree(), mRenderer->drawnPatches(), mTerrain->map, render::lodParams(c, s, mRenderer->maxLevel()),
-                                                    render::lodView(c, s), mRenderer->builtErrorBounds());
+            const auto gpu = mRig->renderer.capturedLevels();
+            const auto cpu = mRig->terrain.levels(mRig->renderer.drawnPatches(), render::lodParams(c, s, mRig->renderer.maxLevel()),
+                                                  render::lodView(c, s));
             // The core issue's tolerance: 1e-5 relative for the continuous policies. Error-bounded
             // picks integers by comparing a product with the target, so a product within rounding
             // of the target may flip one level: at most 1% of them may differ, by one step.
@@ -124,7 +124,7 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
             }
             EXPECT_LE(differing, static_cast<int>(gpu.size() * 6 / 100)) << terrain::lodPolicyName(policy);
             totalCulled += culled;
-            for (const terrain::PatchNode& n : mRenderer->drawnPatches())
+            for (const terrain::PatchNode& n : mRig->renderer.drawnPatches())
                 for (int j : n.join) totalJoins += levels == 0 && j != 0;
         }
     }
@@ -157,7 +157,7 @@ void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::
                                       const std::vector<math::Camera>& poses, std::initializer_list<std::pair<int, int>> trees,
                                       std::initializer_list<float> targets) {
     for (const auto& [patchTexels, levels] : trees) {
-        auto r = render::TerrainRenderer::create(map, test::contextInfo(), patchTexels, levels);
+        auto r = test::terrainRig(map, patchTexels, levels);
         ASSERT_TRUE(r);
         for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd})
             for (const math::Camera& c : poses) {
@@ -171,7 +171,7 @@ void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::
                 auto full = settings(LodPolicy::Uniform, float(std::min(patchTexels, finest)), render::kEffectWorldPosition);
                 full.key.spacing = finest < patchTexels ? spacing : Spacing::Equal;
                 mTarget->clear(0.6f, 0.7f, 0.8f);
-                ASSERT_TRUE(r.value().draw(c, full));
+                ASSERT_TRUE(r.value()->renderer.draw(c, full));
                 const auto reference = mTarget->readWorldPosition();
                 const auto floor = render::measureScreenError(reference, mTarget->readDepth(), kWidth, kHeight,
                                                               render::lodView(c, full), map);
@@ -180,7 +180,7 @@ void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::
                     auto bounded = settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling);
                     bounded.key.spacing = spacing;
                     mTarget->clear(0.6f, 0.7f, 0.8f);
-                    ASSERT_TRUE(r.value().draw(c, bounded));
+                    ASSERT_TRUE(r.value()->renderer.draw(c, bounded));
                     const auto world = mTarget->readWorldPosition();
                     const auto e = render::measureScreenError(world, mTarget->readDepth(), kWidth, kHeight,
                                                               render::lodView(c, bounded), map);

@@ -66,7 +66,7 @@ TEST_F(ProgramGLTest, TheRendererSetsExactlyEachProgramsActiveUniforms) {
     std::vector<float> heights(17 * 17);
     for (std::size_t i = 0; i < heights.size(); ++i) heights[i] = float((i * 37) % 11);
     const auto map = terrain::Heightmap::fromSamples(17, 17, heights, terrain::squareTexels(1.0, 0.0, 10.0, 16384), "small").value();
-    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 8);
+    auto renderer = test::terrainRig(map, 8);
     ASSERT_TRUE(renderer) << renderer.error().message;
     const auto camera = math::Camera::create(terrain::overviewCamera(map, 1.0, 50.0)).value();
     for (const render::RenderKey& key : render::RenderKey::all()) {
@@ -74,9 +74,9 @@ TEST_F(ProgramGLTest, TheRendererSetsExactlyEachProgramsActiveUniforms) {
         s.key = key;
         s.knob = 4.0f;
         s.viewportHeight = 16;
-        const auto program = renderer.value().program(key);
+        const auto program = test::programs().get(key);
         ASSERT_TRUE(program) << program.error().message;
-        renderer.value().setUniforms(*program.value(), key, camera, s, render::lodParams(camera, s, renderer.value().maxLevel()),
+        renderer.value()->renderer.setUniforms(*program.value(), key, camera, s, render::lodParams(camera, s, renderer.value()->renderer.maxLevel()),
                                      render::lodView(camera, s));
         const auto set = program.value()->requestedUniforms(), active = program.value()->activeUniforms();
         std::vector<std::string> unused, unset;

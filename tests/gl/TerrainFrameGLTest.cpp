@@ -45,9 +45,9 @@ protected:
     void SetUp() override {
         test::GlTest::SetUp();
         mMap.emplace(hills());
-        auto renderer = render::TerrainRenderer::create(*mMap, test::contextInfo(), 32);
+        auto renderer = test::terrainRig(*mMap, 32);
         ASSERT_TRUE(renderer) << renderer.error().message;
-        mRenderer.emplace(std::move(renderer).value());
+        mRig = std::move(renderer).value();
         auto target = gl::OffscreenTarget::create(128, 96, 0);
         ASSERT_TRUE(target) << target.error().message;
         mTarget.emplace(std::move(target).value());
@@ -67,13 +67,13 @@ protected:
 
     render::FrameStats draw(const math::Camera& c) {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        auto stats = mRenderer->draw(c, mSettings);
+        auto stats = mRig->renderer.draw(c, mSettings);
         EXPECT_TRUE(stats) << stats.error().message;
         return stats ? stats.value() : render::FrameStats{};
     }
 
     std::optional<terrain::Heightmap> mMap;
-    std::optional<render::TerrainRenderer> mRenderer;
+    std::unique_ptr<test::TerrainRig> mRig;
     std::optional<gl::OffscreenTarget> mTarget;
     render::TerrainSettings mSettings;
 };
@@ -101,10 +101,9 @@ TEST_P(TerrainFrameGLTest, CpuTwinLevelsMatchTheGpuAndPredictTheTotal) {
             mSettings.modelToWorld = model;
             const math::Camera c = camera(v);
             const render::FrameStats s = draw(c);
-            const auto gpu = mRenderer->capturedLevels();
-            const auto cpu = terrain::computeLevels(mRenderer->tree(), mRenderer->drawnPatches(), *mMap, render::lodParams(c, mSettings, mRenderer->maxLevel()),
-                                                    render::lodView(c, mSettings),
-                                                    mRenderer->builtErrorBounds());
+            const auto gpu = mRig->renderer.capturedLevels();
+            const auto cpu = mRig->terrain.levels(mRig->renderer.drawnPatches(), render::lodParams(c, mSettings, mRig->renderer.maxLevel()),
+                                                  render::lodView(c, mSettings));
             ASSERT_EQ(gpu.size(), cpu.size());
             // Same float expressions on both sides; llvmpipe may fuse a multiply-add or round a
             // square root or division differently: a few ulps over a dozen operations, so 1e-5
@@ -119,7 +118,7 @@ TEST_P(TerrainFrameGLTest, CpuTwinLevelsMatchTheGpuAndPredictTheTotal) {
             EXPECT_LE(worst, 1e-5f) << v.name;
             // A level within that tolerance of a rounding step can change one edge's segment
             // count, moving the total by a few triangles: the totals agree within 1%.
-            const auto cpuTotal = terrain::predictTriangles(cpu, GetParam(), mRenderer->maxLevel());
+            const auto cpuTotal = terrain::predictTriangles(cpu, GetParam(), mRig->renderer.maxLevel());
             const double measured = static_cast<double>(s.counts.primitivesGenerated);
             EXPECT_LE(std::fabs(static_cast<double>(cpuTotal) - measured), 0.01 * measured) << v.name;
         }
@@ -142,7 +141,7 @@ TEST_F(TerrainNormalGLTest, VertexNormalsEqualTheCpuNormalsAtEveryTexelBorderInc
     for (int z = 0; z < kSize; ++z)
         for (int x = 0; x < kSize; ++x) heights.push_back(0.5f * float(x * x) + 3.0f * float(z) - 0.2f * float(z * z));
     const auto map = terrain::Heightmap::fromSamples(kSize, kSize, heights, terrain::squareTexels(1.0, 0.0, 10.0, 16384), "bowl").value();
-    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 8);
+    auto renderer = test::terrainRig(map, 8);
     ASSERT_TRUE(renderer) << renderer.error().message;
     auto target = gl::OffscreenTarget::create(32, 32, 0);
     ASSERT_TRUE(target);
@@ -154,9 +153,9 @@ TEST_F(TerrainNormalGLTest, VertexNormalsEqualTheCpuNormalsAtEveryTexelBorderInc
     s.viewportHeight = 32;
     s.cameraRelative = false;  // captured positions in model space: texel = position / texel size
     const auto camera = math::Camera::create(terrain::overviewCamera(map, 1.0, 50.0)).value();
-    const auto stats = renderer.value().draw(camera, s);
+    const auto stats = renderer.value()->renderer.draw(camera, s);
     ASSERT_TRUE(stats) << stats.error().message;
-    const auto vertices = renderer.value().capturedVertices(stats.value().counts.primitivesGenerated);
+    const auto vertices = renderer.value()->renderer.capturedVertices(stats.value().counts.primitivesGenerated);
     ASSERT_EQ(vertices.size(), std::size_t(2 * 2 * 8 * 8 * 2 * 3));
     int border = 0;
     for (const render::CapturedVertex& v : vertices) {

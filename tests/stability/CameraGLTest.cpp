@@ -40,9 +40,9 @@ protected:
     void SetUp() override {
         GlTest::SetUp();
         mMap.emplace(test::shippedHills());
-        auto r = render::TerrainRenderer::create(*mMap, test::contextInfo(), 32);
+        auto r = test::terrainRig(*mMap, 32);
         ASSERT_TRUE(r) << r.error().message;
-        mRenderer.emplace(std::move(r.value()));
+        mRig = std::move(r).value();
         auto t = gl::OffscreenTarget::create(kWidth, kHeight, 0, false, true);
         ASSERT_TRUE(t);
         mTarget.emplace(std::move(t.value()));
@@ -60,13 +60,13 @@ protected:
 
     render::Rgba8Image frame(const math::Camera& camera, const render::TerrainSettings& s) {
         mTarget->clear(0.6f, 0.7f, 0.9f, math::farDepth(camera.desc().depth));
-        const auto stats = mRenderer->draw(camera, s);
+        const auto stats = mRig->renderer.draw(camera, s);
         EXPECT_TRUE(stats) << stats.error().message;
         return {kWidth, kHeight, mTarget->readRgba8()};
     }
 
     std::optional<terrain::Heightmap> mMap;
-    std::optional<render::TerrainRenderer> mRenderer;
+    std::unique_ptr<test::TerrainRig> mRig;
     std::optional<gl::OffscreenTarget> mTarget;
 };
 
@@ -103,7 +103,7 @@ TEST_F(CameraGLTest, TerrainFarFromTheOriginRendersTheFrameItRendersAtTheOrigin)
     auto atOrigin = settings(LodPolicy::Distance, effects);
     atOrigin.wireframeOverlay = true;
     const render::Rgba8Image reference = frame(math::Camera::create(d).value(), atOrigin);
-    const auto referenceLevels = mRenderer->capturedLevels();
+    const auto referenceLevels = mRig->renderer.capturedLevels();
 
     for (double offset : {1e4, 1e6, 1e7}) {
         const glm::dvec3 shift(offset, 0.0, -offset);
@@ -120,7 +120,7 @@ TEST_F(CameraGLTest, TerrainFarFromTheOriginRendersTheFrameItRendersAtTheOrigin)
         // these eyes), which can move a sub-pixel edge: at most 1/255 on at most 0.5% of pixels.
         EXPECT_LE(diff.maxDelta, 1) << offset << " m: " << (diff.worst.empty() ? "" : diff.worst.front());
         EXPECT_LE(diff.badPixels, kWidth * kHeight / 200) << offset << " m";
-        const auto levels = mRenderer->capturedLevels();
+        const auto levels = mRig->renderer.capturedLevels();
         for (std::size_t i = 0; i < levels.size(); ++i)
             for (int k = 0; k < 4; ++k)  // the same distances to 1e-5 relative: float rounding of the same inputs
                 EXPECT_NEAR(levels[i].outer[k], referenceLevels[i].outer[k], 1e-5f * referenceLevels[i].outer[k])
@@ -149,7 +149,7 @@ TEST_F(CameraGLTest, ReversedZResolvesSurfacesOneMetreApartAtTwentyKilometres) {
     // its normal -z, towards the camera).
     const auto wall = terrain::Heightmap::fromSamples(3, 3, std::vector<float>(9, 0.0f), terrain::squareTexels(1.0, 0.0, 6000.0, 16384), "wall");
     ASSERT_TRUE(wall);
-    auto r = render::TerrainRenderer::create(wall.value(), test::contextInfo(), 2);
+    auto r = test::terrainRig(wall.value(), 2);
     ASSERT_TRUE(r);
     const auto drawWall = [&](const math::Camera& camera, double distance, const glm::vec3& colour) {
         render::TerrainSettings s;
@@ -159,7 +159,7 @@ TEST_F(CameraGLTest, ReversedZResolvesSurfacesOneMetreApartAtTwentyKilometres) {
                          glm::rotate(glm::dmat4(1.0), glm::radians(-90.0), glm::dvec3(1.0, 0.0, 0.0));
         s.shading.goochCool = s.shading.goochWarm = colour;
         s.shading.goochAlpha = s.shading.goochBeta = 0.0f;
-        ASSERT_TRUE(r.value().draw(camera, s));
+        ASSERT_TRUE(r.value()->renderer.draw(camera, s));
     };
     const glm::vec3 nearColour(0.0f, 1.0f, 0.0f), farColour(1.0f, 0.0f, 0.0f);
     // Pixels showing the near wall's green, drawn near-first and far-first.
@@ -220,7 +220,7 @@ TEST_F(CameraGLTest, ExtremeCamerasGiveFiniteLevelsAndPixelsAndCullingHidesNothi
     pose("aspect 0.1", oblique(*mMap).eye, oblique(*mMap).target, [](math::CameraDesc& d) { d.aspect = 0.1; });
     pose("aspect 10", oblique(*mMap).eye, oblique(*mMap).target, [](math::CameraDesc& d) { d.aspect = 10.0; });
 
-    const float maxLevel = float(mRenderer->maxLevel());
+    const float maxLevel = float(mRig->renderer.maxLevel());
     for (const Pose& p : poses) {
         for (math::DepthMode mode : {math::DepthMode::Classic, math::DepthMode::ReversedZ}) {
             math::CameraDesc d = p.desc;
@@ -241,14 +241,14 @@ TEST_F(CameraGLTest, ExtremeCamerasGiveFiniteLevelsAndPixelsAndCullingHidesNothi
                 if (std::string(p.name) != "under the terrain") {
                     EXPECT_GT(terrainPixels, 0) << where << ": no terrain drawn";
                 }
-                for (const terrain::QuadLevels& l : mRenderer->capturedLevels()) {
+                for (const terrain::QuadLevels& l : mRig->renderer.capturedLevels()) {
                     for (float v : l.outer) ASSERT_TRUE(v >= 1.0f && v <= maxLevel) << where << ": outer level " << v;
                     for (float v : l.inner) ASSERT_TRUE(v >= 1.0f && v <= maxLevel) << where << ": inner level " << v;
                 }
                 for (float v : mTarget->readRgbaFloat()) ASSERT_TRUE(std::isfinite(v)) << where << ": a pixel is " << v;
                 // Culling may only give outer level 0 (never NaN, Inf or negative), and removes no pixel.
                 const auto culled = frame(camera.value(), settings(policy, render::kEffectLevelCapture | render::kEffectCulling));
-                for (const terrain::QuadLevels& l : mRenderer->capturedLevels())
+                for (const terrain::QuadLevels& l : mRig->renderer.capturedLevels())
                     for (float v : l.outer) ASSERT_TRUE(v == 0.0f || (v >= 1.0f && v <= maxLevel)) << where << ": " << v;
                 const auto diff = test::compareImages(culled, seen, 0);
                 EXPECT_EQ(diff.badPixels, 0) << where << ": culling changed " << diff.badPixels << " pixels, "

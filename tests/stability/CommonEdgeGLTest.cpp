@@ -54,9 +54,9 @@ protected:
     void SetUp() override {
         GlTest::SetUp();
         mTerrain.emplace(test::realOrShipped());
-        auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), 32);
+        auto r = test::terrainRig(mTerrain->map, 32);
         ASSERT_TRUE(r) << r.error().message;
-        mRenderer.emplace(std::move(r.value()));
+        mRig = std::move(r).value();
         auto t = gl::OffscreenTarget::create(kWidth, kHeight, 0);
         ASSERT_TRUE(t);
         mTarget.emplace(std::move(t.value()));
@@ -67,7 +67,7 @@ protected:
     // where it should not is kept in the test's scratch directory, and the first such pixel is named.
     int backgroundPixels(const math::Camera& camera, const render::TerrainSettings& s, bool expectNone = true) {
         mTarget->clear(1.0f, 0.0f, 1.0f);
-        const auto stats = mRenderer->draw(camera, s);
+        const auto stats = mRig->renderer.draw(camera, s);
         EXPECT_TRUE(stats) << stats.error().message;
         const auto rgba = mTarget->readRgba8();
         int n = 0, first = -1;
@@ -96,7 +96,7 @@ protected:
 
     int mFailures = 0;
     std::optional<test::TestTerrain> mTerrain;
-    std::optional<render::TerrainRenderer> mRenderer;
+    std::unique_ptr<test::TerrainRig> mRig;
     std::optional<gl::OffscreenTarget> mTarget;
 };
 
@@ -125,9 +125,9 @@ TEST_P(CommonEdgeGLTest, NoBackgroundShowsThroughNudgedSharedEdges) {
 
 // The same with a tree of patch sizes from 16 texels up: 2:1 joins must close as tightly.
 TEST_P(CommonEdgeGLTest, NoBackgroundShowsThroughNudgedJoinsOfMixedPatchSizes) {
-    auto r = render::TerrainRenderer::create(mTerrain->map, test::contextInfo(), 16, 0);
+    auto r = test::terrainRig(mTerrain->map, 16, 0);
     ASSERT_TRUE(r) << r.error().message;
-    mRenderer.emplace(std::move(r.value()));
+    mRig = std::move(r).value();
     const std::pair<LodPolicy, float> cases[] = {{LodPolicy::Distance, 90.0f}, {LodPolicy::EdgePixels, 3.7f}, {LodPolicy::ErrorBounded, 0.8f}};
     int pose = 0, joins = 0;
     for (const math::Camera& camera : poses(mTerrain->map)) {
@@ -135,7 +135,7 @@ TEST_P(CommonEdgeGLTest, NoBackgroundShowsThroughNudgedJoinsOfMixedPatchSizes) {
         for (const auto& [policy, knob] : cases) {
             EXPECT_EQ(backgroundPixels(camera, settings(policy, knob, render::kEffectEdgeNudge | render::kEffectCulling)), 0)
                 << mTerrain->name << " pose " << pose - 1 << " " << terrain::lodPolicyName(policy);
-            for (const terrain::PatchNode& n : mRenderer->drawnPatches())
+            for (const terrain::PatchNode& n : mRig->renderer.drawnPatches())
                 for (int j : n.join) joins += j > 0;
         }
     }

@@ -33,7 +33,7 @@ namespace {
 // levels: the patch tree's (1: the fixed grid of 32-texel patches; 0: sizes 16 up to the map, so
 // that frames mix sizes and every 2:1 join is checked as well, and must occur in each case).
 void expectWatertightEverywhere(const terrain::Heightmap& map, Spacing spacing, const std::vector<Case>& cases, int levels = 1) {
-    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), levels == 1 ? 32 : 16, levels);
+    auto renderer = test::terrainRig(map, levels == 1 ? 32 : 16, levels);
     ASSERT_TRUE(renderer) << renderer.error().message;
     auto target = gl::OffscreenTarget::create(96, 72, 0);
     ASSERT_TRUE(target);
@@ -52,8 +52,8 @@ void expectWatertightEverywhere(const terrain::Heightmap& map, Spacing spacing, 
             s.viewportHeight = 72;
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             const std::string where = std::string(terrain::lodPolicyName(c.policy)) + " eye " + std::to_string(eye.x);
-            test::expectWatertight(renderer.value(), math::Camera::create(d).value(), s, where);
-            for (const terrain::PatchNode& n : renderer.value().drawnPatches()) {
+            test::expectWatertight(renderer.value()->renderer, math::Camera::create(d).value(), s, where);
+            for (const terrain::PatchNode& n : renderer.value()->renderer.drawnPatches()) {
                 sizes |= 1 << n.level;
                 for (int j : n.join) joins += j > 0;
             }

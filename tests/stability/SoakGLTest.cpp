@@ -33,11 +33,12 @@ double residentMiB() {
 
 class SoakGLTest : public test::GlTest {};
 
-// One fixed frame from a fresh renderer and target: Gooch with the wireframe overlay, so both
+// One fixed frame from a fresh renderer, program cache and target: Gooch with the wireframe overlay, so both
 // passes and the GL state they set are in it; triangles several pixels wide, so that a pass drawn
 // in a leaked polygon mode or depth state shows.
 std::vector<std::uint8_t> probeFrame(const terrain::Heightmap& map, const math::CameraDesc& camera) {
-    auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 16);
+    render::ProgramCache programs;
+    auto renderer = test::terrainRig(map, 16, 1, &programs);
     auto target = gl::OffscreenTarget::create(96, 96, 0);
     EXPECT_TRUE(renderer && target);
     if (!renderer || !target) return {};
@@ -48,7 +49,7 @@ std::vector<std::uint8_t> probeFrame(const terrain::Heightmap& map, const math::
     s.knob = 20.0f;
     s.viewportHeight = 96;
     s.wireframeOverlay = true;
-    EXPECT_TRUE(renderer.value().draw(math::Camera::create(camera).value(), s));
+    EXPECT_TRUE(renderer.value()->renderer.draw(math::Camera::create(camera).value(), s));
     return target.value().readRgba8();
 }
 
@@ -64,7 +65,8 @@ TEST_F(SoakGLTest, FiveThousandFramesKeepMemoryAndGlObjectsFlat) {
     double warmMiB = 0.0;
     for (int cycle = 0; cycle < 10; ++cycle) {
         {
-            auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 16);
+            render::ProgramCache programs;  // its own, so that the programs must go with the cycle too
+            auto renderer = test::terrainRig(map, 16, 1, &programs);
             ASSERT_TRUE(renderer);
             auto target = gl::OffscreenTarget::create(32, 32, 0, cycle % 2 == 1, cycle % 3 == 1);
             ASSERT_TRUE(target);
@@ -82,7 +84,7 @@ TEST_F(SoakGLTest, FiveThousandFramesKeepMemoryAndGlObjectsFlat) {
                 s.viewportHeight = 32;
                 s.wireframeOverlay = frame % 11 == 0;
                 target.value().clear(0.5f, 0.6f, 0.7f, math::farDepth(d.depth));
-                const auto stats = renderer.value().draw(camera, s);
+                const auto stats = renderer.value()->renderer.draw(camera, s);
                 ASSERT_TRUE(stats) << "frame " << frame << ": " << stats.error().message;
                 if (frame % 7 == 0) {
                     ASSERT_EQ(stats.value().predictedFromLevels, stats.value().counts.primitivesGenerated) << "frame " << frame;

@@ -59,9 +59,9 @@ TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErro
     target.value().bind();
     for (const Case& c : cases(test::contextInfo().maxTextureSize)) {
         const terrain::Heightmap map = build(c);
-        auto renderer = render::TerrainRenderer::create(map, test::contextInfo(), 16);
+        auto renderer = test::terrainRig(map, 16);
         ASSERT_TRUE(renderer) << c.name << ": " << renderer.error().message;
-        auto& r = renderer.value();
+        auto& r = renderer.value()->renderer;
         math::CameraDesc d = terrain::overviewCamera(map, double(kWidth) / kHeight, 50.0);
         const glm::dvec3 ext = terrain::worldExtent(map);
         if (std::max(ext.x, ext.z) > 100 * std::min(ext.x, ext.z)) {
@@ -92,7 +92,7 @@ TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErro
         // 0.05 px as in PolicyGLTest: float rounding.
         render::TerrainSettings full;
         full.key = {render::Shading::Phong, Spacing::Equal, LodPolicy::Uniform, render::kEffectWorldPosition};
-        full.knob = float(r.tree().basePatchTexels());
+        full.knob = float(r.terrain().tree().basePatchTexels());
         full.viewportHeight = kHeight;
         target.value().clear(0.0f, 0.0f, 0.0f);
         ASSERT_TRUE(r.draw(camera.value(), full));

@@ -37,9 +37,9 @@ void expectWatertight(render::TerrainRenderer& renderer, const math::Camera& cam
     ASSERT_TRUE(stats) << where << ": " << stats.error().message;
     const auto levels = renderer.capturedLevels();
     const auto vertices = renderer.capturedVertices(stats.value().counts.primitivesGenerated);
-    const auto& tree = renderer.tree();
+    const auto& tree = renderer.terrain().tree();
     const auto& nodes = renderer.drawnPatches();
-    const glm::vec2 texel = renderer.heightmap().spacing();
+    const glm::vec2 texel = renderer.terrain().heightmap().spacing();
     const terrain::Spacing spacing = s.key.spacing;
     ASSERT_EQ(levels.size(), nodes.size()) << where;
 

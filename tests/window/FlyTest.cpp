@@ -1,6 +1,7 @@
 // `tessera fly` driven under Xvfb: a played path and injected key presses, screenshots of the real
 // window checked for terrain and for the toggled settings; recording and playing a flight back;
 // and the message without a display.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,35 @@ TEST_F(FlyTest, ShowsTerrainAndAToggledSettingChangesTheFrame) {
     for (std::size_t i = 0; i < plain.pixels.size(); i += 4)
         differing += std::abs(int(plain.pixels[i]) - int(toggled.pixels[i])) + std::abs(int(plain.pixels[i + 1]) - int(toggled.pixels[i + 1])) > 24;
     EXPECT_GT(differing, half / 20);
+}
+
+// With edges (F11) the frame is drawn offscreen and presented: the same frame as drawn into the
+// window, but for the edge lines, which only darken it.
+TEST_F(FlyTest, EdgesDrawOffscreenAndPresentTheSameFrameWithLines) {
+    ASSERT_EQ(fly("--frames 4 --fixed-step 0.5 --screenshot " + (mDir / "plain.png").string()), 0);
+    ASSERT_EQ(fly("--frames 4 --fixed-step 0.5 --inject F11@1 --screenshot " + (mDir / "edges.png").string()), 0);
+    const Rgba8Image plain = load(mDir / "plain.png"), edges = load(mDir / "edges.png");
+    ASSERT_EQ(plain.pixels.size(), edges.pixels.size());
+    int same = 0, darker = 0, brighter = 0, terrain = 0;
+    for (int y = 0; y < plain.height; ++y)
+        for (int x = plain.width / 2; x < plain.width; ++x) {  // clear of the HUD
+            const std::size_t i = (std::size_t(y) * plain.width + x) * 4;
+            int most = 0, least = 0;
+            for (int c = 0; c < 3; ++c) {
+                const int d = int(edges.pixels[i + c]) - int(plain.pixels[i + c]);
+                most = std::max(most, d);
+                least = std::min(least, d);
+            }
+            // 1 level: the offscreen frame is half-float, rounded to 8 bits once more on presenting.
+            same += most <= 1 && least >= -1;
+            darker += least < -64;
+            brighter += most > 1;
+            terrain += !(plain.pixels[i] == 158 && plain.pixels[i + 1] == 189 && plain.pixels[i + 2] == 219);
+        }
+    const int half = plain.width / 2 * plain.height;
+    EXPECT_EQ(brighter, 0) << "edges are blended black: nothing gets brighter";
+    EXPECT_GT(darker, terrain / 200) << "too few edge pixels: " << darker << " of " << terrain << " terrain pixels";
+    EXPECT_GT(same, half * 8 / 10) << "the presented frame is not the frame: " << same << " of " << half << " pixels match";
 }
 
 TEST_F(FlyTest, RecordsAFlightThatPlaysBack) {

@@ -1,0 +1,56 @@
+// Terrain: the tree and its bounds.
+#include "engine/terrain/Terrain.h"
+
+#include <string>
+
+#include "engine/terrain/PatchSelection.h"
+
+namespace tessera::terrain {
+
+core::Result<Terrain> Terrain::create(const Heightmap& map, int patchTexels, int levels, int maxSegments) {
+    if (patchTexels < 1)
+        return core::makeError(core::ErrorCode::InvalidValue,
+                               "patch size " + std::to_string(patchTexels) + " texels must be at least 1");
+    if (levels < 0 || levels > kMaxPatchLevels)
+        return core::makeError(core::ErrorCode::InvalidValue, "patch levels " + std::to_string(levels) +
+                                                                  " must be 0 (as many as fit) to " + std::to_string(kMaxPatchLevels));
+    Terrain t;
+    t.mMap = &map;
+    t.mTree = PatchTree::build(map.width(), map.height(), patchTexels, levels);
+    t.mMaxSegments = maxSegments;
+    return t;
+}
+
+const ErrorBounds& Terrain::patchBounds() {
+    if (!mBounds) {
+        mBounds = ErrorBounds::buildPatchBounds(mTree, *mMap);
+        ++mBoundsVersion;
+    }
+    return *mBounds;
+}
+
+const ErrorBounds& Terrain::errorTables() {
+    if (!mBounds || !mBounds->hasTables()) {
+        mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments);
+        ++mBoundsVersion;
+    }
+    return *mBounds;
+}
+
+void Terrain::addRings(const RingPatterns& rings) {
+    errorTables();
+    mBounds->addRings(mTree, *mMap, rings);
+    ++mBoundsVersion;
+}
+
+std::vector<PatchNode> Terrain::select(const LodParams& lod, const LodView& view) {
+    if (mTree.levelCount() == 1 || lod.policy == LodPolicy::Uniform) return basePatches(mTree);
+    const ErrorBounds* b = lod.policy == LodPolicy::ErrorBounded ? &errorTables() : lod.cull ? &patchBounds() : nullptr;
+    return selectPatches(mTree, LevelPicker(mTree, *mMap, lod, view, b));
+}
+
+std::vector<QuadLevels> Terrain::levels(const std::vector<PatchNode>& drawn, const LodParams& lod, const LodView& view) const {
+    return computeLevels(mTree, drawn, *mMap, lod, view, bounds());
+}
+
+}  // namespace tessera::terrain

@@ -1,0 +1,52 @@
+// One map as the LOD sees it: the heightmap, its patch tree and the bounds built over them on
+// first need. The terrain pass (render::TerrainRenderer) draws it and the CPU twin reads it, so
+// both select and level the same patches from the same data.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "engine/core/Result.h"
+#include "engine/terrain/ErrorBounds.h"
+#include "engine/terrain/Heightmap.h"
+#include "engine/terrain/LodPolicy.h"
+#include "engine/terrain/PatchTree.h"
+
+namespace tessera::terrain {
+
+class Terrain {
+public:
+    /// A tree of `levels` patch sizes from patchTexels up (1: the fixed grid; 0: as many as fit),
+    /// its error tables sized for `maxSegments` per edge (GL_MAX_TESS_GEN_LEVEL). The map must
+    /// outlive the terrain.
+    static core::Result<Terrain> create(const Heightmap& map, int patchTexels, int levels, int maxSegments);
+
+    const Heightmap& heightmap() const { return *mMap; }
+    const PatchTree& tree() const { return mTree; }
+    int maxSegments() const { return mMaxSegments; }
+
+    /// The patch bounds (culling, the world-position check), unless the tables exist already.
+    const ErrorBounds& patchBounds();
+    /// The error tables with the patch bounds (error-bounded LOD), built on all cores the first time.
+    const ErrorBounds& errorTables();
+    /// Adds the driver's transition rings to the tables (equal spacing reads them).
+    void addRings(const RingPatterns& rings);
+    /// Null until a frame or a caller asked for them.
+    const ErrorBounds* bounds() const { return mBounds ? &*mBounds : nullptr; }
+    /// Changes whenever the bounds do, so a GPU copy knows to upload them again.
+    int boundsVersion() const { return mBoundsVersion; }
+
+    /// The patches a frame of `lod` and `view` draws, in draw order (building what it reads).
+    std::vector<PatchNode> select(const LodParams& lod, const LodView& view);
+    /// The control shader's levels for each of `drawn`, from the bounds built so far.
+    std::vector<QuadLevels> levels(const std::vector<PatchNode>& drawn, const LodParams& lod, const LodView& view) const;
+
+private:
+    const Heightmap* mMap = nullptr;
+    PatchTree mTree;
+    int mMaxSegments = 0;
+    std::optional<ErrorBounds> mBounds;
+    int mBoundsVersion = 0;
+};
+
+}  // namespace tessera::terrain

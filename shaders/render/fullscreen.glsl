@@ -1,0 +1,8 @@
+// The vertex stage of a full-screen pass: one triangle covering the viewport, from gl_VertexID
+// alone (draw 3 vertices, no vertex array contents).
+#ifdef STAGE_VERTEX
+void main() {
+    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+#endif
