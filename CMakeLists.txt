@@ -77,6 +77,7 @@ tessera_module(render
   SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp
           engine/render/ImageFile.cpp engine/render/Accuracy.cpp engine/render/RingCapture.cpp engine/render/FramePlan.cpp
           engine/render/Supersample.cpp engine/render/LodInputs.cpp engine/render/Present.cpp
+          engine/render/EffectParams.cpp engine/render/Particles.cpp
   DEPS tessera_gl tessera_terrain tessera_math PkgConfig::OIIO)
 
 tessera_module(bench

@@ -1,6 +1,7 @@
 // `tessera fly`.
 #include "tessera/FlyCommand.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -200,6 +201,7 @@ int run(const FlyOptions& o) {
         render::TerrainSettings frameSettings = settings.renderSettings(height, light);
         frameSettings.params.contourWidthPx *= float(factor);  // pixels of the window
         frameSettings.params.edgeWidthPx *= factor;
+        frameSettings.particleDt = float(std::min(dt, 0.1));  // a stalled frame does not fling them
         // The edges pass reads the frame's edge data and supersampling draws larger than the
         // window: both draw offscreen, then present into the window.
         const bool edges = frameSettings.key.effects & render::kEffectEdges;

@@ -66,6 +66,7 @@ int run(const std::string& scenePath, const std::string& out) {
     r.mapHeight = map.value().height();
     r.tree = &terrainData.value().tree();
     r.maxTessLevel = info.maxTessLevel;
+    r.particleCount = s.params.particles.count;
     const std::string json = planJson(render::planFrame(r)).dump(2) + "\n";
     if (out.empty()) {
         std::fputs(json.c_str(), stdout);

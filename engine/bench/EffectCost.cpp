@@ -21,14 +21,19 @@ core::Result<std::vector<EffectCost>> measureEffectCosts(render::TerrainRenderer
                                                          const std::vector<render::Effect>& effects, int warmup) {
     std::vector<EffectCost> costs;
     for (render::Effect e : effects) {
-        const render::TerrainSettings off = toggled(base, e, false), on = toggled(base, e, true);
+        const render::TerrainSettings off = toggled(base, e, false);
+        render::TerrainSettings on = toggled(base, e, true);
         EffectCost cost;
+        if (e == render::kEffectParticles) {
+            on.particleDt = render::kParticleStep;  // as fly: a step a frame
+            cost.particles = on.params.particles.count;
+        }
         for (const render::EffectInfo& info : render::kEffects)
             if (info.bit == e) cost.name = std::string(info.name);
         cost.bytes = r.plan(on, timed.width(), timed.height()).totalBytes() - r.plan(off, timed.width(), timed.height()).totalBytes();
         // Compile both programs and settle before timing.
         for (int w = 0; w < std::max(1, warmup); ++w)
-            for (const auto* s : {&off, &on})
+            for (const render::TerrainSettings* s : {&off, static_cast<const render::TerrainSettings*>(&on)})
                 if (auto f = drawTimed(r, timed, cameras.front(), *s); !f) return f.error();
         for (const math::Camera& camera : cameras) {
             auto without = drawTimed(r, timed, camera, off);

@@ -22,6 +22,9 @@ struct EffectCost {
     double wallMsWithout = 0.0, wallMsWith = 0.0;
     double gpuMsWithout = 0.0, gpuMsWith = 0.0;
     std::int64_t bytes = 0;  // the buffers and targets (at the benchmark's size) its plan adds
+    /// Particles: how many, each frame with them simulating one step (render::kParticleStep) and
+    /// drawing them all; 0 for the other effects.
+    std::int64_t particles = 0;
 };
 
 /// The public effects, each measured against `base` without it (with it for culling, which the

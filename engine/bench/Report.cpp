@@ -295,17 +295,25 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
                   "it): the frames drawn "
                   "alternately without and with it, timed as above (wall until glFinish, GPU query), so the "
                   "differences include the control and evaluation stages on drivers that run them inside the draw "
-                  "call. Memory: the buffers and targets its frame plan adds.\n\n| effect | wall ms without | wall ms with | "
-                  "wall ms cost | GPU ms cost | memory bytes |\n|---|---|---|---|---|---|\n";
+                  "call. Memory: the buffers and targets its frame plan adds. Particles: each frame with them runs one "
+                  "simulation step (a compute dispatch) and draws them all; their cost per million is the wall cost "
+                  "divided by their count in millions.\n\n| effect | wall ms without | wall ms with | "
+                  "wall ms cost | GPU ms cost | memory bytes | wall ms per million particles |\n|---|---|---|---|---|---|---|\n";
             for (const EffectCost& e : run.effectCosts) {
                 md += "| " + e.name + " | " + num(e.wallMsWithout, 2) + " | " + num(e.wallMsWith, 2) + " | " +
                       num(e.wallMsWith - e.wallMsWithout, 2) + " | " + num(e.gpuMsWith - e.gpuMsWithout, 3) + " | " +
-                      std::to_string(e.bytes) + " |\n";
-                json["runs"][run.name]["effects"].push_back(
-                    {{"name", e.name}, {"policy", policyName(run.effectPolicy)}, {"knob", run.effectKnob},
-                     {"wall_ms_without", e.wallMsWithout}, {"wall_ms_with", e.wallMsWith},
-                     {"wall_ms_cost", e.wallMsWith - e.wallMsWithout}, {"gpu_ms_without", e.gpuMsWithout},
-                     {"gpu_ms_with", e.gpuMsWith}, {"gpu_ms_cost", e.gpuMsWith - e.gpuMsWithout}, {"bytes", e.bytes}});
+                      std::to_string(e.bytes) + " | " +
+                      (e.particles > 0 ? num((e.wallMsWith - e.wallMsWithout) / (double(e.particles) / 1e6), 2) : std::string()) +
+                      " |\n";
+                nlohmann::json row = {{"name", e.name}, {"policy", policyName(run.effectPolicy)}, {"knob", run.effectKnob},
+                                      {"wall_ms_without", e.wallMsWithout}, {"wall_ms_with", e.wallMsWith},
+                                      {"wall_ms_cost", e.wallMsWith - e.wallMsWithout}, {"gpu_ms_without", e.gpuMsWithout},
+                                      {"gpu_ms_with", e.gpuMsWith}, {"gpu_ms_cost", e.gpuMsWith - e.gpuMsWithout}, {"bytes", e.bytes}};
+                if (e.particles > 0) {
+                    row["particles"] = e.particles;
+                    row["wall_ms_per_million_particles"] = (e.wallMsWith - e.wallMsWithout) / (double(e.particles) / 1e6);
+                }
+                json["runs"][run.name]["effects"].push_back(row);
             }
             md += "\n";
         }

@@ -42,6 +42,7 @@ std::string_view keyHelp() {
            "F7 / F8 / F9 materials / contour lines / fog\n"
            "F10          culling\n"
            "F11          illustration edges (silhouettes and creases)\n"
+           "P            particles (the scene's [particles], else snow)\n"
            "+ / -        raise / lower the policy's knob\n"
            "F12          save a screenshot PNG\n"
            "Esc          quit\n";
@@ -59,6 +60,7 @@ bool applyKey(FlySettings& s, int key) {
         case GLFW_KEY_F9: s.effects ^= render::kEffectFog; return true;
         case GLFW_KEY_F10: s.effects ^= render::kEffectCulling; return true;
         case GLFW_KEY_F11: s.effects ^= render::kEffectEdges; return true;
+        case GLFW_KEY_P: s.effects ^= render::kEffectParticles; return true;
         case GLFW_KEY_F6: s.policy = next(s.policy, terrain::kLodPolicyCount); return true;
         case GLFW_KEY_EQUAL:
         case GLFW_KEY_KP_ADD: s.knob() *= 1.25f; return true;

@@ -22,6 +22,7 @@ StageInfo stageInfo(Stage stage) {
         case Stage::TessEvaluation: return {GL_TESS_EVALUATION_SHADER, "STAGE_TESS_EVALUATION"};
         case Stage::Geometry: return {GL_GEOMETRY_SHADER, "STAGE_GEOMETRY"};
         case Stage::Fragment: return {GL_FRAGMENT_SHADER, "STAGE_FRAGMENT"};
+        case Stage::Compute: return {GL_COMPUTE_SHADER, "STAGE_COMPUTE"};
     }
     return {GL_VERTEX_SHADER, "STAGE_VERTEX"};
 }
@@ -115,6 +116,7 @@ GLint Program::settable(const std::string& name) const {
 
 void Program::set(const std::string& name, float v) const { glProgramUniform1f(id(), settable(name), v); }
 void Program::set(const std::string& name, int v) const { glProgramUniform1i(id(), settable(name), v); }
+void Program::set(const std::string& name, std::uint32_t v) const { glProgramUniform1ui(id(), settable(name), v); }
 void Program::set(const std::string& name, const glm::vec2& v) const {
     glProgramUniform2fv(id(), settable(name), 1, glm::value_ptr(v));
 }

@@ -2,6 +2,7 @@
 // (as in Dupuy's demos); uniforms found by name.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -15,7 +16,7 @@
 
 namespace tessera::gl {
 
-enum class Stage { Vertex, TessControl, TessEvaluation, Geometry, Fragment };
+enum class Stage { Vertex, TessControl, TessEvaluation, Geometry, Fragment, Compute };
 
 struct ProgramDesc {
     std::string label;                 // shown in debuggers and error reports (the permutation key)
@@ -47,6 +48,7 @@ public:
     /// requestedUniforms() with activeUniforms().
     void set(const std::string& name, float v) const;
     void set(const std::string& name, int v) const;
+    void set(const std::string& name, std::uint32_t v) const;
     void set(const std::string& name, const glm::vec2& v) const;
     void set(const std::string& name, const glm::ivec2& v) const;
     void set(const std::string& name, const glm::vec3& v) const;

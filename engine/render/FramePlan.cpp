@@ -61,6 +61,7 @@ std::string_view framePassName(FramePass p) {
         case FramePass::Terrain: return "terrain";
         case FramePass::Edges: return "edges";
         case FramePass::WireframeOverlay: return "wireframe overlay";
+        case FramePass::Particles: return "particles";
     }
     return "terrain";
 }
@@ -95,7 +96,10 @@ FramePlan planFrame(const FrameRequest& r) {
     FramePlan plan;
     const unsigned needs = needsOf(r);
 
-    plan.programs.push_back(program("terrain", r.key));
+    // Particles reach no terrain stage: their bit would only link the same stages once more.
+    RenderKey terrainKey = r.key;
+    terrainKey.effects &= ~std::uint32_t(kEffectParticles);
+    plan.programs.push_back(program("terrain", terrainKey));
     plan.passes.push_back({FramePass::Terrain, "terrain"});
     if (needs & kNeedEdgePass) {
         plan.programs.push_back({"edges", std::string(kEdgesProgram), {}, {}});
@@ -104,6 +108,15 @@ FramePlan planFrame(const FrameRequest& r) {
     if (needs & kNeedOverlayPass) {
         plan.programs.push_back(program("wireframe overlay", r.key.wireframeOverlay()));
         plan.passes.push_back({FramePass::WireframeOverlay, "wireframe overlay"});
+    }
+    if (needs & kNeedParticles) {
+        // After the edges and the overlay: particles in front of the terrain cover its lines.
+        plan.programs.push_back({"particles simulate", std::string(kParticlesSimulateProgram), {}, {}});
+        PlannedProgram draw{"particles", std::string(kParticlesProgram), r.key, {}};
+        draw.defines[0] = draw.defines[3] = r.key.particleDefines();
+        plan.programs.push_back(draw);
+        plan.simulation.push_back("particles");
+        plan.passes.push_back({FramePass::Particles, "particles"});
     }
 
     if (r.width > 0 && r.height > 0) {
@@ -136,6 +149,7 @@ FramePlan planFrame(const FrameRequest& r) {
             plan.buffers.push_back({FrameBuffer::VertexCapture, base * 2 * l * l * 3 * kCapturedVertexBytes});
         }
     }
+    if (needs & kNeedParticles) plan.buffers.push_back({FrameBuffer::ParticleState, std::int64_t(r.particleCount) * kParticleBytes});
     return plan;
 }
 

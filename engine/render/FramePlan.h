@@ -29,12 +29,13 @@ namespace tessera::render {
     X(Quarters, "patch quarter errors and heights")        \
     X(RingErrors, "exact ring errors")                     \
     X(LevelCapture, "tessellation level capture")          \
-    X(VertexCapture, "tessellated vertex capture")
+    X(VertexCapture, "tessellated vertex capture")         \
+    X(ParticleState, "particles state")
 
 enum class FrameBuffer { TESSERA_FRAME_BUFFERS(TESSERA_REGISTRY_ENUMERATOR) };
 std::string_view frameBufferName(FrameBuffer b);
 
-enum class FramePass { Terrain, Edges, WireframeOverlay };
+enum class FramePass { Terrain, Edges, WireframeOverlay, Particles };
 std::string_view framePassName(FramePass p);
 
 /// What the plan depends on: the frame's program key and overlay, its target, and the terrain's
@@ -49,13 +50,17 @@ struct FrameRequest {
     int mapWidth = 0, mapHeight = 0;
     const terrain::PatchTree* tree = nullptr;
     int maxTessLevel = 64;
+    int particleCount = 0;  // with the particles effect
 };
 
 struct PlannedProgram {
     std::string name;  // the pass that uses it
-    std::string family;  // "terrain" (shaders/terrain/terrain.glsl, by key) or "edges" (shaders/render/edges.glsl)
-    RenderKey key;       // terrain only
-    /// Per stage: the preamble RenderKey::defines(stage) gives (vertex, control, evaluation, fragment).
+    /// "terrain" (shaders/terrain/terrain.glsl, by key), "edges" (shaders/render/edges.glsl),
+    /// "particles" (shaders/particles/draw.glsl, by key) or "particles-simulate" (its compute shader).
+    std::string family;
+    RenderKey key;  // terrain and particles
+    /// Per stage: the preamble RenderKey::defines(stage) gives (vertex, control, evaluation,
+    /// fragment); RenderKey::particleDefines() in the particles program's two.
     std::array<std::vector<std::string>, 4> defines;
 };
 
@@ -81,7 +86,7 @@ struct FramePlan {
     std::vector<PlannedProgram> programs;
     std::vector<PlannedTarget> targets;
     std::vector<PlannedBuffer> buffers;
-    std::vector<std::string> simulation;  // none yet: no effect simulates anything
+    std::vector<std::string> simulation;  // steps run before the passes: "particles"
     std::vector<PlannedPass> passes;
     /// The image handed out: the targets' size, or (supersampling) their box-filtered resolve.
     int outputWidth = 0, outputHeight = 0, supersample = 1;
@@ -94,9 +99,11 @@ struct FramePlan {
 };
 
 /// Sizes the renderer allocates by: a tessellated vertex as transform feedback captures it (world
-/// position and normal), the drawn-patch list's header (4 ints per tree level) and its rows (8
+/// position and normal), a particle, the drawn-patch list's header (4 ints per tree level) and its rows (8
 /// ints per patch), and the deepest transition strip whose rings are captured and measured.
 inline constexpr std::int64_t kCapturedVertexBytes = 6 * 4;
+/// One particle's state (shaders/particles/state.glsl): place and age, velocity and phase.
+inline constexpr std::int64_t kParticleBytes = 8 * 4;
 inline constexpr std::int64_t kNodeHeaderBytes = terrain::kMaxPatchLevels * 4 * 4;
 inline constexpr std::int64_t kNodeBytes = 8 * 4;
 inline constexpr int kMaxExactInner = 24;
@@ -107,6 +114,9 @@ int exactRingInner(const terrain::PatchTree& tree);
 
 /// The edges pass's program: a full-screen triangle, no variants.
 inline constexpr std::string_view kEdgesProgram = "edges";
+/// The particles' draw program (variants by shading and fog) and their simulation's compute program.
+inline constexpr std::string_view kParticlesProgram = "particles";
+inline constexpr std::string_view kParticlesSimulateProgram = "particles-simulate";
 
 /// Pure: no GL, no heights.
 FramePlan planFrame(const FrameRequest& request);

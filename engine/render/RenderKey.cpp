@@ -75,6 +75,12 @@ std::vector<std::string> RenderKey::definesIn(unsigned stages) const {
     return d;
 }
 
+std::vector<std::string> RenderKey::particleDefines() const {
+    std::vector<std::string> d{"SHADING_" + upper(shadingName(shading))};
+    if (effects & kEffectFog) d.emplace_back(kEffects[static_cast<std::size_t>(EffectIndex::Fog)].define);
+    return d;
+}
+
 RenderKey RenderKey::wireframeOverlay() const {
     return {Shading::Phong, spacing, policy, kEffectWireframe | (effects & kEffectCulling)};
 }

@@ -48,6 +48,7 @@ enum Need : unsigned {
     kNeedOverlayPass = 1u << 4,   // a pass over the frame with the effect's own program
     kNeedEdgeData = 1u << 5,      // a colour target of normals and depths for an image-space pass
     kNeedEdgePass = 1u << 6,      // the edge-detection pass (shaders/render/edges.glsl) over it
+    kNeedParticles = 1u << 7,     // the particle state, its simulation step and its draw pass
 };
 
 // X(enumerator, name, define, stages, needs, public): public effects are the ones a scene names in
@@ -65,7 +66,8 @@ enum Need : unsigned {
     X(Materials, "materials", "EFFECT_MATERIALS", kTessEvaluation | kFragment, 0u, true)                            \
     X(Contours, "contours", "EFFECT_CONTOURS", kFragment, 0u, true)                                                 \
     X(Fog, "fog", "EFFECT_FOG", kFragment, 0u, true)                                                                \
-    X(Edges, "edges", "EFFECT_EDGES", kFragment, kNeedEdgeData | kNeedEdgePass, true)
+    X(Edges, "edges", "EFFECT_EDGES", kFragment, kNeedEdgeData | kNeedEdgePass, true)                               \
+    X(Particles, "particles", "EFFECT_PARTICLES", 0u, kNeedParticles, true)
 
 enum class EffectIndex { TESSERA_EFFECTS(TESSERA_REGISTRY_ENUMERATOR) };
 
@@ -113,6 +115,9 @@ struct RenderKey {
     std::vector<std::string> defines() const;
     /// The key of the wireframe overlay pass drawn over a frame of this key.
     RenderKey wireframeOverlay() const;
+    /// The particles draw program's preamble (shaders/particles/draw.glsl), the same in both its
+    /// stages: the shading model's define, and fog's when the key has fog.
+    std::vector<std::string> particleDefines() const;
     /// Every key the renderer draws with, for the tests that compile them all: each combination of
     /// the effects that reach the tessellation stages for every shading, spacing and policy; the
     /// overlay pass (no shading and no other effect but culling); vertex capture with level capture

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include <glm/matrix.hpp>
+
 #include "engine/core/Check.h"
 #include "engine/math/Perspective.h"
 #include "engine/render/RingCapture.h"
@@ -54,6 +56,7 @@ core::Result<TerrainRenderer> TerrainRenderer::create(terrain::Terrain& terrain,
     glVertexArrayAttribFormat(r.mVao.id(), 0, 2, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(r.mVao.id(), 0, 0);
     glVertexArrayElementBuffer(r.mVao.id(), r.mIndices.id());
+    r.mNoAttributes = gl::VertexArray::create("no attributes");
     r.mQueries = gl::PipelineQueries::create(info.pipelineStatistics);
     return r;
 }
@@ -64,6 +67,30 @@ namespace {
 bool readsExactRings(const terrain::LodParams& lod) {
     return lod.policy == terrain::LodPolicy::ErrorBounded && lod.spacing == terrain::Spacing::Equal;
 }
+
+// While it lives, the bound framebuffer draws into colour attachment 0 alone (the default
+// framebuffer is left as it is): a pass that writes no world position or edge data leaves theirs.
+class ColourOnly {
+public:
+    ColourOnly() {
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &mFbo);
+        if (mFbo == 0) return;
+        for (int i = 0; i < 3; ++i) glGetIntegerv(GL_DRAW_BUFFER0 + i, &mBuffers[i]);
+        const GLenum colour = GL_COLOR_ATTACHMENT0;
+        glNamedFramebufferDrawBuffers(GLuint(mFbo), 1, &colour);
+    }
+    ~ColourOnly() {
+        if (mFbo == 0) return;
+        const GLenum restored[] = {GLenum(mBuffers[0]), GLenum(mBuffers[1]), GLenum(mBuffers[2])};
+        glNamedFramebufferDrawBuffers(GLuint(mFbo), 3, restored);
+    }
+    ColourOnly(const ColourOnly&) = delete;
+    ColourOnly& operator=(const ColourOnly&) = delete;
+
+private:
+    GLint mFbo = 0;
+    GLint mBuffers[3] = {GL_NONE, GL_NONE, GL_NONE};
+};
 
 template <class T>
 gl::Buffer storage(FrameBuffer id, const std::vector<T>& data) {
@@ -86,6 +113,7 @@ FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int 
     r.mapHeight = mTerrain->heightmap().height();
     r.tree = &mTerrain->tree();
     r.maxTessLevel = mInfo.maxTessLevel;
+    r.particleCount = settings.params.particles.count;
     return planFrame(r);
 }
 
@@ -141,11 +169,28 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
             programs.push_back(edges.value());
             continue;
         }
+        if (planned.family == kParticlesSimulateProgram) continue;  // the simulation step's own
+        if (planned.family == kParticlesProgram) {
+            std::string label = std::string(kParticlesProgram);
+            for (const std::string& d : planned.defines[0]) label += " " + d;
+            auto draw = mPrograms->fixed({label, "particles/draw.glsl", planned.defines[0], {gl::Stage::Vertex, gl::Stage::Fragment}, {}});
+            if (!draw) return draw.error();
+            programs.push_back(draw.value());
+            const gl::Program& p = *draw.value();
+            setLighting(p, planned.key, settings, view);
+            p.set("u_worldToCamera", view.worldToCamera);
+            p.set("u_cameraToScreen", view.cameraToScreen);
+            p.set("u_focalPx", float(math::focalPixels(settings.viewportHeight, camera.desc().fovYDegrees)));
+            continue;
+        }
         auto program = mPrograms->get(planned.key);
         if (!program) return program.error();
         programs.push_back(program.value());
         setUniforms(*program.value(), planned.key, camera, settings, lod, view);
     }
+    const ParticleFrame particleInputs = particleFrame(camera, view);
+    if (!plan.simulation.empty())
+        if (auto st = simulateParticles(settings, particleInputs); !st) return st.error();
     uploadPatches(mTerrain->select(lod, view));  // after the bounds, whose edge numbering it passes on
     if (plan.has(FrameBuffer::PatchBounds)) {
         const gl::Buffer* tables[] = {&mEdgeErrors, &mEdgeRanges, &mInteriorErrors, &mPatchBounds,
@@ -173,7 +218,20 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
             if (vertices) glEndTransformFeedback();
             mQueries.end();
         } else if (plan.passes[i].id == FramePass::Edges) {
+            glBindVertexArray(mNoAttributes.id());
             if (auto s = drawEdges(p, settings.params); !s) return s.error();
+            glBindVertexArray(mVao.id());
+        } else if (plan.passes[i].id == FramePass::Particles) {
+            // Blended over the frame, tested against its depth without writing it, into the colour alone.
+            const ColourOnly colourOnly;
+            glDepthMask(GL_FALSE);
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glBindVertexArray(mNoAttributes.id());
+            mParticles->draw(p, particleInputs);
+            glBindVertexArray(mVao.id());
+            glDisable(GL_BLEND);
+            glDepthMask(GL_TRUE);
         } else {
             glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
             glEnable(GL_POLYGON_OFFSET_LINE);
@@ -248,9 +306,20 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         p.set("u_nudgeBreak", settings.edgeNudge.breakLowestBit ? 1 : 0);
     }
     if (key.effects & kEffectWireframe) return;  // flat line colour: no lighting
-    const ShadingParams& s = settings.shading;
     p.set("u_normalMatrix", math::normalMatrix(view.modelToWorld));
     p.set("u_heightRange", glm::vec2(map.minHeight(), map.maxHeight()));
+    setLighting(p, key, settings, view);
+    const EffectParams& e = settings.params;
+    if (key.effects & kEffectContours) {
+        p.set("u_contourInterval", e.contourInterval);
+        p.set("u_contourWidthPx", e.contourWidthPx);
+        p.set("u_contourPrefilter", e.contourPrefilter ? 1 : 0);
+    }
+}
+
+void TerrainRenderer::setLighting(const gl::Program& p, const RenderKey& key, const TerrainSettings& settings,
+                                  const terrain::LodView& view) const {
+    const ShadingParams& s = settings.shading;
     p.set("u_lightPosition", glm::vec3(s.lightPosition - view.origin));
     if (key.shading == Shading::Gooch) {
         p.set("u_goochCool", s.goochCool);
@@ -262,19 +331,38 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         p.set("u_specular", s.specular);
         p.set("u_shininess", s.shininess);
     }
-    const EffectParams& e = settings.params;
     if (key.shading != Shading::Gooch || key.effects & kEffectFog) p.set("u_cameraPosition", view.drawEye);
-    if (key.effects & kEffectContours) {
-        p.set("u_contourInterval", e.contourInterval);
-        p.set("u_contourWidthPx", e.contourWidthPx);
-        p.set("u_contourPrefilter", e.contourPrefilter ? 1 : 0);
-    }
     if (key.effects & kEffectFog) {
+        const EffectParams& e = settings.params;
         p.set("u_fogDensity", e.fogDensity);
         p.set("u_fogFalloff", e.fogFalloff);
         p.set("u_fogColour", e.fogColour);
         p.set("u_fogOriginHeight", static_cast<float>(view.origin.y));
     }
+}
+
+ParticleFrame TerrainRenderer::particleFrame(const math::Camera& camera, const terrain::LodView& view) const {
+    const terrain::Heightmap& map = mTerrain->heightmap();
+    ParticleFrame f;
+    f.heightTexture = mHeight.id();
+    f.mapSize = glm::vec2(map.width(), map.height());
+    f.texelSize = map.spacing();
+    f.worldToModel = glm::inverse(view.modelToWorld);
+    f.drawEye = view.drawEye;
+    f.trueEye = camera.desc().eye;
+    return f;
+}
+
+core::Status TerrainRenderer::simulateParticles(const TerrainSettings& settings, const ParticleFrame& frame) {
+    if (!mParticles || !(mParticles->params() == settings.params.particles)) {
+        mParticles.reset();  // its buffer goes before the next is made
+        auto made = ParticleSystem::create(settings.params.particles, *mPrograms, frame);
+        if (!made) return made.error();
+        mParticles = std::move(made).value();
+        return core::Ok{};
+    }
+    if (settings.particleDt > 0.0f) return mParticles->advance(*mPrograms, frame, 1, settings.particleDt);
+    return core::Ok{};
 }
 
 void TerrainRenderer::uploadPatches(std::vector<terrain::PatchNode> drawn) {
@@ -321,10 +409,7 @@ core::Status TerrainRenderer::drawEdges(const gl::Program& p, const EffectParams
                                "this framebuffer has none");
     // Reads attachment 2 while writing attachment 0 alone, so no texel is both read and written;
     // sets and restores its own state.
-    GLint drawBuffers[3];
-    for (int i = 0; i < 3; ++i) glGetIntegerv(GL_DRAW_BUFFER0 + i, &drawBuffers[i]);
-    const GLenum colourOnly = GL_COLOR_ATTACHMENT0;
-    glNamedFramebufferDrawBuffers(GLuint(fbo), 1, &colourOnly);
+    const ColourOnly colourOnly;
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
@@ -338,8 +423,6 @@ core::Status TerrainRenderer::drawEdges(const gl::Program& p, const EffectParams
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
     glEnable(GL_DEPTH_TEST);
-    const GLenum restored[] = {GLenum(drawBuffers[0]), GLenum(drawBuffers[1]), GLenum(drawBuffers[2])};
-    glNamedFramebufferDrawBuffers(GLuint(fbo), 3, restored);
     return core::Ok{};
 }
 

@@ -13,6 +13,7 @@
 #include "engine/math/Camera.h"
 #include "engine/render/FramePlan.h"
 #include "engine/render/LodInputs.h"
+#include "engine/render/Particles.h"
 #include "engine/render/ProgramCache.h"
 #include "engine/render/RenderKey.h"
 #include "engine/render/TerrainSettings.h"
@@ -64,6 +65,8 @@ public:
     std::vector<CapturedVertex> capturedVertices(std::int64_t triangles) const;
 
     const terrain::Terrain& terrain() const { return *mTerrain; }
+    /// Null until a frame with the particles effect made them.
+    const ParticleSystem* particles() const { return mParticles ? &*mParticles : nullptr; }
     int maxLevel() const { return mInfo.maxTessLevel; }
 
     /// What a frame of `settings` compiles, allocates and runs, into the caller's framebuffer
@@ -80,6 +83,13 @@ public:
                      const TerrainSettings& settings, const terrain::LodParams& lod, const terrain::LodView& view) const;
 
 private:
+    /// The uniforms of the light, the shading model and fog, which the terrain and the particles share.
+    void setLighting(const gl::Program& p, const RenderKey& key, const TerrainSettings& settings,
+                     const terrain::LodView& view) const;
+    /// The particles' simulation step: made (and warmed up) the first time, or again when their
+    /// parameters changed; else advanced by settings.particleDt.
+    core::Status simulateParticles(const TerrainSettings& settings, const ParticleFrame& frame);
+    ParticleFrame particleFrame(const math::Camera& camera, const terrain::LodView& view) const;
     /// Builds what the frame's plan reads of the terrain (the driver's rings too, measured here)
     /// and uploads what changed.
     void prepareBounds(const FramePlan& plan, const terrain::LodParams& lod);
@@ -101,10 +111,12 @@ private:
     // The frame's patches (PatchNodes in the shaders) and their corners' indices.
     gl::Buffer mNodes, mIndices;
     gl::VertexArray mVao;
+    gl::VertexArray mNoAttributes;  // for the passes whose vertices come from gl_VertexID (edges, particles)
     std::vector<terrain::PatchNode> mDrawn;
     int mDrawnVersion = -1;  // the bounds version mNodes went up with (their edge numbering)
     // Created by the first frame whose plan has them (planFrame()).
     gl::Buffer mLevelCapture, mVertexCapture;
+    std::optional<ParticleSystem> mParticles;
     gl::PipelineQueries mQueries;
 };
 

@@ -41,6 +41,8 @@ struct TerrainSettings {
     std::optional<math::Camera> lodCamera;
     ShadingParams shading;
     EffectParams params;  // read by the effects the key names
+    /// Particles: seconds they advance (one step) before this frame is drawn; 0 keeps them still.
+    float particleDt = 0.0f;
     /// kEffectEdgeNudge only: the nudge in texels, and the deliberate one-bit break (a negative control).
     struct EdgeNudge {
         float texels = 1.0f;

@@ -29,8 +29,11 @@ public:
     /// Refuses keys outside `known`, so a misspelt key is not silently ignored.
     core::Status keys(const toml::table& table, const std::string& where, const std::set<std::string>& known) const {
         for (const auto& [key, node] : table)
-            if (!known.count(std::string(key.str())))
-                return error("unknown key '" + std::string(key.str()) + "' in " + where);
+            if (!known.count(std::string(key.str()))) {
+                std::string list;
+                for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+                return error("unknown key '" + std::string(key.str()) + "' in " + where + " (it takes " + list + ")");
+            }
         return core::Ok{};
     }
 
@@ -257,6 +260,31 @@ core::Status readEdges(const Reader& r, const toml::table& t, render::EffectPara
     return core::Ok{};
 }
 
+core::Status readParticles(const Reader& r, const toml::table& t, render::EffectParams& e) {
+    render::ParticleParams& p = e.particles;
+    const std::string kinds = render::particleKindNames();
+    TESSERA_TRY(r.named(t, "particles", "kind", render::parseParticleKind, kinds.c_str(), p.kind));
+    TESSERA_TRY(r.number(t, "particles", "count", p.count));
+    if (p.count < 1 || p.count > render::kMaxParticles)
+        return r.error("[particles] count " + std::to_string(p.count) + " is outside 1.." + std::to_string(render::kMaxParticles));
+    double seed = p.seed;
+    TESSERA_TRY(r.number(t, "particles", "seed", seed));
+    if (seed != std::floor(seed) || seed < 0.0 || seed > 4294967295.0)
+        return r.error("[particles] seed " + std::to_string(seed) + " is not an integer in 0..4294967295");
+    p.seed = static_cast<std::uint32_t>(seed);
+    glm::dvec3 wind(p.wind);
+    TESSERA_TRY(r.vec3(t, "particles", "wind", wind));
+    for (int i = 0; i < 3; ++i)
+        if (!(std::fabs(wind[i]) <= 100.0)) return r.error("[particles] wind components must lie in [-100, 100] metres per second");
+    p.wind = glm::vec3(wind);
+    TESSERA_TRY(r.number(t, "particles", "steps", p.steps));
+    if (p.steps < 0 || p.steps > 100000) return r.error("[particles] steps " + std::to_string(p.steps) + " is outside 0..100000");
+    TESSERA_TRY(r.number(t, "particles", "volume", p.volume));
+    if (!(p.volume >= 10.0f && p.volume <= 2000.0f))
+        return r.error("[particles] volume " + std::to_string(p.volume) + " is outside 10..2000 metres");
+    return core::Ok{};
+}
+
 }  // namespace
 
 core::Result<Scene> parseScene(std::string_view text, const std::string& source, const std::filesystem::path& baseDir) {
@@ -269,7 +297,7 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
         return r.error(core::ErrorCode::FileCorrupt, "line " + std::to_string(at.line) + ", column " + std::to_string(at.column) + ": " +
                        std::string(e.description()));
     }
-    TESSERA_TRY(r.keys(root, "the file", {"tessera_scene", "terrain", "camera", "render", "contours", "fog", "edges"}));
+    TESSERA_TRY(r.keys(root, "the file", {"tessera_scene", "terrain", "camera", "render", "contours", "fog", "edges", "particles"}));
     const toml::node* version = root.get("tessera_scene");
     // is_integer() first: toml++ 3.3 converts a float to int64 without a range check (UB at 1e300).
     if (!version || !version->is_integer() || version->value<std::int64_t>() != std::optional<std::int64_t>(1))
@@ -288,6 +316,8 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
     TESSERA_TRY(readEffectTable(r, root, "contours", render::kEffectContours, s, {"interval", "width"}, readContours));
     TESSERA_TRY(readEffectTable(r, root, "fog", render::kEffectFog, s, {"density", "height_falloff", "colour"}, readFog));
     TESSERA_TRY(readEffectTable(r, root, "edges", render::kEffectEdges, s, {"crease_angle", "width"}, readEdges));
+    TESSERA_TRY(readEffectTable(r, root, "particles", render::kEffectParticles, s,
+                                {"kind", "count", "seed", "wind", "steps", "volume"}, readParticles));
     if ((s.key.effects & render::kEffectEdges) && s.msaa > 0)
         return r.error("[render] effects name 'edges': the edges pass reads single-sampled targets: set [render] msaa = 0 "
                        "(supersample smooths instead)");

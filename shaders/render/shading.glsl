@@ -33,9 +33,9 @@ vec3 albedo(float h, vec3 n) {
 #endif
 }
 
-vec3 shade(vec3 world, vec3 n, float h) {
+// The shading model at a world point with unit normal n and albedo a.
+vec3 shadeAlbedo(vec3 world, vec3 n, vec3 a) {
     vec3 l = normalize(u_lightPosition - world);
-    vec3 a = albedo(h, n);
 #ifdef SHADING_GOOCH
     float t = (1.0 + dot(n, l)) * 0.5;
     return mix(u_goochCool + u_goochAlpha * a, u_goochWarm + u_goochBeta * a, t);
@@ -47,3 +47,5 @@ vec3 shade(vec3 world, vec3 n, float h) {
     return u_ambient * a + diffuse * a + u_specular * specular;
 #endif
 }
+
+vec3 shade(vec3 world, vec3 n, float h) { return shadeAlbedo(world, n, albedo(h, n)); }

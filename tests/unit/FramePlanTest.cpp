@@ -201,3 +201,36 @@ TEST(FramePlanTest, SupersamplingDrawsLargerTargetsForTheSameOutput) {
     // The program and buffers are the output's: LOD does not see the factor.
     EXPECT_EQ(buffers(plan), buffers(render::planFrame(request(t))));
 }
+
+// Particles: a simulation step, their state buffer (32 bytes each), their two programs and a pass
+// after the terrain's others; the terrain program is the one without them.
+TEST(FramePlanTest, ParticlesPlanTheirStateTheirStepAndALastPass) {
+    const auto t = tree();
+    render::FrameRequest r = request(t);
+    r.key.shading = render::Shading::Gooch;
+    r.key.effects = render::kEffectParticles | render::kEffectFog | render::kEffectEdges;
+    r.wireframeOverlay = true;
+    r.particleCount = 1000;
+    const auto plan = render::planFrame(r);
+    EXPECT_EQ(plan.simulation, std::vector<std::string>{"particles"});
+    ASSERT_EQ(plan.passes.size(), 4u);
+    EXPECT_EQ(plan.passes[3].id, FramePass::Particles);  // over the edges and the wireframe
+    EXPECT_EQ(plan.bytes(FrameBuffer::ParticleState), 1000 * 32);
+    ASSERT_EQ(plan.programs.size(), 5u);
+    EXPECT_EQ(plan.programs[0].key.name(), "gooch/fractional_odd/distance+fog+edges");
+    EXPECT_EQ(plan.programs[3].family, "particles-simulate");
+    EXPECT_EQ(plan.programs[4].family, "particles");
+    EXPECT_EQ(plan.programs[4].name, plan.passes[3].program);
+    const std::vector<std::string> drawDefines{"SHADING_GOOCH", "EFFECT_FOG"};
+    EXPECT_EQ(plan.programs[4].defines[0], drawDefines);
+    EXPECT_EQ(plan.programs[4].defines[3], drawDefines);
+    EXPECT_TRUE(plan.programs[4].defines[1].empty() && plan.programs[4].defines[2].empty());
+    // Without them: no step, no state, no programs and no pass of theirs.
+    r.key.effects &= ~std::uint32_t(render::kEffectParticles);
+    const auto without = render::planFrame(r);
+    EXPECT_TRUE(without.simulation.empty());
+    EXPECT_EQ(minus(buffers(plan), buffers(without)), std::set<FrameBuffer>{FrameBuffer::ParticleState});
+    EXPECT_EQ(without.programs.size(), 3u);
+    EXPECT_EQ(without.passes.size(), 3u);
+    EXPECT_EQ(targets(plan), targets(without));
+}

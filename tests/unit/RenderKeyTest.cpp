@@ -87,7 +87,7 @@ TEST(RenderKeyTest, RegistriesGiveNamesChoicesAndCounts) {
     EXPECT_EQ(shadingNames(), "phong, gouraud or gooch");
     EXPECT_EQ(tessera::terrain::spacingNames(), "equal, fractional_even or fractional_odd");
     EXPECT_EQ(tessera::terrain::lodPolicyNames(), "uniform, distance, edge-pixels or error-bounded");
-    EXPECT_EQ(publicEffectNames(), "culling, lod-colour, wireframe, materials, contours, fog or edges");
+    EXPECT_EQ(publicEffectNames(), "culling, lod-colour, wireframe, materials, contours, fog, edges or particles");
     EXPECT_EQ(parsePublicEffect("lod-colour"), kEffectLodColour);
     EXPECT_FALSE(parsePublicEffect("level-capture"));
     EXPECT_FALSE(parsePublicEffect("edge-nudge"));
@@ -99,7 +99,7 @@ TEST(RenderKeyTest, RegistriesGiveNamesChoicesAndCounts) {
     const auto bad = tessera::scene::parseScene(
         "tessera_scene = 1\n[terrain]\nheightmap = \"h.png\"\n[render]\neffects = [\"level-capture\"]\n", "s.toml", ".");
     ASSERT_FALSE(bad);
-    EXPECT_NE(bad.error().message.find("scene 's.toml': [render] effect 'level-capture' is not culling, lod-colour, wireframe, materials, contours, fog or edges"),
+    EXPECT_NE(bad.error().message.find("scene 's.toml': [render] effect 'level-capture' is not culling, lod-colour, wireframe, materials, contours, fog, edges or particles"),
               std::string::npos)
         << bad.error().message;
     const auto wire = tessera::scene::parseScene(

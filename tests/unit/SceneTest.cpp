@@ -36,7 +36,7 @@ TEST(Scene, RefusesValuesOfTheWrongKindNamingTheKey) {
         {"tessera_scene = 1e300\n[terrain]\nheightmap = 'a.png'\n", "tessera_scene = 1"},
         {"[render]\nwidth = 2.5\n", "width must be an integer"},
         {"[render]\nwidth = 100000\n", "is outside 1..16384"},
-        {"[render]\neffects = ['blur']\n", "effect 'blur' is not culling, lod-colour, wireframe, materials, contours, fog or edges"},
+        {"[render]\neffects = ['blur']\n", "effect 'blur' is not culling, lod-colour, wireframe, materials, contours, fog, edges or particles"},
         {"[fog]\ndensity = 0.1\n", "[fog] is given but [render] effects does not name 'fog'"},
         {"[render]\neffects = ['fog']\n[fog]\ndensity = -1\n", "[fog] density -1.000000 must be at least 0"},
         {"[render]\neffects = ['fog']\n[fog]\ncolour = [1, 2, 0]\n", "[fog] colour components must lie in [0, 1]"},
@@ -46,6 +46,15 @@ TEST(Scene, RefusesValuesOfTheWrongKindNamingTheKey) {
         {"[render]\neffects = ['edges']\nmsaa = 0\n[edges]\ncrease_angle = 200\n", "[edges] crease_angle 200.000000 is outside (0, 180)"},
         {"[render]\neffects = ['edges']\nmsaa = 0\n[edges]\nwidth = 0\n", "[edges] width 0 is outside 1..8"},
         {"[render]\neffects = ['edges']\n", "the edges pass reads single-sampled targets: set [render] msaa = 0"},
+        {"[particles]\ncount = 10\n", "[particles] is given but [render] effects does not name 'particles'"},
+        {"[render]\neffects = ['particles']\n[particles]\nkind = 'hail'\n", "[particles] kind 'hail' is not snow or rain"},
+        {"[render]\neffects = ['particles']\n[particles]\ncount = 0\n", "[particles] count 0 is outside 1..4194304"},
+        {"[render]\neffects = ['particles']\n[particles]\nseed = -1\n", "[particles] seed -1.000000 is not an integer in 0..4294967295"},
+        {"[render]\neffects = ['particles']\n[particles]\nwind = [0, 0, 1000]\n", "[particles] wind components must lie in [-100, 100]"},
+        {"[render]\neffects = ['particles']\n[particles]\nsteps = 200000\n", "[particles] steps 200000 is outside 0..100000"},
+        {"[render]\neffects = ['particles']\n[particles]\nvolume = 1\n", "[particles] volume 1.000000 is outside 10..2000"},
+        {"[render]\neffects = ['particles']\n[particles]\nrate = 1\n",
+         "unknown key 'rate' in [particles] (it takes count, kind, seed, steps, volume, wind)"},
         {"[camera]\nnear = 1\n", "near and far go together"},
         {"[camera]\neye = [1, 'x', 3]\n", "eye must be an array of 3 numbers"},
         {"tessera_scene = 1\n[terrain]\nheightmap = 'a.png'\npatch_texels = 0\n", "patch_texels 0 is outside 1..4096"},
@@ -72,4 +81,19 @@ TEST(Scene, CullsByDefaultAsTheCommandLineDoesAndAnEffectsListReplacesIt) {
     const auto colour = parseScene(base + "[render]\neffects = ['lod-colour']\n", "t.toml", "/");
     ASSERT_TRUE(colour) << colour.error().message;
     EXPECT_EQ(colour.value().key.effects, tessera::render::kEffectLodColour);
+}
+
+TEST(Scene, ParticlesReadEveryKey) {
+    const auto s = parseScene("tessera_scene = 1\n[terrain]\nheightmap = 'a.png'\n[render]\neffects = ['particles']\n"
+                              "[particles]\nkind = 'rain'\ncount = 5000\nseed = 4000000000\nwind = [1, 0, -2]\nsteps = 12\n"
+                              "volume = 50\n",
+                              "t.toml", "/");
+    ASSERT_TRUE(s) << s.error().message;
+    const tessera::render::ParticleParams& p = s.value().params.particles;
+    EXPECT_EQ(p.kind, tessera::render::ParticleKind::Rain);
+    EXPECT_EQ(p.count, 5000);
+    EXPECT_EQ(p.seed, 4000000000u);
+    EXPECT_EQ(p.wind, glm::vec3(1.0f, 0.0f, -2.0f));
+    EXPECT_EQ(p.steps, 12);
+    EXPECT_EQ(p.volume, 50.0f);
 }

@@ -105,6 +105,29 @@ TEST_F(FlyTest, EdgesDrawOffscreenAndPresentTheSameFrameWithLines) {
     EXPECT_GT(same, half * 8 / 10) << "the presented frame is not the frame: " << same << " of " << half << " pixels match";
 }
 
+// P toggles the particles: flakes appear in the frame, and they move from one frame to the next
+// while the camera stands still (a played flight whose two keyframes are the same pose).
+TEST_F(FlyTest, ParticlesFallFromFrameToFrame) {
+    const fs::path still = mDir / "still.flight";
+    std::ofstream(still) << "tessera-flight 1\n0  1500 40 6000  3800 450 3800\n100  1500 40 6000  3800 450 3800\n";
+    const std::string play = "--play " + still.string() + " --fixed-step 0.1 ";
+    ASSERT_EQ(fly(play + "--frames 6 --screenshot " + (mDir / "plain.png").string()), 0);
+    ASSERT_EQ(fly(play + "--frames 6 --inject P@1 --screenshot " + (mDir / "snow6.png").string()), 0);
+    ASSERT_EQ(fly(play + "--frames 9 --inject P@1 --screenshot " + (mDir / "snow9.png").string()), 0);
+    const Rgba8Image plain = load(mDir / "plain.png"), six = load(mDir / "snow6.png"), nine = load(mDir / "snow9.png");
+    const auto differing = [](const Rgba8Image& a, const Rgba8Image& b) {
+        int n = 0;
+        for (int y = 0; y < a.height; ++y)
+            for (int x = a.width / 2; x < a.width; ++x) {  // clear of the HUD
+                const std::size_t i = (std::size_t(y) * a.width + x) * 4;
+                n += std::abs(int(a.pixels[i]) - int(b.pixels[i])) + std::abs(int(a.pixels[i + 1]) - int(b.pixels[i + 1])) > 24;
+            }
+        return n;
+    };
+    EXPECT_GT(differing(plain, six), 50) << "no flakes in the frame";
+    EXPECT_GT(differing(six, nine), 50) << "the flakes did not move";
+}
+
 TEST_F(FlyTest, RecordsAFlightThatPlaysBack) {
     const fs::path flight = mDir / "recorded.flight";
     ASSERT_EQ(fly("--frames 10 --fixed-step 0.5 --record " + flight.string()), 0);
