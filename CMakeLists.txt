@@ -55,7 +55,7 @@ endfunction()
 
 tessera_module(core SOURCES engine/core/Error.cpp engine/core/Names.cpp)
 tessera_module(math
-  SOURCES engine/math/Perspective.cpp engine/math/Camera.cpp engine/math/MatrixStack.cpp engine/math/SceneNode.cpp
+  SOURCES engine/math/Perspective.cpp engine/math/Camera.cpp engine/math/MatrixStack.cpp
   DEPS tessera_core glm::glm)
 tessera_module(raster
   SOURCES engine/raster/Raster.cpp engine/raster/ElevationEncoding.cpp engine/raster/GeoReference.cpp
@@ -77,7 +77,7 @@ tessera_module(render
   SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp
           engine/render/ImageFile.cpp engine/render/Accuracy.cpp engine/render/RingCapture.cpp engine/render/FramePlan.cpp
           engine/render/Supersample.cpp engine/render/LodInputs.cpp engine/render/Present.cpp
-          engine/render/EffectParams.cpp engine/render/Particles.cpp
+          engine/render/EffectParams.cpp engine/render/Particles.cpp engine/render/Meshes.cpp engine/render/ObjectPass.cpp
   DEPS tessera_gl tessera_terrain tessera_math PkgConfig::OIIO)
 
 tessera_module(bench
@@ -85,7 +85,7 @@ tessera_module(bench
           engine/bench/KnobSearch.cpp
   DEPS tessera_render nlohmann_json::nlohmann_json)
 
-tessera_module(scene SOURCES engine/scene/Scene.cpp DEPS tessera_render PkgConfig::TOMLPP)
+tessera_module(scene SOURCES engine/scene/Scene.cpp engine/scene/Objects.cpp DEPS tessera_render PkgConfig::TOMLPP)
 
 # Dear ImGui from Debian's libimgui-dev: the library, plus the GLFW and OpenGL 3 backends it ships as source.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

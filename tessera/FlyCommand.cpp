@@ -202,6 +202,7 @@ int run(const FlyOptions& o) {
         frameSettings.params.contourWidthPx *= float(factor);  // pixels of the window
         frameSettings.params.edgeWidthPx *= factor;
         frameSettings.particleDt = float(std::min(dt, 0.1));  // a stalled frame does not fling them
+        if (sc) frameSettings.objects = scene::placeObjects(sc->objects, sc->time + flightTime, m);
         // The edges pass reads the frame's edge data and supersampling draws larger than the
         // window: both draw offscreen, then present into the window.
         const bool edges = frameSettings.key.effects & render::kEffectEdges;

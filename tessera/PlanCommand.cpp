@@ -9,6 +9,7 @@
 
 #include "engine/gl/HeadlessContext.h"
 #include "engine/render/FramePlan.h"
+#include "engine/render/ObjectPass.h"
 #include "engine/terrain/Terrain.h"
 #include "engine/scene/Scene.h"
 #include "tessera/CommandOptions.h"
@@ -67,6 +68,7 @@ int run(const std::string& scenePath, const std::string& out) {
     r.tree = &terrainData.value().tree();
     r.maxTessLevel = info.maxTessLevel;
     r.particleCount = s.params.particles.count;
+    r.objectMeshes = render::meshesOf(scene::placeObjects(s.objects, s.time, map.value()));
     const std::string json = planJson(render::planFrame(r)).dump(2) + "\n";
     if (out.empty()) {
         std::fputs(json.c_str(), stdout);

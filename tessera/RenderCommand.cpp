@@ -169,6 +169,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     settings.viewportHeight = sc.height;
     settings.wireframeOverlay = sc.wireframe;
     settings.params = sc.params;
+    settings.objects = scene::placeObjects(sc.objects, sc.time, map.value());
     settings.params.contourWidthPx *= float(n);  // pixels of the output
     settings.params.edgeWidthPx *= n;
     settings.modelToWorld = glm::translate(glm::dmat4(1.0), worldOffset);

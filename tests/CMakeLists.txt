@@ -15,12 +15,12 @@ target_link_libraries(tessera_test_main PUBLIC tessera_test_support PRIVATE PkgC
 
 # Pure tests: no GL context.
 add_executable(tessera_unit_tests
-  unit/PerspectiveTest.cpp unit/CameraTest.cpp unit/MatrixStackTest.cpp unit/SceneNodeTest.cpp
+  unit/PerspectiveTest.cpp unit/CameraTest.cpp unit/MatrixStackTest.cpp
   unit/PrimitiveCountTest.cpp unit/HeightmapTest.cpp unit/PatchGridTest.cpp unit/LodPolicyTest.cpp
   unit/ErrorBoundsTest.cpp unit/FlightPathTest.cpp unit/FlyCameraTest.cpp unit/ShaderSourceTest.cpp
   unit/RenderKeyTest.cpp unit/SceneTest.cpp unit/AccuracyTest.cpp unit/ImageFileTest.cpp unit/ReportTest.cpp
   unit/KnobSearchTest.cpp unit/RtinTest.cpp unit/RasterTest.cpp unit/PatchTreeTest.cpp unit/FramePlanTest.cpp
-  unit/SupersampleTest.cpp)
+  unit/SupersampleTest.cpp unit/ObjectsTest.cpp)
 target_link_libraries(tessera_unit_tests PRIVATE tessera_fly tessera_scene tessera_test_main tessera_warnings)
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps"
   TESSERA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds" TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")
@@ -31,8 +31,8 @@ add_executable(tessera_gl_tests
   gl/GlTestEnvironment.cpp gl/ContextGLTest.cpp gl/ProgramGLTest.cpp gl/PrimitiveCountGLTest.cpp
   gl/TerrainFrameGLTest.cpp gl/GoldenGLTest.cpp gl/ImageCompare.cpp gl/PolicyGLTest.cpp gl/BenchmarkGLTest.cpp
   gl/TestTerrain.cpp gl/RingCaptureGLTest.cpp gl/PlanGLTest.cpp gl/ContourAntialiasingGLTest.cpp
-  gl/ParticlesGLTest.cpp)
-target_link_libraries(tessera_gl_tests PRIVATE tessera_bench tessera_test_support tessera_warnings)
+  gl/ParticlesGLTest.cpp gl/ObjectsGLTest.cpp)
+target_link_libraries(tessera_gl_tests PRIVATE tessera_bench tessera_scene tessera_test_support tessera_warnings)
 target_compile_definitions(tessera_gl_tests PRIVATE
   TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps" TESSERA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")
@@ -42,7 +42,7 @@ gtest_discover_tests(tessera_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 add_executable(tessera_stability_tests gl/GlTestEnvironment.cpp gl/TestTerrain.cpp gl/ImageCompare.cpp
   stability/Watertight.cpp stability/SharedEdgeGLTest.cpp stability/CommonEdgeGLTest.cpp stability/CameraGLTest.cpp
   stability/TerrainCasesGLTest.cpp stability/SoakGLTest.cpp stability/PoppingGLTest.cpp)
-target_link_libraries(tessera_stability_tests PRIVATE tessera_bench tessera_test_support tessera_warnings)
+target_link_libraries(tessera_stability_tests PRIVATE tessera_bench tessera_scene tessera_test_support tessera_warnings)
 target_compile_definitions(tessera_stability_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps"
   TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")
 gtest_discover_tests(tessera_stability_tests PROPERTIES LABELS stability DISCOVERY_TIMEOUT 60)

@@ -13,13 +13,13 @@ void MatrixStack::pop() {
     mStack.pop_back();
 }
 
-void MatrixStack::translate(const glm::vec3& offset) { multiply(glm::translate(glm::mat4(1.0f), offset)); }
+void MatrixStack::translate(const glm::dvec3& offset) { multiply(glm::translate(glm::dmat4(1.0), offset)); }
 
-void MatrixStack::rotate(float angle, const glm::vec3& axis) {
-    TESSERA_CHECK(glm::length(axis) > 0.0f, "MatrixStack::rotate(): zero axis");
-    multiply(glm::rotate(glm::mat4(1.0f), angle, glm::normalize(axis)));
+void MatrixStack::rotate(double angle, const glm::dvec3& axis) {
+    TESSERA_CHECK(glm::length(axis) > 0.0, "MatrixStack::rotate(): zero axis");
+    multiply(glm::rotate(glm::dmat4(1.0), angle, glm::normalize(axis)));
 }
 
-void MatrixStack::scale(const glm::vec3& factors) { multiply(glm::scale(glm::mat4(1.0f), factors)); }
+void MatrixStack::scale(const glm::dvec3& factors) { multiply(glm::scale(glm::dmat4(1.0), factors)); }
 
 }  // namespace tessera::math

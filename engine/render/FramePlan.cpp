@@ -59,6 +59,7 @@ std::string_view frameBufferName(FrameBuffer b) { return kBufferNames[static_cas
 std::string_view framePassName(FramePass p) {
     switch (p) {
         case FramePass::Terrain: return "terrain";
+        case FramePass::Objects: return "objects";
         case FramePass::Edges: return "edges";
         case FramePass::WireframeOverlay: return "wireframe overlay";
         case FramePass::Particles: return "particles";
@@ -101,6 +102,13 @@ FramePlan planFrame(const FrameRequest& r) {
     terrainKey.effects &= ~std::uint32_t(kEffectParticles);
     plan.programs.push_back(program("terrain", terrainKey));
     plan.passes.push_back({FramePass::Terrain, "terrain"});
+    if (!r.objectMeshes.empty()) {
+        // Into the terrain's depth and edge data, so the edges pass outlines them too.
+        PlannedProgram objects{"objects", std::string(kObjectsProgram), r.key, {}};
+        objects.defines[0] = objects.defines[3] = r.key.shadedDefines(kEffectFog | kEffectEdges);
+        plan.programs.push_back(objects);
+        plan.passes.push_back({FramePass::Objects, "objects"});
+    }
     if (needs & kNeedEdgePass) {
         plan.programs.push_back({"edges", std::string(kEdgesProgram), {}, {}});
         plan.passes.push_back({FramePass::Edges, "edges"});
@@ -113,7 +121,7 @@ FramePlan planFrame(const FrameRequest& r) {
         // After the edges and the overlay: particles in front of the terrain cover its lines.
         plan.programs.push_back({"particles simulate", std::string(kParticlesSimulateProgram), {}, {}});
         PlannedProgram draw{"particles", std::string(kParticlesProgram), r.key, {}};
-        draw.defines[0] = draw.defines[3] = r.key.particleDefines();
+        draw.defines[0] = draw.defines[3] = r.key.shadedDefines(kEffectFog);
         plan.programs.push_back(draw);
         plan.simulation.push_back("particles");
         plan.passes.push_back({FramePass::Particles, "particles"});
@@ -150,6 +158,11 @@ FramePlan planFrame(const FrameRequest& r) {
         }
     }
     if (needs & kNeedParticles) plan.buffers.push_back({FrameBuffer::ParticleState, std::int64_t(r.particleCount) * kParticleBytes});
+    if (!r.objectMeshes.empty()) {
+        std::int64_t bytes = 0;
+        for (MeshKind m : r.objectMeshes) bytes += meshBytes(m);
+        plan.buffers.push_back({FrameBuffer::ObjectMeshes, bytes});
+    }
     return plan;
 }
 

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/render/Meshes.h"
 #include "engine/render/RenderKey.h"
 #include "engine/terrain/PatchTree.h"
 
@@ -30,12 +31,13 @@ namespace tessera::render {
     X(RingErrors, "exact ring errors")                     \
     X(LevelCapture, "tessellation level capture")          \
     X(VertexCapture, "tessellated vertex capture")         \
-    X(ParticleState, "particles state")
+    X(ParticleState, "particles state")                   \
+    X(ObjectMeshes, "object meshes")
 
 enum class FrameBuffer { TESSERA_FRAME_BUFFERS(TESSERA_REGISTRY_ENUMERATOR) };
 std::string_view frameBufferName(FrameBuffer b);
 
-enum class FramePass { Terrain, Edges, WireframeOverlay, Particles };
+enum class FramePass { Terrain, Objects, Edges, WireframeOverlay, Particles };
 std::string_view framePassName(FramePass p);
 
 /// What the plan depends on: the frame's program key and overlay, its target, and the terrain's
@@ -51,16 +53,18 @@ struct FrameRequest {
     const terrain::PatchTree* tree = nullptr;
     int maxTessLevel = 64;
     int particleCount = 0;  // with the particles effect
+    std::vector<MeshKind> objectMeshes;  // the meshes of the scene's objects (none: no objects pass)
 };
 
 struct PlannedProgram {
     std::string name;  // the pass that uses it
     /// "terrain" (shaders/terrain/terrain.glsl, by key), "edges" (shaders/render/edges.glsl),
-    /// "particles" (shaders/particles/draw.glsl, by key) or "particles-simulate" (its compute shader).
+    /// "particles" (shaders/particles/draw.glsl, by key), "particles-simulate" (its compute shader)
+    /// or "objects" (shaders/objects/object.glsl, by key).
     std::string family;
-    RenderKey key;  // terrain and particles
+    RenderKey key;  // terrain, particles and objects
     /// Per stage: the preamble RenderKey::defines(stage) gives (vertex, control, evaluation,
-    /// fragment); RenderKey::particleDefines() in the particles program's two.
+    /// fragment); RenderKey::shadedDefines() in the two of the particles' and the objects' programs.
     std::array<std::vector<std::string>, 4> defines;
 };
 
@@ -117,6 +121,8 @@ inline constexpr std::string_view kEdgesProgram = "edges";
 /// The particles' draw program (variants by shading and fog) and their simulation's compute program.
 inline constexpr std::string_view kParticlesProgram = "particles";
 inline constexpr std::string_view kParticlesSimulateProgram = "particles-simulate";
+/// The scene objects' program (variants by shading, fog and edges).
+inline constexpr std::string_view kObjectsProgram = "objects";
 
 /// Pure: no GL, no heights.
 FramePlan planFrame(const FrameRequest& request);

@@ -23,19 +23,23 @@ terrain::LodParams lodParams(const math::Camera& camera, const TerrainSettings& 
     return p;
 }
 
+glm::dmat4 modelToShaderWorld(const math::Camera& camera, const TerrainSettings& s) {
+    // Composed in double, rounded to float last: magnitudes are those of the view, not the world.
+    return s.cameraRelative ? glm::translate(glm::dmat4(1.0), -camera.desc().eye) * s.modelToWorld : s.modelToWorld;
+}
+
 terrain::LodView lodView(const math::Camera& camera, const TerrainSettings& s) {
     const math::Camera& lod = s.lodCamera ? *s.lodCamera : camera;
     const glm::dvec3 eye = camera.desc().eye, lodEye = lod.desc().eye;
     terrain::LodView v;
     if (s.cameraRelative) {
-        // Composed in double, rounded to float last: magnitudes are those of the view, not the world.
         v.origin = eye;
-        v.modelToWorld = glm::mat4(glm::translate(glm::dmat4(1.0), -eye) * s.modelToWorld);
+        v.modelToWorld = glm::mat4(modelToShaderWorld(camera, s));
         v.worldToCamera = camera.eyeToCamera();
         v.worldToClip = glm::mat4(glm::dmat4(lod.cameraToClassicClip()) * lod.worldToCameraD() *
                                   glm::translate(glm::dmat4(1.0), eye));
     } else {
-        v.modelToWorld = glm::mat4(s.modelToWorld);
+        v.modelToWorld = glm::mat4(modelToShaderWorld(camera, s));
         v.worldToCamera = camera.worldToCamera();
         v.worldToClip = lod.cameraToClassicClip() * lod.worldToCamera();
     }

@@ -12,6 +12,9 @@ namespace tessera::render {
 /// tessellation level is maxTessLevel.
 terrain::LodParams lodParams(const math::Camera& camera, const TerrainSettings& settings, int maxTessLevel);
 /// The spaces the frame is drawn in (camera-relative unless settings.cameraRelative is false).
+/// The terrain's model space to the shaders' world (camera-relative unless the settings ask for
+/// the true world), in double: objects compose under it before rounding.
+glm::dmat4 modelToShaderWorld(const math::Camera& camera, const TerrainSettings& settings);
 terrain::LodView lodView(const math::Camera& camera, const TerrainSettings& settings);
 
 }  // namespace tessera::render

@@ -75,9 +75,10 @@ std::vector<std::string> RenderKey::definesIn(unsigned stages) const {
     return d;
 }
 
-std::vector<std::string> RenderKey::particleDefines() const {
+std::vector<std::string> RenderKey::shadedDefines(std::uint32_t reached) const {
     std::vector<std::string> d{"SHADING_" + upper(shadingName(shading))};
-    if (effects & kEffectFog) d.emplace_back(kEffects[static_cast<std::size_t>(EffectIndex::Fog)].define);
+    for (const EffectInfo& e : kEffects)
+        if (effects & reached & e.bit) d.emplace_back(e.define);
     return d;
 }
 

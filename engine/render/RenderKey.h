@@ -115,9 +115,9 @@ struct RenderKey {
     std::vector<std::string> defines() const;
     /// The key of the wireframe overlay pass drawn over a frame of this key.
     RenderKey wireframeOverlay() const;
-    /// The particles draw program's preamble (shaders/particles/draw.glsl), the same in both its
-    /// stages: the shading model's define, and fog's when the key has fog.
-    std::vector<std::string> particleDefines() const;
+    /// The preamble of a program drawn with the terrain's shading (particles, objects), the same in
+    /// both its stages: the shading model's define, then those of the key's effects among `effects`.
+    std::vector<std::string> shadedDefines(std::uint32_t effects) const;
     /// Every key the renderer draws with, for the tests that compile them all: each combination of
     /// the effects that reach the tessellation stages for every shading, spacing and policy; the
     /// overlay pass (no shading and no other effect but culling); vertex capture with level capture

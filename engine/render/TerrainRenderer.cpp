@@ -68,16 +68,17 @@ bool readsExactRings(const terrain::LodParams& lod) {
     return lod.policy == terrain::LodPolicy::ErrorBounded && lod.spacing == terrain::Spacing::Equal;
 }
 
-// While it lives, the bound framebuffer draws into colour attachment 0 alone (the default
-// framebuffer is left as it is): a pass that writes no world position or edge data leaves theirs.
+// While it lives, the bound framebuffer draws into colour attachment 0 alone, or with the edge
+// data at 2 (the default framebuffer is left as it is): a pass that writes no world position or
+// edge data leaves theirs.
 class ColourOnly {
 public:
-    ColourOnly() {
+    explicit ColourOnly(bool edgeData = false) {
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &mFbo);
         if (mFbo == 0) return;
         for (int i = 0; i < 3; ++i) glGetIntegerv(GL_DRAW_BUFFER0 + i, &mBuffers[i]);
-        const GLenum colour = GL_COLOR_ATTACHMENT0;
-        glNamedFramebufferDrawBuffers(GLuint(mFbo), 1, &colour);
+        const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_NONE, GL_COLOR_ATTACHMENT2};
+        glNamedFramebufferDrawBuffers(GLuint(mFbo), edgeData ? 3 : 1, buffers);
     }
     ~ColourOnly() {
         if (mFbo == 0) return;
@@ -114,6 +115,7 @@ FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int 
     r.tree = &mTerrain->tree();
     r.maxTessLevel = mInfo.maxTessLevel;
     r.particleCount = settings.params.particles.count;
+    r.objectMeshes = meshesOf(settings.objects);
     return planFrame(r);
 }
 
@@ -169,20 +171,15 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
             programs.push_back(edges.value());
             continue;
         }
-        if (planned.family == kParticlesSimulateProgram) continue;  // the simulation step's own
-        if (planned.family == kParticlesProgram) {
-            std::string label = std::string(kParticlesProgram);
-            for (const std::string& d : planned.defines[0]) label += " " + d;
-            auto draw = mPrograms->fixed({label, "particles/draw.glsl", planned.defines[0], {gl::Stage::Vertex, gl::Stage::Fragment}, {}});
-            if (!draw) return draw.error();
-            programs.push_back(draw.value());
-            const gl::Program& p = *draw.value();
-            setLighting(p, planned.key, settings, view);
-            p.set("u_worldToCamera", view.worldToCamera);
-            p.set("u_cameraToScreen", view.cameraToScreen);
-            p.set("u_focalPx", float(math::focalPixels(settings.viewportHeight, camera.desc().fovYDegrees)));
+        if (planned.family == kObjectsProgram || planned.family == kParticlesProgram) {
+            const bool objects = planned.family == kObjectsProgram;
+            auto shaded = shadedProgram(planned, objects ? "objects/object.glsl" : "particles/draw.glsl", settings, view);
+            if (!shaded) return shaded.error();
+            programs.push_back(shaded.value());
+            if (!objects) shaded.value()->set("u_focalPx", float(math::focalPixels(settings.viewportHeight, camera.desc().fovYDegrees)));
             continue;
         }
+        if (planned.family == kParticlesSimulateProgram) continue;  // the simulation step's own
         auto program = mPrograms->get(planned.key);
         if (!program) return program.error();
         programs.push_back(program.value());
@@ -217,6 +214,11 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
             drawPatches(p);
             if (vertices) glEndTransformFeedback();
             mQueries.end();
+        } else if (plan.passes[i].id == FramePass::Objects) {
+            if (!mObjects || !mObjects->holds(settings.objects)) mObjects = ObjectPass::create(meshesOf(settings.objects));
+            const ColourOnly colourOnly(settings.key.effects & kEffectEdges);
+            mObjects->draw(p, settings.objects, modelToShaderWorld(camera, settings));
+            glBindVertexArray(mVao.id());
         } else if (plan.passes[i].id == FramePass::Edges) {
             glBindVertexArray(mNoAttributes.id());
             if (auto s = drawEdges(p, settings.params); !s) return s.error();
@@ -315,6 +317,18 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         p.set("u_contourWidthPx", e.contourWidthPx);
         p.set("u_contourPrefilter", e.contourPrefilter ? 1 : 0);
     }
+}
+
+core::Result<const gl::Program*> TerrainRenderer::shadedProgram(const PlannedProgram& planned, const char* file,
+                                                               const TerrainSettings& settings, const terrain::LodView& view) {
+    std::string label = planned.family;
+    for (const std::string& d : planned.defines[0]) label += " " + d;
+    auto p = mPrograms->fixed({label, file, planned.defines[0], {gl::Stage::Vertex, gl::Stage::Fragment}, {}});
+    if (!p) return p.error();
+    setLighting(*p.value(), planned.key, settings, view);
+    p.value()->set("u_worldToCamera", view.worldToCamera);
+    p.value()->set("u_cameraToScreen", view.cameraToScreen);
+    return p;
 }
 
 void TerrainRenderer::setLighting(const gl::Program& p, const RenderKey& key, const TerrainSettings& settings,

@@ -13,6 +13,7 @@
 #include "engine/math/Camera.h"
 #include "engine/render/FramePlan.h"
 #include "engine/render/LodInputs.h"
+#include "engine/render/ObjectPass.h"
 #include "engine/render/Particles.h"
 #include "engine/render/ProgramCache.h"
 #include "engine/render/RenderKey.h"
@@ -83,6 +84,10 @@ public:
                      const TerrainSettings& settings, const terrain::LodParams& lod, const terrain::LodView& view) const;
 
 private:
+    /// A program drawn with the terrain's shading (particles, objects) from `file` by its planned
+    /// defines (compiled once per context), its light, shading, fog and camera uniforms set.
+    core::Result<const gl::Program*> shadedProgram(const PlannedProgram& planned, const char* file,
+                                                   const TerrainSettings& settings, const terrain::LodView& view);
     /// The uniforms of the light, the shading model and fog, which the terrain and the particles share.
     void setLighting(const gl::Program& p, const RenderKey& key, const TerrainSettings& settings,
                      const terrain::LodView& view) const;
@@ -117,6 +122,7 @@ private:
     // Created by the first frame whose plan has them (planFrame()).
     gl::Buffer mLevelCapture, mVertexCapture;
     std::optional<ParticleSystem> mParticles;
+    std::optional<ObjectPass> mObjects;  // made by the first frame with objects, again for new meshes
     gl::PipelineQueries mQueries;
 };
 

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "engine/math/Camera.h"
 #include "engine/render/EffectParams.h"
+#include "engine/render/Meshes.h"
 #include "engine/render/RenderKey.h"
 
 namespace tessera::render {
@@ -43,6 +45,8 @@ struct TerrainSettings {
     EffectParams params;  // read by the effects the key names
     /// Particles: seconds they advance (one step) before this frame is drawn; 0 keeps them still.
     float particleDt = 0.0f;
+    /// Scene objects, in the terrain's model space (scene::placeObjects()); none: no objects pass.
+    std::vector<PlacedObject> objects;
     /// kEffectEdgeNudge only: the nudge in texels, and the deliberate one-bit break (a negative control).
     struct EdgeNudge {
         float texels = 1.0f;

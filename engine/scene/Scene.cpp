@@ -178,7 +178,10 @@ core::Status readCamera(const Reader& r, const toml::table& t, Scene& s) {
 }
 
 core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
-    TESSERA_TRY(r.keys(t, "[render]", {"width", "height", "msaa", "supersample", "shading", "spacing", "policy", "knob", "effects", "wireframe"}));
+    TESSERA_TRY(r.keys(t, "[render]", {"width", "height", "msaa", "supersample", "shading", "spacing", "policy", "knob", "effects",
+                                        "wireframe", "time"}));
+    TESSERA_TRY(r.number(t, "render", "time", s.time));
+    if (!(s.time >= 0.0 && s.time <= 1e6)) return r.error("[render] time " + std::to_string(s.time) + " is outside 0..1000000 seconds");
     TESSERA_TRY(r.number(t, "render", "width", s.width));
     TESSERA_TRY(r.number(t, "render", "height", s.height));
     TESSERA_TRY(r.number(t, "render", "msaa", s.msaa));
@@ -285,6 +288,65 @@ core::Status readParticles(const Reader& r, const toml::table& t, render::Effect
     return core::Ok{};
 }
 
+core::Status readObjects(const Reader& r, const toml::table& t, const char* key, const std::string& where, int depth,
+                         int& count, std::vector<SceneObject>& out);
+
+// An [[objects]] table (`where`: e.g. "objects[0].children[1]") and its children, depth-first.
+core::Status readObject(const Reader& r, const toml::table& t, const std::string& where, int depth, int& count,
+                        SceneObject& o) {
+    if (depth > kMaxObjectDepth) return r.error("[" + where + "] nests deeper than " + std::to_string(kMaxObjectDepth) + " levels");
+    if (++count > kMaxObjects) return r.error("more than " + std::to_string(kMaxObjects) + " objects");
+    TESSERA_TRY(r.keys(t, "[" + where + "]", {"mesh", "translate", "rotate", "scale", "colour", "on_ground", "children"}));
+    if (!t.contains("mesh")) return r.error("[" + where + "] needs a mesh (" + render::meshNames() + ")");
+    const std::string meshes = render::meshNames();
+    TESSERA_TRY(r.named(t, where, "mesh", render::parseMesh, meshes.c_str(), o.mesh));
+    TESSERA_TRY(r.vec3(t, where, "translate", o.translate));
+    if (const toml::node* rotate = t.get("rotate")) {
+        const toml::table* rt = rotate->as_table();
+        if (!rt) return r.error("[" + where + "] rotate must be a table {axis = [x, y, z], degrees = D, spin = S}");
+        const std::string rw = where + ".rotate";
+        TESSERA_TRY(r.keys(*rt, "[" + rw + "]", {"axis", "degrees", "spin"}));
+        TESSERA_TRY(r.vec3(*rt, rw, "axis", o.axis));
+        if (!(glm::length(o.axis) > 0.0)) return r.error("[" + rw + "] axis must not be zero");
+        TESSERA_TRY(r.number(*rt, rw, "degrees", o.degrees));
+        TESSERA_TRY(r.number(*rt, rw, "spin", o.spinDegreesPerSecond));
+        if (!(std::fabs(o.spinDegreesPerSecond) <= 36000.0))
+            return r.error("[" + rw + "] spin " + std::to_string(o.spinDegreesPerSecond) + " is outside -36000..36000 degrees per second");
+    }
+    if (const toml::node* scale = t.get("scale")) {
+        if (scale->is_number()) o.scale = glm::dvec3(numberOf(*scale));
+        else TESSERA_TRY(r.vec3(t, where, "scale", o.scale));
+        for (int i = 0; i < 3; ++i)
+            if (!(o.scale[i] > 0.0) || !std::isfinite(o.scale[i]))
+                return r.error("[" + where + "] scale must be positive (a number or [x, y, z])");
+    }
+    glm::dvec3 colour(o.colour);
+    TESSERA_TRY(r.vec3(t, where, "colour", colour));
+    for (int i = 0; i < 3; ++i)
+        if (!(colour[i] >= 0.0 && colour[i] <= 1.0)) return r.error("[" + where + "] colour components must lie in [0, 1]");
+    o.colour = glm::vec3(colour);
+    TESSERA_TRY(r.boolean(t, where, "on_ground", o.onGround));
+    if (o.onGround && depth > 0) return r.error("[" + where + "] on_ground is for top-level objects (a child follows its parent)");
+    return readObjects(r, t, "children", where + ".children", depth + 1, count, o.children);
+}
+
+// The array of tables `key` of `t` (the file's [[objects]] or an object's children).
+core::Status readObjects(const Reader& r, const toml::table& t, const char* key, const std::string& where, int depth,
+                         int& count, std::vector<SceneObject>& out) {
+    const toml::node* node = t.get(key);
+    if (!node) return core::Ok{};
+    const toml::array* a = node->as_array();
+    if (!a) return r.error("'" + where + "' must be an array of tables ([[" + where + "]])");
+    for (std::size_t i = 0; i < a->size(); ++i) {
+        const toml::table* ot = a->get(i)->as_table();
+        const std::string name = where + "[" + std::to_string(i) + "]";
+        if (!ot) return r.error("'" + name + "' must be a table");
+        out.emplace_back();
+        TESSERA_TRY(readObject(r, *ot, name, depth, count, out.back()));
+    }
+    return core::Ok{};
+}
+
 }  // namespace
 
 core::Result<Scene> parseScene(std::string_view text, const std::string& source, const std::filesystem::path& baseDir) {
@@ -297,7 +359,7 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
         return r.error(core::ErrorCode::FileCorrupt, "line " + std::to_string(at.line) + ", column " + std::to_string(at.column) + ": " +
                        std::string(e.description()));
     }
-    TESSERA_TRY(r.keys(root, "the file", {"tessera_scene", "terrain", "camera", "render", "contours", "fog", "edges", "particles"}));
+    TESSERA_TRY(r.keys(root, "the file", {"tessera_scene", "terrain", "camera", "render", "contours", "fog", "edges", "particles", "objects"}));
     const toml::node* version = root.get("tessera_scene");
     // is_integer() first: toml++ 3.3 converts a float to int64 without a range check (UB at 1e300).
     if (!version || !version->is_integer() || version->value<std::int64_t>() != std::optional<std::int64_t>(1))
@@ -318,6 +380,8 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
     TESSERA_TRY(readEffectTable(r, root, "edges", render::kEffectEdges, s, {"crease_angle", "width"}, readEdges));
     TESSERA_TRY(readEffectTable(r, root, "particles", render::kEffectParticles, s,
                                 {"kind", "count", "seed", "wind", "steps", "volume"}, readParticles));
+    int objects = 0;
+    TESSERA_TRY(readObjects(r, root, "objects", "objects", 0, objects, s.objects));
     if ((s.key.effects & render::kEffectEdges) && s.msaa > 0)
         return r.error("[render] effects name 'edges': the edges pass reads single-sampled targets: set [render] msaa = 0 "
                        "(supersample smooths instead)");

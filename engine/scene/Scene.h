@@ -15,6 +15,7 @@
 #include "engine/math/Camera.h"
 #include "engine/render/EffectParams.h"
 #include "engine/render/RenderKey.h"
+#include "engine/scene/Objects.h"
 #include "engine/terrain/Heightmap.h"
 
 namespace tessera::scene {
@@ -45,9 +46,18 @@ struct Scene {
                           render::kEffectCulling};
     float knob = 256.0f;
     bool wireframe = false;
-    /// [contours] and [fog]: given only with the effect they belong to.
+    /// [contours], [fog], [edges] and [particles]: given only with the effect they belong to.
     render::EffectParams params;
+    /// [[objects]]: the scene graph's roots, in the terrain's model space.
+    std::vector<SceneObject> objects;
+    /// Seconds into the scene, for the objects' spin (render; fly counts its own time from here).
+    double time = 0.0;
 };
+
+/// Objects nest at most this deep and number at most this many (the lecture's hierarchy of
+/// depth 5 has 31).
+inline constexpr int kMaxObjectDepth = 16;
+inline constexpr int kMaxObjects = 10000;
 
 /// Parses TOML text; `source` names it in errors, relative heightmap paths resolve against `baseDir`.
 core::Result<Scene> parseScene(std::string_view text, const std::string& source, const std::filesystem::path& baseDir);

@@ -1,5 +1,5 @@
-// Reviewed golden frames of the shipped terrain: each shading model, the other two spacings, and
-// each surface effect.
+// Reviewed golden frames of the shipped terrain: each shading model, the other two spacings, each
+// surface effect, and the lecture's sphere hierarchy standing on the hills (its example scene).
 // TESSERA_UPDATE_GOLDENS=1 rewrites them (then look at every one before committing).
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +8,7 @@
 
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/render/TerrainRenderer.h"
+#include "engine/scene/Scene.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "tests/gl/GlTestEnvironment.h"
 #include "tests/gl/ImageCompare.h"
@@ -32,6 +33,8 @@ struct GoldenCase {
     double meanDelta;
     int maxBadPixels;
     render::EffectParams params{};
+    /// A scene in heightmaps/ whose camera, key, knob and objects the frame takes instead.
+    const char* scene = nullptr;
 };
 
 // The surface effects' frames: contours every 100 m (12 lines over the hills), and a fog thick
@@ -61,6 +64,7 @@ const GoldenCase kCases[] = {
      {Shading::Gooch, Spacing::FractionalOdd, LodPolicy::Distance,
       render::kEffectMaterials | render::kEffectContours | render::kEffectFog | render::kEffectEdges},
      48, 0.5, 138, surfaceParams()},
+    {"sphere_hierarchy", {}, 48, 0.5, 138, {}, "hills_spheres.toml"},
 };
 constexpr int kBadThreshold = 8;
 
@@ -76,15 +80,28 @@ TEST_P(GoldenGLTest, MatchesTheReviewedFrame) {
     ASSERT_TRUE(map) << map.error().message;
     auto renderer = test::terrainRig(map.value(), 32);
     ASSERT_TRUE(renderer) << renderer.error().message;
-    auto target = gl::OffscreenTarget::create(192, 144, 0, false, false, c.key.effects & render::kEffectEdges);
-    ASSERT_TRUE(target);
-    const auto camera = math::Camera::create(terrain::overviewCamera(map.value(), 192.0 / 144.0, 50.0)).value();
+    math::CameraDesc view = terrain::overviewCamera(map.value(), 192.0 / 144.0, 50.0);
     render::TerrainSettings settings;
     settings.key = c.key;
     settings.knob = 128.0f;
+    settings.params = c.params;
+    if (c.scene) {
+        // At 192 x 144, neither supersampled nor wider: the hierarchy's shapes and edges are the point.
+        const auto sc = scene::loadScene(fs::path(TESSERA_HEIGHTMAPS) / c.scene);
+        ASSERT_TRUE(sc) << sc.error().message;
+        view.eye = *sc.value().eye;
+        view.target = *sc.value().target;
+        view.fovYDegrees = sc.value().camera.fovYDegrees;
+        settings.key = sc.value().key;
+        settings.knob = sc.value().knob;
+        settings.params = sc.value().params;
+        settings.objects = scene::placeObjects(sc.value().objects, sc.value().time, map.value());
+    }
+    auto target = gl::OffscreenTarget::create(192, 144, 0, false, false, settings.key.effects & render::kEffectEdges);
+    ASSERT_TRUE(target);
+    const auto camera = math::Camera::create(view).value();
     settings.viewportHeight = 144;
     settings.shading.lightPosition = terrain::northWestLight(map.value());
-    settings.params = c.params;
 
     target.value().bind();
     target.value().clear(0.62f, 0.74f, 0.86f);  // edge data to zero: no surface

@@ -79,6 +79,14 @@ TEST_F(PlanGLTest, TheLiveObjectsAreThePlannedOnes) {
                                        << f.created << " objects for " << f.plan.buffers.size() << " planned buffers, "
                                        << f.programs << " programs, " << f.stages << " stages";
     }
+    // Objects: their meshes' buffer is planned; their vertex array is the one object that is not
+    // (as the terrain's is among the fixed few).
+    render::TerrainSettings withObjects = plain;
+    withObjects.objects = {{render::MeshKind::Sphere, glm::dmat4(1.0), glm::vec3(0.8f)},
+                           {render::MeshKind::Cone, glm::dmat4(2.0), glm::vec3(0.5f)}};
+    const Frame f = drawOnce(map, withObjects);
+    EXPECT_TRUE(f.plan.has(render::FramePass::Objects));
+    EXPECT_EQ(unplanned(f), fixed + 1) << f.created << " objects for " << f.plan.buffers.size() << " planned buffers";
 }
 
 TEST_F(PlanGLTest, PlannedTableSizesAreTheBuiltTables) {

@@ -12,6 +12,7 @@
 
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/render/TerrainRenderer.h"
+#include "engine/scene/Objects.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "tests/gl/GlTestEnvironment.h"
 #include "tests/gl/ImageCompare.h"
@@ -94,6 +95,52 @@ math::CameraDesc oblique(const terrain::Heightmap& map) {
     d.near = 1.0;
     d.far = e.x * 4.0;
     return d;
+}
+
+// Objects compose in double under the terrain's matrix, camera-relative: 10,000 km from the origin
+// a small hierarchy (a box on the ground, a tilted sphere and a cone on it) renders as at the origin.
+TEST_F(CameraGLTest, ObjectsFarFromTheOriginRenderTheFrameTheyRenderAtTheOrigin) {
+    const math::CameraDesc d = closeUp(*mMap);
+    scene::SceneObject box, sphere, cone;
+    box.mesh = render::MeshKind::Box;
+    box.translate = {d.eye.x + 60.0, 0.0, d.eye.z - 4.0};
+    box.scale = glm::dvec3(3.0);
+    box.onGround = true;
+    sphere.translate = {0.0, 1.8, 0.0};
+    sphere.scale = glm::dvec3(0.8);
+    sphere.axis = {1.0, 0.0, 1.0};
+    sphere.degrees = 30.0;
+    cone.mesh = render::MeshKind::Cone;
+    cone.translate = {0.0, 2.0, 2.5};
+    cone.scale = glm::dvec3(0.6);
+    cone.colour = {0.9f, 0.3f, 0.2f};
+    box.children = {sphere, cone};
+    auto atOrigin = settings(LodPolicy::Distance, render::kEffectCulling);
+    const render::Rgba8Image bare = frame(math::Camera::create(d).value(), atOrigin);
+    atOrigin.objects = scene::placeObjects({box}, 0.0, *mMap);
+    const render::Rgba8Image reference = frame(math::Camera::create(d).value(), atOrigin);
+    // They cover about 190 of the 128 x 96 pixels here.
+    ASSERT_GT(test::compareImages(reference, bare, 8).badPixels, 100) << "the objects are not in the frame";
+    for (double offset : {1e4, 1e6, 1e7}) {
+        const glm::dvec3 shift(offset, 0.0, -offset);
+        math::CameraDesc far = d;
+        far.eye += shift;
+        far.target += shift;
+        auto s = atOrigin;
+        s.modelToWorld = glm::translate(glm::dmat4(1.0), shift);
+        s.shading.lightPosition += shift;
+        const auto diff = test::compareImages(frame(math::Camera::create(far).value(), s), reference, 1);
+        // As for the terrain below: one float rounding of the composed translation, at most 1/255
+        // on at most 0.5% of pixels.
+        EXPECT_LE(diff.maxDelta, 1) << offset << " m: " << (diff.worst.empty() ? "" : diff.worst.front());
+        EXPECT_LE(diff.badPixels, kWidth * kHeight / 200) << offset << " m";
+        if (offset == 1e7) {
+            // The same check fails the naive float path (true-world matrices rounded to float).
+            s.cameraRelative = false;
+            const auto naive = test::compareImages(frame(math::Camera::create(far).value(), s), reference, 1);
+            EXPECT_GT(naive.badPixels, kWidth * kHeight / 200) << "the naive path should fail at 10,000 km";
+        }
+    }
 }
 
 TEST_F(CameraGLTest, TerrainFarFromTheOriginRendersTheFrameItRendersAtTheOrigin) {

@@ -234,3 +234,39 @@ TEST(FramePlanTest, ParticlesPlanTheirStateTheirStepAndALastPass) {
     EXPECT_EQ(without.passes.size(), 3u);
     EXPECT_EQ(targets(plan), targets(without));
 }
+
+// Objects: their program (shading, fog and edges in both its stages), their meshes' buffer and a
+// pass right after the terrain, so the edges pass outlines them. A scene of objects alone, naming
+// no effect, has no terrain effect's define, buffer or pass.
+TEST(FramePlanTest, ObjectsPlanTheirMeshesAndAPassBeforeTheEdges) {
+    const auto t = tree();
+    render::FrameRequest r = request(t);
+    r.key.shading = render::Shading::Gouraud;
+    r.key.effects = render::kEffectEdges | render::kEffectFog | render::kEffectCulling;
+    r.objectMeshes = {render::MeshKind::Sphere, render::MeshKind::Cone};
+    const auto plan = render::planFrame(r);
+    ASSERT_EQ(plan.passes.size(), 3u);
+    EXPECT_EQ(plan.passes[1].id, FramePass::Objects);
+    EXPECT_EQ(plan.passes[2].id, FramePass::Edges);
+    ASSERT_EQ(plan.programs.size(), 3u);
+    EXPECT_EQ(plan.programs[1].family, "objects");
+    const std::vector<std::string> defines{"SHADING_GOURAUD", "EFFECT_FOG", "EFFECT_EDGES"};
+    EXPECT_EQ(plan.programs[1].defines[0], defines);
+    EXPECT_EQ(plan.programs[1].defines[3], defines);
+    // A 33 x 17 sphere grid with 16 x 32 quads less one triangle each at the poles; a cone of 33
+    // side pairs and a 34-vertex base.
+    const std::int64_t sphere = 33 * 17 * 24 + (16 * 32 * 2 - 2 * 32) * 3 * 4, cone = (66 + 34) * 24 + (32 + 32) * 3 * 4;
+    EXPECT_EQ(plan.bytes(FrameBuffer::ObjectMeshes), sphere + cone);
+
+    render::FrameRequest alone = request(t);
+    alone.objectMeshes = {render::MeshKind::Box};
+    const auto objectsOnly = render::planFrame(alone);
+    EXPECT_EQ(minus(buffers(objectsOnly), buffers(render::planFrame(request(t)))), std::set<FrameBuffer>{FrameBuffer::ObjectMeshes});
+    EXPECT_EQ(objectsOnly.bytes(FrameBuffer::ObjectMeshes), 24 * 24 + 36 * 4);
+    ASSERT_EQ(objectsOnly.programs.size(), 2u);
+    for (const auto& p : objectsOnly.programs)
+        for (const auto& stage : p.defines)
+            for (const std::string& d : stage) EXPECT_EQ(d.rfind("EFFECT_", 0), std::string::npos) << p.name << ": " << d;
+    EXPECT_EQ(objectsOnly.passes.size(), 2u);
+    EXPECT_TRUE(objectsOnly.simulation.empty());
+}

@@ -128,6 +128,25 @@ TEST_F(FlyTest, ParticlesFallFromFrameToFrame) {
     EXPECT_GT(differing(six, nine), 50) << "the flakes did not move";
 }
 
+// The lecture's hierarchy spins with fly's time: the same still camera half a second later sees the
+// spheres elsewhere (and the terrain where it was).
+TEST_F(FlyTest, TheSphereHierarchySpins) {
+    const fs::path still = mDir / "still.flight";
+    std::ofstream(still) << "tessera-flight 1\n0  1800 110 6080  1800 80 5700\n100  1800 110 6080  1800 80 5700\n";
+    const std::string play = "--scene " TESSERA_HEIGHTMAPS "/hills_spheres.toml --play " + still.string() + " --fixed-step 0.5 ";
+    ASSERT_EQ(fly(play + "--frames 2 --screenshot " + (mDir / "a.png").string()), 0);
+    ASSERT_EQ(fly(play + "--frames 3 --screenshot " + (mDir / "b.png").string()), 0);
+    const Rgba8Image a = load(mDir / "a.png"), b = load(mDir / "b.png");
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    int moved = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = a.width / 2; x < a.width; ++x) {  // clear of the HUD
+            const std::size_t i = (std::size_t(y) * a.width + x) * 4;
+            moved += std::abs(int(a.pixels[i]) - int(b.pixels[i])) + std::abs(int(a.pixels[i + 2]) - int(b.pixels[i + 2])) > 24;
+        }
+    EXPECT_GT(moved, 200) << "the spheres did not turn";
+}
+
 TEST_F(FlyTest, RecordsAFlightThatPlaysBack) {
     const fs::path flight = mDir / "recorded.flight";
     ASSERT_EQ(fly("--frames 10 --fixed-step 0.5 --record " + flight.string()), 0);
