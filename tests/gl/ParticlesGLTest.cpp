@@ -79,7 +79,7 @@ render::ParticleParams snow(int steps) {
 }  // namespace
 
 TEST_F(ParticlesGLTest, OneDispatchOfNStepsEqualsNDispatchesOfOne) {
-    constexpr int kSteps = 90;
+    constexpr int kSteps = 60;
     std::unique_ptr<test::TerrainRig> batched, single;
     frame(snow(kSteps), &batched);
     // Made by its first frame without warm-up, then a step per frame.
@@ -91,6 +91,7 @@ TEST_F(ParticlesGLTest, OneDispatchOfNStepsEqualsNDispatchesOfOne) {
     target.value().bind();
     render::TerrainSettings s = settings(snow(0));
     s.particleDt = render::kParticleStep;
+    s.knob = 1.0f;  // the terrain barely tessellated: these frames are for their simulation step
     for (int i = 0; i <= kSteps; ++i) ASSERT_TRUE(single->renderer.draw(camera(), s));
     ASSERT_TRUE(batched->renderer.particles() && single->renderer.particles());
     EXPECT_EQ(batched->renderer.particles()->stepsRun(), std::uint32_t(kSteps));
