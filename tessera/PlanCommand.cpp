@@ -9,7 +9,6 @@
 
 #include "engine/gl/HeadlessContext.h"
 #include "engine/render/FramePlan.h"
-#include "engine/render/ObjectPass.h"
 #include "engine/terrain/Terrain.h"
 #include "engine/scene/Scene.h"
 #include "tessera/CommandOptions.h"
@@ -55,20 +54,15 @@ int run(const std::string& scenePath, const std::string& out) {
     const scene::Scene& s = sc.value();
     const auto terrainData = terrain::Terrain::create(map.value(), s.patchTexels, s.patchLevels, info.maxTessLevel);
     if (!terrainData) return report(terrainData.error());
-    render::FrameRequest r;
-    r.key = s.key;
-    r.wireframeOverlay = s.wireframe;
-    r.width = s.width;
-    r.height = s.height;
+    render::TerrainSettings settings;
+    settings.key = s.key;
+    settings.wireframeOverlay = s.wireframe;
+    settings.params = s.params;
+    settings.objects = scene::placeObjects(s.objects, s.time, map.value());
+    render::FrameRequest r = render::frameRequest(settings, terrainData.value(), info.maxTessLevel, s.width, s.height);
     r.msaa = s.msaa;
     r.supersample = s.supersample;
     r.floatDepth = s.camera.depth == math::DepthMode::ReversedZ;
-    r.mapWidth = map.value().width();
-    r.mapHeight = map.value().height();
-    r.tree = &terrainData.value().tree();
-    r.maxTessLevel = info.maxTessLevel;
-    r.particleCount = s.params.particles.count;
-    r.objectMeshes = render::meshesOf(scene::placeObjects(s.objects, s.time, map.value()));
     const std::string json = planJson(render::planFrame(r)).dump(2) + "\n";
     if (out.empty()) {
         std::fputs(json.c_str(), stdout);

@@ -93,6 +93,22 @@ std::int64_t FramePlan::bytes(FrameBuffer b) const {
     return 0;
 }
 
+FrameRequest frameRequest(const TerrainSettings& settings, const terrain::Terrain& terrain, int maxTessLevel, int width,
+                          int height) {
+    FrameRequest r;
+    r.width = width;
+    r.height = height;
+    r.key = settings.key;
+    r.wireframeOverlay = settings.wireframeOverlay;
+    r.mapWidth = terrain.heightmap().width();
+    r.mapHeight = terrain.heightmap().height();
+    r.tree = &terrain.tree();
+    r.maxTessLevel = maxTessLevel;
+    r.particleCount = settings.params.particles.count;
+    r.objectMeshes = meshesOf(settings.objects);
+    return r;
+}
+
 FramePlan planFrame(const FrameRequest& r) {
     FramePlan plan;
     const unsigned needs = needsOf(r);

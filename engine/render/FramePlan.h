@@ -12,7 +12,9 @@
 
 #include "engine/render/Meshes.h"
 #include "engine/render/RenderKey.h"
+#include "engine/render/TerrainSettings.h"
 #include "engine/terrain/PatchTree.h"
+#include "engine/terrain/Terrain.h"
 
 namespace tessera::render {
 
@@ -126,6 +128,11 @@ inline constexpr std::string_view kObjectsProgram = "objects";
 
 /// Pure: no GL, no heights.
 FramePlan planFrame(const FrameRequest& request);
+/// What a frame of `settings` over `terrain` asks for into a width x height target (0: the
+/// caller's framebuffer) on a driver whose largest tessellation level is maxTessLevel; msaa,
+/// supersample and float depth, which describe the caller's targets, stay at their defaults.
+FrameRequest frameRequest(const TerrainSettings& settings, const terrain::Terrain& terrain, int maxTessLevel, int width,
+                          int height);
 
 /// The stage order of PlannedProgram::defines.
 inline constexpr gl::Stage kPlannedStages[] = {gl::Stage::Vertex, gl::Stage::TessControl, gl::Stage::TessEvaluation,

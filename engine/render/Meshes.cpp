@@ -2,6 +2,7 @@
 // sides and a flat base.
 #include "engine/render/Meshes.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -94,6 +95,14 @@ Mesh makeMesh(MeshKind mesh) {
         case MeshKind::Cone: return cone();
     }
     return sphere();
+}
+
+std::vector<MeshKind> meshesOf(const std::vector<PlacedObject>& objects) {
+    std::vector<MeshKind> kinds;
+    for (int k = 0; k < kMeshCount; ++k)
+        if (std::any_of(objects.begin(), objects.end(), [k](const PlacedObject& o) { return int(o.mesh) == k; }))
+            kinds.push_back(MeshKind(k));
+    return kinds;
 }
 
 std::int64_t meshBytes(MeshKind mesh) {

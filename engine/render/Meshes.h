@@ -47,4 +47,7 @@ struct PlacedObject {
     glm::vec3 colour{0.8f};
 };
 
+/// The distinct meshes of `objects`, in registry order.
+std::vector<MeshKind> meshesOf(const std::vector<PlacedObject>& objects);
+
 }  // namespace tessera::render

@@ -4,19 +4,9 @@
 #include <algorithm>
 #include <cstdint>
 
-#include <glm/matrix.hpp>
-
 #include "engine/math/Perspective.h"
 
 namespace tessera::render {
-
-std::vector<MeshKind> meshesOf(const std::vector<PlacedObject>& objects) {
-    std::vector<MeshKind> kinds;
-    for (int k = 0; k < kMeshCount; ++k)
-        if (std::any_of(objects.begin(), objects.end(), [k](const PlacedObject& o) { return int(o.mesh) == k; }))
-            kinds.push_back(MeshKind(k));
-    return kinds;
-}
 
 ObjectPass ObjectPass::create(const std::vector<MeshKind>& meshes) {
     ObjectPass pass;

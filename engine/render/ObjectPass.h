@@ -34,7 +34,4 @@ private:
     std::array<Range, kMeshCount> mRanges{};
 };
 
-/// The distinct meshes of `objects`, in registry order.
-std::vector<MeshKind> meshesOf(const std::vector<PlacedObject>& objects);
-
 }  // namespace tessera::render

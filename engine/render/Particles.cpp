@@ -37,8 +37,8 @@ core::Result<ParticleSystem> ParticleSystem::create(const ParticleParams& params
 
 void ParticleSystem::setVolume(const gl::Program& p, const ParticleFrame& frame) const {
     const double l = mParams.volume;
-    const glm::dvec3 wrap(std::fmod(std::fmod(frame.trueEye.x, l) + l, l), std::fmod(std::fmod(frame.trueEye.y, l) + l, l),
-                          std::fmod(std::fmod(frame.trueEye.z, l) + l, l));
+    const auto wrapped = [l](double v) { return std::fmod(std::fmod(v, l) + l, l); };  // into [0, l)
+    const glm::dvec3 wrap(wrapped(frame.trueEye.x), wrapped(frame.trueEye.y), wrapped(frame.trueEye.z));
     p.set("u_volume", mParams.volume);
     p.set("u_cameraWrap", glm::vec3(wrap));
     p.set("u_drawEye", frame.drawEye);

@@ -105,18 +105,7 @@ gl::Buffer storage(FrameBuffer id, const std::vector<T>& data) {
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings) const { return plan(settings, 0, 0); }
 
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int height) const {
-    FrameRequest r;
-    r.width = width;
-    r.height = height;
-    r.key = settings.key;
-    r.wireframeOverlay = settings.wireframeOverlay;
-    r.mapWidth = mTerrain->heightmap().width();
-    r.mapHeight = mTerrain->heightmap().height();
-    r.tree = &mTerrain->tree();
-    r.maxTessLevel = mInfo.maxTessLevel;
-    r.particleCount = settings.params.particles.count;
-    r.objectMeshes = meshesOf(settings.objects);
-    return planFrame(r);
+    return planFrame(frameRequest(settings, *mTerrain, mInfo.maxTessLevel, width, height));
 }
 
 void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodParams& lod) {
@@ -185,7 +174,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         programs.push_back(program.value());
         setUniforms(*program.value(), planned.key, camera, settings, lod, view);
     }
-    const ParticleFrame particleInputs = particleFrame(camera, view);
+    const ParticleFrame particleInputs = plan.simulation.empty() ? ParticleFrame{} : particleFrame(camera, view);
     if (!plan.simulation.empty())
         if (auto st = simulateParticles(settings, particleInputs); !st) return st.error();
     uploadPatches(mTerrain->select(lod, view));  // after the bounds, whose edge numbering it passes on
