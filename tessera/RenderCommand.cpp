@@ -59,6 +59,19 @@ nlohmann::json statsJson(const render::FrameStats& s, std::int64_t predictedCpu,
     return j;
 }
 
+// The patch tree and the bounds this frame built over it: what they are, how long they took (on
+// all cores) and what they hold.
+nlohmann::json preprocessingJson(const terrain::Terrain& t) {
+    nlohmann::json j;
+    j["patch_texels"] = t.tree().basePatchTexels();
+    j["patch_levels"] = t.tree().levelCount();
+    const terrain::ErrorBounds* b = t.bounds();
+    j["bounds"] = !b ? "none" : !b->hasTables() ? "patch bounds" : b->exactRings() ? "error tables with exact rings" : "error tables";
+    j["bounds_ms"] = b ? b->buildMs : 0.0;
+    j["bounds_bytes"] = b ? b->bytes() : 0;
+    return j;
+}
+
 // What the map is and where its spacing and placement came from.
 nlohmann::json heightmapJson(const terrain::Heightmap& m, const glm::dvec3& worldOffset) {
     nlohmann::json j;
@@ -198,6 +211,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
                                                       render::lodView(camera.value(), settings));
         auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
         json["heightmap"] = heightmapJson(map.value(), worldOffset);
+        json["preprocessing"] = preprocessingJson(terrainData.value());
         std::ofstream file(o.stats);
         file << json.dump(2) << "\n";
         if (!file) return report({core::ErrorCode::OutputFailed, "cannot write '" + o.stats + "'"});

@@ -101,8 +101,8 @@ int patchTexelsFor(const BenchConfig& c, const gl::ContextInfo& info) {
 }
 
 std::vector<PolicySweep> BenchConfig::defaultSweeps() {
-    // Coarse: the search refines the headline. Uniform 32 is already 2 segments per texel of the
-    // default 16-texel patches (8 million triangles on a 1025^2 map).
+    // Coarse: the search refines the headline. Uniform 32 is already 2.7 segments per texel of the
+    // default 12-texel patches (14 million triangles on a 1025^2 map).
     return {{terrain::LodPolicy::Uniform, {2, 4, 8, 16, 32}},
             {terrain::LodPolicy::Distance, {32, 64, 128, 256, 512}},
             {terrain::LodPolicy::EdgePixels, {16, 8, 4, 2, 1}},

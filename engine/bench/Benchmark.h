@@ -56,7 +56,11 @@ struct BenchConfig {
     static std::vector<PolicySweep> defaultSweeps();
 };
 
-inline constexpr int kDefaultPatchTexels = 16;
+/// 12 texels: up to 5.3 segments per texel at level 64. Against 16, error-bounded LOD draws 9-49%
+/// fewer triangles at the headline's 1 px on four of the six real-map runs (St Helens low: 9,761
+/// -> 5,023) and the same on the other two; 8 texels saves triangles too but loses more time to
+/// the extra patches than it gains (Everest's low flight: 15.4 ms against distance LOD's 12.1).
+inline constexpr int kDefaultPatchTexels = 12;
 /// The clear colour of every frame the benchmark draws.
 inline constexpr float kSky[3] = {0.62f, 0.74f, 0.86f};
 

@@ -426,6 +426,13 @@ void append(std::vector<T>& to, const std::vector<T>& from) {
 
 }  // namespace
 
+std::int64_t ErrorBounds::bytes() const {
+    std::int64_t n = 0;
+    for (const auto* t : {&edgeError, &edgeMinMax, &interiorError, &quarterError, &quarterMinMax, &ringWindowError, &ringError, &patchBounds})
+        n += static_cast<std::int64_t>(t->size() * sizeof(float));
+    return n + static_cast<std::int64_t>((edges.size() * sizeof(EdgeIds)) + edgeBase.size() * sizeof(int));
+}
+
 int exactRingLevels(const PatchTree& tree) {
     int levels = 0;
     while (levels < tree.levelCount() && tree.levels[std::size_t(levels)].patchTexels <= kExactRingTexels) ++levels;

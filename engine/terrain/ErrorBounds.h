@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -84,6 +85,8 @@ struct ErrorBounds {
     /// The error tables were built (build()), not the patch bounds alone.
     bool hasTables() const { return !interiorError.empty(); }
     bool exactRings(int level) const { return level < ringLevels; }
+    /// The bytes every table and bound holds.
+    std::int64_t bytes() const;
 
     float edge(int id, int segments) const { return edgeError[static_cast<std::size_t>(id) * maxSegments + segments - 1]; }
     float interior(int patch, int segments) const {

@@ -162,8 +162,11 @@ float interiorLevel(int qx, int qz) {
     return chooseErrorLevel(true, (g_patchBase + qz * g_count.x + qx) * u_maxSegments, patchDepth(qx, qz));
 }
 
-// chooseInnerLevel() in engine/terrain/LodPolicy.cpp.
-float chooseInnerLevel(int px, int pz, float outer[4], float interior) {
+// chooseInnerLevel() in engine/terrain/LodPolicy.cpp, split over the control shader's invocations:
+// `lane` of `lanes` tries every lanes-th candidate from the first and returns the first that meets
+// the target, or 0; the smallest of the lanes' answers is the serial scan's. Past every candidate
+// the twin falls back to innerFallback().
+float chooseInnerLevel(int px, int pz, float outer[4], float interior, int lane, int lanes) {
     int q = g_patchBase + pz * g_count.x + px;
     vec4 d = quarterDepths(px, pz);
     vec4 strip = vec4(min(d[0], d[2]), min(d[0], d[1]), min(d[1], d[3]), min(d[2], d[3]));
@@ -171,7 +174,7 @@ float chooseInnerLevel(int px, int pz, float outer[4], float interior) {
     int last = int(u_maxLevel), size = max(extent.x, extent.y);
     bool coarsest = outer[0] == 1.0 && outer[1] == 1.0 && outer[2] == 1.0 && outer[3] == 1.0;
     bool even = outer[0] == outer[1] && outer[1] == outer[2] && outer[2] == outer[3];
-    for (int s = max(int(interior), coarsest ? 1 : 2); s <= last; ++s) {
+    for (int s = max(int(interior), coarsest ? 1 : 2) + lane; s <= last; s += lanes) {
         if (s > size && !(even && outer[0] == float(s))) continue;
         if (!quartersMeet(q, s, d)) continue;
         bool met = true;
@@ -187,7 +190,12 @@ float chooseInnerLevel(int px, int pz, float outer[4], float interior) {
         }
         if (met) return float(s);
     }
-    return float(min(last, size));
+    return 0.0;
+}
+
+float innerFallback(int px, int pz) {
+    ivec2 extent = ivec2(patchHi(px, pz) - patchLo(px, pz));
+    return float(min(int(u_maxLevel), max(extent.x, extent.y)));
 }
 
 float errorEdgeLevel(vec3 a, vec3 b, int edge) {

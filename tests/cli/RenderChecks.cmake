@@ -42,6 +42,22 @@ endif()
 if(NOT EXISTS ${WORK}/frame.exr)
   fail("no EXR written")
 endif()
+string(JSON bounds GET "${stats}" preprocessing bounds)
+if(NOT bounds STREQUAL "patch bounds")  # culling reads them; distance LOD needs no error tables
+  fail("a culled distance frame built '${bounds}'")
+endif()
+
+# An error-bounded frame over a tree reports the tables it built, their time and their memory.
+expect_run(0 "wrote ${WORK}/bounded.json" render --heightmap ${HILLS} --size 160x120 --msaa 0 --policy error-bounded
+           --knob 2 --spacing equal --patch-texels 16 --patch-levels 0 --out ${WORK}/bounded.png --stats ${WORK}/bounded.json)
+file(READ ${WORK}/bounded.json stats)
+string(JSON bounds GET "${stats}" preprocessing bounds)
+string(JSON boundsMs GET "${stats}" preprocessing bounds_ms)
+string(JSON boundsBytes GET "${stats}" preprocessing bounds_bytes)
+string(JSON levels GET "${stats}" preprocessing patch_levels)
+if(NOT bounds STREQUAL "error tables with exact rings" OR NOT boundsMs GREATER 0 OR boundsBytes LESS 1000000 OR NOT levels EQUAL 5)
+  fail("error-bounded preprocessing: '${bounds}', ${boundsMs} ms, ${boundsBytes} bytes, ${levels} levels")
+endif()
 
 # Supersampling draws at 2x and resolves to the output size, with the same triangles: LOD is the
 # output's (edge-pixels, whose levels follow the viewport, would double them if it saw the 2x).
