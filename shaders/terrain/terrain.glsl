@@ -65,6 +65,9 @@ const ivec2 kSideCorners[4] = ivec2[4](ivec2(0, 3), ivec2(0, 1), ivec2(1, 2), iv
 
 void main() {
     o_vertex[gl_InvocationID].texel = i_vertex[gl_InvocationID].texel;
+#ifndef LOD_ERROR_BOUNDED
+    if (gl_InvocationID != 0) return;  // the other policies' levels are a few lines: one invocation
+#endif
     int drawIndex = u_firstPatch + gl_PrimitiveID;
     PatchNode node = u_nodes.nodes[drawIndex];
     useLevel(node.cell.x);
@@ -96,8 +99,8 @@ void main() {
     float sides[4] = joined(float[4](p_side[0], p_side[1], p_side[2], p_side[3]), node.join);
     if (!culled && g_exact) p_inner[lane] = chooseInnerLevel(px, pz, sides, level, lane, 4);
     barrier();
-#endif
     if (gl_InvocationID != 0) return;
+#endif
     float outer[4] = float[4](0.0, 0.0, 0.0, 0.0);
     float inner[2] = float[2](0.0, 0.0);
     if (!culled) {
