@@ -68,6 +68,10 @@ tessera_module(terrain
           engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
           engine/terrain/RingStencils.cpp engine/terrain/Terrain.cpp
   DEPS tessera_core tessera_math tessera_raster)
+# The ring measure's loop over a batch of patches vectorises only where GCC does not unroll and
+# jam the loop over rows around it (GCC 12: 4x slower scalar code).
+set_source_files_properties(engine/terrain/RingStencils.cpp PROPERTIES
+  COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-fno-loop-unroll-and-jam>)
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/DriverResidency.cpp engine/gl/HeadlessContext.cpp
           engine/gl/ShaderSource.cpp engine/gl/Program.cpp engine/gl/OffscreenTarget.cpp engine/gl/PipelineQueries.cpp engine/gl/Window.cpp

@@ -132,6 +132,9 @@ void Program::set(const std::string& name, const glm::mat3& v) const {
 void Program::set(const std::string& name, const glm::mat4& v) const {
     glProgramUniformMatrix4fv(id(), settable(name), 1, GL_FALSE, glm::value_ptr(v));
 }
+void Program::set(const std::string& name, const std::vector<int>& v) const {
+    glProgramUniform1iv(id(), settable(name + "[0]"), static_cast<GLsizei>(v.size()), v.data());
+}
 
 std::vector<std::string> Program::requestedUniforms() const {
     std::vector<std::string> names;

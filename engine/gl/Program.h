@@ -54,6 +54,8 @@ public:
     void set(const std::string& name, const glm::vec3& v) const;
     void set(const std::string& name, const glm::mat3& v) const;
     void set(const std::string& name, const glm::mat4& v) const;
+    /// An int array from its first element on (requested as GL lists it: `name[0]`).
+    void set(const std::string& name, const std::vector<int>& v) const;
     /// Every name asked for through uniform() or set() so far, sorted.
     std::vector<std::string> requestedUniforms() const;
     /// The program's active uniforms in the default block, sorted, by GL introspection.

@@ -27,7 +27,8 @@ PlannedProgram program(std::string name, const RenderKey& key) {
 }
 
 // The error tables' sizes (ErrorBounds): per edge and per patch of every level, a row of
-// maxTessLevel floats; the exact rings for the levels up to kExactRingTexels, under equal spacing.
+// maxTessLevel floats; the exact rings for the levels up to kExactRingTexels, under equal spacing
+// (ErrorBounds::ringError's blocks).
 void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
     const terrain::PatchTree& tree = *r.tree;
     std::int64_t edges = 0;
@@ -42,10 +43,11 @@ void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
         out.push_back({FrameBuffer::RingErrors, f});  // one unused float: an empty buffer cannot be bound
         return;
     }
-    const int ringLevels = terrain::exactRingLevels(tree);
-    const std::int64_t ringPatches = ringLevels < tree.levelCount() ? tree.patchBase[std::size_t(ringLevels)] : patches;
-    const std::int64_t pairs = std::int64_t(exactRingInner(tree)) * terrain::RingPatterns::pairsPerInner();
-    out.push_back({FrameBuffer::RingErrors, ringPatches * 4 * pairs * f});
+    std::int64_t ring = 0;
+    for (int k = 0; k < terrain::exactRingLevels(tree); ++k)
+        ring += std::int64_t(tree.levels[std::size_t(k)].patchCount()) * 4 * terrain::ringInnerLevels(tree, k, exactRingInner(tree)) *
+                terrain::RingPatterns::pairsPerInner();
+    out.push_back({FrameBuffer::RingErrors, ring * f});
 }
 
 }  // namespace

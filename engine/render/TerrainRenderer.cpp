@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <glm/matrix.hpp>
@@ -110,8 +111,10 @@ FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int 
 
 void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodParams& lod) {
     if (plan.has(FrameBuffer::EdgeErrors)) {
-        const terrain::ErrorBounds& b = mTerrain->errorTables();
-        if (readsExactRings(lod) && !b.exactRings()) {
+        const terrain::ErrorBounds* b = mTerrain->bounds();
+        if (!readsExactRings(lod)) {
+            mTerrain->errorTables();
+        } else if (!b || !b->exactRings()) {
             // This driver's own transition rings, for the strips up to exactRingInner() deep. Only
             // equal spacing reads them, so they are measured the first time such a frame asks.
             const auto rings = captureRingPatterns(mInfo, exactRingInner(mTerrain->tree()));
@@ -282,8 +285,17 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         p.set("u_forwardModel", view.forwardModel);
         const bool exact = bounds && bounds->exactRings() && key.spacing == terrain::Spacing::Equal;
         p.set("u_ringLevels", exact ? bounds->ringLevels : 0);
-        p.set("u_ringPairs", bounds ? bounds->ringPairs : 0);
-        p.set("u_ringMaxInner", bounds ? bounds->ringMaxInner : 0);
+        std::vector<int> ringBase(terrain::kMaxPatchLevels, 0), ringInner(terrain::kMaxPatchLevels, 0);
+        if (exact) {
+            TESSERA_CHECK(bounds->ringError.size() <= std::size_t(std::numeric_limits<int>::max()), "ring table of %zu floats",
+                          bounds->ringError.size());
+            for (std::size_t k = 0; k < bounds->ringBase.size(); ++k) {
+                ringBase[k] = static_cast<int>(bounds->ringBase[k]);
+                ringInner[k] = bounds->ringInner[k];
+            }
+        }
+        p.set("u_ringBase", ringBase);
+        p.set("u_ringInner", ringInner);
         p.set("u_ringBand", terrain::kRingBand);
         p.set("u_quarterRanges", bounds ? static_cast<int>(bounds->quarterError.size()) : 0);
         p.set("u_maxSegments", mInfo.maxTessLevel);

@@ -254,15 +254,16 @@ void parallelFor(int count, unsigned threads, Work work) {
     for (auto& th : pool) th.join();
 }
 
-// Every side's strip error for every tabulated (outer, inner) pair, at least the patch's twist.
-// Patches of one size share their stencils (a grid has at most four sizes: whole patches and the
-// shorter ones along its far sides) and are measured kBatch at a time. Entries the policy never
+// Every side's strip error for every tabulated (outer, inner) pair, at least the patch's twist, into
+// one level's block of the ring table (`inner` inner levels a side). Patches of one size share their
+// stencils (a grid has at most four sizes: whole patches and the shorter ones along its far sides)
+// and are measured a RingBatch at a time, one job per batch and side. Entries the policy never
 // reads stay infinite: from the patch's size across a strip on it does not look at that side (no
 // texel lies inside the strip), and an inner level of one stands only beside outer levels of one.
 void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const RingPatterns& rings,
-                  unsigned threads, const std::vector<float>& twists, float* ringError) {
-    const auto ringPairs = static_cast<std::size_t>(rings.pairCount());
-    constexpr std::size_t kBatch = 16;
+                  int inner, unsigned threads, const std::vector<float>& twists, float* ringError) {
+    const auto sidePairs = static_cast<std::size_t>(inner * RingPatterns::pairsPerInner());
+    constexpr std::size_t kBatch = RingBatch::kSize;
     std::map<std::pair<int, int>, std::vector<int>> bySize;
     for (int p = 0; p < grid.patchCount(); ++p) {
         if (!drawable[std::size_t(p)]) continue;
@@ -284,38 +285,35 @@ void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, cons
     std::vector<std::array<RingStencils, 4>> stencils(sizes.size());
     parallelFor(int(sizes.size() * 4), threads, [&](int job) {
         const auto [w, d] = sizes[std::size_t(job / 4)];
-        stencils[std::size_t(job / 4)][std::size_t(job % 4)] = RingStencils::build(rings.strips[std::size_t(job % 4)], w, d, map);
+        stencils[std::size_t(job / 4)][std::size_t(job % 4)] = RingStencils::build(rings.strips[std::size_t(job % 4)], w, d);
     });
-    parallelFor(int(batches.size()), threads, [&](int id) {
-        const Batch& batch = batches[std::size_t(id)];
+    // Sides as separate jobs: a level of large patches has only a few batches to share out.
+    parallelFor(int(batches.size() * 4), threads, [&](int job) {
+        const Batch& batch = batches[std::size_t(job / 4)];
+        const int side = job % 4;
         const auto [w, d] = sizes[batch.size];
-        std::vector<std::size_t> corner;
+        std::vector<glm::ivec2> corners;
         for (int p : batch.patches) {
             const PatchBox b = box(grid, p);
-            corner.push_back(static_cast<std::size_t>(b.z0) * map.width() + b.x0);
+            corners.push_back({b.x0, b.z0});
         }
-        std::vector<float> heights, worst(batch.patches.size());
-        for (int side = 0; side < 4; ++side) {
-            const RingStencils& own = stencils[batch.size][std::size_t(side)];
-            heights.clear();
-            for (int p : batch.patches) {
-                const PatchBox b = box(grid, p);
-                own.sampleVertices(map, b.x0, b.z0, heights);
+        RingBatch measured = RingBatch::gather(map, w, d, corners);
+        const RingStencils& own = stencils[batch.size][std::size_t(side)];
+        own.sampleVertices(map, corners, measured);
+        float worst[kBatch];
+        const auto store = [&](int outer, int in) {
+            own.measure(rings.pairIndex(outer, in), measured, worst);
+            for (std::size_t i = 0; i < batch.patches.size(); ++i) {
+                const auto p = static_cast<std::size_t>(batch.patches[i]);
+                ringError[(p * 4 + std::size_t(side)) * sidePairs + std::size_t(RingPatterns::pairRow(outer, in))] =
+                    std::max(worst[i], twists[p]);
             }
-            const int across = side % 2 == 0 ? w : d;
-            for (int inner = 1; inner <= rings.maxInner; ++inner)
-                for (int outer = inner - kRingBand; outer <= inner + kRingBand; ++outer) {
-                    const int pair = rings.pairIndex(outer, inner);
-                    if (pair < 0) continue;
-                    const bool read = inner < across && (inner > 1 || outer == 1);
-                    if (read) own.measure(pair, map, corner, heights, worst.data());
-                    for (std::size_t i = 0; i < batch.patches.size(); ++i) {
-                        const auto p = static_cast<std::size_t>(batch.patches[i]);
-                        ringError[(p * 4 + std::size_t(side)) * ringPairs + std::size_t(pair)] =
-                            read ? std::max(worst[i], twists[p]) : std::numeric_limits<float>::infinity();
-                    }
-                }
-        }
+        };
+        const int across = side % 2 == 0 ? w : d;
+        if (across > 1) store(1, 1);  // an inner level of one stands only beside outer levels of one
+        for (int in = 2; in <= std::min(inner, across - 1); ++in)
+            for (int outer = in - kRingBand; outer <= in + kRingBand; ++outer)
+                if (rings.pairIndex(outer, in) >= 0) store(outer, in);
     });
 }
 
@@ -327,9 +325,22 @@ std::vector<char> drawablePatches(const PatchTree& tree, int level) {
     return drawable;
 }
 
-// One level's tables but the rings, its edges numbered from 0. Above the base, a drawable patch's
-// regular grid of 2m segments is its four children's grids of m (finer: the level below, and its
-// grid), so those counts are taken from the children instead of measured again.
+// One level's window bounds (ErrorBounds::ringWindowError), its patch p's row at out + p * maxSegments.
+void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
+                         int measuredSegments, unsigned threads, float* out) {
+    parallelFor(grid.patchCount(), threads, [&](int p) {
+        if (!drawable[std::size_t(p)]) return;
+        const PatchBox b = box(grid, p);
+        const Moments moments(map, b);
+        for (int s = 1; s <= measuredSegments; ++s)
+            out[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureRing(map, b, moments, s);
+    });
+}
+
+// One level's tables but the rings and the window bounds, its edges numbered from 0. Above the
+// base, a drawable patch's regular grid of 2m segments is its four children's grids of m (finer:
+// the level below, and its grid), so those counts are taken from the children instead of measured
+// again.
 ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
                        int measuredSegments, unsigned threads, const ErrorBounds* finer, const PatchGrid* finerGrid) {
     ErrorBounds e;
@@ -339,7 +350,6 @@ ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable,
     e.edgeError.assign(static_cast<std::size_t>(edgeCount) * maxSegments, 0.0f);
     e.edgeMinMax.assign(static_cast<std::size_t>(edgeCount) * 2, 0.0f);
     e.interiorError.assign(static_cast<std::size_t>(grid.patchCount()) * maxSegments, std::numeric_limits<float>::infinity());
-    e.ringWindowError.assign(e.interiorError.size(), std::numeric_limits<float>::infinity());
     e.quarterError.assign(e.interiorError.size() * 4, std::numeric_limits<float>::infinity());
     e.quarterMinMax.assign(static_cast<std::size_t>(grid.patchCount()) * 8, 0.0f);
     e.patchBounds.assign(static_cast<std::size_t>(grid.patchCount()) * 8, 0.0f);
@@ -386,7 +396,6 @@ ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable,
             e.quarterMinMax[(static_cast<std::size_t>(p) * 4 + q) * 2 + 1] = hi;
         }
         const int w = b.x1 - b.x0, d = b.z1 - b.z0;
-        const Moments moments(map, b);
         for (int s = 1; s <= measuredSegments; ++s) {
             const std::size_t at = static_cast<std::size_t>(p) * maxSegments + s - 1;
             const auto quarter = [&](int q) -> float& { return e.quarterError[(static_cast<std::size_t>(p) * 4 + q) * maxSegments + s - 1]; };
@@ -396,7 +405,6 @@ ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable,
                 const bool vertexOnEveryTexel = s % w == 0 && s % d == 0;
                 const float shrink = vertexOnEveryTexel ? 1.0f / (float(s / w) * float(s / d)) : 0.0f;
                 e.interiorError[at] = vertexOnEveryTexel ? twist * shrink : std::numeric_limits<float>::infinity();
-                e.ringWindowError[at] = 0.0f;  // the ring lies in the first row of texel cells (measureRing())
                 for (int q = 0; q < 4; ++q)
                     quarter(q) = vertexOnEveryTexel ? partTwist[q] * shrink : std::numeric_limits<float>::infinity();
                 continue;
@@ -412,11 +420,18 @@ ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable,
                 for (int q = 0; q < 4; ++q) quarter(q) = std::max(measured[q], partTwist[q]);
             }
             e.interiorError[at] = std::max({quarter(0), quarter(1), quarter(2), quarter(3)});
-            e.ringWindowError[at] = measureRing(map, b, moments, s);
         }
         measureBounds(map, b, &e.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
     return e;
+}
+
+// The window bounds of levels from..to-1 of e's tree.
+void measureWindows(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, int from, int to) {
+    for (int k = from; k < to; ++k)
+        measureLevelWindows(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, e.maxSegments,
+                            measuredSegments(tree, k, e.maxSegments), threads,
+                            &e.ringWindowError[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * e.maxSegments]);
 }
 
 template <class T>
@@ -430,13 +445,24 @@ std::int64_t ErrorBounds::bytes() const {
     std::int64_t n = 0;
     for (const auto* t : {&edgeError, &edgeMinMax, &interiorError, &quarterError, &quarterMinMax, &ringWindowError, &ringError, &patchBounds})
         n += static_cast<std::int64_t>(t->size() * sizeof(float));
-    return n + static_cast<std::int64_t>((edges.size() * sizeof(EdgeIds)) + edgeBase.size() * sizeof(int));
+    return n + static_cast<std::int64_t>((edges.size() * sizeof(EdgeIds)) + edgeBase.size() * sizeof(int) +
+                                         ringBase.size() * sizeof(std::int64_t) + ringInner.size() * sizeof(int));
 }
 
 int exactRingLevels(const PatchTree& tree) {
     int levels = 0;
     while (levels < tree.levelCount() && tree.levels[std::size_t(levels)].patchTexels <= kExactRingTexels) ++levels;
     return levels;
+}
+
+int ringInnerLevels(const PatchTree& tree, int level, int maxInner) {
+    return std::max(1, std::min({maxInner, measuredSegments(tree, level, maxInner), tree.levels[std::size_t(level)].patchTexels - 1}));
+}
+
+int measuredSegments(const PatchTree& tree, int level, int maxSegments) {
+    // A large patch above the base reads no count past kSplitLevel: the selection splits one that
+    // needs more, and only asks whether one does.
+    return level > 0 && tree.levels[std::size_t(level)].patchTexels > kFullTableTexels ? std::min(maxSegments, kSplitLevel) : maxSegments;
 }
 
 ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads,
@@ -449,10 +475,7 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     ErrorBounds finer;
     for (int k = 0; k < tree.levelCount(); ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
-        // Above the levels with exact rings a drawn patch reads no count past kSplitLevel: the
-        // selection splits a patch that needs more, and only asks whether one does.
-        const int measured = k > 0 && grid.patchTexels > kExactRingTexels ? std::min(maxSegments, kSplitLevel) : maxSegments;
-        ErrorBounds level = buildLevel(grid, drawablePatches(tree, k), map, maxSegments, measured, threads,
+        ErrorBounds level = buildLevel(grid, drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments), threads,
                                        k > 0 ? &finer : nullptr, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr);
         e.edges.push_back({grid.patchesX, grid.patchesZ});
         e.edgeBase.push_back(edges);
@@ -462,13 +485,23 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
         append(e.interiorError, level.interiorError);
         append(e.quarterError, level.quarterError);
         append(e.quarterMinMax, level.quarterMinMax);
-        append(e.ringWindowError, level.ringWindowError);
         append(e.patchBounds, level.patchBounds);
         finer = std::move(level);
     }
+    e.ringWindowError.assign(e.interiorError.size(), std::numeric_limits<float>::infinity());
+    e.windowsFrom = rings ? exactRingLevels(tree) : 0;
+    measureWindows(e, tree, map, threads, e.windowsFrom, tree.levelCount());
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (rings) e.addRings(tree, map, *rings, threads);
     return e;
+}
+
+void ErrorBounds::addWindows(const PatchTree& tree, const Heightmap& map, unsigned threads) {
+    const auto start = std::chrono::steady_clock::now();
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    measureWindows(*this, tree, map, threads, 0, windowsFrom);
+    windowsFrom = 0;
+    buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap& map, unsigned threads) {
@@ -496,17 +529,23 @@ ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap
 void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    ringPairs = rings.pairCount();
-    ringMaxInner = rings.maxInner;
     ringLevels = exactRingLevels(tree);
-    const int patches = ringLevels < tree.levelCount() ? tree.patchBase[std::size_t(ringLevels)] : tree.patchCount();
-    ringError.assign(static_cast<std::size_t>(patches) * 4 * ringPairs, std::numeric_limits<float>::infinity());
+    ringBase.clear();
+    ringInner.clear();
+    std::size_t size = 0;
+    for (int k = 0; k < ringLevels; ++k) {
+        ringBase.push_back(static_cast<std::int64_t>(size));
+        ringInner.push_back(ringInnerLevels(tree, k, rings.maxInner));
+        size += static_cast<std::size_t>(tree.levels[std::size_t(k)].patchCount()) * 4 * std::size_t(ringInner.back()) *
+                std::size_t(RingPatterns::pairsPerInner());
+    }
+    ringError.assign(size, std::numeric_limits<float>::infinity());
     for (int k = 0; k < ringLevels; ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
         parallelFor(grid.patchCount(), threads, [&](int p) { twists[std::size_t(p)] = cellFloor(map, box(grid, p)); });
-        measureRings(grid, drawablePatches(tree, k), map, rings, threads, twists,
-                     &ringError[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 4 * ringPairs]);
+        measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, twists,
+                     &ringError[std::size_t(ringBase[std::size_t(k)])]);
     }
     buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

@@ -31,15 +31,27 @@ struct EdgeIds {
 };
 
 /// Every table holds all levels of a PatchTree, level after level: a patch's row is its
-/// PatchTree::global() index, an edge's its level's edgeBase plus its EdgeIds number. Levels of
-/// patches larger than kExactRingTexels (never with exact rings) are measured up to kSplitLevel
-/// segments, +infinity past it: the selection splits such a patch when any of its levels exceeds
-/// that, so its drawn patches never read further.
-inline constexpr int kExactRingTexels = 64;
+/// PatchTree::global() index, an edge's its level's edgeBase plus its EdgeIds number. Levels above
+/// the base whose patches are larger than kFullTableTexels are measured up to kSplitLevel segments
+/// (and their rings up to that inner level), +infinity past it: the selection splits such a patch
+/// when any of its levels exceeds that, so its drawn patches hardly ever read further.
+inline constexpr int kFullTableTexels = 64;
+
+/// Patches of up to this many texels get exact transition rings. 96 lets the far field of a
+/// 12-texel tree merge into larger patches: at 64, error-bounded drew about 630 patches on
+/// Everest's overview (nearly all of 48 texels) against distance LOD's 140, because the window
+/// bound asks larger patches for more than kSplitLevel segments; at 96 it draws about 220. 192
+/// drew 170, but its stencils take 200 MB and a quarter of a second more to build.
+inline constexpr int kExactRingTexels = 96;
 
 /// The tree levels from the base up whose patches are at most kExactRingTexels: those whose
 /// transition rings are tabulated exactly (ErrorBounds::ringLevels).
 int exactRingLevels(const PatchTree& tree);
+/// The most segments level k of `tree` is measured for (kFullTableTexels).
+int measuredSegments(const PatchTree& tree, int level, int maxSegments);
+/// The inner levels whose rings level k of `tree` tabulates, of the maxInner captured: up to its
+/// patch side less one (from there on no texel lies inside a strip) and measuredSegments().
+int ringInnerLevels(const PatchTree& tree, int level, int maxInner);
 
 struct ErrorBounds {
     int maxSegments = 0;
@@ -56,12 +68,20 @@ struct ErrorBounds {
     /// judged at its own distance; quarterMinMax: [(patch * 4 + quarter) * 2 + 0/1] its heights.
     std::vector<float> quarterError, quarterMinMax;
     /// [patch * maxSegments + s - 1]: the window bound on any ring joining an edge of s or more
-    /// segments to an interior of s (the policy's rule without exact rings).
+    /// segments to an interior of s (the policy's rule without exact rings); +infinity on the
+    /// levels below windowsFrom.
     std::vector<float> ringWindowError;
-    /// With patterns: [(patch * 4 + side) * ringPairs + RingPatterns::pairIndex(outer, inner)],
-    /// the exact error of that side's strip, measured at texels; empty without.
+    /// The first level whose window bounds are measured. Tables built with exact rings leave them
+    /// out on the levels that have rings, where only the fractional spacings read them (about a
+    /// third of the build), until addWindows().
+    int windowsFrom = 0;
+    /// With patterns, for the levels that have rings (ringLevels): level k's block from ringBase[k],
+    /// ringInner[k] inner levels a side (pairs = ringInner[k] * RingPatterns::pairsPerInner()),
+    /// [(patch in its level * 4 + side) * pairs + RingPatterns::pairRow(outer, inner)]: the exact
+    /// error of that side's strip, measured at texels (ring()); empty without.
     std::vector<float> ringError;
-    int ringPairs = 0, ringMaxInner = 0;
+    std::vector<std::int64_t> ringBase;
+    std::vector<int> ringInner;
     /// The tree levels from the base up whose rings are tabulated: patches of up to
     /// kExactRingTexels (larger ones would need gigabytes of stencils); above them the policy
     /// takes the window bound.
@@ -71,12 +91,15 @@ struct ErrorBounds {
     std::vector<float> patchBounds;
     double buildMs = 0.0;
 
-    /// Built on `threads` threads (0: hardware concurrency); rings: the driver's patterns, or null.
+    /// Built on `threads` threads (0: hardware concurrency); rings: the driver's patterns, or null
+    /// (then every window bound is measured).
     static ErrorBounds build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads = 0,
                              const RingPatterns* rings = nullptr);
     /// The patch bounds alone (culling and the world-position check read nothing else), with the
     /// edge numbering; the error tables stay empty.
     static ErrorBounds buildPatchBounds(const PatchTree& tree, const Heightmap& map, unsigned threads = 0);
+    /// Measures the window bounds build() left out (windowsFrom), which the fractional spacings read.
+    void addWindows(const PatchTree& tree, const Heightmap& map, unsigned threads = 0);
     /// Adds the exact ring tables (equal spacing reads them) to tables built without.
     void addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads = 0);
     /// The global number of edge `id` (EdgeIds) of `level`.
@@ -88,6 +111,13 @@ struct ErrorBounds {
     /// The bytes every table and bound holds.
     std::int64_t bytes() const;
 
+    /// The ring entry of side `side` of patch `patch` (in its level's grid) of `level`; outer
+    /// within kRingBand of inner, inner at most ringInner[level].
+    float ring(int level, int patch, int side, int outer, int inner) const {
+        const auto pairs = static_cast<std::size_t>(ringInner[std::size_t(level)] * RingPatterns::pairsPerInner());
+        return ringError[std::size_t(ringBase[std::size_t(level)]) + (static_cast<std::size_t>(patch) * 4 + std::size_t(side)) * pairs +
+                         std::size_t(RingPatterns::pairRow(outer, inner))];
+    }
     float edge(int id, int segments) const { return edgeError[static_cast<std::size_t>(id) * maxSegments + segments - 1]; }
     float interior(int patch, int segments) const {
         return interiorError[static_cast<std::size_t>(patch) * maxSegments + segments - 1];

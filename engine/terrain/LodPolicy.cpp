@@ -96,7 +96,7 @@ float chooseQuarterLevel(const ErrorBounds& b, int q, const std::array<float, 4>
 // texel lies inside it, so that side passes; an outer level beyond the tabulated band does not,
 // and the level rises until it does. An inner level of one only stands when every edge is one
 // too (otherwise the tessellator makes it two).
-float chooseInnerLevel(const ErrorBounds& b, int patch, const std::array<float, 4>& outer, float interior,
+float chooseInnerLevel(const ErrorBounds& b, int level, int patch, int global, const std::array<float, 4>& outer, float interior,
                        glm::ivec2 extent, const std::array<float, 4>& distance, const LodParams& p) {
     // A strip lies in the two quarters along its edge: [0] u=0 in quarters 0 and 2, [1] v=0 in 0
     // and 1, [2] u=1 in 1 and 3, [3] v=1 in 2 and 3.
@@ -110,18 +110,16 @@ float chooseInnerLevel(const ErrorBounds& b, int patch, const std::array<float, 
         // joining two different sub-texel spacings crosses texel lines between vertices, where the
         // surface bends and no texel sees it.
         if (s > size && !(even && outer[0] == float(s))) continue;
-        if (!quartersMeet(b, patch, s, distance, p)) continue;
+        if (!quartersMeet(b, global, s, distance, p)) continue;
         bool met = true;
         for (int e = 0; e < 4 && met; ++e) {
             if (s >= (e % 2 == 0 ? extent.x : extent.y)) continue;  // sides u=0, u=1 run along z; their strips span x
             const int k = int(outer[std::size_t(e)]) - s;
-            if (k < -kRingBand || k > kRingBand || s > b.ringMaxInner) {
+            if (k < -kRingBand || k > kRingBand || s > b.ringInner[std::size_t(level)]) {
                 met = false;
                 continue;
             }
-            const std::size_t row = (static_cast<std::size_t>(patch) * 4 + e) * b.ringPairs;
-            met = b.ringError[row + std::size_t(RingPatterns::pairRow(int(outer[std::size_t(e)]), s))] *
-                      errorScale(strip[std::size_t(e)], p) <= p.knob;
+            met = b.ring(level, patch, e, int(outer[std::size_t(e)]), s) * errorScale(strip[std::size_t(e)], p) <= p.knob;
         }
         if (met) return float(s);
     }
@@ -312,7 +310,7 @@ QuadLevels LevelPicker::levels(const PatchNode& node) const {
     if (mParams.policy == LodPolicy::ErrorBounded && exact(node.level)) {
         const int g = mTree.global(node.level, px, pz);
         const glm::ivec2 extent(grid.corners[std::size_t(patch) * 4 + 2] - grid.corners[std::size_t(patch) * 4]);
-        const float level = chooseInnerLevel(*mBounds, g, l.outer, l.inner[0], extent,
+        const float level = chooseInnerLevel(*mBounds, node.level, patch, g, l.outer, l.inner[0], extent,
                                              quarterDepths(*mBounds, grid, patch, g, mTexel, mView, mParams), mParams);
         l.inner = {level, level};
     }

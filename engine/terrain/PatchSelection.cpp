@@ -70,20 +70,27 @@ private:
 
 constexpr std::int64_t kFewestQuadTriangles = 2;
 
-// A patch is kept when it costs no more than its four children would, each drawn itself.
+// What drawing a patch costs beyond its triangles, in triangles: on llvmpipe a patch takes about
+// 2 us whatever its levels. Counting it lets the far field, where patches draw a few triangles
+// each, merge into larger ones (Everest's overview under error-bounded at a 2.07 px knob: 319 ->
+// 220 patches for the same triangles, 2,093 -> 2,089; wall 3.9-4.4 -> 3.4 ms a frame).
+constexpr std::int64_t kPatchCost = 4;
+
+// A patch is kept when it costs no more than its four children would, each drawn itself, a
+// drawn patch counting kPatchCost more triangles.
 bool keep(const PatchTree& tree, const LevelPicker& picker, Costs& costs, int level, int px, int pz) {
     if (level == 0) return true;
     if (!tree.complete(level, px, pz)) return false;
     if (picker.culled(level, px, pz)) return true;
     const std::int64_t own = costs(level, px, pz);
     if (own < 0) return false;
+    std::int64_t drawn = 0;
+    for (int i = 0; i < 4; ++i) drawn += !picker.culled(level - 1, px * 2 + (i & 1), pz * 2 + (i >> 1));
+    const std::int64_t overhead = (drawn - 1) * kPatchCost;  // the children's patches beyond this one's
     // A child drawn at all draws at least the two triangles of a quad at level 1: when that
     // already costs as much, the children's levels need not be asked.
-    std::int64_t fewest = 0;
-    for (int i = 0; i < 4; ++i)
-        if (!picker.culled(level - 1, px * 2 + (i & 1), pz * 2 + (i >> 1))) fewest += kFewestQuadTriangles;
-    if (own <= fewest) return true;
-    std::int64_t children = 0;
+    if (own <= drawn * kFewestQuadTriangles + overhead) return true;
+    std::int64_t children = overhead;
     for (int i = 0; i < 4; ++i) {
         const std::int64_t c = costs(level - 1, px * 2 + (i & 1), pz * 2 + (i >> 1));
         children += c < 0 ? own + 1 : c;  // a child past the split level refines further: no cheaper

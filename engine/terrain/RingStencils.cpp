@@ -8,8 +8,20 @@
 
 namespace tessera::terrain {
 
-RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth,
-                                 const Heightmap& map) {
+RingBatch RingBatch::gather(const Heightmap& map, int width, int depth, const std::vector<glm::ivec2>& corners) {
+    RingBatch b;
+    b.count = static_cast<int>(corners.size());
+    b.texels.assign(static_cast<std::size_t>(width + 1) * (depth + 1) * kSize, 0.0f);
+    for (int i = 0; i < b.count; ++i) {
+        const glm::ivec2 c = corners[std::size_t(i)];
+        std::size_t at = std::size_t(i);
+        for (int z = 0; z <= depth; ++z)
+            for (int x = 0; x <= width; ++x, at += kSize) b.texels[at] = map.at(c.x + x, c.y + z);
+    }
+    return b;
+}
+
+RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth) {
     RingStencils s;
     s.width = width;
     s.depth = depth;
@@ -40,27 +52,36 @@ RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& s
                     const float l0 = edge(1, 2), l1 = edge(2, 0), l2 = edge(0, 1);
                     constexpr float kOn = -1e-5f;  // texels on an edge belong to both triangles
                     if (l0 < kOn || l1 < kOn || l2 < kOn) continue;
-                    rows.push_back({z * map.width() + x, v, {l0, l1, l2}});
+                    rows.push_back({z * (width + 1) + x, v, {l0, l1, l2}});
                 }
         }
     }
     return s;
 }
 
-void RingStencils::sampleVertices(const Heightmap& map, int x0, int z0, std::vector<float>& heights) const {
-    for (const glm::vec2& uv : vertices) heights.push_back(map.sample(x0 + uv.x * float(width), z0 + uv.y * float(depth)));
+void RingStencils::sampleVertices(const Heightmap& map, const std::vector<glm::ivec2>& corners, RingBatch& batch) const {
+    batch.heights.assign(vertices.size() * RingBatch::kSize, 0.0f);
+    for (std::size_t i = 0; i < corners.size(); ++i)
+        for (std::size_t v = 0; v < vertices.size(); ++v)
+            batch.heights[v * RingBatch::kSize + i] =
+                map.sample(float(corners[i].x) + vertices[v].x * float(width), float(corners[i].y) + vertices[v].y * float(depth));
 }
 
-void RingStencils::measure(int strip, const Heightmap& map, const std::vector<std::size_t>& corner,
-                           const std::vector<float>& heights, float* worst) const {
-    const std::size_t count = corner.size(), stride = vertices.size();
-    std::fill(worst, worst + count, 0.0f);
-    for (const Row& r : rows[static_cast<std::size_t>(strip)])
-        for (std::size_t i = 0; i < count; ++i) {
-            const float* h = &heights[i * stride];
-            const float surface = r.weight[0] * h[r.vertex[0]] + r.weight[1] * h[r.vertex[1]] + r.weight[2] * h[r.vertex[2]];
-            worst[i] = std::max(worst[i], std::fabs(map.metres()[corner[i] + std::size_t(r.texel)] - surface));
+void RingStencils::measure(int strip, const RingBatch& batch, float* worst) const {
+    constexpr int n = RingBatch::kSize;
+    std::array<float, n> acc{};
+    for (const Row& r : rows[static_cast<std::size_t>(strip)]) {
+        const float* t = &batch.texels[static_cast<std::size_t>(r.texel) * n];
+        const float* a = &batch.heights[static_cast<std::size_t>(r.vertex[0]) * n];
+        const float* b = &batch.heights[static_cast<std::size_t>(r.vertex[1]) * n];
+        const float* c = &batch.heights[static_cast<std::size_t>(r.vertex[2]) * n];
+        const float wa = r.weight[0], wb = r.weight[1], wc = r.weight[2];
+        for (std::size_t i = 0; i < n; ++i) {
+            const float e = std::fabs(t[i] - (wa * a[i] + wb * b[i] + wc * c[i]));
+            acc[i] = acc[i] > e ? acc[i] : e;  // maxps, so that the loop vectorises
         }
+    }
+    std::copy(acc.begin(), acc.begin() + batch.count, worst);
 }
 
 }  // namespace tessera::terrain

@@ -4,8 +4,8 @@
 // the texel's barycentric weights. Built once per patch size, they measure every patch of that
 // size without walking the triangles again (the texels under a triangle and their weights are the
 // same for every patch of a size, whole texels apart), and each patch samples a vertex once for
-// all the strips that share it. Patches are measured a batch at a time, so that each strip's rows
-// are read from memory once per batch rather than once per patch.
+// all the strips that share it. Patches are measured RingBatch::kSize at a time with their texels
+// and vertex heights patch-minor, so that each row is one run over the batch that vectorises.
 #pragma once
 
 #include <array>
@@ -19,9 +19,21 @@
 
 namespace tessera::terrain {
 
+/// Up to kSize patches of one size measured together: [i * kSize + patch] holds item i of each
+/// (lanes past `count` are zero and ignored).
+struct RingBatch {
+    static constexpr int kSize = 16;
+    int count = 0;
+    std::vector<float> texels;   // the map's texels over each patch, row after row of width + 1
+    std::vector<float> heights;  // the surface at the side's vertices (RingStencils::sampleVertices)
+
+    /// The texels of the patches of width x depth texels whose low corners are `corners`.
+    static RingBatch gather(const Heightmap& map, int width, int depth, const std::vector<glm::ivec2>& corners);
+};
+
 struct RingStencils {
     struct Row {
-        std::int32_t texel = 0;                  // index in the map, from the patch's low corner
+        std::int32_t texel = 0;                  // z * (width + 1) + x, from the patch's low corner
         std::array<std::uint16_t, 3> vertex{};   // into vertices
         std::array<float, 3> weight{};
     };
@@ -29,16 +41,12 @@ struct RingStencils {
     std::vector<glm::vec2> vertices;      // (u, v) in [0, 1]
     std::vector<std::vector<Row>> rows;   // per strip, as given
 
-    /// For patches of width x depth texels of `map`.
-    static RingStencils build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth,
-                              const Heightmap& map);
-    /// The surface (bilinear) at every vertex for the patch whose low corner is texel (x0, z0),
-    /// appended to `heights`.
-    void sampleVertices(const Heightmap& map, int x0, int z0, std::vector<float>& heights) const;
-    /// worst[i] = the largest |height - triangle| at strip `strip`'s texels on the patch whose low
-    /// corner is map index corner[i], its vertices' heights the i-th block of sampleVertices'.
-    void measure(int strip, const Heightmap& map, const std::vector<std::size_t>& corner, const std::vector<float>& heights,
-                 float* worst) const;
+    /// For patches of width x depth texels.
+    static RingStencils build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth);
+    /// The surface (bilinear) at every vertex of each of the batch's patches, into batch.heights.
+    void sampleVertices(const Heightmap& map, const std::vector<glm::ivec2>& corners, RingBatch& batch) const;
+    /// worst[i] = the largest |height - triangle| at strip `strip`'s texels on the batch's patch i.
+    void measure(int strip, const RingBatch& batch, float* worst) const;
 };
 
 }  // namespace tessera::terrain

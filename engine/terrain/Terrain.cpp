@@ -33,19 +33,29 @@ const ErrorBounds& Terrain::errorTables() {
     if (!mBounds || !mBounds->hasTables()) {
         mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments);
         ++mBoundsVersion;
+    } else if (mBounds->windowsFrom > 0) {
+        mBounds->addWindows(mTree, *mMap);
+        ++mBoundsVersion;
     }
     return *mBounds;
 }
 
+const ErrorBounds& Terrain::errorTables(const LodParams& lod) {
+    const bool exact = mBounds && mBounds->exactRings() && lod.spacing == Spacing::Equal;
+    return exact ? *mBounds : errorTables();
+}
+
 void Terrain::addRings(const RingPatterns& rings) {
-    errorTables();
-    mBounds->addRings(mTree, *mMap, rings);
+    if (!mBounds || !mBounds->hasTables())
+        mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, &rings);
+    else
+        mBounds->addRings(mTree, *mMap, rings);
     ++mBoundsVersion;
 }
 
 std::vector<PatchNode> Terrain::select(const LodParams& lod, const LodView& view) {
     if (mTree.levelCount() == 1 || lod.policy == LodPolicy::Uniform) return basePatches(mTree);
-    const ErrorBounds* b = lod.policy == LodPolicy::ErrorBounded ? &errorTables() : lod.cull ? &patchBounds() : nullptr;
+    const ErrorBounds* b = lod.policy == LodPolicy::ErrorBounded ? &errorTables(lod) : lod.cull ? &patchBounds() : nullptr;
     return selectPatches(mTree, LevelPicker(mTree, *mMap, lod, view, b));
 }
 

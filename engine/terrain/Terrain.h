@@ -27,9 +27,14 @@ public:
 
     /// The patch bounds (culling, the world-position check), unless the tables exist already.
     const ErrorBounds& patchBounds();
-    /// The error tables with the patch bounds (error-bounded LOD), built on all cores the first time.
+    /// The error tables with the patch bounds (error-bounded LOD) and every window bound, built on
+    /// all cores the first time.
     const ErrorBounds& errorTables();
-    /// Adds the driver's transition rings to the tables (equal spacing reads them).
+    /// What error-bounded frames of `lod` read: the tables as they are where they have exact rings
+    /// and lod is equally spaced, else errorTables().
+    const ErrorBounds& errorTables(const LodParams& lod);
+    /// Adds the driver's transition rings to the tables (equal spacing reads them), building the
+    /// tables with them, but the window bounds on the levels with rings, where there are none yet.
     void addRings(const RingPatterns& rings);
     /// Null until a frame or a caller asked for them.
     const ErrorBounds* bounds() const { return mBounds ? &*mBounds : nullptr; }

@@ -38,7 +38,8 @@ layout(std430, binding = 6) readonly buffer RingErrors { float ringError[]; } u_
 // ErrorBounds::quarterError, then quarterMinMax from u_quarterRanges on.
 layout(std430, binding = 7) readonly buffer Quarters { float quarter[]; } u_quarters;
 uniform int u_ringLevels;  // ErrorBounds::ringLevels under equal spacing, else 0
-uniform int u_ringPairs, u_ringMaxInner, u_ringBand, u_quarterRanges;
+uniform int u_ringBand, u_quarterRanges;
+uniform int u_ringBase[8], u_ringInner[8];  // per tree level with rings: ErrorBounds::ringBase, ringInner
 #endif
 
 // The drawn patch's tree level: its grid's patch counts, first patch and first edge in the
@@ -46,6 +47,7 @@ uniform int u_ringPairs, u_ringMaxInner, u_ringBand, u_quarterRanges;
 ivec2 g_count;
 int g_patchBase, g_edgeBase, g_texels;
 bool g_exact;  // error-bounded: its level has exact rings
+int g_ringBase, g_ringInner;
 void useLevel(int level) {
     g_count = u_nodes.levels[level].xy;
     g_patchBase = u_nodes.levels[level].z;
@@ -53,6 +55,8 @@ void useLevel(int level) {
     g_texels = u_patchTexels << level;
 #ifdef LOD_ERROR_BOUNDED
     g_exact = level < u_ringLevels;
+    g_ringBase = g_exact ? u_ringBase[level] : 0;
+    g_ringInner = g_exact ? u_ringInner[level] : 0;
 #endif
 }
 
@@ -181,11 +185,11 @@ float chooseInnerLevel(int px, int pz, float outer[4], float interior, int lane,
         for (int e = 0; e < 4 && met; ++e) {
             if (s >= (e % 2 == 0 ? extent.x : extent.y)) continue;
             int k = int(outer[e]) - s;
-            if (k < -u_ringBand || k > u_ringBand || s > u_ringMaxInner) {
+            if (k < -u_ringBand || k > u_ringBand || s > g_ringInner) {
                 met = false;
                 continue;
             }
-            int row = (q * 4 + e) * u_ringPairs;  // + RingPatterns::pairRow(outer, s)
+            int row = g_ringBase + ((q - g_patchBase) * 4 + e) * g_ringInner * (2 * u_ringBand + 1);  // + RingPatterns::pairRow(outer, s)
             met = u_rings.ringError[row + (s - 1) * (2 * u_ringBand + 1) + k + u_ringBand] * errorScale(strip[e]) <= u_lodKnob;
         }
         if (met) return float(s);

@@ -72,7 +72,7 @@ TEST_F(RingCaptureGLTest, TheExactRingCatchesTheValleyAndThePolicyRaisesTheInter
     // triangle over the floor, 10 m above it at texel (4, 1) (ErrorBoundsTest works it out).
     EXPECT_EQ(bounds.interior(0, 2), 0.0f);
     const auto ring = [&](int side, int outer, int inner) {
-        return bounds.ringError[std::size_t(side) * bounds.ringPairs + std::size_t(rings.value().pairIndex(outer, inner))];
+        return bounds.ring(0, 0, side, outer, inner);
     };
     EXPECT_GE(ring(1, 3, 2), 10.0f - 1e-4f);
     EXPECT_EQ(ring(1, 2, 2), 0.0f) << "the regular strip is the grid's, planar on both walls";

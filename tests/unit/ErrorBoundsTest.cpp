@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/terrain/ErrorBounds.h"
+#include "engine/terrain/Terrain.h"
 
 using namespace tessera::terrain;
 
@@ -142,20 +143,20 @@ TEST(ErrorBoundsTest, CoarseLevelsEqualTheSameGridMeasuredAlone) {
     }
 }
 
-// Patches larger than kExactRingTexels are measured up to kSplitLevel segments (the selection
-// splits any that needs more): those entries equal the same grid measured alone, with every count,
-// and the rest are infinite.
-TEST(ErrorBoundsTest, LevelsBeyondExactRingsAreMeasuredUpToTheSplitLevel) {
-    const int size = 2 * 4 * kExactRingTexels + 1;
+// Patches above the base larger than kFullTableTexels are measured up to kSplitLevel segments (the
+// selection splits any that needs more): those entries equal the same grid measured alone, with
+// every count, and the rest are infinite.
+TEST(ErrorBoundsTest, LargePatchesAreMeasuredUpToTheSplitLevel) {
+    const int size = 2 * 4 * kFullTableTexels + 1;
     std::vector<float> v(std::size_t(size) * size);
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = float((i * 7919) % 23) + 0.3f * float(i % std::size_t(size));
     const Heightmap map = fromRows(size, size, v);
-    const PatchTree tree = PatchTree::build(size, size, kExactRingTexels / 2, 4);
+    const PatchTree tree = PatchTree::build(size, size, kFullTableTexels / 2, 4);
     const ErrorBounds all = ErrorBounds::build(tree, map, 64, 2);
     for (int k = 2; k < 4; ++k) {
-        const ErrorBounds own = ErrorBounds::build(PatchTree::build(size, size, kExactRingTexels << (k - 1), 1), map, 64, 2);
+        const ErrorBounds own = ErrorBounds::build(PatchTree::build(size, size, kFullTableTexels << (k - 1), 1), map, 64, 2);
         const PatchGrid& grid = tree.levels[std::size_t(k)];
-        ASSERT_GT(grid.patchTexels, kExactRingTexels);
+        ASSERT_GT(grid.patchTexels, kFullTableTexels);
         for (int p = 0; p < grid.patchCount(); ++p) {
             const auto g = static_cast<std::size_t>(tree.patchBase[std::size_t(k)] + p);
             for (int s = 1; s <= 64; ++s) {
@@ -180,4 +181,146 @@ TEST(ErrorBoundsTest, LevelsBeyondExactRingsAreMeasuredUpToTheSplitLevel) {
                 }
             }
     }
+}
+
+// The ring tables against a direct measure of the same strips: every texel under each triangle of
+// a made-up pattern, on every drawable patch of a three-level tree with patches cut short along two
+// borders, so batches of several sizes, full and partial, are all checked. The tables measure in a
+// different order (stencils, patches a batch at a time), so entries may differ by float rounding:
+// 1e-3 m, against heights of up to 300 m whose float spacing is 3e-5 m.
+namespace {
+
+// 20 and a bit by 9 and a bit patches of 12 texels: the last column and row are cut short.
+constexpr int kBumpyWidth = 12 * 20 + 7, kBumpyHeight = 12 * 9 + 5;
+
+Heightmap bumpyMap(int w, int h) {
+    std::vector<float> v(std::size_t(w) * h);
+    for (int z = 0; z < h; ++z)
+        for (int x = 0; x < w; ++x)
+            v[std::size_t(z) * w + x] = 150.0f * std::sin(x * 0.11f) * std::cos(z * 0.07f) + float((x * 7919 + z * 104729) % 17);
+    return fromRows(w, h, v);
+}
+
+// Ring patterns made up on the CPU (the tables measure whatever triangles they are given). Side 1
+// (v = 0): a fan from the edge's ends up to the first ring, shaped by the pair; the other sides
+// are the same pattern turned about the patch's centre.
+RingPatterns madeUpRings() {
+    RingPatterns rings;
+    rings.maxInner = 5;
+    rings.maxLevel = 16;
+    const auto turn = [](glm::vec2 p, int side) {
+        for (int i = 1; i < side; ++i) p = {1.0f - p.y, p.x};
+        return side == 0 ? glm::vec2(p.y, 1.0f - p.x) : p;
+    };
+    for (int side = 0; side < 4; ++side) {
+        rings.strips[std::size_t(side)].resize(std::size_t(rings.pairCount()));
+        for (int inner = 1; inner <= rings.maxInner; ++inner)
+            for (int outer = 1; outer <= rings.maxLevel; ++outer) {
+                const int pair = rings.pairIndex(outer, inner);
+                if (pair < 0) continue;
+                const float d = 1.0f / float(inner), m = float(outer % 5 + 1) / 6.0f;
+                for (const auto& t : {std::array<glm::vec2, 3>{{{0, 0}, {m, 0}, {m, d}}}, std::array<glm::vec2, 3>{{{m, 0}, {1, 0}, {m, d}}},
+                                      std::array<glm::vec2, 3>{{{0, 0}, {m, d}, {0, d}}}})
+                    rings.strips[std::size_t(side)][std::size_t(pair)].push_back({{turn(t[0], side), turn(t[1], side), turn(t[2], side)}});
+            }
+    }
+    return rings;
+}
+
+}  // namespace
+
+TEST(ErrorBoundsTest, RingTablesEqualADirectMeasureOfEachStrip) {
+    const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
+    const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
+    const RingPatterns rings = madeUpRings();
+    const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2, &rings);
+    ASSERT_TRUE(e.exactRings());
+    int compared = 0;
+    for (int k = 0; k < tree.levelCount(); ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        for (int p = 0; p < grid.patchCount(); ++p) {
+            if (!tree.complete(k, p % grid.patchesX, p / grid.patchesX)) continue;
+            const glm::vec2 lo = grid.corners[std::size_t(p) * 4], hi = grid.corners[std::size_t(p) * 4 + 2];
+            const int x0 = int(lo.x), z0 = int(lo.y), pw = int(hi.x) - x0, pd = int(hi.y) - z0;
+            float twist = 0.0f;
+            for (int z = z0; z < z0 + pd; ++z)
+                for (int x = x0; x < x0 + pw; ++x)
+                    twist = std::max(twist, std::fabs(map.at(x, z) + map.at(x + 1, z + 1) - map.at(x + 1, z) - map.at(x, z + 1)) * 0.25f);
+            for (int side = 0; side < 4; ++side)
+                for (int inner = 1; inner <= rings.maxInner; ++inner)
+                    for (int outer = std::max(1, inner - kRingBand); outer <= inner + kRingBand; ++outer) {
+                        const int pair = rings.pairIndex(outer, inner);
+                        const int across = side % 2 == 0 ? pw : pd;
+                        const float table = e.ring(k, p, side, outer, inner);
+                        if (inner >= across || (inner == 1 && outer != 1)) {
+                            EXPECT_TRUE(std::isinf(table)) << "not read, not measured";
+                            continue;
+                        }
+                        float worst = 0.0f;
+                        for (const RingTriangle& t : rings.strips[std::size_t(side)][std::size_t(pair)]) {
+                            glm::vec2 q[3];
+                            float at[3];
+                            for (int i = 0; i < 3; ++i) {
+                                q[i] = {t.uv[i].x * float(pw), t.uv[i].y * float(pd)};
+                                at[i] = map.sample(float(x0) + q[i].x, float(z0) + q[i].y);
+                            }
+                            const float area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
+                            for (int z = 0; z <= pd; ++z)
+                                for (int x = 0; x <= pw; ++x) {
+                                    const auto l = [&](int i, int j) {
+                                        return ((q[j].x - q[i].x) * (float(z) - q[i].y) - (float(x) - q[i].x) * (q[j].y - q[i].y)) / area;
+                                    };
+                                    const float l0 = l(1, 2), l1 = l(2, 0), l2 = l(0, 1);
+                                    if (l0 < -1e-5f || l1 < -1e-5f || l2 < -1e-5f) continue;
+                                    worst = std::max(worst, std::fabs(map.at(x0 + x, z0 + z) - (l0 * at[0] + l1 * at[1] + l2 * at[2])));
+                                }
+                        }
+                        EXPECT_NEAR(table, std::max(worst, twist), 1e-3f)
+                            << "level " << k << " patch " << p << " side " << side << " outer " << outer << " inner " << inner;
+                        ++compared;
+                    }
+        }
+    }
+    EXPECT_GT(compared, 20000);
+}
+
+// Tables built with exact rings leave out the window bounds on the levels that have rings (only
+// the fractional spacings read them there) and measure them on demand, to the same numbers as
+// tables built without rings; the terrain does so when a fractional frame asks.
+TEST(ErrorBoundsTest, WindowBoundsOnLevelsWithRingsAreMeasuredOnDemand) {
+    const int size = 12 * 17 + 3;  // one whole patch of 192 texels, above the levels with rings
+    const Heightmap map = bumpyMap(size, size);
+    const PatchTree tree = PatchTree::build(size, size, 12, 5);
+    const RingPatterns rings = madeUpRings();
+    const ErrorBounds full = ErrorBounds::build(tree, map, 16, 2);
+    ErrorBounds lazy = ErrorBounds::build(tree, map, 16, 2, &rings);
+    ASSERT_EQ(full.windowsFrom, 0);
+    ASSERT_EQ(lazy.windowsFrom, 4) << "12 to 96 texels have rings";
+    ASSERT_EQ(lazy.ringWindowError.size(), full.ringWindowError.size());
+    const std::size_t ringed = std::size_t(tree.patchBase[4]) * 16;
+    int measured = 0;
+    for (std::size_t i = 0; i < full.ringWindowError.size(); ++i) {
+        if (i < ringed && !std::isinf(full.ringWindowError[i])) {
+            ASSERT_TRUE(std::isinf(lazy.ringWindowError[i])) << i << ": not measured yet";
+            ++measured;
+        }
+        if (i >= ringed) {
+            ASSERT_EQ(lazy.ringWindowError[i], full.ringWindowError[i]) << i;
+        }
+    }
+    EXPECT_GT(measured, 1000);
+    lazy.addWindows(tree, map, 2);
+    EXPECT_EQ(lazy.windowsFrom, 0);
+    EXPECT_EQ(lazy.ringWindowError, full.ringWindowError);
+
+    auto terrain = Terrain::create(map, 12, 5, 16).value();
+    terrain.addRings(rings);
+    const int version = terrain.boundsVersion();
+    const LodParams equal{LodPolicy::ErrorBounded, 1.0f, 16.0f, 400.0f, Spacing::Equal, false, 1.2f};
+    LodParams fractional = equal;
+    fractional.spacing = Spacing::FractionalEven;
+    EXPECT_EQ(terrain.errorTables(equal).windowsFrom, 4) << "an equally spaced frame reads no window bound where there are rings";
+    EXPECT_EQ(terrain.boundsVersion(), version);
+    EXPECT_EQ(terrain.errorTables(fractional).ringWindowError, full.ringWindowError);
+    EXPECT_GT(terrain.boundsVersion(), version) << "so that a GPU copy is made again";
 }

@@ -164,9 +164,10 @@ TEST(FramePlanTest, ErrorBoundedLodPlansItsTablesAndEqualSpacingItsExactRings) {
     EXPECT_EQ(fractional.bytes(FrameBuffer::EdgeErrors), (144 + 40 + 12) * 64 * 4);
     EXPECT_EQ(fractional.bytes(FrameBuffer::RingErrors), 4);  // unread without equal spacing
     r.key.spacing = terrain::Spacing::Equal;
-    // All three levels (16..64 texels) have exact rings: 84 patches, 4 sides, inner levels up to
-    // kMaxExactInner (24, under the largest patch's 63) with 17 outer levels each.
-    EXPECT_EQ(render::planFrame(r).bytes(FrameBuffer::RingErrors), 84 * 4 * 24 * 17 * 4);
+    // All three levels (16..64 texels) have exact rings, 4 sides a patch, with 17 outer levels for
+    // each inner level up to kMaxExactInner (24), or up to the patch's side less one: 64 patches of
+    // 16 texels with 15 inner levels, 16 of 32 and 4 of 64 texels with 24.
+    EXPECT_EQ(render::planFrame(r).bytes(FrameBuffer::RingErrors), (64 * 15 + 16 * 24 + 4 * 24) * 4 * 17 * 4);
 }
 
 TEST(FramePlanTest, MultisamplingPlansAMultisampledColourAndDepth) {

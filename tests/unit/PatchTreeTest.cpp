@@ -92,7 +92,7 @@ TEST(PatchTreeTest, SelectionTilesTheMapWithNeighboursWithinOneLevelAndConsisten
                         const PatchNode& n = nodes[i];
                         levelsSeen |= 1 << n.level;
                         EXPECT_TRUE(tree.complete(n.level, n.px, n.pz)) << what;
-                        if (policy == LodPolicy::ErrorBounded && tree.levels[std::size_t(n.level)].patchTexels > kExactRingTexels) {
+                        if (policy == LodPolicy::ErrorBounded && tree.levels[std::size_t(n.level)].patchTexels > kFullTableTexels) {
                             // Such levels are tabulated up to kSplitLevel (ErrorBounds.h): what is drawn reads no further.
                             ++beyondRings;
                             const QuadLevels l = picker.levels(n);
@@ -144,7 +144,7 @@ TEST(PatchTreeTest, SelectionTilesTheMapWithNeighboursWithinOneLevelAndConsisten
                 }
     }
     EXPECT_GT(joins, 100);
-    EXPECT_GT(beyondRings, 0) << "error-bounded patches of more than kExactRingTexels";
+    EXPECT_GT(beyondRings, 0) << "error-bounded patches of more than kFullTableTexels";
     // 27 of the 54 frames when written: the checks above must see deep trees, not just 2:1 grids.
     EXPECT_GE(mixedFrames, 10) << "frames with three or more patch sizes";
 }
