@@ -317,6 +317,14 @@ QuadLevels LevelPicker::levels(const PatchNode& node) const {
     return l;
 }
 
+bool LevelPicker::unverified(const PatchNode& node) const {
+    if (mParams.policy != LodPolicy::ErrorBounded || !exact(node.level) ||
+        mTree.levels[std::size_t(node.level)].patchTexels <= kFullTableTexels)
+        return false;
+    // Past kSplitLevel its quarters are infinite, so an inner level above it is the fall-back.
+    return levels(node).inner[0] > float(kSplitLevel);
+}
+
 int LevelPicker::maxJoinLevel() const {
     const int last = levelRange(mParams.spacing, static_cast<int>(mParams.maxLevel)).last;
     // The largest f whose coarse side, coarseJoinLevel(f), the spacing still draws.

@@ -109,6 +109,10 @@ public:
     int coarseJoinLevel(int f) const { return mParams.spacing == Spacing::FractionalOdd ? 2 * f + 1 : 2 * f; }
     /// Whether the patch is culled: always false without params().cull.
     bool culled(int level, int px, int pz) const;
+    /// Error-bounded with exact rings, a patch over kFullTableTexels (tabulated up to kSplitLevel)
+    /// whose joins leave no inner level up to kSplitLevel that meets the target: drawn, it would
+    /// take the unverified fallback, so the selection splits it.
+    bool unverified(const PatchNode& node) const;
     const LodParams& params() const { return mParams; }
 
 private:

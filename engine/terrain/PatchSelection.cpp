@@ -112,26 +112,10 @@ void split(const PatchNode& n, std::vector<PatchNode>& out) {
     for (int i = 0; i < 4; ++i) out.push_back({n.level - 1, n.px * 2 + (i & 1), n.pz * 2 + (i >> 1), {0, 0, 0, 0}});
 }
 
-}  // namespace
-
-std::vector<PatchNode> basePatches(const PatchTree& tree) {
-    const PatchGrid& base = tree.levels.front();
-    std::vector<PatchNode> nodes;
-    nodes.reserve(static_cast<std::size_t>(base.patchCount()));
-    for (int pz = 0; pz < base.patchesZ; ++pz)
-        for (int px = 0; px < base.patchesX; ++px) nodes.push_back({0, px, pz, {0, 0, 0, 0}});
-    return nodes;
-}
-
-std::vector<PatchNode> selectPatches(const PatchTree& tree, const LevelPicker& picker) {
-    if (tree.levelCount() == 1 || picker.params().policy == LodPolicy::Uniform) return basePatches(tree);
-    const int top = tree.levelCount() - 1;
-    std::vector<PatchNode> nodes;
-    Costs costs(tree, picker);
-    for (int pz = 0; pz < tree.levels[std::size_t(top)].patchesZ; ++pz)
-        for (int px = 0; px < tree.levels[std::size_t(top)].patchesX; ++px) visit(tree, picker, costs, top, px, pz, nodes);
-    // Split until every neighbour is within one level and every join's fine level is drawable.
-    // Nodes only ever split (complete patches have complete children), so this ends.
+// Split until every neighbour is within one level and every join's fine level is drawable,
+// choosing each join's coarse side. Nodes only ever split (complete patches have complete
+// children), so this ends.
+void balance(const PatchTree& tree, const LevelPicker& picker, std::vector<PatchNode>& nodes) {
     for (bool changed = true; changed;) {
         changed = false;
         Cover cover(tree);
@@ -161,7 +145,10 @@ std::vector<PatchNode> selectPatches(const PatchTree& tree, const LevelPicker& p
         }
         nodes = std::move(next);
     }
-    // The fine sides of each join read the coarse side's choice.
+}
+
+// The fine sides of each join read the coarse side's choice.
+void shareJoins(const PatchTree& tree, const LevelPicker& picker, std::vector<PatchNode>& nodes) {
     std::vector<int> at(static_cast<std::size_t>(tree.patchCount()), -1);
     for (std::size_t i = 0; i < nodes.size(); ++i) at[std::size_t(tree.global(nodes[i].level, nodes[i].px, nodes[i].pz))] = int(i);
     for (const PatchNode& n : nodes)
@@ -172,6 +159,42 @@ std::vector<PatchNode> selectPatches(const PatchTree& tree, const LevelPicker& p
             for (const auto& [x, z] : finerAcross(n.px, n.pz, side))
                 nodes[std::size_t(at[std::size_t(tree.global(n.level - 1, x, z))])].join[std::size_t((side + 2) % 4)] = -f;
         }
+}
+
+}  // namespace
+
+std::vector<PatchNode> basePatches(const PatchTree& tree) {
+    const PatchGrid& base = tree.levels.front();
+    std::vector<PatchNode> nodes;
+    nodes.reserve(static_cast<std::size_t>(base.patchCount()));
+    for (int pz = 0; pz < base.patchesZ; ++pz)
+        for (int px = 0; px < base.patchesX; ++px) nodes.push_back({0, px, pz, {0, 0, 0, 0}});
+    return nodes;
+}
+
+std::vector<PatchNode> selectPatches(const PatchTree& tree, const LevelPicker& picker) {
+    if (tree.levelCount() == 1 || picker.params().policy == LodPolicy::Uniform) return basePatches(tree);
+    const int top = tree.levelCount() - 1;
+    std::vector<PatchNode> nodes;
+    Costs costs(tree, picker);
+    for (int pz = 0; pz < tree.levels[std::size_t(top)].patchesZ; ++pz)
+        for (int px = 0; px < tree.levels[std::size_t(top)].patchesX; ++px) visit(tree, picker, costs, top, px, pz, nodes);
+    // Each pass may split patches whose joins leave them unverified; the joins are then chosen again.
+    for (bool changed = true; changed;) {
+        balance(tree, picker, nodes);
+        shareJoins(tree, picker, nodes);
+        std::vector<PatchNode> next;
+        changed = false;
+        for (const PatchNode& n : nodes) {
+            if (picker.unverified(n)) {
+                split(n, next);
+                changed = true;
+            } else {
+                next.push_back(n);
+            }
+        }
+        nodes = std::move(next);
+    }
     std::stable_sort(nodes.begin(), nodes.end(), [](const PatchNode& a, const PatchNode& b) {
         return a.level != b.level ? a.level > b.level : a.pz != b.pz ? a.pz < b.pz : a.px < b.px;
     });

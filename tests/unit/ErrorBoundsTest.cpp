@@ -8,6 +8,7 @@
 
 #include "engine/terrain/ErrorBounds.h"
 #include "engine/terrain/Terrain.h"
+#include "tests/unit/LodFixtures.h"
 
 using namespace tessera::terrain;
 
@@ -201,38 +202,12 @@ Heightmap bumpyMap(int w, int h) {
     return fromRows(w, h, v);
 }
 
-// Ring patterns made up on the CPU (the tables measure whatever triangles they are given). Side 1
-// (v = 0): a fan from the edge's ends up to the first ring, shaped by the pair; the other sides
-// are the same pattern turned about the patch's centre.
-RingPatterns madeUpRings() {
-    RingPatterns rings;
-    rings.maxInner = 5;
-    rings.maxLevel = 16;
-    const auto turn = [](glm::vec2 p, int side) {
-        for (int i = 1; i < side; ++i) p = {1.0f - p.y, p.x};
-        return side == 0 ? glm::vec2(p.y, 1.0f - p.x) : p;
-    };
-    for (int side = 0; side < 4; ++side) {
-        rings.strips[std::size_t(side)].resize(std::size_t(rings.pairCount()));
-        for (int inner = 1; inner <= rings.maxInner; ++inner)
-            for (int outer = 1; outer <= rings.maxLevel; ++outer) {
-                const int pair = rings.pairIndex(outer, inner);
-                if (pair < 0) continue;
-                const float d = 1.0f / float(inner), m = float(outer % 5 + 1) / 6.0f;
-                for (const auto& t : {std::array<glm::vec2, 3>{{{0, 0}, {m, 0}, {m, d}}}, std::array<glm::vec2, 3>{{{m, 0}, {1, 0}, {m, d}}},
-                                      std::array<glm::vec2, 3>{{{0, 0}, {m, d}, {0, d}}}})
-                    rings.strips[std::size_t(side)][std::size_t(pair)].push_back({{turn(t[0], side), turn(t[1], side), turn(t[2], side)}});
-            }
-    }
-    return rings;
-}
-
 }  // namespace
 
 TEST(ErrorBoundsTest, RingTablesEqualADirectMeasureOfEachStrip) {
     const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
     const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
-    const RingPatterns rings = madeUpRings();
+    const RingPatterns rings = tessera::test::madeUpRings(5, 16);
     const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2, &rings);
     ASSERT_TRUE(e.exactRings());
     int compared = 0;
@@ -291,7 +266,7 @@ TEST(ErrorBoundsTest, WindowBoundsOnLevelsWithRingsAreMeasuredOnDemand) {
     const int size = 12 * 17 + 3;  // one whole patch of 192 texels, above the levels with rings
     const Heightmap map = bumpyMap(size, size);
     const PatchTree tree = PatchTree::build(size, size, 12, 5);
-    const RingPatterns rings = madeUpRings();
+    const RingPatterns rings = tessera::test::madeUpRings(5, 16);
     const ErrorBounds full = ErrorBounds::build(tree, map, 16, 2);
     ErrorBounds lazy = ErrorBounds::build(tree, map, 16, 2, &rings);
     ASSERT_EQ(full.windowsFrom, 0);

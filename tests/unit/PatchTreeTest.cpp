@@ -163,6 +163,42 @@ TEST(PatchTreeTest, UniformLodAndOneLevelTreesDrawTheBaseGrid) {
     EXPECT_TRUE(std::all_of(coarse.begin(), coarse.end(), [](const PatchNode& n) { return n.level == 2; }));
 }
 
+// With exact rings (made-up patterns), patches over kFullTableTexels are tabulated up to
+// kSplitLevel only: the selection splits any whose joins leave no inner level within that meeting
+// the target, so no drawn patch takes the unverified fall-back.
+TEST(PatchTreeTest, DrawnPatchesOverTheFullTablesKeepAVerifiedInnerLevel) {
+    const PatchTree tree = PatchTree::build(385, 385, 12, PatchTree::fittingLevels(385, 385, 12));
+    ASSERT_EQ(tree.levels.back().patchTexels, 384);
+    const RingPatterns rings = tessera::test::madeUpRings(24, 64);
+    int checked = 0;
+    for (const Heightmap& map : {ridges(385, 385), roughBlock(385, 385)}) {
+        const ErrorBounds bounds = ErrorBounds::build(tree, map, 64, 2, &rings);
+        ASSERT_TRUE(bounds.exactRings(3)) << "96 texels";
+        for (const float knob : {0.5f, 1.0f, 2.0f})
+            for (const glm::vec3 eye : {glm::vec3(-500, 900, 2000), glm::vec3(1900, 300, 1900), glm::vec3(1920, 6000, 1920)}) {
+                const LodParams p{LodPolicy::ErrorBounded, knob, 64.0f, 400.0f, Spacing::Equal, false, 1.2f};
+                const LevelPicker picker(tree, map, p, viewFrom(eye, {1920, 0, 1920}), &bounds);
+                for (const PatchNode& n : selectPatches(tree, picker)) {
+                    if (tree.levels[std::size_t(n.level)].patchTexels <= kFullTableTexels) continue;
+                    ++checked;
+                    EXPECT_LE(picker.levels(n).inner[0], float(kSplitLevel))
+                        << map.name() << " knob " << knob << " eye x " << eye.x << " patch " << n.level << "/" << n.px << "," << n.pz;
+                }
+            }
+    }
+    EXPECT_GT(checked, 20);
+    // Such a patch on a flat map, the coarse side of a join whose fine sides take 30 segments:
+    // no inner level up to kSplitLevel joins 60 on one side to 1 on the others.
+    const Heightmap flat = tessera::test::syntheticMap(385, 385, [](int, int) { return 5.0f; }, "flat");
+    const ErrorBounds bounds = ErrorBounds::build(tree, flat, 64, 2, &rings);
+    const LodParams p{LodPolicy::ErrorBounded, 1.0f, 64.0f, 400.0f, Spacing::Equal, false, 1.2f};
+    const LevelPicker picker(tree, flat, p, viewFrom({1920, 6000, 1920}, {1920, 0, 1920}), &bounds);
+    const PatchNode alone{3, 1, 1, {0, 0, 0, 0}}, joined{3, 1, 1, {0, 0, 60, 0}};
+    EXPECT_FALSE(picker.unverified(alone));
+    EXPECT_GT(picker.levels(joined).inner[0], float(kSplitLevel));
+    EXPECT_TRUE(picker.unverified(joined));
+}
+
 // 169 texels leave cut-short patches above the base, which are never drawn: the side facing one is
 // always a join to finer patches. On a flat map seen from far away every whole patch needs one
 // segment, so error-bounded LOD must draw the coarsest cover there is, as distance LOD does, and
