@@ -1,8 +1,9 @@
 // Which patches of a PatchTree a frame draws: from the coarsest down, a patch whose levels stay at
-// or below a split level and which costs no more triangles than its four children would, neighbours
-// within one level of each other (a restricted quadtree, as in Pajarola 1998
-// and the CDLOD / Dupuy terrain demos), and the level of every 2:1 join chosen once here, so the
-// patches on both sides read the same number. The control shader picks every other level.
+// or below a split level and which costs no more than its four children would (triangles, and a
+// fixed cost per drawn patch), neighbours within one level of each other (a restricted quadtree, as
+// in Pajarola 1998 and the CDLOD / Dupuy terrain demos), and the level of every 2:1 join chosen
+// once here, so the patches on both sides read the same number; error-bounded patches that the
+// joins would leave without a verified level split too. The control shader picks every other level.
 #pragma once
 
 #include <vector>
