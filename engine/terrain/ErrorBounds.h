@@ -41,7 +41,7 @@ inline constexpr int kFullTableTexels = 64;
 /// 12-texel tree merge into larger patches: at 64, error-bounded drew about 630 patches on
 /// Everest's overview (nearly all of 48 texels) against distance LOD's 140, because the window
 /// bound asks larger patches for more than kSplitLevel segments; at 96 it draws about 220. 192
-/// drew 170, but its stencils take 200 MB and a quarter of a second more to build.
+/// drew 170, but its stencils take some 150 MB and 0.2 s more to build.
 inline constexpr int kExactRingTexels = 96;
 
 /// The tree levels from the base up whose patches are at most kExactRingTexels: those whose
