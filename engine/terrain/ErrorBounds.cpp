@@ -287,22 +287,29 @@ void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, cons
         const auto [w, d] = sizes[std::size_t(job / 4)];
         stencils[std::size_t(job / 4)][std::size_t(job % 4)] = RingStencils::build(rings.strips[std::size_t(job % 4)], w, d);
     });
-    // Sides as separate jobs: a level of large patches has only a few batches to share out.
-    parallelFor(int(batches.size() * 4), threads, [&](int job) {
-        const Batch& batch = batches[std::size_t(job / 4)];
-        const int side = job % 4;
-        const auto [w, d] = sizes[batch.size];
+    // Each batch's texels once, then its sides as separate jobs: a level of large patches has only
+    // a few batches to share out.
+    std::vector<RingBatch> gathered(batches.size());
+    parallelFor(int(batches.size()), threads, [&](int id) {
+        const Batch& batch = batches[std::size_t(id)];
         std::vector<glm::ivec2> corners;
         for (int p : batch.patches) {
             const PatchBox b = box(grid, p);
             corners.push_back({b.x0, b.z0});
         }
-        RingBatch measured = RingBatch::gather(map, w, d, corners);
+        const auto [w, d] = sizes[batch.size];
+        gathered[std::size_t(id)] = RingBatch::gather(map, w, d, std::move(corners));
+    });
+    parallelFor(int(batches.size() * 4), threads, [&](int job) {
+        const Batch& batch = batches[std::size_t(job / 4)];
+        const RingBatch& measured = gathered[std::size_t(job / 4)];
+        const int side = job % 4;
+        const auto [w, d] = sizes[batch.size];
         const RingStencils& own = stencils[batch.size][std::size_t(side)];
-        own.sampleVertices(map, corners, measured);
+        const std::vector<float> heights = own.sampleVertices(map, measured);
         float worst[kBatch];
         const auto store = [&](int outer, int in) {
-            own.measure(rings.pairIndex(outer, in), measured, worst);
+            own.measure(rings.pairIndex(outer, in), measured, heights, worst);
             for (std::size_t i = 0; i < batch.patches.size(); ++i) {
                 const auto p = static_cast<std::size_t>(batch.patches[i]);
                 ringError[(p * 4 + std::size_t(side)) * sidePairs + std::size_t(RingPatterns::pairRow(outer, in))] =

@@ -8,13 +8,13 @@
 
 namespace tessera::terrain {
 
-RingBatch RingBatch::gather(const Heightmap& map, int width, int depth, const std::vector<glm::ivec2>& corners) {
+RingBatch RingBatch::gather(const Heightmap& map, int width, int depth, std::vector<glm::ivec2> corners) {
     RingBatch b;
-    b.count = static_cast<int>(corners.size());
+    b.corners = std::move(corners);
     b.texels.assign(static_cast<std::size_t>(width + 1) * (depth + 1) * kSize, 0.0f);
-    for (int i = 0; i < b.count; ++i) {
-        const glm::ivec2 c = corners[std::size_t(i)];
-        std::size_t at = std::size_t(i);
+    for (std::size_t i = 0; i < b.corners.size(); ++i) {
+        const glm::ivec2 c = b.corners[i];
+        std::size_t at = i;
         for (int z = 0; z <= depth; ++z)
             for (int x = 0; x <= width; ++x, at += kSize) b.texels[at] = map.at(c.x + x, c.y + z);
     }
@@ -59,29 +59,31 @@ RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& s
     return s;
 }
 
-void RingStencils::sampleVertices(const Heightmap& map, const std::vector<glm::ivec2>& corners, RingBatch& batch) const {
-    batch.heights.assign(vertices.size() * RingBatch::kSize, 0.0f);
-    for (std::size_t i = 0; i < corners.size(); ++i)
+std::vector<float> RingStencils::sampleVertices(const Heightmap& map, const RingBatch& batch) const {
+    std::vector<float> heights(vertices.size() * RingBatch::kSize, 0.0f);
+    for (std::size_t i = 0; i < batch.corners.size(); ++i) {
+        const glm::ivec2 c = batch.corners[i];
         for (std::size_t v = 0; v < vertices.size(); ++v)
-            batch.heights[v * RingBatch::kSize + i] =
-                map.sample(float(corners[i].x) + vertices[v].x * float(width), float(corners[i].y) + vertices[v].y * float(depth));
+            heights[v * RingBatch::kSize + i] = map.sample(float(c.x) + vertices[v].x * float(width), float(c.y) + vertices[v].y * float(depth));
+    }
+    return heights;
 }
 
-void RingStencils::measure(int strip, const RingBatch& batch, float* worst) const {
+void RingStencils::measure(int strip, const RingBatch& batch, const std::vector<float>& heights, float* worst) const {
     constexpr int n = RingBatch::kSize;
     std::array<float, n> acc{};
     for (const Row& r : rows[static_cast<std::size_t>(strip)]) {
         const float* t = &batch.texels[static_cast<std::size_t>(r.texel) * n];
-        const float* a = &batch.heights[static_cast<std::size_t>(r.vertex[0]) * n];
-        const float* b = &batch.heights[static_cast<std::size_t>(r.vertex[1]) * n];
-        const float* c = &batch.heights[static_cast<std::size_t>(r.vertex[2]) * n];
+        const float* a = &heights[static_cast<std::size_t>(r.vertex[0]) * n];
+        const float* b = &heights[static_cast<std::size_t>(r.vertex[1]) * n];
+        const float* c = &heights[static_cast<std::size_t>(r.vertex[2]) * n];
         const float wa = r.weight[0], wb = r.weight[1], wc = r.weight[2];
         for (std::size_t i = 0; i < n; ++i) {
             const float e = std::fabs(t[i] - (wa * a[i] + wb * b[i] + wc * c[i]));
             acc[i] = acc[i] > e ? acc[i] : e;  // maxps, so that the loop vectorises
         }
     }
-    std::copy(acc.begin(), acc.begin() + batch.count, worst);
+    std::copy(acc.begin(), acc.begin() + std::ptrdiff_t(batch.corners.size()), worst);
 }
 
 }  // namespace tessera::terrain

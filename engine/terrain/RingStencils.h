@@ -19,16 +19,17 @@
 
 namespace tessera::terrain {
 
-/// Up to kSize patches of one size measured together: [i * kSize + patch] holds item i of each
-/// (lanes past `count` are zero and ignored).
+/// Up to kSize patches of one size measured together, gathered once for all four sides: the low
+/// corners, and the map's texels over each patch, row after row of width + 1, [texel * kSize +
+/// patch] (lanes past the patches are zero and ignored). A side's vertex heights
+/// (RingStencils::sampleVertices) are laid out the same way.
 struct RingBatch {
     static constexpr int kSize = 16;
-    int count = 0;
-    std::vector<float> texels;   // the map's texels over each patch, row after row of width + 1
-    std::vector<float> heights;  // the surface at the side's vertices (RingStencils::sampleVertices)
+    std::vector<glm::ivec2> corners;
+    std::vector<float> texels;
 
-    /// The texels of the patches of width x depth texels whose low corners are `corners`.
-    static RingBatch gather(const Heightmap& map, int width, int depth, const std::vector<glm::ivec2>& corners);
+    /// The patches of width x depth texels whose low corners are `corners`.
+    static RingBatch gather(const Heightmap& map, int width, int depth, std::vector<glm::ivec2> corners);
 };
 
 struct RingStencils {
@@ -43,10 +44,11 @@ struct RingStencils {
 
     /// For patches of width x depth texels.
     static RingStencils build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth);
-    /// The surface (bilinear) at every vertex of each of the batch's patches, into batch.heights.
-    void sampleVertices(const Heightmap& map, const std::vector<glm::ivec2>& corners, RingBatch& batch) const;
-    /// worst[i] = the largest |height - triangle| at strip `strip`'s texels on the batch's patch i.
-    void measure(int strip, const RingBatch& batch, float* worst) const;
+    /// The surface (bilinear) at every vertex of each of the batch's patches, [vertex * kSize + patch].
+    std::vector<float> sampleVertices(const Heightmap& map, const RingBatch& batch) const;
+    /// worst[i] = the largest |height - triangle| at strip `strip`'s texels on the batch's patch i,
+    /// its vertices' heights as sampleVertices() gives them.
+    void measure(int strip, const RingBatch& batch, const std::vector<float>& heights, float* worst) const;
 };
 
 }  // namespace tessera::terrain
