@@ -53,7 +53,7 @@ function(tessera_module name)
   target_link_libraries(tessera_${name} PUBLIC ${M_DEPS} PRIVATE tessera_warnings)
 endfunction()
 
-tessera_module(core SOURCES engine/core/Error.cpp engine/core/Names.cpp)
+tessera_module(core SOURCES engine/core/Error.cpp engine/core/HugePages.cpp engine/core/Names.cpp)
 tessera_module(math
   SOURCES engine/math/Perspective.cpp engine/math/Camera.cpp engine/math/MatrixStack.cpp
   DEPS tessera_core glm::glm)
@@ -66,11 +66,11 @@ tessera_module(terrain
           engine/terrain/ContainerCheck.cpp
           engine/terrain/PatchGrid.cpp engine/terrain/PatchTree.cpp engine/terrain/PatchSelection.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
           engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
-          engine/terrain/RingStencils.cpp engine/terrain/Terrain.cpp
+          engine/terrain/PatchBatch.cpp engine/terrain/RingStencils.cpp engine/terrain/Terrain.cpp
   DEPS tessera_core tessera_math tessera_raster)
-# The ring measure's loop over a batch of patches vectorises only where GCC does not unroll and
-# jam the loop over rows around it (GCC 12: 4x slower scalar code).
-set_source_files_properties(engine/terrain/RingStencils.cpp PROPERTIES
+# The measures' loops over a batch of patches vectorise only where GCC does not unroll and jam the
+# loop over rows around them (GCC 12: 4x slower scalar code).
+set_source_files_properties(engine/terrain/PatchBatch.cpp engine/terrain/RingStencils.cpp PROPERTIES
   COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-fno-loop-unroll-and-jam>)
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/DriverResidency.cpp engine/gl/HeadlessContext.cpp

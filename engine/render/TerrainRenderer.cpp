@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <span>
 #include <string>
 
 #include <glm/matrix.hpp>
@@ -94,12 +96,20 @@ private:
     GLint mBuffers[3] = {GL_NONE, GL_NONE, GL_NONE};
 };
 
-template <class T>
-gl::Buffer storage(FrameBuffer id, const std::vector<T>& data) {
+// An immutable buffer holding the parts one after the other, uploaded from where they lie.
+gl::Buffer storage(FrameBuffer id, std::initializer_list<std::span<const float>> parts) {
+    std::size_t bytes = 0;
+    for (const auto& part : parts) bytes += part.size_bytes();
     gl::Buffer b = gl::Buffer::create(frameBufferName(id));
-    glNamedBufferStorage(b.id(), static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(), 0);
+    glNamedBufferStorage(b.id(), static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    std::size_t at = 0;
+    for (const auto& part : parts) {
+        glNamedBufferSubData(b.id(), static_cast<GLintptr>(at), static_cast<GLsizeiptr>(part.size_bytes()), part.data());
+        at += part.size_bytes();
+    }
     return b;
 }
+
 
 }  // namespace
 
@@ -127,17 +137,16 @@ void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodPar
     const terrain::ErrorBounds* b = mTerrain->bounds();
     if (!b || mBoundsVersion == mTerrain->boundsVersion()) return;
     mBoundsVersion = mTerrain->boundsVersion();
-    mPatchBounds = storage(FrameBuffer::PatchBounds, b->patchBounds);
+    mPatchBounds = storage(FrameBuffer::PatchBounds, {b->patchBounds});
     if (!b->hasTables()) return;
-    mEdgeErrors = storage(FrameBuffer::EdgeErrors, b->edgeError);
-    mEdgeRanges = storage(FrameBuffer::EdgeRanges, b->edgeMinMax);
-    mInteriorErrors = storage(FrameBuffer::InteriorErrors, b->interiorError);
-    mRingWindowErrors = storage(FrameBuffer::RingWindowErrors, b->ringWindowError);
-    std::vector<float> quarters = b->quarterError;
-    quarters.insert(quarters.end(), b->quarterMinMax.begin(), b->quarterMinMax.end());
-    mQuarters = storage(FrameBuffer::Quarters, quarters);
+    mEdgeErrors = storage(FrameBuffer::EdgeErrors, {b->edgeError});
+    mEdgeRanges = storage(FrameBuffer::EdgeRanges, {b->edgeMinMax});
+    mInteriorErrors = storage(FrameBuffer::InteriorErrors, {b->interiorError});
+    mRingWindowErrors = storage(FrameBuffer::RingWindowErrors, {b->ringWindowError});
+    mQuarters = storage(FrameBuffer::Quarters, {b->quarterError, b->quarterMinMax});
     // An empty buffer cannot be bound; one unused float stands in until the rings are measured.
-    mRingErrors = storage(FrameBuffer::RingErrors, b->exactRings() ? b->ringError : std::vector<float>(1, 0.0f));
+    constexpr float kUnused = 0.0f;
+    mRingErrors = storage(FrameBuffer::RingErrors, {b->exactRings() ? std::span<const float>(b->ringError) : std::span<const float>(&kUnused, 1)});
 }
 
 core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const TerrainSettings& settings) {

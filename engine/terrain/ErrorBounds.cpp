@@ -18,9 +18,11 @@
 #include <limits>
 #include <map>
 #include <thread>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 
+#include "engine/terrain/PatchBatch.h"
 #include "engine/terrain/RingStencils.h"
 
 namespace tessera::terrain {
@@ -63,49 +65,6 @@ std::array<PatchBox, 4> quarters(const PatchBox& b) {
             PatchBox{xm, zm, b.x1, b.z1}};
 }
 
-// The grid measure, its maximum in each quarter of the patch. Each column's cell and offset in
-// it are the same on every row, so they are found once per count.
-std::array<float, 4> measureInterior(const Heightmap& map, const PatchBox& b, int s) {
-    const float w = float(b.x1 - b.x0), d = float(b.z1 - b.z0);
-    const int columns = b.x1 - b.x0 + 1;
-    std::vector<float> grid(static_cast<std::size_t>(s + 1) * (s + 1)), fus(static_cast<std::size_t>(columns));
-    std::vector<int> cells(static_cast<std::size_t>(columns));
-    for (int j = 0; j <= s; ++j)
-        for (int i = 0; i <= s; ++i)
-            grid[static_cast<std::size_t>(j) * (s + 1) + i] = map.sample(b.x0 + w * i / s, b.z0 + d * j / s);
-    for (int x = b.x0; x <= b.x1; ++x) {
-        const float u = (x - b.x0) / w * s;
-        cells[std::size_t(x - b.x0)] = std::min(static_cast<int>(u), s - 1);
-        fus[std::size_t(x - b.x0)] = u - cells[std::size_t(x - b.x0)];
-    }
-    const int xm = (b.x0 + b.x1) / 2, zm = (b.z0 + b.z1) / 2;
-    std::array<float, 4> worst{};
-    for (int z = b.z0; z <= b.z1; ++z) {
-        const float v = (z - b.z0) / d * s;
-        const int j = std::min(static_cast<int>(v), s - 1);
-        const float fv = v - j;
-        const float* top = &grid[static_cast<std::size_t>(j) * (s + 1)];
-        const float* bottom = top + s + 1;
-        float west = 0.0f, east = 0.0f;  // the row's worst in the low-x and high-x quarters
-        for (int x = b.x0; x <= b.x1; ++x) {
-            const int i = cells[std::size_t(x - b.x0)];
-            const float fu = fus[std::size_t(x - b.x0)];
-            const float g00 = top[i], g10 = top[i + 1], g01 = bottom[i], g11 = bottom[i + 1];
-            // Diagonal (0,0)-(1,1) and diagonal (1,0)-(0,1).
-            const float a = fu >= fv ? g00 + (g10 - g00) * fu + (g11 - g10) * fv : g00 + (g11 - g01) * fu + (g01 - g00) * fv;
-            const float c = fu + fv <= 1.0f ? g00 + (g10 - g00) * fu + (g01 - g00) * fv
-                                            : g11 + (g01 - g11) * (1 - fu) + (g10 - g11) * (1 - fv);
-            const float h = map.at(x, z), e = std::max(std::fabs(h - a), std::fabs(h - c));
-            if (x <= xm) west = std::max(west, e);
-            if (x >= xm) east = std::max(east, e);
-        }
-        // The middle lines belong to the quarters on both sides.
-        if (z <= zm) worst[0] = std::max(worst[0], west), worst[1] = std::max(worst[1], east);
-        if (z >= zm) worst[2] = std::max(worst[2], west), worst[3] = std::max(worst[3], east);
-    }
-    return worst;
-}
-
 // A window of texels [x0,x1] x [z0,z1] beside an edge, with its least-squares plane: the largest
 // distance of any texel from the plane, and of the texels on the rows (or columns) where ring
 // vertices can sit, the edge's own line and the two lines around the first inner ring.
@@ -117,7 +76,10 @@ struct Residual {
 // any window's height moments in four lookups.
 class Moments {
 public:
-    Moments(const Heightmap& map, const PatchBox& b) : mX0(b.x0), mZ0(b.z0), mStride(b.x1 - b.x0 + 2) {
+    /// Over patch b; the storage is kept for the next patch, since a worker measures many and the
+    /// first touch of fresh pages is what a large patch's sums cost most.
+    void over(const Heightmap& map, const PatchBox& b) {
+        mX0 = b.x0, mZ0 = b.z0, mStride = b.x1 - b.x0 + 2;
         mSums.assign(static_cast<std::size_t>(mStride) * (b.z1 - b.z0 + 2), {});
         for (int z = b.z0; z <= b.z1; ++z)
             for (int x = b.x0; x <= b.x1; ++x) {
@@ -142,9 +104,27 @@ private:
     const std::array<double, 3>& at(int x, int z) const {
         return mSums[static_cast<std::size_t>(z - mZ0) * mStride + (x - mX0)];
     }
-    int mX0, mZ0, mStride;
+    int mX0 = 0, mZ0 = 0, mStride = 0;
     std::vector<std::array<double, 3>> mSums;
 };
+
+// |row[i] - (base + slope i)|, and its maximum over i < n, eight lanes at a time so that it vectorises.
+float deviationAt(const float* row, int i, float base, float slope) { return std::fabs(row[i] - base - slope * float(i)); }
+
+float maxDeviation(const float* row, int n, float base, float slope) {
+    constexpr int kLanes = 8;
+    float lanes[kLanes] = {};
+    int i = 0;
+    for (; i + kLanes <= n; i += kLanes)
+        for (int k = 0; k < kLanes; ++k) {
+            const float e = deviationAt(row, i + k, base, slope);
+            lanes[k] = lanes[k] > e ? lanes[k] : e;
+        }
+    float worst = 0.0f;
+    for (; i < n; ++i) worst = std::max(worst, deviationAt(row, i, base, slope));
+    for (float lane : lanes) worst = std::max(worst, lane);
+    return worst;
+}
 
 Residual planeResidual(const Heightmap& map, const Moments& moments, int x0, int z0, int x1, int z1, bool alongX,
                        int edgeLine, int ringLine) {
@@ -172,19 +152,18 @@ Residual planeResidual(const Heightmap& map, const Moments& moments, int x0, int
             coef[k] = det(mk) / d;
         }
     }
-    Residual res;
+    // The residuals in float, as every table entry is, each row from its own start.
     const auto vertexLine = [&](int line) { return line == edgeLine || line == ringLine || line == ringLine + 1; };
+    Residual res;
     for (int z = z0; z <= z1; ++z) {
-        const float* row = &map.metres()[static_cast<std::size_t>(z) * map.width()];
-        const double base = coef[0] + coef[2] * (z - z0);
-        float worst = 0.0f;
-        for (int x = x0; x <= x1; ++x) {
-            const float e = static_cast<float>(std::fabs(row[x] - (base + coef[1] * (x - x0))));
-            worst = std::max(worst, e);
-            if (!alongX && vertexLine(x)) res.vertexLines = std::max(res.vertexLines, e);
-        }
+        const float* row = &map.metres()[static_cast<std::size_t>(z) * map.width() + x0];
+        const float base = float(coef[0] + coef[2] * (z - z0)), slope = float(coef[1]);
+        const float worst = maxDeviation(row, x1 - x0 + 1, base, slope);
         res.all = std::max(res.all, worst);
         if (alongX && vertexLine(z)) res.vertexLines = std::max(res.vertexLines, worst);
+        if (!alongX)
+            for (int x : {edgeLine, ringLine, ringLine + 1})
+                if (x >= x0 && x <= x1) res.vertexLines = std::max(res.vertexLines, deviationAt(row, x - x0, base, slope));
     }
     return res;
 }
@@ -244,79 +223,99 @@ void measureBounds(const Heightmap& map, const PatchBox& b, float* out) {
     std::copy(values, values + 8, out);
 }
 
+// work(i) for i in [0, count), or work(i, thread) where a job keeps scratch per thread.
 template <class Work>
 void parallelFor(int count, unsigned threads, Work work) {
     std::vector<std::thread> pool;
     for (unsigned t = 0; t < threads; ++t)
         pool.emplace_back([&, t] {
-            for (int i = static_cast<int>(t); i < count; i += static_cast<int>(threads)) work(i);
+            for (int i = static_cast<int>(t); i < count; i += static_cast<int>(threads))
+                if constexpr (std::is_invocable_v<Work, int, unsigned>)
+                    work(i, t);
+                else
+                    work(i);
         });
     for (auto& th : pool) th.join();
 }
 
-// Every side's strip error for every tabulated (outer, inner) pair, at least the patch's twist, into
-// one level's block of the ring table (`inner` inner levels a side). Patches of one size share their
-// stencils (a grid has at most four sizes: whole patches and the shorter ones along its far sides)
-// and are measured a RingBatch at a time, one job per batch and side. Entries the policy never
-// reads stay infinite: from the patch's size across a strip on it does not look at that side (no
-// texel lies inside the strip), and an inner level of one stands only beside outer levels of one.
-void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const RingPatterns& rings,
-                  int inner, unsigned threads, const std::vector<float>& twists, float* ringError) {
-    const auto sidePairs = static_cast<std::size_t>(inner * RingPatterns::pairsPerInner());
-    constexpr std::size_t kBatch = RingBatch::kSize;
+// A level's drawable patches by size (a grid has at most four: whole patches and the shorter ones
+// along its far sides), a batch's lanes at a time (PatchBatch::kFewLanes for a size with fewer
+// patches than kSize), their texels in one allocation and gathered in parallel, their patch numbers
+// beside.
+struct Batches {
+    std::vector<PatchBatch> batches;
+    std::vector<std::vector<int>> patches;  // per batch
+    std::vector<int> size;                  // per batch: into sizes
+    std::vector<std::pair<int, int>> sizes;
+    core::HugeVector<float> texels;
+};
+
+Batches batchBySize(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, unsigned threads) {
     std::map<std::pair<int, int>, std::vector<int>> bySize;
     for (int p = 0; p < grid.patchCount(); ++p) {
         if (!drawable[std::size_t(p)]) continue;
         const PatchBox b = box(grid, p);
         bySize[{b.x1 - b.x0, b.z1 - b.z0}].push_back(p);
     }
-    struct Batch {
-        std::size_t size;  // into sizes and stencils
-        std::vector<int> patches;
-    };
-    std::vector<std::pair<int, int>> sizes;
-    std::vector<Batch> batches;
+    Batches out;
+    std::vector<std::size_t> offsets;
+    std::size_t floats = 0;
     for (const auto& [size, patches] : bySize) {
-        for (std::size_t i = 0; i < patches.size(); i += kBatch)
-            batches.push_back({sizes.size(), std::vector<int>(patches.begin() + std::ptrdiff_t(i),
-                                                              patches.begin() + std::ptrdiff_t(std::min(patches.size(), i + kBatch)))});
-        sizes.push_back(size);
+        const int lanes = patches.size() < std::size_t(PatchBatch::kSize) ? PatchBatch::kFewLanes : PatchBatch::kSize;
+        for (std::size_t i = 0; i < patches.size(); i += std::size_t(lanes)) {
+            out.patches.emplace_back(patches.begin() + std::ptrdiff_t(i),
+                                     patches.begin() + std::ptrdiff_t(std::min(patches.size(), i + std::size_t(lanes))));
+            out.size.push_back(int(out.sizes.size()));
+            PatchBatch& batch = out.batches.emplace_back();
+            batch.width = size.first;
+            batch.depth = size.second;
+            batch.lanes = lanes;
+            for (int p : out.patches.back()) {
+                const PatchBox b = box(grid, p);
+                batch.corners.push_back({b.x0, b.z0});
+            }
+            offsets.push_back(floats);
+            floats += PatchBatch::floats(size.first, size.second, lanes);
+        }
+        out.sizes.push_back(size);
     }
-    std::vector<std::array<RingStencils, 4>> stencils(sizes.size());
-    parallelFor(int(sizes.size() * 4), threads, [&](int job) {
-        const auto [w, d] = sizes[std::size_t(job / 4)];
+    out.texels.assign(floats, 0.0f);
+    for (std::size_t i = 0; i < out.batches.size(); ++i) out.batches[i].texels = out.texels.data() + offsets[i];
+    parallelFor(int(out.batches.size()), threads, [&](int id) { out.batches[std::size_t(id)].gather(map); });
+    return out;
+}
+
+// Every side's strip error for every tabulated (outer, inner) pair, at least the patch's twist, into
+// one level's block of the ring table (`inner` inner levels a side). Patches of one size share their
+// stencils and are measured a batch at a time, one job per batch and side (a level of large
+// patches has only a few batches to share out). Entries the policy never reads stay infinite: from
+// the patch's size across a strip on it does not look at that side (no texel lies inside the
+// strip), and an inner level of one stands only beside outer levels of one.
+void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const RingPatterns& rings,
+                  int inner, unsigned threads, const std::vector<float>& twists, float* ringError) {
+    const auto sidePairs = static_cast<std::size_t>(inner * RingPatterns::pairsPerInner());
+    const Batches all = batchBySize(grid, drawable, map, threads);
+    std::vector<std::array<RingStencils, 4>> stencils(all.sizes.size());
+    parallelFor(int(all.sizes.size() * 4), threads, [&](int job) {
+        const auto [w, d] = all.sizes[std::size_t(job / 4)];
         stencils[std::size_t(job / 4)][std::size_t(job % 4)] = RingStencils::build(rings.strips[std::size_t(job % 4)], w, d);
     });
-    // Each batch's texels once, then its sides as separate jobs: a level of large patches has only
-    // a few batches to share out.
-    std::vector<RingBatch> gathered(batches.size());
-    parallelFor(int(batches.size()), threads, [&](int id) {
-        const Batch& batch = batches[std::size_t(id)];
-        std::vector<glm::ivec2> corners;
-        for (int p : batch.patches) {
-            const PatchBox b = box(grid, p);
-            corners.push_back({b.x0, b.z0});
-        }
-        const auto [w, d] = sizes[batch.size];
-        gathered[std::size_t(id)] = RingBatch::gather(map, w, d, std::move(corners));
-    });
-    parallelFor(int(batches.size() * 4), threads, [&](int job) {
-        const Batch& batch = batches[std::size_t(job / 4)];
-        const RingBatch& measured = gathered[std::size_t(job / 4)];
+    parallelFor(int(all.batches.size() * 4), threads, [&](int job) {
+        const std::vector<int>& patches = all.patches[std::size_t(job / 4)];
+        const PatchBatch& batch = all.batches[std::size_t(job / 4)];
         const int side = job % 4;
-        const auto [w, d] = sizes[batch.size];
-        const RingStencils& own = stencils[batch.size][std::size_t(side)];
-        const std::vector<float> heights = own.sampleVertices(map, measured);
-        float worst[kBatch];
+        const RingStencils& own = stencils[std::size_t(all.size[std::size_t(job / 4)])][std::size_t(side)];
+        const std::vector<float> heights = own.sampleVertices(batch);
+        float worst[PatchBatch::kSize];
         const auto store = [&](int outer, int in) {
-            own.measure(rings.pairIndex(outer, in), measured, heights, worst);
-            for (std::size_t i = 0; i < batch.patches.size(); ++i) {
-                const auto p = static_cast<std::size_t>(batch.patches[i]);
+            own.measure(rings.pairIndex(outer, in), batch, heights, worst);
+            for (std::size_t i = 0; i < patches.size(); ++i) {
+                const auto p = static_cast<std::size_t>(patches[i]);
                 ringError[(p * 4 + std::size_t(side)) * sidePairs + std::size_t(RingPatterns::pairRow(outer, in))] =
                     std::max(worst[i], twists[p]);
             }
         };
-        const int across = side % 2 == 0 ? w : d;
+        const int across = side % 2 == 0 ? batch.width : batch.depth;
         if (across > 1) store(1, 1);  // an inner level of one stands only beside outer levels of one
         for (int in = 2; in <= std::min(inner, across - 1); ++in)
             for (int outer = in - kRingBand; outer <= in + kRingBand; ++outer)
@@ -335,31 +334,38 @@ std::vector<char> drawablePatches(const PatchTree& tree, int level) {
 // One level's window bounds (ErrorBounds::ringWindowError), its patch p's row at out + p * maxSegments.
 void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
                          int measuredSegments, unsigned threads, float* out) {
-    parallelFor(grid.patchCount(), threads, [&](int p) {
+    std::vector<Moments> moments(threads);
+    parallelFor(grid.patchCount(), threads, [&](int p, unsigned thread) {
         if (!drawable[std::size_t(p)]) return;
         const PatchBox b = box(grid, p);
-        const Moments moments(map, b);
+        moments[thread].over(map, b);
         for (int s = 1; s <= measuredSegments; ++s)
-            out[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureRing(map, b, moments, s);
+            out[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureRing(map, b, moments[thread], s);
     });
 }
 
-// One level's tables but the rings and the window bounds, its edges numbered from 0. Above the
-// base, a drawable patch's regular grid of 2m segments is its four children's grids of m (finer:
-// the level below, and its grid), so those counts are taken from the children instead of measured
+// Where one level's tables go in the whole tree's (ErrorBounds's tables, presized): its rows of
+// each, its edges numbered from 0.
+struct LevelTables {
+    float *edgeError, *edgeMinMax, *interiorError, *quarterError, *quarterMinMax, *patchBounds;
+};
+
+LevelTables levelTables(ErrorBounds& e, const PatchTree& tree, int level) {
+    const auto patch = static_cast<std::size_t>(tree.patchBase[std::size_t(level)]);
+    const auto edge = static_cast<std::size_t>(e.edgeBase[std::size_t(level)]);
+    const auto m = static_cast<std::size_t>(e.maxSegments);
+    return {&e.edgeError[edge * m], &e.edgeMinMax[edge * 2], &e.interiorError[patch * m], &e.quarterError[patch * 4 * m],
+            &e.quarterMinMax[patch * 8], &e.patchBounds[patch * 8]};
+}
+
+// One level's tables but the rings and the window bounds, into `out`. Above the base, a drawable
+// patch's regular grid of 2m segments is its four children's grids of m (finer: the level below's
+// interior table, and its grid), so those counts are taken from the children instead of measured
 // again.
-ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
-                       int measuredSegments, unsigned threads, const ErrorBounds* finer, const PatchGrid* finerGrid) {
-    ErrorBounds e;
-    e.maxSegments = maxSegments;
+void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
+                int measuredSegments, unsigned threads, const float* finer, const PatchGrid* finerGrid, const LevelTables& out) {
     const EdgeIds edges{grid.patchesX, grid.patchesZ};
     const int edgeCount = edges.count();
-    e.edgeError.assign(static_cast<std::size_t>(edgeCount) * maxSegments, 0.0f);
-    e.edgeMinMax.assign(static_cast<std::size_t>(edgeCount) * 2, 0.0f);
-    e.interiorError.assign(static_cast<std::size_t>(grid.patchCount()) * maxSegments, std::numeric_limits<float>::infinity());
-    e.quarterError.assign(e.interiorError.size() * 4, std::numeric_limits<float>::infinity());
-    e.quarterMinMax.assign(static_cast<std::size_t>(grid.patchCount()) * 8, 0.0f);
-    e.patchBounds.assign(static_cast<std::size_t>(grid.patchCount()) * 8, 0.0f);
     // Each edge once, from its end points in texels.
     std::vector<std::array<int, 4>> edgeTexels(static_cast<std::size_t>(edgeCount));
     for (int p = 0; p < grid.patchCount(); ++p) {
@@ -378,59 +384,76 @@ ErrorBounds buildLevel(const PatchGrid& grid, const std::vector<char>& drawable,
             if (x == xb && z == zb) break;
         }
         const auto [lo, hi] = std::minmax_element(h.begin(), h.end());
-        e.edgeMinMax[static_cast<std::size_t>(id) * 2] = *lo;
-        e.edgeMinMax[static_cast<std::size_t>(id) * 2 + 1] = *hi;
+        out.edgeMinMax[static_cast<std::size_t>(id) * 2] = *lo;
+        out.edgeMinMax[static_cast<std::size_t>(id) * 2 + 1] = *hi;
         // Finer than a segment per texel, only multiples of the edge's texels are candidates (as
         // for interiors), so that sub-texel edges and interiors can match.
         const int texels = static_cast<int>(h.size()) - 1;
         for (int s = 1; s <= maxSegments; ++s)
-            e.edgeError[static_cast<std::size_t>(id) * maxSegments + s - 1] =
+            out.edgeError[static_cast<std::size_t>(id) * maxSegments + s - 1] =
                 s <= measuredSegments && (s <= texels || s % texels == 0) ? polylineError(h, s)
                                                                            : std::numeric_limits<float>::infinity();
     });
+    // Per patch: the bounds, the twists, the counts that need no measure (finer than the patch's
+    // texels, or its children's grids); then the regular grid at the other counts, a batch of
+    // patches of one size and one count per job.
+    std::vector<std::array<float, 4>> partTwists(static_cast<std::size_t>(grid.patchCount()));
+    const auto measured = [&](int s, int w, int d) { return s <= std::max(w, d) && !(finer && s % 2 == 0); };
+    const auto setInterior = [&](int p, int s, const std::array<float, 4>& parts) {
+        const auto row = static_cast<std::size_t>(p) * maxSegments + std::size_t(s) - 1;
+        for (int q = 0; q < 4; ++q) out.quarterError[(static_cast<std::size_t>(p) * 4 + std::size_t(q)) * maxSegments + std::size_t(s) - 1] = parts[q];
+        out.interiorError[row] = std::max({parts[0], parts[1], parts[2], parts[3]});
+    };
     parallelFor(grid.patchCount(), threads, [&](int p) {
         if (!drawable[std::size_t(p)]) return;
         const PatchBox b = box(grid, p);
-        const float twist = cellFloor(map, b);
         const auto parts = quarters(b);
-        std::array<float, 4> partTwist{};
+        std::array<float, 4>& partTwist = partTwists[std::size_t(p)];
         for (int q = 0; q < 4; ++q) {
             partTwist[q] = cellFloor(map, parts[q]);
             float lo = map.at(parts[q].x0, parts[q].z0), hi = lo;
             for (int z = parts[q].z0; z <= parts[q].z1; ++z)
                 for (int x = parts[q].x0; x <= parts[q].x1; ++x) lo = std::min(lo, map.at(x, z)), hi = std::max(hi, map.at(x, z));
-            e.quarterMinMax[(static_cast<std::size_t>(p) * 4 + q) * 2] = lo;
-            e.quarterMinMax[(static_cast<std::size_t>(p) * 4 + q) * 2 + 1] = hi;
+            out.quarterMinMax[(static_cast<std::size_t>(p) * 4 + q) * 2] = lo;
+            out.quarterMinMax[(static_cast<std::size_t>(p) * 4 + q) * 2 + 1] = hi;
         }
         const int w = b.x1 - b.x0, d = b.z1 - b.z0;
         for (int s = 1; s <= measuredSegments; ++s) {
-            const std::size_t at = static_cast<std::size_t>(p) * maxSegments + s - 1;
-            const auto quarter = [&](int q) -> float& { return e.quarterError[(static_cast<std::size_t>(p) * 4 + q) * maxSegments + s - 1]; };
+            if (measured(s, w, d)) continue;
+            std::array<float, 4> own;
             if (s > std::max(w, d)) {
                 // A vertex on every texel only at a multiple of both sides; the twist shrinks by
                 // the segments per texel along each.
                 const bool vertexOnEveryTexel = s % w == 0 && s % d == 0;
                 const float shrink = vertexOnEveryTexel ? 1.0f / (float(s / w) * float(s / d)) : 0.0f;
-                e.interiorError[at] = vertexOnEveryTexel ? twist * shrink : std::numeric_limits<float>::infinity();
-                for (int q = 0; q < 4; ++q)
-                    quarter(q) = vertexOnEveryTexel ? partTwist[q] * shrink : std::numeric_limits<float>::infinity();
+                for (int q = 0; q < 4; ++q) own[q] = vertexOnEveryTexel ? partTwist[q] * shrink : std::numeric_limits<float>::infinity();
+                setInterior(p, s, own);  // the quarters' twists cover every cell: their largest is the patch's
                 continue;
             }
-            if (finer && s % 2 == 0) {
-                const int px = p % grid.patchesX, pz = p / grid.patchesX;
-                for (int q = 0; q < 4; ++q) {
-                    const int child = (pz * 2 + (q >> 1)) * finerGrid->patchesX + px * 2 + (q & 1);
-                    quarter(q) = finer->interiorError[static_cast<std::size_t>(child) * maxSegments + s / 2 - 1];
-                }
-            } else {
-                const auto measured = measureInterior(map, b, s);
-                for (int q = 0; q < 4; ++q) quarter(q) = std::max(measured[q], partTwist[q]);
+            const int px = p % grid.patchesX, pz = p / grid.patchesX;
+            for (int q = 0; q < 4; ++q) {
+                const int child = (pz * 2 + (q >> 1)) * finerGrid->patchesX + px * 2 + (q & 1);
+                own[q] = finer[static_cast<std::size_t>(child) * maxSegments + s / 2 - 1];
             }
-            e.interiorError[at] = std::max({quarter(0), quarter(1), quarter(2), quarter(3)});
+            setInterior(p, s, own);
         }
-        measureBounds(map, b, &e.patchBounds[static_cast<std::size_t>(p) * 8]);
+        measureBounds(map, b, &out.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
-    return e;
+    const Batches all = batchBySize(grid, drawable, map, threads);
+    std::vector<std::pair<int, int>> jobs;  // (batch, s)
+    for (std::size_t i = 0; i < all.batches.size(); ++i)
+        for (int s = 1; s <= measuredSegments; ++s)
+            if (measured(s, all.batches[i].width, all.batches[i].depth)) jobs.emplace_back(int(i), s);
+    parallelFor(int(jobs.size()), threads, [&](int job) {
+        const auto [batch, s] = jobs[std::size_t(job)];
+        const auto worst = measureGrid(all.batches[std::size_t(batch)], s);
+        const std::vector<int>& patches = all.patches[std::size_t(batch)];
+        for (std::size_t i = 0; i < patches.size(); ++i) {
+            const std::array<float, 4>& twist = partTwists[std::size_t(patches[i])];
+            setInterior(patches[i], s, {std::max(worst[0][i], twist[0]), std::max(worst[1][i], twist[1]), std::max(worst[2][i], twist[2]),
+                                        std::max(worst[3][i], twist[3])});
+        }
+    });
 }
 
 // The window bounds of levels from..to-1 of e's tree.
@@ -439,11 +462,6 @@ void measureWindows(ErrorBounds& e, const PatchTree& tree, const Heightmap& map,
         measureLevelWindows(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, e.maxSegments,
                             measuredSegments(tree, k, e.maxSegments), threads,
                             &e.ringWindowError[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * e.maxSegments]);
-}
-
-template <class T>
-void append(std::vector<T>& to, const std::vector<T>& from) {
-    to.insert(to.end(), from.begin(), from.end());
 }
 
 }  // namespace
@@ -479,23 +497,28 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     ErrorBounds e;
     e.maxSegments = maxSegments;
     int edges = 0;
-    ErrorBounds finer;
-    for (int k = 0; k < tree.levelCount(); ++k) {
-        const PatchGrid& grid = tree.levels[std::size_t(k)];
-        ErrorBounds level = buildLevel(grid, drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments), threads,
-                                       k > 0 ? &finer : nullptr, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr);
+    for (const PatchGrid& grid : tree.levels) {
         e.edges.push_back({grid.patchesX, grid.patchesZ});
         e.edgeBase.push_back(edges);
         edges += e.edges.back().count();
-        append(e.edgeError, level.edgeError);
-        append(e.edgeMinMax, level.edgeMinMax);
-        append(e.interiorError, level.interiorError);
-        append(e.quarterError, level.quarterError);
-        append(e.quarterMinMax, level.quarterMinMax);
-        append(e.patchBounds, level.patchBounds);
-        finer = std::move(level);
     }
-    e.ringWindowError.assign(e.interiorError.size(), std::numeric_limits<float>::infinity());
+    // Presized, each level measured in place: growing the tables level by level copied them and
+    // touched their pages twice.
+    const auto patches = static_cast<std::size_t>(tree.patchCount()), m = static_cast<std::size_t>(maxSegments);
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    e.edgeError.assign(std::size_t(edges) * m, 0.0f);
+    e.edgeMinMax.assign(std::size_t(edges) * 2, 0.0f);
+    e.interiorError.assign(patches * m, kInf);
+    e.quarterError.assign(patches * 4 * m, kInf);
+    e.quarterMinMax.assign(patches * 8, 0.0f);
+    e.patchBounds.assign(patches * 8, 0.0f);
+    for (int k = 0; k < tree.levelCount(); ++k) {
+        const LevelTables out = levelTables(e, tree, k);
+        const float* finer = k > 0 ? levelTables(e, tree, k - 1).interiorError : nullptr;
+        buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments),
+                   threads, finer, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
+    }
+    e.ringWindowError.assign(e.interiorError.size(), kInf);
     e.windowsFrom = rings ? exactRingLevels(tree) : 0;
     measureWindows(e, tree, map, threads, e.windowsFrom, tree.levelCount());
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -11,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "engine/core/HugePages.h"
 #include "engine/terrain/Heightmap.h"
 #include "engine/terrain/PatchTree.h"
 #include "engine/terrain/RingPatterns.h"
@@ -54,23 +55,25 @@ int measuredSegments(const PatchTree& tree, int level, int maxSegments);
 int ringInnerLevels(const PatchTree& tree, int level, int maxInner);
 
 struct ErrorBounds {
+    /// Tens of megabytes on a large tree: on huge pages (core::HugeVector).
+    using Table = core::HugeVector<float>;
     int maxSegments = 0;
     std::vector<EdgeIds> edges;  // per level
     std::vector<int> edgeBase;   // per level: the index of its first edge
-    std::vector<float> edgeError;      // [edge * maxSegments + s - 1], metres
-    std::vector<float> edgeMinMax;     // [edge * 2 + 0/1], heights along the edge
+    Table edgeError;      // [edge * maxSegments + s - 1], metres
+    Table edgeMinMax;     // [edge * 2 + 0/1], heights along the edge
     /// [patch * maxSegments + s - 1], s segments along u and v: the regular grid's error and the
     /// twist between texels; +infinity for counts finer than one segment per texel that do not
     /// put a vertex on every texel (not candidates: their error is not measured).
-    std::vector<float> interiorError;
+    Table interiorError;
     /// [(patch * 4 + quarter) * maxSegments + s - 1]: interiorError within each quarter of the
     /// patch ([0] the low-x low-z quarter, [1] high x, [2] high z, [3] both), so that each is
     /// judged at its own distance; quarterMinMax: [(patch * 4 + quarter) * 2 + 0/1] its heights.
-    std::vector<float> quarterError, quarterMinMax;
+    Table quarterError, quarterMinMax;
     /// [patch * maxSegments + s - 1]: the window bound on any ring joining an edge of s or more
     /// segments to an interior of s (the policy's rule without exact rings); +infinity on the
     /// levels below windowsFrom.
-    std::vector<float> ringWindowError;
+    Table ringWindowError;
     /// The first level whose window bounds are measured. Tables built with exact rings leave them
     /// out on the levels that have rings, where only the fractional spacings read them (about a
     /// third of the build), until addWindows().
@@ -79,7 +82,7 @@ struct ErrorBounds {
     /// ringInner[k] inner levels a side (pairs = ringInner[k] * RingPatterns::pairsPerInner()),
     /// [(patch in its level * 4 + side) * pairs + RingPatterns::pairRow(outer, inner)]: the exact
     /// error of that side's strip, measured at texels (ring()); empty without.
-    std::vector<float> ringError;
+    Table ringError;
     std::vector<std::int64_t> ringBase;
     std::vector<int> ringInner;
     /// The tree levels from the base up whose rings are tabulated: patches of up to
@@ -88,7 +91,7 @@ struct ErrorBounds {
     int ringLevels = 0;
     /// Per patch: min height, max height, normal-cone axis (3), sine of the cone half-angle
     /// (2 when the cone is wider than a hemisphere: never back-facing), then two unused floats.
-    std::vector<float> patchBounds;
+    Table patchBounds;
     double buildMs = 0.0;
 
     /// Built on `threads` threads (0: hardware concurrency); rings: the driver's patterns, or null

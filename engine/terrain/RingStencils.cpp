@@ -8,19 +8,6 @@
 
 namespace tessera::terrain {
 
-RingBatch RingBatch::gather(const Heightmap& map, int width, int depth, std::vector<glm::ivec2> corners) {
-    RingBatch b;
-    b.corners = std::move(corners);
-    b.texels.assign(static_cast<std::size_t>(width + 1) * (depth + 1) * kSize, 0.0f);
-    for (std::size_t i = 0; i < b.corners.size(); ++i) {
-        const glm::ivec2 c = b.corners[i];
-        std::size_t at = i;
-        for (int z = 0; z <= depth; ++z)
-            for (int x = 0; x <= width; ++x, at += kSize) b.texels[at] = map.at(c.x + x, c.y + z);
-    }
-    return b;
-}
-
 RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth) {
     RingStencils s;
     s.width = width;
@@ -59,20 +46,20 @@ RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& s
     return s;
 }
 
-std::vector<float> RingStencils::sampleVertices(const Heightmap& map, const RingBatch& batch) const {
-    std::vector<float> heights(vertices.size() * RingBatch::kSize, 0.0f);
-    for (std::size_t i = 0; i < batch.corners.size(); ++i) {
-        const glm::ivec2 c = batch.corners[i];
-        for (std::size_t v = 0; v < vertices.size(); ++v)
-            heights[v * RingBatch::kSize + i] = map.sample(float(c.x) + vertices[v].x * float(width), float(c.y) + vertices[v].y * float(depth));
-    }
+std::vector<float> RingStencils::sampleVertices(const PatchBatch& batch) const {
+    const auto lanes = static_cast<std::size_t>(batch.lanes);
+    std::vector<float> heights(vertices.size() * lanes);
+    for (std::size_t v = 0; v < vertices.size(); ++v)
+        batch.sample(vertices[v].x * float(width), vertices[v].y * float(depth), &heights[v * lanes]);
     return heights;
 }
 
-void RingStencils::measure(int strip, const RingBatch& batch, const std::vector<float>& heights, float* worst) const {
-    constexpr int n = RingBatch::kSize;
+namespace {
+
+template <std::size_t n>
+void measureLanes(const std::vector<RingStencils::Row>& rows, const PatchBatch& batch, const std::vector<float>& heights, float* worst) {
     std::array<float, n> acc{};
-    for (const Row& r : rows[static_cast<std::size_t>(strip)]) {
+    for (const RingStencils::Row& r : rows) {
         const float* t = &batch.texels[static_cast<std::size_t>(r.texel) * n];
         const float* a = &heights[static_cast<std::size_t>(r.vertex[0]) * n];
         const float* b = &heights[static_cast<std::size_t>(r.vertex[1]) * n];
@@ -84,6 +71,16 @@ void RingStencils::measure(int strip, const RingBatch& batch, const std::vector<
         }
     }
     std::copy(acc.begin(), acc.begin() + std::ptrdiff_t(batch.corners.size()), worst);
+}
+
+}  // namespace
+
+void RingStencils::measure(int strip, const PatchBatch& batch, const std::vector<float>& heights, float* worst) const {
+    const std::vector<Row>& own = rows[static_cast<std::size_t>(strip)];
+    if (batch.lanes == PatchBatch::kSize)
+        measureLanes<PatchBatch::kSize>(own, batch, heights, worst);
+    else
+        measureLanes<PatchBatch::kFewLanes>(own, batch, heights, worst);
 }
 
 }  // namespace tessera::terrain

@@ -4,8 +4,8 @@
 // the texel's barycentric weights. Built once per patch size, they measure every patch of that
 // size without walking the triangles again (the texels under a triangle and their weights are the
 // same for every patch of a size, whole texels apart), and each patch samples a vertex once for
-// all the strips that share it. Patches are measured RingBatch::kSize at a time with their texels
-// and vertex heights patch-minor, so that each row is one run over the batch that vectorises.
+// all the strips that share it. Patches are measured a PatchBatch at a time, their vertex heights
+// patch-minor like its texels, so that each row is one run over the batch that vectorises.
 #pragma once
 
 #include <array>
@@ -14,23 +14,10 @@
 
 #include <glm/vec2.hpp>
 
-#include "engine/terrain/Heightmap.h"
+#include "engine/terrain/PatchBatch.h"
 #include "engine/terrain/RingPatterns.h"
 
 namespace tessera::terrain {
-
-/// Up to kSize patches of one size measured together, gathered once for all four sides: the low
-/// corners, and the map's texels over each patch, row after row of width + 1, [texel * kSize +
-/// patch] (lanes past the patches are zero and ignored). A side's vertex heights
-/// (RingStencils::sampleVertices) are laid out the same way.
-struct RingBatch {
-    static constexpr int kSize = 16;
-    std::vector<glm::ivec2> corners;
-    std::vector<float> texels;
-
-    /// The patches of width x depth texels whose low corners are `corners`.
-    static RingBatch gather(const Heightmap& map, int width, int depth, std::vector<glm::ivec2> corners);
-};
 
 struct RingStencils {
     struct Row {
@@ -44,11 +31,11 @@ struct RingStencils {
 
     /// For patches of width x depth texels.
     static RingStencils build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth);
-    /// The surface (bilinear) at every vertex of each of the batch's patches, [vertex * kSize + patch].
-    std::vector<float> sampleVertices(const Heightmap& map, const RingBatch& batch) const;
+    /// The surface at every vertex of each of the batch's patches, [vertex * lanes + patch].
+    std::vector<float> sampleVertices(const PatchBatch& batch) const;
     /// worst[i] = the largest |height - triangle| at strip `strip`'s texels on the batch's patch i,
     /// its vertices' heights as sampleVertices() gives them.
-    void measure(int strip, const RingBatch& batch, const std::vector<float>& heights, float* worst) const;
+    void measure(int strip, const PatchBatch& batch, const std::vector<float>& heights, float* worst) const;
 };
 
 }  // namespace tessera::terrain

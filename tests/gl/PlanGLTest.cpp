@@ -100,7 +100,7 @@ TEST_F(PlanGLTest, PlannedTableSizesAreTheBuiltTables) {
         ASSERT_TRUE(f.bounds && f.bounds->hasTables());
         const terrain::ErrorBounds* b = &*f.bounds;
         using render::FrameBuffer;
-        const auto bytes = [](const std::vector<float>& v) { return std::int64_t(v.size() * sizeof(float)); };
+        const auto bytes = [](const auto& v) { return std::int64_t(v.size() * sizeof(float)); };
         EXPECT_EQ(f.plan.bytes(FrameBuffer::PatchBounds), bytes(b->patchBounds));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::EdgeErrors), bytes(b->edgeError));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::EdgeRanges), bytes(b->edgeMinMax));

@@ -1,5 +1,6 @@
 // Error tables: exact on hand-made profiles, down to the twist between texels at full resolution
 // and a fraction of it finer, shared edges once.
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -202,6 +203,28 @@ Heightmap bumpyMap(int w, int h) {
     return fromRows(w, h, v);
 }
 
+// Every drawable patch of every level of `tree`: at(level, patch, x0, z0, width, depth) in texels.
+template <class At>
+void forEachPatch(const PatchTree& tree, At at) {
+    for (int k = 0; k < tree.levelCount(); ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        for (int p = 0; p < grid.patchCount(); ++p) {
+            if (!tree.complete(k, p % grid.patchesX, p / grid.patchesX)) continue;
+            const glm::vec2 lo = grid.corners[std::size_t(p) * 4], hi = grid.corners[std::size_t(p) * 4 + 2];
+            at(k, p, int(lo.x), int(lo.y), int(hi.x) - int(lo.x), int(hi.y) - int(lo.y));
+        }
+    }
+}
+
+// The largest twist |h00 + h11 - h10 - h01| / 4 of the cells of w x d texels from (x0, z0).
+float twistOf(const Heightmap& map, int x0, int z0, int w, int d) {
+    float twist = 0.0f;
+    for (int z = z0; z < z0 + d; ++z)
+        for (int x = x0; x < x0 + w; ++x)
+            twist = std::max(twist, std::fabs(map.at(x, z) + map.at(x + 1, z + 1) - map.at(x + 1, z) - map.at(x, z + 1)) * 0.25f);
+    return twist;
+}
+
 }  // namespace
 
 TEST(ErrorBoundsTest, RingTablesEqualADirectMeasureOfEachStrip) {
@@ -211,52 +234,97 @@ TEST(ErrorBoundsTest, RingTablesEqualADirectMeasureOfEachStrip) {
     const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2, &rings);
     ASSERT_TRUE(e.exactRings());
     int compared = 0;
-    for (int k = 0; k < tree.levelCount(); ++k) {
-        const PatchGrid& grid = tree.levels[std::size_t(k)];
-        for (int p = 0; p < grid.patchCount(); ++p) {
-            if (!tree.complete(k, p % grid.patchesX, p / grid.patchesX)) continue;
-            const glm::vec2 lo = grid.corners[std::size_t(p) * 4], hi = grid.corners[std::size_t(p) * 4 + 2];
-            const int x0 = int(lo.x), z0 = int(lo.y), pw = int(hi.x) - x0, pd = int(hi.y) - z0;
-            float twist = 0.0f;
-            for (int z = z0; z < z0 + pd; ++z)
-                for (int x = x0; x < x0 + pw; ++x)
-                    twist = std::max(twist, std::fabs(map.at(x, z) + map.at(x + 1, z + 1) - map.at(x + 1, z) - map.at(x, z + 1)) * 0.25f);
-            for (int side = 0; side < 4; ++side)
-                for (int inner = 1; inner <= rings.maxInner; ++inner)
-                    for (int outer = std::max(1, inner - kRingBand); outer <= inner + kRingBand; ++outer) {
-                        const int pair = rings.pairIndex(outer, inner);
-                        const int across = side % 2 == 0 ? pw : pd;
-                        const float table = e.ring(k, p, side, outer, inner);
-                        if (inner >= across || (inner == 1 && outer != 1)) {
-                            EXPECT_TRUE(std::isinf(table)) << "not read, not measured";
-                            continue;
-                        }
-                        float worst = 0.0f;
-                        for (const RingTriangle& t : rings.strips[std::size_t(side)][std::size_t(pair)]) {
-                            glm::vec2 q[3];
-                            float at[3];
-                            for (int i = 0; i < 3; ++i) {
-                                q[i] = {t.uv[i].x * float(pw), t.uv[i].y * float(pd)};
-                                at[i] = map.sample(float(x0) + q[i].x, float(z0) + q[i].y);
-                            }
-                            const float area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
-                            for (int z = 0; z <= pd; ++z)
-                                for (int x = 0; x <= pw; ++x) {
-                                    const auto l = [&](int i, int j) {
-                                        return ((q[j].x - q[i].x) * (float(z) - q[i].y) - (float(x) - q[i].x) * (q[j].y - q[i].y)) / area;
-                                    };
-                                    const float l0 = l(1, 2), l1 = l(2, 0), l2 = l(0, 1);
-                                    if (l0 < -1e-5f || l1 < -1e-5f || l2 < -1e-5f) continue;
-                                    worst = std::max(worst, std::fabs(map.at(x0 + x, z0 + z) - (l0 * at[0] + l1 * at[1] + l2 * at[2])));
-                                }
-                        }
-                        EXPECT_NEAR(table, std::max(worst, twist), 1e-3f)
-                            << "level " << k << " patch " << p << " side " << side << " outer " << outer << " inner " << inner;
-                        ++compared;
+    forEachPatch(tree, [&](int k, int p, int x0, int z0, int pw, int pd) {
+        const float twist = twistOf(map, x0, z0, pw, pd);
+        for (int side = 0; side < 4; ++side)
+            for (int inner = 1; inner <= rings.maxInner; ++inner)
+                for (int outer = std::max(1, inner - kRingBand); outer <= inner + kRingBand; ++outer) {
+                    const int pair = rings.pairIndex(outer, inner);
+                    const int across = side % 2 == 0 ? pw : pd;
+                    const float table = e.ring(k, p, side, outer, inner);
+                    if (inner >= across || (inner == 1 && outer != 1)) {
+                        EXPECT_TRUE(std::isinf(table)) << "not read, not measured";
+                        continue;
                     }
-        }
-    }
+                    float worst = 0.0f;
+                    for (const RingTriangle& t : rings.strips[std::size_t(side)][std::size_t(pair)]) {
+                        glm::vec2 q[3];
+                        float at[3];
+                        for (int i = 0; i < 3; ++i) {
+                            q[i] = {t.uv[i].x * float(pw), t.uv[i].y * float(pd)};
+                            at[i] = map.sample(float(x0) + q[i].x, float(z0) + q[i].y);
+                        }
+                        const float area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
+                        for (int z = 0; z <= pd; ++z)
+                            for (int x = 0; x <= pw; ++x) {
+                                const auto l = [&](int i, int j) {
+                                    return ((q[j].x - q[i].x) * (float(z) - q[i].y) - (float(x) - q[i].x) * (q[j].y - q[i].y)) / area;
+                                };
+                                const float l0 = l(1, 2), l1 = l(2, 0), l2 = l(0, 1);
+                                if (l0 < -1e-5f || l1 < -1e-5f || l2 < -1e-5f) continue;
+                                worst = std::max(worst, std::fabs(map.at(x0 + x, z0 + z) - (l0 * at[0] + l1 * at[1] + l2 * at[2])));
+                            }
+                    }
+                    EXPECT_NEAR(table, std::max(worst, twist), 1e-3f)
+                        << "level " << k << " patch " << p << " side " << side << " outer " << outer << " inner " << inner;
+                    ++compared;
+                }
+    });
     EXPECT_GT(compared, 20000);
+}
+
+// The regular grid's tables (measured a batch of patches of one size at a time, or taken from the
+// children's) against a direct measure of each patch: at every texel of a quarter, the larger error
+// of the two triangulations of its grid cell, at least the quarter's twist. Three levels of a tree
+// whose last column and row are cut short, so batches of several sizes, full and partial.
+TEST(ErrorBoundsTest, GridTablesEqualADirectMeasureOfEachPatch) {
+    const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
+    const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
+    const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2);
+    int compared = 0;
+    forEachPatch(tree, [&](int k, int p, int x0, int z0, int pw, int pd) {
+        const auto g = static_cast<std::size_t>(tree.patchBase[std::size_t(k)] + p);
+        for (int s = 1; s <= std::min(16, std::max(pw, pd)); ++s) {
+            // Grid vertex (i, j) and the height of the triangle (a, b, c) of grid vertices at texel (x, z).
+            const auto vertex = [&](int i, int j) {
+                const glm::vec2 q(float(pw) * float(i) / float(s), float(pd) * float(j) / float(s));
+                return glm::vec3(q.x, map.sample(float(x0) + q.x, float(z0) + q.y), q.y);
+            };
+            const auto onTriangle = [](glm::vec3 a, glm::vec3 b, glm::vec3 c, float x, float z) {
+                const float area = (b.x - a.x) * (c.z - a.z) - (c.x - a.x) * (b.z - a.z);
+                const float wb = ((x - a.x) * (c.z - a.z) - (c.x - a.x) * (z - a.z)) / area;
+                const float wc = ((b.x - a.x) * (z - a.z) - (x - a.x) * (b.z - a.z)) / area;
+                return a.y + wb * (b.y - a.y) + wc * (c.y - a.y);
+            };
+            std::array<float, 4> worst{};
+            for (int z = 0; z <= pd; ++z)
+                for (int x = 0; x <= pw; ++x) {
+                    const float u = float(x) / float(pw) * float(s), v = float(z) / float(pd) * float(s);
+                    const int i = std::min(int(u), s - 1), j = std::min(int(v), s - 1);
+                    const glm::vec3 v00 = vertex(i, j), v10 = vertex(i + 1, j), v01 = vertex(i, j + 1), v11 = vertex(i + 1, j + 1);
+                    const float fu = u - float(i), fv = v - float(j), fx = float(x), fz = float(z);
+                    const float a = fu >= fv ? onTriangle(v00, v10, v11, fx, fz) : onTriangle(v00, v11, v01, fx, fz);
+                    const float c = fu + fv <= 1.0f ? onTriangle(v00, v10, v01, fx, fz) : onTriangle(v11, v01, v10, fx, fz);
+                    const float h = map.at(x0 + x, z0 + z), err = std::max(std::fabs(h - a), std::fabs(h - c));
+                    for (int q = 0; q < 4; ++q) {
+                        const bool inX = q & 1 ? x >= pw / 2 : x <= pw / 2, inZ = q & 2 ? z >= pd / 2 : z <= pd / 2;
+                        if (inX && inZ) worst[std::size_t(q)] = std::max(worst[std::size_t(q)], err);
+                    }
+                }
+            for (int q = 0; q < 4; ++q) {
+                const int qx = q & 1 ? x0 + pw / 2 : x0, qz = q & 2 ? z0 + pd / 2 : z0;
+                const int qw = q & 1 ? pw - pw / 2 : pw / 2, qd = q & 2 ? pd - pd / 2 : pd / 2;
+                const float twist = twistOf(map, qx, qz, qw, qd);
+                // Tolerance: the direct measure interpolates by barycentric weights, the tables
+                // by differences along the cell; against heights up to about 170 m (float
+                // spacing 1.5e-5 m) the two round apart by far less than 1e-3 m.
+                EXPECT_NEAR(e.quarterError[(g * 4 + std::size_t(q)) * 16 + std::size_t(s) - 1], std::max(worst[std::size_t(q)], twist), 1e-3f)
+                    << "level " << k << " patch " << p << " quarter " << q << " s " << s;
+                ++compared;
+            }
+        }
+    });
+    EXPECT_GT(compared, 5000);
 }
 
 // Tables built with exact rings leave out the window bounds on the levels that have rings (only

@@ -1,0 +1,43 @@
+// Large tables on transparent huge pages. On this project's VMs a first touch of a 4 KiB page
+// costs about 10 us, so filling an 80 MB table took 225 ms in 4 KiB pages and 7-35 ms in 2 MiB
+// ones (Linux's THP mode is commonly "madvise": only regions that ask get them). Allocations under
+// kHugePage go through operator new as usual.
+#pragma once
+
+#include <cstddef>
+#include <new>
+#include <vector>
+
+namespace tessera::core {
+
+inline constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+/// At least `bytes` (a multiple of kHugePage), aligned to kHugePage and marked for huge pages;
+/// throws std::bad_alloc.
+void* allocateHuge(std::size_t bytes);
+void freeHuge(void* p) noexcept;
+
+template <class T>
+struct HugePageAllocator {
+    using value_type = T;
+    HugePageAllocator() = default;
+    template <class U>
+    HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+
+    T* allocate(std::size_t n) {
+        const std::size_t bytes = n * sizeof(T);
+        if (bytes < kHugePage) return std::allocator<T>{}.allocate(n);
+        return static_cast<T*>(allocateHuge((bytes + kHugePage - 1) / kHugePage * kHugePage));
+    }
+    void deallocate(T* p, std::size_t n) noexcept {
+        if (n * sizeof(T) < kHugePage) return std::allocator<T>{}.deallocate(p, n);
+        freeHuge(p);
+    }
+    template <class U>
+    bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
+};
+
+template <class T>
+using HugeVector = std::vector<T, HugePageAllocator<T>>;
+
+}  // namespace tessera::core
