@@ -72,6 +72,10 @@ tessera_module(terrain
 # loop over rows around them (GCC 12: 4x slower scalar code).
 set_source_files_properties(engine/terrain/PatchBatch.cpp engine/terrain/RingStencils.cpp PROPERTIES
   COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-fno-loop-unroll-and-jam>)
+# The window residual's row maximum is an OpenMP simd reduction (no OpenMP runtime); Clang at -O1
+# (the fuzz presets) leaves it scalar and would warn that it did.
+set_source_files_properties(engine/terrain/ErrorBounds.cpp PROPERTIES
+  COMPILE_OPTIONS "-fopenmp-simd;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 tessera_module(gl
   SOURCES engine/gl/GlObject.cpp engine/gl/ContextInfo.cpp engine/gl/DebugOutput.cpp engine/gl/DriverResidency.cpp engine/gl/HeadlessContext.cpp
           engine/gl/ShaderSource.cpp engine/gl/Program.cpp engine/gl/OffscreenTarget.cpp engine/gl/PipelineQueries.cpp engine/gl/Window.cpp

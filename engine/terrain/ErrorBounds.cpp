@@ -13,6 +13,7 @@
 #include "engine/terrain/ErrorBounds.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -22,6 +23,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/core/WideLoops.h"
 #include "engine/terrain/PatchBatch.h"
 #include "engine/terrain/RingStencils.h"
 
@@ -105,24 +107,17 @@ private:
         return mSums[static_cast<std::size_t>(z - mZ0) * mStride + (x - mX0)];
     }
     int mX0 = 0, mZ0 = 0, mStride = 0;
-    std::vector<std::array<double, 3>> mSums;
+    core::HugeVector<std::array<double, 3>> mSums;
 };
 
-// |row[i] - (base + slope i)|, and its maximum over i < n, eight lanes at a time so that it vectorises.
-float deviationAt(const float* row, int i, float base, float slope) { return std::fabs(row[i] - base - slope * float(i)); }
+// |row[i] - (base + slope i)|, and its maximum over i < n (a reduction the compiler may reorder,
+// so that it vectorises).
+inline float deviationAt(const float* row, int i, float base, float slope) { return std::fabs(row[i] - base - slope * float(i)); }
 
-float maxDeviation(const float* row, int n, float base, float slope) {
-    constexpr int kLanes = 8;
-    float lanes[kLanes] = {};
-    int i = 0;
-    for (; i + kLanes <= n; i += kLanes)
-        for (int k = 0; k < kLanes; ++k) {
-            const float e = deviationAt(row, i + k, base, slope);
-            lanes[k] = lanes[k] > e ? lanes[k] : e;
-        }
+TESSERA_WIDE_LOOPS float maxDeviation(const float* row, int n, float base, float slope) {
     float worst = 0.0f;
-    for (; i < n; ++i) worst = std::max(worst, deviationAt(row, i, base, slope));
-    for (float lane : lanes) worst = std::max(worst, lane);
+#pragma omp simd reduction(max : worst)
+    for (int i = 0; i < n; ++i) worst = std::max(worst, deviationAt(row, i, base, slope));
     return worst;
 }
 
@@ -204,37 +199,43 @@ float cellFloor(const Heightmap& map, const PatchBox& b) {
     return worst * 0.25f;
 }
 
-void measureBounds(const Heightmap& map, const PatchBox& b, float* out) {
+// The patch's heights and normal cone; `normals` is scratch (each texel's normal is read twice).
+void measureBounds(const Heightmap& map, const PatchBox& b, core::HugeVector<glm::vec3>& normals, float* out) {
     float lo = map.at(b.x0, b.z0), hi = lo;
     glm::vec3 sum(0.0f);
+    normals.clear();
     for (int z = b.z0; z <= b.z1; ++z)
         for (int x = b.x0; x <= b.x1; ++x) {
             lo = std::min(lo, map.at(x, z));
             hi = std::max(hi, map.at(x, z));
-            sum += map.normalAt(x, z);
+            sum += normals.emplace_back(map.normalAt(x, z));
         }
     const glm::vec3 axis = glm::normalize(sum);
     float minCos = 1.0f;
-    for (int z = b.z0; z <= b.z1; ++z)
-        for (int x = b.x0; x <= b.x1; ++x) minCos = std::min(minCos, glm::dot(axis, map.normalAt(x, z)));
+    for (const glm::vec3& n : normals) minCos = std::min(minCos, glm::dot(axis, n));
     // The shader's normals come from filtered samples between texels; widen the cone a little.
     const float alpha = std::acos(std::clamp(minCos, -1.0f, 1.0f)) + 0.05f;
     const float values[8] = {lo, hi, axis.x, axis.y, axis.z, alpha < 1.5f ? std::sin(alpha) : 2.0f, 0.0f, 0.0f};
     std::copy(values, values + 8, out);
 }
 
-// work(i) for i in [0, count), or work(i, thread) where a job keeps scratch per thread.
+// work(i) for i in [0, count), or work(i, thread) where a job keeps scratch per thread; jobs are
+// handed out in order as threads come free, since their sizes differ (a level's patch sizes, the
+// window counts of one patch).
 template <class Work>
 void parallelFor(int count, unsigned threads, Work work) {
+    std::atomic<int> next{0};
     std::vector<std::thread> pool;
     for (unsigned t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] {
-            for (int i = static_cast<int>(t); i < count; i += static_cast<int>(threads))
-                if constexpr (std::is_invocable_v<Work, int, unsigned>)
-                    work(i, t);
-                else
-                    work(i);
-        });
+        pool.emplace_back(
+            [&](unsigned thread) {
+                for (int i = next++; i < count; i = next++)
+                    if constexpr (std::is_invocable_v<Work, int, unsigned>)
+                        work(i, thread);
+                    else
+                        work(i);
+            },
+            t);
     for (auto& th : pool) th.join();
 }
 
@@ -404,7 +405,8 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
         for (int q = 0; q < 4; ++q) out.quarterError[(static_cast<std::size_t>(p) * 4 + std::size_t(q)) * maxSegments + std::size_t(s) - 1] = parts[q];
         out.interiorError[row] = std::max({parts[0], parts[1], parts[2], parts[3]});
     };
-    parallelFor(grid.patchCount(), threads, [&](int p) {
+    std::vector<core::HugeVector<glm::vec3>> normals(threads);
+    parallelFor(grid.patchCount(), threads, [&](int p, unsigned thread) {
         if (!drawable[std::size_t(p)]) return;
         const PatchBox b = box(grid, p);
         const auto parts = quarters(b);
@@ -437,7 +439,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
             }
             setInterior(p, s, own);
         }
-        measureBounds(map, b, &out.patchBounds[static_cast<std::size_t>(p) * 8]);
+        measureBounds(map, b, normals[thread], &out.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
     const Batches all = batchBySize(grid, drawable, map, threads);
     std::vector<std::pair<int, int>> jobs;  // (batch, s)
@@ -548,8 +550,9 @@ ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap
         edges += e.edges.back().count();
         const std::vector<char> drawable = drawablePatches(tree, k);
         float* out = &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
-        parallelFor(grid.patchCount(), threads, [&](int p) {
-            if (drawable[std::size_t(p)]) measureBounds(map, box(grid, p), out + static_cast<std::size_t>(p) * 8);
+        std::vector<core::HugeVector<glm::vec3>> normals(threads);
+        parallelFor(grid.patchCount(), threads, [&](int p, unsigned thread) {
+            if (drawable[std::size_t(p)]) measureBounds(map, box(grid, p), normals[thread], out + static_cast<std::size_t>(p) * 8);
         });
     }
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/core/WideLoops.h"
+
 namespace tessera::terrain {
 
 void PatchBatch::gather(const Heightmap& map) {
@@ -38,7 +40,7 @@ struct Plane {
 };
 
 template <int n>
-std::array<PatchBatch::Lanes, 4> measureGridLanes(const PatchBatch& batch, int s) {
+[[gnu::always_inline]] inline std::array<PatchBatch::Lanes, 4> measureGridLanes(const PatchBatch& batch, int s) {
     const int w = batch.width, d = batch.depth;
     const auto row = static_cast<std::size_t>(s + 1) * n;
     std::vector<float> grid(row * static_cast<std::size_t>(s + 1));
@@ -89,10 +91,14 @@ std::array<PatchBatch::Lanes, 4> measureGridLanes(const PatchBatch& batch, int s
     return worst;
 }
 
-}  // namespace
-
-std::array<PatchBatch::Lanes, 4> measureGrid(const PatchBatch& batch, int s) {
+// Multi-versioned here, behind the plain measureGrid (Clang's clones resolve only where every
+// declaration carries the attribute).
+TESSERA_WIDE_LOOPS std::array<PatchBatch::Lanes, 4> measureGridWide(const PatchBatch& batch, int s) {
     return batch.lanes == PatchBatch::kSize ? measureGridLanes<PatchBatch::kSize>(batch, s) : measureGridLanes<PatchBatch::kFewLanes>(batch, s);
 }
+
+}  // namespace
+
+std::array<PatchBatch::Lanes, 4> measureGrid(const PatchBatch& batch, int s) { return measureGridWide(batch, s); }
 
 }  // namespace tessera::terrain

@@ -6,6 +6,8 @@
 #include <map>
 #include <utility>
 
+#include "engine/core/WideLoops.h"
+
 namespace tessera::terrain {
 
 RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth) {
@@ -20,7 +22,7 @@ RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& s
     };
     const float w = float(width), d = float(depth);
     for (const auto& strip : strips) {
-        std::vector<Row>& rows = s.rows.emplace_back();
+        s.stripBegin.push_back(s.rows.size());
         for (const RingTriangle& t : strip) {
             glm::vec2 p[3];
             for (int i = 0; i < 3; ++i) p[i] = {t.uv[i].x * w, t.uv[i].y * d};
@@ -39,10 +41,11 @@ RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& s
                     const float l0 = edge(1, 2), l1 = edge(2, 0), l2 = edge(0, 1);
                     constexpr float kOn = -1e-5f;  // texels on an edge belong to both triangles
                     if (l0 < kOn || l1 < kOn || l2 < kOn) continue;
-                    rows.push_back({z * (width + 1) + x, v, {l0, l1, l2}});
+                    s.rows.push_back({z * (width + 1) + x, v, {l0, l1, l2}});
                 }
         }
     }
+    s.stripBegin.push_back(s.rows.size());
     return s;
 }
 
@@ -57,14 +60,15 @@ std::vector<float> RingStencils::sampleVertices(const PatchBatch& batch) const {
 namespace {
 
 template <std::size_t n>
-void measureLanes(const std::vector<RingStencils::Row>& rows, const PatchBatch& batch, const std::vector<float>& heights, float* worst) {
+[[gnu::always_inline]] inline void measureLanes(const RingStencils::Row* begin, const RingStencils::Row* end, const PatchBatch& batch,
+                                                const std::vector<float>& heights, float* worst) {
     std::array<float, n> acc{};
-    for (const RingStencils::Row& r : rows) {
-        const float* t = &batch.texels[static_cast<std::size_t>(r.texel) * n];
-        const float* a = &heights[static_cast<std::size_t>(r.vertex[0]) * n];
-        const float* b = &heights[static_cast<std::size_t>(r.vertex[1]) * n];
-        const float* c = &heights[static_cast<std::size_t>(r.vertex[2]) * n];
-        const float wa = r.weight[0], wb = r.weight[1], wc = r.weight[2];
+    for (const RingStencils::Row* r = begin; r != end; ++r) {
+        const float* t = &batch.texels[static_cast<std::size_t>(r->texel) * n];
+        const float* a = &heights[static_cast<std::size_t>(r->vertex[0]) * n];
+        const float* b = &heights[static_cast<std::size_t>(r->vertex[1]) * n];
+        const float* c = &heights[static_cast<std::size_t>(r->vertex[2]) * n];
+        const float wa = r->weight[0], wb = r->weight[1], wc = r->weight[2];
         for (std::size_t i = 0; i < n; ++i) {
             const float e = std::fabs(t[i] - (wa * a[i] + wb * b[i] + wc * c[i]));
             acc[i] = acc[i] > e ? acc[i] : e;  // maxps, so that the loop vectorises
@@ -73,14 +77,19 @@ void measureLanes(const std::vector<RingStencils::Row>& rows, const PatchBatch& 
     std::copy(acc.begin(), acc.begin() + std::ptrdiff_t(batch.corners.size()), worst);
 }
 
+TESSERA_WIDE_LOOPS void measureBatch(const RingStencils::Row* begin, const RingStencils::Row* end, const PatchBatch& batch,
+                                     const std::vector<float>& heights, float* worst) {
+    if (batch.lanes == PatchBatch::kSize)
+        measureLanes<PatchBatch::kSize>(begin, end, batch, heights, worst);
+    else
+        measureLanes<PatchBatch::kFewLanes>(begin, end, batch, heights, worst);
+}
+
 }  // namespace
 
 void RingStencils::measure(int strip, const PatchBatch& batch, const std::vector<float>& heights, float* worst) const {
-    const std::vector<Row>& own = rows[static_cast<std::size_t>(strip)];
-    if (batch.lanes == PatchBatch::kSize)
-        measureLanes<PatchBatch::kSize>(own, batch, heights, worst);
-    else
-        measureLanes<PatchBatch::kFewLanes>(own, batch, heights, worst);
+    const Row* first = rows.data();
+    measureBatch(first + stripBegin[std::size_t(strip)], first + stripBegin[std::size_t(strip) + 1], batch, heights, worst);
 }
 
 }  // namespace tessera::terrain

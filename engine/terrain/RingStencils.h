@@ -14,6 +14,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "engine/core/HugePages.h"
 #include "engine/terrain/PatchBatch.h"
 #include "engine/terrain/RingPatterns.h"
 
@@ -26,8 +27,11 @@ struct RingStencils {
         std::array<float, 3> weight{};
     };
     int width = 0, depth = 0;
-    std::vector<glm::vec2> vertices;      // (u, v) in [0, 1]
-    std::vector<std::vector<Row>> rows;   // per strip, as given
+    std::vector<glm::vec2> vertices;  // (u, v) in [0, 1]
+    /// Strip k's rows are rows[stripBegin[k] .. stripBegin[k + 1]): one allocation a side, tens of
+    /// megabytes for large patches, on huge pages.
+    core::HugeVector<Row> rows;
+    std::vector<std::size_t> stripBegin;
 
     /// For patches of width x depth texels.
     static RingStencils build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth);
