@@ -31,21 +31,26 @@ namespace tessera::terrain {
 namespace {
 
 // Max |h - polyline| for heights h[0..n] approximated by `segments` equal segments (vertices
-// sampled linearly between texels, as the texture filter does).
-float polylineError(const std::vector<float>& h, int segments) {
+// sampled linearly between texels, as the texture filter does). Each segment's ends are found once
+// (`ends`: scratch), not per texel.
+float polylineError(const std::vector<float>& h, int segments, std::vector<glm::vec2>& ends) {
     const int n = static_cast<int>(h.size()) - 1;
     const auto at = [&](float t) {
         const int i = std::min(static_cast<int>(t), n - 1);
         return h[i] + (h[i + 1] - h[i]) * (t - i);
     };
+    ends.resize(static_cast<std::size_t>(segments) + 1);  // (position, height) of each vertex
+    for (int k = 0; k <= segments; ++k) {
+        const float t = float(k) * n / segments;
+        ends[std::size_t(k)] = {t, at(t)};
+    }
     float worst = 0.0f;
     for (int i = 0; i <= n; ++i) {
         const float t = float(i) * segments / n;
         const int k = std::min(static_cast<int>(t), segments - 1);
-        const float t0 = float(k) * n / segments, t1 = float(k + 1) * n / segments;
-        const float h0 = at(t0), h1 = at(t1);
-        const float f = (float(i) - t0) / (t1 - t0);
-        worst = std::max(worst, std::fabs(h[i] - (h0 + (h1 - h0) * f)));
+        const glm::vec2 a = ends[std::size_t(k)], b = ends[std::size_t(k) + 1];
+        const float f = (float(i) - a.x) / (b.x - a.x);
+        worst = std::max(worst, std::fabs(h[i] - (a.y + (b.y - a.y) * f)));
     }
     return worst;
 }
@@ -199,20 +204,27 @@ float cellFloor(const Heightmap& map, const PatchBox& b) {
     return worst * 0.25f;
 }
 
-// The patch's heights and normal cone; `normals` is scratch (each texel's normal is read twice).
-void measureBounds(const Heightmap& map, const PatchBox& b, core::HugeVector<glm::vec3>& normals, float* out) {
+// Every texel's normal (Heightmap::normalAt), found once for all levels' normal cones.
+struct MapNormals {
+    int width = 0;
+    core::HugeVector<glm::vec3> normals;
+    const glm::vec3& at(int x, int z) const { return normals[static_cast<std::size_t>(z) * width + x]; }
+};
+
+// The patch's heights and normal cone.
+void measureBounds(const Heightmap& map, const MapNormals& normals, const PatchBox& b, float* out) {
     float lo = map.at(b.x0, b.z0), hi = lo;
     glm::vec3 sum(0.0f);
-    normals.clear();
     for (int z = b.z0; z <= b.z1; ++z)
         for (int x = b.x0; x <= b.x1; ++x) {
             lo = std::min(lo, map.at(x, z));
             hi = std::max(hi, map.at(x, z));
-            sum += normals.emplace_back(map.normalAt(x, z));
+            sum += normals.at(x, z);
         }
     const glm::vec3 axis = glm::normalize(sum);
     float minCos = 1.0f;
-    for (const glm::vec3& n : normals) minCos = std::min(minCos, glm::dot(axis, n));
+    for (int z = b.z0; z <= b.z1; ++z)
+        for (int x = b.x0; x <= b.x1; ++x) minCos = std::min(minCos, glm::dot(axis, normals.at(x, z)));
     // The shader's normals come from filtered samples between texels; widen the cone a little.
     const float alpha = std::acos(std::clamp(minCos, -1.0f, 1.0f)) + 0.05f;
     const float values[8] = {lo, hi, axis.x, axis.y, axis.z, alpha < 1.5f ? std::sin(alpha) : 2.0f, 0.0f, 0.0f};
@@ -237,6 +249,16 @@ void parallelFor(int count, unsigned threads, Work work) {
             },
             t);
     for (auto& th : pool) th.join();
+}
+
+MapNormals mapNormals(const Heightmap& map, unsigned threads) {
+    MapNormals n;
+    n.width = map.width();
+    n.normals.resize(static_cast<std::size_t>(map.width()) * map.height());
+    parallelFor(map.height(), threads, [&](int z) {
+        for (int x = 0; x < map.width(); ++x) n.normals[static_cast<std::size_t>(z) * n.width + x] = map.normalAt(x, z);
+    });
+    return n;
 }
 
 // A level's drawable patches by size (a grid has at most four: whole patches and the shorter ones
@@ -363,8 +385,9 @@ LevelTables levelTables(ErrorBounds& e, const PatchTree& tree, int level) {
 // patch's regular grid of 2m segments is its four children's grids of m (finer: the level below's
 // interior table, and its grid), so those counts are taken from the children instead of measured
 // again.
-void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
-                int measuredSegments, unsigned threads, const float* finer, const PatchGrid* finerGrid, const LevelTables& out) {
+void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const MapNormals& normals,
+                int maxSegments, int measuredSegments, unsigned threads, const float* finer, const PatchGrid* finerGrid,
+                const LevelTables& out) {
     const EdgeIds edges{grid.patchesX, grid.patchesZ};
     const int edgeCount = edges.count();
     // Each edge once, from its end points in texels.
@@ -377,7 +400,8 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
         edgeTexels[ids[2]] = {b.x1, b.z0, b.x1, b.z1};
         edgeTexels[ids[3]] = {b.x0, b.z1, b.x1, b.z1};
     }
-    parallelFor(edgeCount, threads, [&](int id) {
+    std::vector<std::vector<glm::vec2>> ends(threads);
+    parallelFor(edgeCount, threads, [&](int id, unsigned thread) {
         const auto [xa, za, xb, zb] = edgeTexels[id];
         std::vector<float> h;
         for (int x = xa, z = za;; x += (xb > xa), z += (zb > za)) {
@@ -392,7 +416,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
         const int texels = static_cast<int>(h.size()) - 1;
         for (int s = 1; s <= maxSegments; ++s)
             out.edgeError[static_cast<std::size_t>(id) * maxSegments + s - 1] =
-                s <= measuredSegments && (s <= texels || s % texels == 0) ? polylineError(h, s)
+                s <= measuredSegments && (s <= texels || s % texels == 0) ? polylineError(h, s, ends[thread])
                                                                            : std::numeric_limits<float>::infinity();
     });
     // Per patch: the bounds, the twists, the counts that need no measure (finer than the patch's
@@ -405,8 +429,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
         for (int q = 0; q < 4; ++q) out.quarterError[(static_cast<std::size_t>(p) * 4 + std::size_t(q)) * maxSegments + std::size_t(s) - 1] = parts[q];
         out.interiorError[row] = std::max({parts[0], parts[1], parts[2], parts[3]});
     };
-    std::vector<core::HugeVector<glm::vec3>> normals(threads);
-    parallelFor(grid.patchCount(), threads, [&](int p, unsigned thread) {
+    parallelFor(grid.patchCount(), threads, [&](int p) {
         if (!drawable[std::size_t(p)]) return;
         const PatchBox b = box(grid, p);
         const auto parts = quarters(b);
@@ -439,7 +462,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
             }
             setInterior(p, s, own);
         }
-        measureBounds(map, b, normals[thread], &out.patchBounds[static_cast<std::size_t>(p) * 8]);
+        measureBounds(map, normals, b, &out.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
     const Batches all = batchBySize(grid, drawable, map, threads);
     std::vector<std::pair<int, int>> jobs;  // (batch, s)
@@ -514,10 +537,11 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     e.quarterError.assign(patches * 4 * m, kInf);
     e.quarterMinMax.assign(patches * 8, 0.0f);
     e.patchBounds.assign(patches * 8, 0.0f);
+    const MapNormals normals = mapNormals(map, threads);
     for (int k = 0; k < tree.levelCount(); ++k) {
         const LevelTables out = levelTables(e, tree, k);
         const float* finer = k > 0 ? levelTables(e, tree, k - 1).interiorError : nullptr;
-        buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments),
+        buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, normals, maxSegments, measuredSegments(tree, k, maxSegments),
                    threads, finer, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
     }
     e.ringWindowError.assign(e.interiorError.size(), kInf);
@@ -542,6 +566,7 @@ ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap
     ErrorBounds e;
     e.maxSegments = 0;
     e.patchBounds.assign(static_cast<std::size_t>(tree.patchCount()) * 8, 0.0f);
+    const MapNormals normals = mapNormals(map, threads);
     int edges = 0;
     for (int k = 0; k < tree.levelCount(); ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
@@ -550,9 +575,8 @@ ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap
         edges += e.edges.back().count();
         const std::vector<char> drawable = drawablePatches(tree, k);
         float* out = &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
-        std::vector<core::HugeVector<glm::vec3>> normals(threads);
-        parallelFor(grid.patchCount(), threads, [&](int p, unsigned thread) {
-            if (drawable[std::size_t(p)]) measureBounds(map, box(grid, p), normals[thread], out + static_cast<std::size_t>(p) * 8);
+        parallelFor(grid.patchCount(), threads, [&](int p) {
+            if (drawable[std::size_t(p)]) measureBounds(map, normals, box(grid, p), out + static_cast<std::size_t>(p) * 8);
         });
     }
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
