@@ -119,15 +119,15 @@ private:
 // so that it vectorises).
 inline float deviationAt(const float* row, int i, float base, float slope) { return std::fabs(row[i] - base - slope * float(i)); }
 
-TESSERA_WIDE_LOOPS float maxDeviation(const float* row, int n, float base, float slope) {
+[[gnu::always_inline]] inline float maxDeviation(const float* row, int n, float base, float slope) {
     float worst = 0.0f;
 #pragma omp simd reduction(max : worst)
     for (int i = 0; i < n; ++i) worst = std::max(worst, deviationAt(row, i, base, slope));
     return worst;
 }
 
-Residual planeResidual(const Heightmap& map, const Moments& moments, int x0, int z0, int x1, int z1, bool alongX,
-                       int edgeLine, int ringLine) {
+[[gnu::always_inline]] inline Residual planeResidual(const Heightmap& map, const Moments& moments, int x0, int z0, int x1, int z1,
+                                                     bool alongX, int edgeLine, int ringLine) {
     // The moments of u and v over a whole window are sums of integers, in closed form; those with
     // the heights come from the patch's summed moments.
     const double nx = x1 - x0 + 1, nz = z1 - z0 + 1, n = nx * nz;
@@ -174,8 +174,9 @@ Residual planeResidual(const Heightmap& map, const Moments& moments, int x0, int
 // stepped by 1/s (an assumption on the D3D11 stitching that the benchmark's measurements check).
 // Against the window's plane P the surface is within r and the triangle's
 // vertices within r_v, so the triangle (linear between its vertices) departs from the surface by
-// at most r + r_v.
-float measureRing(const Heightmap& map, const PatchBox& b, const Moments& moments, int s) {
+// at most r + r_v. Multi-versioned as a whole (its windows are often a few texels wide, too short
+// for a call per row).
+TESSERA_WIDE_LOOPS float measureRing(const Heightmap& map, const PatchBox& b, const Moments& moments, int s) {
     const int w = b.x1 - b.x0, d = b.z1 - b.z0;
     // At a segment per texel or finer the ring lies in the first row of texel cells, where the
     // surface departs from any triangulation by the full-resolution floor alone.
