@@ -482,6 +482,17 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
     });
 }
 
+// Each level's edge numbering and first edge (ErrorBounds::edges, edgeBase); returns the edges of all levels.
+int numberEdges(ErrorBounds& e, const PatchTree& tree) {
+    int edges = 0;
+    for (const PatchGrid& grid : tree.levels) {
+        e.edges.push_back({grid.patchesX, grid.patchesZ});
+        e.edgeBase.push_back(edges);
+        edges += e.edges.back().count();
+    }
+    return edges;
+}
+
 // The window bounds of levels from..to-1 of e's tree.
 void measureWindows(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, int from, int to) {
     for (int k = from; k < to; ++k)
@@ -522,12 +533,7 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     ErrorBounds e;
     e.maxSegments = maxSegments;
-    int edges = 0;
-    for (const PatchGrid& grid : tree.levels) {
-        e.edges.push_back({grid.patchesX, grid.patchesZ});
-        e.edgeBase.push_back(edges);
-        edges += e.edges.back().count();
-    }
+    const int edges = numberEdges(e, tree);
     // Presized, each level measured in place: growing the tables level by level copied them and
     // touched their pages twice.
     const auto patches = static_cast<std::size_t>(tree.patchCount()), m = static_cast<std::size_t>(maxSegments);
@@ -568,12 +574,9 @@ ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap
     e.maxSegments = 0;
     e.patchBounds.assign(static_cast<std::size_t>(tree.patchCount()) * 8, 0.0f);
     const MapNormals normals = mapNormals(map, threads);
-    int edges = 0;
+    numberEdges(e, tree);
     for (int k = 0; k < tree.levelCount(); ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
-        e.edges.push_back({grid.patchesX, grid.patchesZ});
-        e.edgeBase.push_back(edges);
-        edges += e.edges.back().count();
         const std::vector<char> drawable = drawablePatches(tree, k);
         float* out = &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
         parallelFor(grid.patchCount(), threads, [&](int p) {
