@@ -1,6 +1,8 @@
 // Context limits and extensions.
 #include "engine/gl/ContextInfo.h"
 
+#include <algorithm>
+
 #include <epoxy/gl.h>
 
 namespace tessera::gl {
@@ -17,7 +19,7 @@ ContextInfo ContextInfo::query() {
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
     info.pipelineStatistics = epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query") || epoxy_gl_version() >= 46;
     if (info.renderer.find("llvmpipe") != std::string::npos || info.renderer.find("softpipe") != std::string::npos)
-        info.tessVerticesPerDraw = 65536;
+        info.tessVerticesPerDraw = std::min(65536, 4 * (info.maxTessLevel + 1) * (info.maxTessLevel + 1));
     return info;
 }
 

@@ -12,9 +12,13 @@ struct ContextInfo {
     int maxTextureSize = 0;  // GL_MAX_TEXTURE_SIZE
     bool pipelineStatistics = false;  // ARB_pipeline_statistics_query
     bool debugOutput = false;         // KHR_debug callback installed
-    /// Most tessellated vertices one draw may make before the driver goes wrong, 0 for no limit.
-    /// llvmpipe (Mesa 22) indexes them with 16 bits: past 65,536 a draw shows sheets of wrong
-    /// triangles, so draws are split there.
+    /// Most tessellated vertices one draw should make, 0 for no limit. llvmpipe (Mesa 22) indexes
+    /// them with 16 bits (past 65,536 a draw shows sheets of wrong triangles), and a draw costs it
+    /// time quadratic in its vertices once any of its triangles needs clipping: the profile's hot
+    /// loop (40% of a flight's frames) marks every vertex of the draw unused again at each small
+    /// batch it rasterises. Its draws hold four patches at the maximum level: a benchmark of
+    /// Everest's low flight 55 -> 30 s, the same triangles and errors (one patch lost on the
+    /// per-draw overhead of an overview's thousands of small patches).
     int tessVerticesPerDraw = 0;
 
     /// Reads the limits of the current context.
