@@ -69,9 +69,12 @@ tessera_module(terrain
           engine/terrain/PatchBatch.cpp engine/terrain/RingStencils.cpp engine/terrain/Terrain.cpp
   DEPS tessera_core tessera_math tessera_raster)
 # The measures' loops over a batch of patches vectorise only where GCC does not unroll and jam the
-# loop over rows around them (GCC 12: 4x slower scalar code).
-set_source_files_properties(engine/terrain/PatchBatch.cpp engine/terrain/RingStencils.cpp PROPERTIES
+# loop over rows around them (GCC 12: 4x slower scalar code). The grid measure's lane loops are
+# OpenMP simd loops besides: GCC 12 unrolled them into scalar code (a 768-texel level 33 -> 18 ms).
+set_source_files_properties(engine/terrain/RingStencils.cpp PROPERTIES
   COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-fno-loop-unroll-and-jam>)
+set_source_files_properties(engine/terrain/PatchBatch.cpp PROPERTIES
+  COMPILE_OPTIONS "-fopenmp-simd;$<$<CXX_COMPILER_ID:GNU>:-fno-loop-unroll-and-jam>;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
 # The window residual's row maximum is an OpenMP simd reduction (no OpenMP runtime); Clang at -O1
 # (the fuzz presets) leaves it scalar and would warn that it did.
 set_source_files_properties(engine/terrain/ErrorBounds.cpp PROPERTIES

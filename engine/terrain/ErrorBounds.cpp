@@ -18,6 +18,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <thread>
 #include <type_traits>
 
@@ -30,30 +31,46 @@
 namespace tessera::terrain {
 namespace {
 
-// Max |h - polyline| for heights h[0..n] approximated by `segments` equal segments (vertices
-// sampled linearly between texels, as the texture filter does). Each segment's ends are found once
-// (`ends`: scratch), not per texel.
-float polylineError(const std::vector<float>& h, int segments, std::vector<glm::vec2>& ends) {
-    const int n = static_cast<int>(h.size()) - 1;
-    const auto at = [&](float t) {
-        const int i = std::min(static_cast<int>(t), n - 1);
-        return h[i] + (h[i + 1] - h[i]) * (t - i);
-    };
-    ends.resize(static_cast<std::size_t>(segments) + 1);  // (position, height) of each vertex
-    for (int k = 0; k <= segments; ++k) {
-        const float t = float(k) * n / segments;
-        ends[std::size_t(k)] = {t, at(t)};
+// `segments` equal segments over an edge of n texels, vertices sampled linearly between texels
+// (as the texture filter does): where each vertex and each texel falls, the same for every edge of
+// that length, so found once per length and count instead of per edge.
+class Polyline {
+public:
+    Polyline(int n, int segments) : mN(n) {
+        for (int k = 0; k <= segments; ++k) {
+            const float t = float(k) * n / segments;
+            const int i = std::min(static_cast<int>(t), n - 1);
+            mPositions.push_back(t);
+            mVertexTexel.push_back(i);
+            mVertexFraction.push_back(t - float(i));
+        }
+        for (int i = 0; i <= n; ++i) {
+            const float t = float(i) * segments / n;
+            const int k = std::min(static_cast<int>(t), segments - 1);
+            mTexelSegment.push_back(k);
+            mTexelFraction.push_back((float(i) - mPositions[std::size_t(k)]) / (mPositions[std::size_t(k) + 1] - mPositions[std::size_t(k)]));
+        }
     }
-    float worst = 0.0f;
-    for (int i = 0; i <= n; ++i) {
-        const float t = float(i) * segments / n;
-        const int k = std::min(static_cast<int>(t), segments - 1);
-        const glm::vec2 a = ends[std::size_t(k)], b = ends[std::size_t(k) + 1];
-        const float f = (float(i) - a.x) / (b.x - a.x);
-        worst = std::max(worst, std::fabs(h[i] - (a.y + (b.y - a.y) * f)));
+    /// Max |h - polyline| for heights h[0..n]; `ends`: scratch for the vertex heights.
+    float error(const float* h, std::vector<float>& ends) const {
+        ends.resize(mVertexTexel.size());
+        for (std::size_t k = 0; k < ends.size(); ++k) {
+            const int i = mVertexTexel[k];
+            ends[k] = h[i] + (h[i + 1] - h[i]) * mVertexFraction[k];
+        }
+        float worst = 0.0f;
+        for (int i = 0; i <= mN; ++i) {
+            const auto k = static_cast<std::size_t>(mTexelSegment[std::size_t(i)]);
+            worst = std::max(worst, std::fabs(h[i] - (ends[k] + (ends[k + 1] - ends[k]) * mTexelFraction[std::size_t(i)])));
+        }
+        return worst;
     }
-    return worst;
-}
+
+private:
+    int mN;
+    std::vector<float> mPositions, mVertexFraction, mTexelFraction;
+    std::vector<int> mVertexTexel, mTexelSegment;
+};
 
 struct PatchBox {
     int x0, z0, x1, z1;
@@ -358,6 +375,20 @@ std::vector<char> drawablePatches(const PatchTree& tree, int level) {
 // One level's window bounds (ErrorBounds::ringWindowError), its patch p's row at out + p * maxSegments.
 void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
                          int measuredSegments, unsigned threads, float* out) {
+    // A top level of a few large patches: one patch at a time, its counts shared out (a thread
+    // measured the top level's only patch alone).
+    if (std::count(drawable.begin(), drawable.end(), char(1)) < 4 * std::ptrdiff_t(threads)) {
+        Moments moments;
+        for (int p = 0; p < grid.patchCount(); ++p) {
+            if (!drawable[std::size_t(p)]) continue;
+            const PatchBox b = box(grid, p);
+            moments.over(map, b);
+            parallelFor(measuredSegments, threads, [&](int i) {
+                out[static_cast<std::size_t>(p) * maxSegments + std::size_t(i)] = measureRing(map, b, moments, i + 1);
+            });
+        }
+        return;
+    }
     std::vector<Moments> moments(threads);
     parallelFor(grid.patchCount(), threads, [&](int p, unsigned thread) {
         if (!drawable[std::size_t(p)]) return;
@@ -401,10 +432,23 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
         edgeTexels[ids[2]] = {b.x1, b.z0, b.x1, b.z1};
         edgeTexels[ids[3]] = {b.x0, b.z1, b.x1, b.z1};
     }
-    std::vector<std::vector<glm::vec2>> ends(threads);
+    // Each edge length's polylines (a level has at most two lengths a side), null where a count is
+    // not measured: finer than a segment per texel only multiples of the edge's texels are
+    // candidates (as for interiors), so that sub-texel edges and interiors can match.
+    std::map<int, std::vector<std::optional<Polyline>>> polylines;
+    for (const auto& [xa, za, xb, zb] : edgeTexels) {
+        const int texels = (xb - xa) + (zb - za);
+        auto [at, fresh] = polylines.try_emplace(texels);
+        if (!fresh) continue;
+        for (int s = 1; s <= maxSegments; ++s)
+            at->second.push_back(s <= measuredSegments && (s <= texels || s % texels == 0) ? std::optional<Polyline>(Polyline(texels, s))
+                                                                                          : std::nullopt);
+    }
+    std::vector<std::vector<float>> ends(threads), heights(threads);
     parallelFor(edgeCount, threads, [&](int id, unsigned thread) {
         const auto [xa, za, xb, zb] = edgeTexels[id];
-        std::vector<float> h;
+        std::vector<float>& h = heights[thread];
+        h.clear();
         for (int x = xa, z = za;; x += (xb > xa), z += (zb > za)) {
             h.push_back(map.at(x, z));
             if (x == xb && z == zb) break;
@@ -412,13 +456,10 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
         const auto [lo, hi] = std::minmax_element(h.begin(), h.end());
         out.edgeMinMax[static_cast<std::size_t>(id) * 2] = *lo;
         out.edgeMinMax[static_cast<std::size_t>(id) * 2 + 1] = *hi;
-        // Finer than a segment per texel, only multiples of the edge's texels are candidates (as
-        // for interiors), so that sub-texel edges and interiors can match.
-        const int texels = static_cast<int>(h.size()) - 1;
+        const std::vector<std::optional<Polyline>>& lines = polylines.at(static_cast<int>(h.size()) - 1);
         for (int s = 1; s <= maxSegments; ++s)
             out.edgeError[static_cast<std::size_t>(id) * maxSegments + s - 1] =
-                s <= measuredSegments && (s <= texels || s % texels == 0) ? polylineError(h, s, ends[thread])
-                                                                           : std::numeric_limits<float>::infinity();
+                lines[std::size_t(s) - 1] ? lines[std::size_t(s) - 1]->error(h.data(), ends[thread]) : std::numeric_limits<float>::infinity();
     });
     // Per patch: the bounds, the twists, the counts that need no measure (finer than the patch's
     // texels, or its children's grids); then the regular grid at the other counts, a batch of

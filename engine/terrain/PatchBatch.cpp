@@ -72,14 +72,17 @@ template <int n>
             const Plane c = fu + fv <= 1.0f ? Plane{g00, g10, g00, g01, g00, fu, fv} : Plane{g11, g01, g11, g10, g11, 1 - fu, 1 - fv};
             const float* h = &batch.texels[(static_cast<std::size_t>(z) * (w + 1) + x) * n];
             std::array<float, n> e;
+#pragma omp simd
             for (int i = 0; i < n; ++i) {
                 const float ea = std::fabs(h[i] - (a.base[i] + (a.p1[i] - a.q1[i]) * a.f1 + (a.p2[i] - a.q2[i]) * a.f2));
                 const float ec = std::fabs(h[i] - (c.base[i] + (c.p1[i] - c.q1[i]) * c.f1 + (c.p2[i] - c.q2[i]) * c.f2));
                 e[i] = ea > ec ? ea : ec;
             }
             if (x <= xm)
+#pragma omp simd
                 for (int i = 0; i < n; ++i) west[i] = west[i] > e[i] ? west[i] : e[i];
             if (x >= xm)
+#pragma omp simd
                 for (int i = 0; i < n; ++i) east[i] = east[i] > e[i] ? east[i] : e[i];
         }
         const auto fold = [](PatchBatch::Lanes& into, const std::array<float, n>& from) {

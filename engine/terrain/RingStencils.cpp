@@ -2,9 +2,9 @@
 #include "engine/terrain/RingStencils.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
-#include <map>
-#include <utility>
+#include <unordered_map>
 
 #include "engine/core/WideLoops.h"
 
@@ -14,29 +14,50 @@ RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& s
     RingStencils s;
     s.width = width;
     s.depth = depth;
-    std::map<std::pair<float, float>, std::uint16_t> index;
+    // Keyed by the bits of (u, v) (+ 0 folds -0 into 0): a vertex shared by strips has the same floats.
+    std::unordered_map<std::uint64_t, std::uint16_t> index;
     const auto vertexOf = [&](glm::vec2 uv) {
-        const auto [at, fresh] = index.try_emplace({uv.x, uv.y}, static_cast<std::uint16_t>(s.vertices.size()));
+        const std::uint64_t key = std::uint64_t(std::bit_cast<std::uint32_t>(uv.x + 0.0f)) << 32 | std::bit_cast<std::uint32_t>(uv.y + 0.0f);
+        const auto [at, fresh] = index.try_emplace(key, static_cast<std::uint16_t>(s.vertices.size()));
         if (fresh) s.vertices.push_back(uv);
         return at->second;
     };
-    const float w = float(width), d = float(depth);
+    // A triangle's corners in texels and the texels its bounding box holds (none: most strips'
+    // thin triangles).
+    struct Footprint {
+        glm::vec2 p[3];
+        float area;
+        int xa, xb, za, zb;
+        bool empty() const { return area == 0.0f || xa > xb || za > zb; }
+    };
+    const auto footprint = [&](const RingTriangle& t) {
+        Footprint f;
+        for (int i = 0; i < 3; ++i) f.p[i] = {t.uv[i].x * float(width), t.uv[i].y * float(depth)};
+        const glm::vec2* p = f.p;
+        f.area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
+        f.xa = std::max(0, int(std::ceil(std::min({p[0].x, p[1].x, p[2].x}))));
+        f.xb = std::min(width, int(std::floor(std::max({p[0].x, p[1].x, p[2].x}))));
+        f.za = std::max(0, int(std::ceil(std::min({p[0].y, p[1].y, p[2].y}))));
+        f.zb = std::min(depth, int(std::floor(std::max({p[0].y, p[1].y, p[2].y}))));
+        return f;
+    };
+    // Reserved for the boxes' texels, a bound on the rows: growing tens of megabytes copied them.
+    std::size_t bound = 0;
+    for (const auto& strip : strips)
+        for (const RingTriangle& t : strip)
+            if (const Footprint f = footprint(t); !f.empty()) bound += std::size_t(f.xb - f.xa + 1) * std::size_t(f.zb - f.za + 1);
+    s.rows.reserve(bound);
     for (const auto& strip : strips) {
         s.stripBegin.push_back(s.rows.size());
         for (const RingTriangle& t : strip) {
-            glm::vec2 p[3];
-            for (int i = 0; i < 3; ++i) p[i] = {t.uv[i].x * w, t.uv[i].y * d};
-            const float area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
-            const int xa = std::max(0, int(std::ceil(std::min({p[0].x, p[1].x, p[2].x}))));
-            const int xb = std::min(width, int(std::floor(std::max({p[0].x, p[1].x, p[2].x}))));
-            const int za = std::max(0, int(std::ceil(std::min({p[0].y, p[1].y, p[2].y}))));
-            const int zb = std::min(depth, int(std::floor(std::max({p[0].y, p[1].y, p[2].y}))));
-            if (area == 0.0f || xa > xb || za > zb) continue;  // no texel under it: most strips' thin triangles
+            const Footprint f = footprint(t);
+            if (f.empty()) continue;
+            const glm::vec2* p = f.p;
             const std::array<std::uint16_t, 3> v{vertexOf(t.uv[0]), vertexOf(t.uv[1]), vertexOf(t.uv[2])};
-            for (int z = za; z <= zb; ++z)
-                for (int x = xa; x <= xb; ++x) {
+            for (int z = f.za; z <= f.zb; ++z)
+                for (int x = f.xa; x <= f.xb; ++x) {
                     const auto edge = [&](int i, int j) {
-                        return ((p[j].x - p[i].x) * (float(z) - p[i].y) - (float(x) - p[i].x) * (p[j].y - p[i].y)) / area;
+                        return ((p[j].x - p[i].x) * (float(z) - p[i].y) - (float(x) - p[i].x) * (p[j].y - p[i].y)) / f.area;
                     };
                     const float l0 = edge(1, 2), l1 = edge(2, 0), l2 = edge(0, 1);
                     constexpr float kOn = -1e-5f;  // texels on an edge belong to both triangles
