@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <new>
+#include <utility>
 #include <vector>
 
 namespace tessera::core {
@@ -32,6 +33,15 @@ struct HugePageAllocator {
     void deallocate(T* p, std::size_t n) noexcept {
         if (n * sizeof(T) < kHugePage) return std::allocator<T>{}.deallocate(p, n);
         freeHuge(p);
+    }
+    /// Default-initialises where no value is given: resize() leaves a fresh table's pages
+    /// untouched, so that several threads can fill it (its first touch is most of its cost).
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        if constexpr (sizeof...(Args) == 0)
+            ::new (static_cast<void*>(p)) U;
+        else
+            ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
     }
     template <class U>
     bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }

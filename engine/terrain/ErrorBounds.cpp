@@ -269,6 +269,18 @@ void parallelFor(int count, unsigned threads, Work work) {
     for (auto& th : pool) th.join();
 }
 
+// `table` as n copies of `value`, filled a huge page at a time by all threads: one thread faulted
+// the 80 MB ring table in alone (4-85 ms here, as huge pages came).
+void parallelAssign(ErrorBounds::Table& table, std::size_t n, float value, unsigned threads) {
+    table.clear();
+    table.resize(n);  // default-initialised: untouched (core::HugePageAllocator)
+    constexpr std::size_t kChunk = core::kHugePage / sizeof(float);
+    parallelFor(int((n + kChunk - 1) / kChunk), threads, [&](int c) {
+        const std::size_t from = std::size_t(c) * kChunk;
+        std::fill(table.begin() + std::ptrdiff_t(from), table.begin() + std::ptrdiff_t(std::min(n, from + kChunk)), value);
+    });
+}
+
 MapNormals mapNormals(const Heightmap& map, unsigned threads) {
     MapNormals n;
     n.width = map.width();
@@ -579,10 +591,10 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     // touched their pages twice.
     const auto patches = static_cast<std::size_t>(tree.patchCount()), m = static_cast<std::size_t>(maxSegments);
     constexpr float kInf = std::numeric_limits<float>::infinity();
-    e.edgeError.assign(std::size_t(edges) * m, 0.0f);
+    parallelAssign(e.edgeError, std::size_t(edges) * m, 0.0f, threads);
     e.edgeMinMax.assign(std::size_t(edges) * 2, 0.0f);
-    e.interiorError.assign(patches * m, kInf);
-    e.quarterError.assign(patches * 4 * m, kInf);
+    parallelAssign(e.interiorError, patches * m, kInf, threads);
+    parallelAssign(e.quarterError, patches * 4 * m, kInf, threads);
     e.quarterMinMax.assign(patches * 8, 0.0f);
     e.patchBounds.assign(patches * 8, 0.0f);
     const MapNormals normals = mapNormals(map, threads);
@@ -592,7 +604,7 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
         buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, normals, maxSegments, measuredSegments(tree, k, maxSegments),
                    threads, finer, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
     }
-    e.ringWindowError.assign(e.interiorError.size(), kInf);
+    parallelAssign(e.ringWindowError, e.interiorError.size(), kInf, threads);
     e.windowsFrom = rings ? exactRingLevels(tree) : 0;
     measureWindows(e, tree, map, threads, e.windowsFrom, tree.levelCount());
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -641,7 +653,7 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
         size += static_cast<std::size_t>(tree.levels[std::size_t(k)].patchCount()) * 4 * std::size_t(ringInner.back()) *
                 std::size_t(RingPatterns::pairsPerInner());
     }
-    ringError.assign(size, std::numeric_limits<float>::infinity());
+    parallelAssign(ringError, size, std::numeric_limits<float>::infinity(), threads);
     for (int k = 0; k < ringLevels; ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
