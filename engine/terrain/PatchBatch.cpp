@@ -78,12 +78,14 @@ template <int n>
                 const float ec = std::fabs(h[i] - (c.base[i] + (c.p1[i] - c.q1[i]) * c.f1 + (c.p2[i] - c.q2[i]) * c.f2));
                 e[i] = ea > ec ? ea : ec;
             }
-            if (x <= xm)
+            if (x <= xm) {
 #pragma omp simd
                 for (int i = 0; i < n; ++i) west[i] = west[i] > e[i] ? west[i] : e[i];
-            if (x >= xm)
+            }
+            if (x >= xm) {
 #pragma omp simd
                 for (int i = 0; i < n; ++i) east[i] = east[i] > e[i] ? east[i] : e[i];
+            }
         }
         const auto fold = [](PatchBatch::Lanes& into, const std::array<float, n>& from) {
             for (int i = 0; i < n; ++i) into[i] = into[i] > from[i] ? into[i] : from[i];
