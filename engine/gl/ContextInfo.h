@@ -17,8 +17,8 @@ struct ContextInfo {
     /// time quadratic in its vertices once any of its triangles needs clipping: the profile's hot
     /// loop (40% of a flight's frames) marks every vertex of the draw unused again at each small
     /// batch it rasterises. Its draws hold four patches at the maximum level: a benchmark of
-    /// Everest's low flight 55 -> 30 s, the same triangles and errors (one patch lost on the
-    /// per-draw overhead of an overview's thousands of small patches).
+    /// Everest's low flight 55 -> 30 s, the same triangles and errors (one patch a draw was
+    /// slower still: the per-draw overhead of an overview's thousands of small patches).
     int tessVerticesPerDraw = 0;
 
     /// Reads the limits of the current context.

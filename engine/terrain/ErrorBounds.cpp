@@ -37,18 +37,19 @@ namespace {
 class Polyline {
 public:
     Polyline(int n, int segments) : mN(n) {
+        std::vector<float> positions;  // of the vertices, in texels
         for (int k = 0; k <= segments; ++k) {
             const float t = float(k) * n / segments;
             const int i = std::min(static_cast<int>(t), n - 1);
-            mPositions.push_back(t);
+            positions.push_back(t);
             mVertexTexel.push_back(i);
             mVertexFraction.push_back(t - float(i));
         }
         for (int i = 0; i <= n; ++i) {
             const float t = float(i) * segments / n;
-            const int k = std::min(static_cast<int>(t), segments - 1);
-            mTexelSegment.push_back(k);
-            mTexelFraction.push_back((float(i) - mPositions[std::size_t(k)]) / (mPositions[std::size_t(k) + 1] - mPositions[std::size_t(k)]));
+            const auto k = static_cast<std::size_t>(std::min(static_cast<int>(t), segments - 1));
+            mTexelSegment.push_back(int(k));
+            mTexelFraction.push_back((float(i) - positions[k]) / (positions[k + 1] - positions[k]));
         }
     }
     /// Max |h - polyline| for heights h[0..n]; `ends`: scratch for the vertex heights.
@@ -68,7 +69,7 @@ public:
 
 private:
     int mN;
-    std::vector<float> mPositions, mVertexFraction, mTexelFraction;
+    std::vector<float> mVertexFraction, mTexelFraction;
     std::vector<int> mVertexTexel, mTexelSegment;
 };
 
