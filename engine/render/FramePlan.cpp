@@ -28,7 +28,7 @@ PlannedProgram program(std::string name, const RenderKey& key) {
 
 // The error tables' sizes (ErrorBounds): per edge and per patch of every level, a row of
 // maxTessLevel floats; the exact rings for the levels up to kExactRingTexels, under equal spacing
-// (ErrorBounds::ringError's blocks).
+// (ErrorBounds::ringError's blocks) and the sub-texel joins' tables after them (ErrorBounds::subTexel).
 void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
     const terrain::PatchTree& tree = *r.tree;
     std::int64_t edges = 0;
@@ -47,7 +47,7 @@ void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
     for (int k = 0; k < terrain::exactRingLevels(tree); ++k)
         ring += std::int64_t(tree.levels[std::size_t(k)].patchCount()) * 4 * terrain::ringInnerLevels(tree, k, exactRingInner(tree)) *
                 terrain::RingPatterns::pairsPerInner();
-    out.push_back({FrameBuffer::RingErrors, ring * f});
+    out.push_back({FrameBuffer::RingErrors, (ring + terrain::subTexelFloats(tree, r.maxTessLevel)) * f});
 }
 
 }  // namespace

@@ -9,29 +9,38 @@
 
 namespace tessera::render {
 
-core::Result<terrain::RingPatterns> captureRingPatterns(const gl::ContextInfo& info, int maxInner) {
+core::Result<terrain::RingPatterns> captureRingPatterns(const gl::ContextInfo& info, int maxInner,
+                                                        const std::vector<std::array<int, 2>>& wide) {
     terrain::RingPatterns rings;
     rings.maxInner = std::max(1, maxInner);
     rings.maxLevel = info.maxTessLevel;
+    for (const auto& [outer, inner] : wide)
+        if (rings.pairIndex(outer, inner) < 0 && outer >= 1 && inner >= 1 && outer <= info.maxTessLevel && inner <= info.maxTessLevel)
+            rings.widePairs.push_back({outer, inner});
     struct Job {
         int side, outer, inner;
         std::int64_t triangles, first;  // first: its first triangle in the capture
+        std::vector<terrain::RingTriangle>* strip;
     };
     std::vector<Job> jobs;
     std::vector<float> levels;  // six a patch, as terrain/levels.glsl reads them
     std::int64_t total = 0;
+    const auto add = [&](int side, int outer, int inner, std::vector<terrain::RingTriangle>* strip) {
+        terrain::QuadLevels l{{float(inner), float(inner), float(inner), float(inner)}, {float(inner), float(inner)}};
+        l.outer[static_cast<std::size_t>(side)] = float(outer);
+        const std::int64_t n = terrain::predictQuadTriangles(l, terrain::Spacing::Equal, info.maxTessLevel);
+        jobs.push_back({side, outer, inner, n, total, strip});
+        levels.insert(levels.end(), {l.outer[0], l.outer[1], l.outer[2], l.outer[3], l.inner[0], l.inner[1]});
+        total += n;
+    };
     for (int side = 0; side < 4; ++side) {
         rings.strips[side].assign(static_cast<std::size_t>(rings.pairCount()), {});
+        rings.wideStrips[side].assign(rings.widePairs.size(), {});
         for (int inner = 1; inner <= rings.maxInner; ++inner)
-            for (int outer = inner - terrain::kRingBand; outer <= inner + terrain::kRingBand; ++outer) {
-                if (rings.pairIndex(outer, inner) < 0) continue;
-                terrain::QuadLevels l{{float(inner), float(inner), float(inner), float(inner)}, {float(inner), float(inner)}};
-                l.outer[static_cast<std::size_t>(side)] = float(outer);
-                const std::int64_t n = terrain::predictQuadTriangles(l, terrain::Spacing::Equal, info.maxTessLevel);
-                jobs.push_back({side, outer, inner, n, total});
-                levels.insert(levels.end(), {l.outer[0], l.outer[1], l.outer[2], l.outer[3], l.inner[0], l.inner[1]});
-                total += n;
-            }
+            for (int outer = inner - terrain::kRingBand; outer <= inner + terrain::kRingBand; ++outer)
+                if (const int pair = rings.pairIndex(outer, inner); pair >= 0) add(side, outer, inner, &rings.strips[side][std::size_t(pair)]);
+        for (std::size_t i = 0; i < rings.widePairs.size(); ++i)
+            add(side, rings.widePairs[i][0], rings.widePairs[i][1], &rings.wideStrips[side][i]);
     }
 
     auto program = gl::Program::build({"ring capture", "terrain/levels.glsl", {"SPACING equal_spacing"},
@@ -82,7 +91,7 @@ core::Result<terrain::RingPatterns> captureRingPatterns(const gl::ContextInfo& i
         std::vector<terrain::RingTriangle> patch(static_cast<std::size_t>(j.triangles));
         for (std::int64_t t = 0; t < j.triangles; ++t)
             for (int k = 0; k < 3; ++k) patch[std::size_t(t)].uv[std::size_t(k)] = uv[std::size_t((j.first + t) * 3 + k)];
-        rings.strips[j.side][std::size_t(rings.pairIndex(j.outer, j.inner))] = terrain::RingPatterns::stripOf(patch, j.side);
+        *j.strip = terrain::RingPatterns::stripOf(patch, j.side);
     }
     return rings;
 }

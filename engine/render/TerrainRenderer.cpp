@@ -127,7 +127,8 @@ void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodPar
         } else if (!b || !b->exactRings()) {
             // This driver's own transition rings, for the strips up to exactRingInner() deep. Only
             // equal spacing reads them, so they are measured the first time such a frame asks.
-            const auto rings = captureRingPatterns(mInfo, exactRingInner(mTerrain->tree()));
+            const auto rings = captureRingPatterns(mInfo, exactRingInner(mTerrain->tree()),
+                                                   terrain::subTexelJoins(mTerrain->tree(), mInfo.maxTessLevel));
             TESSERA_CHECK(rings, "ring capture: %s", rings ? "" : rings.error().message.c_str());
             mTerrain->addRings(rings.value());
         }
@@ -146,7 +147,8 @@ void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodPar
     mQuarters = storage(FrameBuffer::Quarters, {b->quarterError, b->quarterMinMax});
     // An empty buffer cannot be bound; one unused float stands in until the rings are measured.
     constexpr float kUnused = 0.0f;
-    mRingErrors = storage(FrameBuffer::RingErrors, {b->exactRings() ? std::span<const float>(b->ringError) : std::span<const float>(&kUnused, 1)});
+    mRingErrors = b->exactRings() ? storage(FrameBuffer::RingErrors, {b->ringError, b->subTexel})
+                                  : storage(FrameBuffer::RingErrors, {std::span<const float>(&kUnused, 1)});
 }
 
 core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const TerrainSettings& settings) {
@@ -296,8 +298,8 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         p.set("u_ringLevels", exact ? bounds->ringLevels : 0);
         std::vector<int> ringBase(terrain::kMaxPatchLevels, 0), ringInner(terrain::kMaxPatchLevels, 0);
         if (exact) {
-            TESSERA_CHECK(bounds->ringError.size() <= std::size_t(std::numeric_limits<int>::max()), "ring table of %zu floats",
-                          bounds->ringError.size());
+            TESSERA_CHECK(bounds->ringError.size() + bounds->subTexel.size() <= std::size_t(std::numeric_limits<int>::max()),
+                          "ring table of %zu floats", bounds->ringError.size() + bounds->subTexel.size());
             for (std::size_t k = 0; k < bounds->ringBase.size(); ++k) {
                 ringBase[k] = static_cast<int>(bounds->ringBase[k]);
                 ringInner[k] = bounds->ringInner[k];
@@ -305,6 +307,11 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         }
         p.set("u_ringBase", ringBase);
         p.set("u_ringInner", ringInner);
+        std::vector<int> subTexelPairs(terrain::kMaxPatchLevels, 0);
+        if (exact) std::copy(bounds->subTexelPairs.begin(), bounds->subTexelPairs.end(), subTexelPairs.begin());
+        p.set("u_subTexel", exact ? static_cast<int>(bounds->ringError.size()) : 0);
+        p.set("u_subTexelLevels", exact ? bounds->subTexelLevels : 0);
+        p.set("u_subTexelPairs", subTexelPairs);
         p.set("u_ringBand", terrain::kRingBand);
         p.set("u_quarterRanges", bounds ? static_cast<int>(bounds->quarterError.size()) : 0);
         p.set("u_maxSegments", mInfo.maxTessLevel);

@@ -223,6 +223,31 @@ float cellFloor(const Heightmap& map, const PatchBox& b) {
     return worst * 0.25f;
 }
 
+// Per side of patch b (ErrorBounds::subTexel): the largest slope change along its edge at the
+// edge's inner texels, and the largest twist of the texel row beside it.
+void measureRoughness(const Heightmap& map, const PatchBox& b, float* out) {
+    for (int side = 0; side < 4; ++side) {
+        const bool alongZ = side % 2 == 0;
+        const int n = alongZ ? b.z1 - b.z0 : b.x1 - b.x0;
+        // Edge texel i and the low corner of the row's cell i.
+        const auto point = [&](int i) {
+            return side == 0 ? glm::ivec2(b.x0, b.z0 + i) : side == 1 ? glm::ivec2(b.x0 + i, b.z0) : side == 2 ? glm::ivec2(b.x1, b.z0 + i)
+                                                                                                                : glm::ivec2(b.x0 + i, b.z1);
+        };
+        const glm::ivec2 inward = side == 2 ? glm::ivec2(-1, 0) : side == 3 ? glm::ivec2(0, -1) : glm::ivec2(0);
+        float bend = 0.0f, twist = 0.0f;
+        for (int i = 0; i < n; ++i) {
+            const glm::ivec2 c = point(i) + inward;
+            twist = std::max(twist, std::fabs(map.at(c.x, c.y) + map.at(c.x + 1, c.y + 1) - map.at(c.x + 1, c.y) - map.at(c.x, c.y + 1)));
+            if (i == 0) continue;
+            const glm::ivec2 p = point(i), step = alongZ ? glm::ivec2(0, 1) : glm::ivec2(1, 0);
+            bend = std::max(bend, std::fabs(map.at(p.x - step.x, p.y - step.y) - 2.0f * map.at(p.x, p.y) + map.at(p.x + step.x, p.y + step.y)));
+        }
+        out[side * 2] = bend;
+        out[side * 2 + 1] = twist;
+    }
+}
+
 // Every texel's normal (Heightmap::normalAt), found once for all levels' normal cones.
 struct MapNormals {
     int width = 0;
@@ -343,8 +368,8 @@ Batches batchBySize(const PatchGrid& grid, const std::vector<char>& drawable, co
 // one level's block of the ring table (`inner` inner levels a side). Patches of one size share their
 // stencils and are measured a batch at a time, one job per batch and side (a level of large
 // patches has only a few batches to share out). Entries the policy never reads stay infinite: from
-// the patch's size across a strip on it does not look at that side (no texel lies inside the
-// strip), and an inner level of one stands only beside outer levels of one.
+// the patch's size across a strip on it takes the sub-texel bound instead (no texel lies inside
+// the strip), and an inner level of one stands only beside outer levels of one.
 void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const RingPatterns& rings,
                   int inner, unsigned threads, const std::vector<float>& twists, float* ringError) {
     const auto sidePairs = static_cast<std::size_t>(inner * RingPatterns::pairsPerInner());
@@ -555,14 +580,53 @@ void measureWindows(ErrorBounds& e, const PatchTree& tree, const Heightmap& map,
                             &e.ringWindowError[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * e.maxSegments]);
 }
 
+// The patches of the tree's levels below `level`.
+int patchesBelow(const PatchTree& tree, int level) {
+    return level < tree.levelCount() ? tree.patchBase[std::size_t(level)] : tree.patchCount();
+}
+
+// ErrorBounds::subTexel of e's tree, from the rings' patterns.
+void addSubTexel(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads) {
+    e.subTexelLevels = subTexelLevels(tree, e.maxSegments);
+    e.subTexel.assign(std::size_t(subTexelFloats(tree, e.maxSegments)), std::numeric_limits<float>::infinity());
+    e.subTexelPairs.clear();
+    e.subTexelSide.clear();
+    if (e.subTexelLevels == 0) return;
+    std::size_t next = std::size_t(patchesBelow(tree, e.subTexelLevels)) * 8;
+    for (int k = 0; k < e.subTexelLevels; ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        const std::vector<char> drawable = drawablePatches(tree, k);
+        float* out = &e.subTexel[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
+        parallelFor(grid.patchCount(), threads, [&](int p) {
+            if (drawable[std::size_t(p)]) measureRoughness(map, box(grid, p), out + static_cast<std::size_t>(p) * 8);
+        });
+        const int n = grid.patchTexels, m = e.maxSegments / n;
+        e.subTexelSide.push_back(n);
+        e.subTexelPairs.push_back(int(next));
+        for (int side = 0; side < 4; ++side)
+            for (int a = 1; a <= m; ++a)
+                for (int outer = 1; outer <= e.maxSegments; ++outer) {
+                    const std::vector<RingTriangle>* strip = outer == a * n ? nullptr : rings.strip(side, outer, a * n);
+                    if (!strip) continue;
+                    const StripCoefficients c = RingPatterns::coefficientsOf(*strip, side, a * n, n);
+                    const std::size_t at = next + std::size_t(((side * m + a - 1) * e.maxSegments + outer - 1) * 2);
+                    e.subTexel[at] = c.bend;
+                    e.subTexel[at + 1] = c.twist;
+                }
+        next += std::size_t(4 * m * e.maxSegments * 2);
+    }
+}
+
 }  // namespace
 
 std::int64_t ErrorBounds::bytes() const {
     std::int64_t n = 0;
-    for (const auto* t : {&edgeError, &edgeMinMax, &interiorError, &quarterError, &quarterMinMax, &ringWindowError, &ringError, &patchBounds})
+    for (const auto* t : {&edgeError, &edgeMinMax, &interiorError, &quarterError, &quarterMinMax, &ringWindowError, &ringError, &subTexel,
+                          &patchBounds})
         n += static_cast<std::int64_t>(t->size() * sizeof(float));
     return n + static_cast<std::int64_t>((edges.size() * sizeof(EdgeIds)) + edgeBase.size() * sizeof(int) +
-                                         ringBase.size() * sizeof(std::int64_t) + ringInner.size() * sizeof(int));
+                                         ringBase.size() * sizeof(std::int64_t) + ringInner.size() * sizeof(int) +
+                                         (subTexelPairs.size() + subTexelSide.size()) * sizeof(int));
 }
 
 int exactRingLevels(const PatchTree& tree) {
@@ -573,6 +637,36 @@ int exactRingLevels(const PatchTree& tree) {
 
 int ringInnerLevels(const PatchTree& tree, int level, int maxInner) {
     return std::max(1, std::min({maxInner, measuredSegments(tree, level, maxInner), tree.levels[std::size_t(level)].patchTexels - 1}));
+}
+
+int subTexelLevels(const PatchTree& tree, int maxSegments) {
+    int levels = 0;
+    while (levels < exactRingLevels(tree) && tree.levels[std::size_t(levels)].patchTexels <= maxSegments) ++levels;
+    return levels;
+}
+
+std::vector<std::array<int, 2>> subTexelJoins(const PatchTree& tree, int maxSegments) {
+    std::vector<std::array<int, 2>> pairs;
+    for (int k = 0; k < subTexelLevels(tree, maxSegments); ++k) {
+        const int n = tree.levels[std::size_t(k)].patchTexels;
+        // At a segment per texel every other edge level (a 2:1 join takes any); finer, the
+        // multiples of n (the only sub-texel levels an edge or an interior takes).
+        for (int inner = n; inner <= maxSegments; inner += n)
+            for (int outer = inner == n ? 1 : n; outer <= maxSegments; outer += inner == n ? 1 : n)
+                if (outer != inner && std::find(pairs.begin(), pairs.end(), std::array<int, 2>{outer, inner}) == pairs.end())
+                    pairs.push_back({outer, inner});
+    }
+    return pairs;
+}
+
+std::int64_t subTexelFloats(const PatchTree& tree, int maxSegments) {
+    const int levels = subTexelLevels(tree, maxSegments);
+    std::int64_t n = std::int64_t(patchesBelow(tree, levels)) * 8;
+    for (int k = 0; k < levels; ++k) {
+        const std::int64_t m = maxSegments / tree.levels[std::size_t(k)].patchTexels;
+        n += 4 * m * maxSegments * 2;
+    }
+    return n;
 }
 
 int measuredSegments(const PatchTree& tree, int level, int maxSegments) {
@@ -662,6 +756,7 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
         measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, twists,
                      &ringError[std::size_t(ringBase[std::size_t(k)])]);
     }
+    addSubTexel(*this, tree, map, rings, threads);
     buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -51,8 +52,18 @@ int exactRingLevels(const PatchTree& tree);
 /// The most segments level k of `tree` is measured for (kFullTableTexels).
 int measuredSegments(const PatchTree& tree, int level, int maxSegments);
 /// The inner levels whose rings level k of `tree` tabulates, of the maxInner captured: up to its
-/// patch side less one (from there on no texel lies inside a strip) and measuredSegments().
+/// patch side less one (from there on no texel lies inside a strip: ErrorBounds::subTexel) and
+/// measuredSegments().
 int ringInnerLevels(const PatchTree& tree, int level, int maxInner);
+
+/// The tree levels from the base up whose patches can take sub-texel joins (ErrorBounds::subTexel):
+/// those with exact rings whose patches of n texels take n segments.
+int subTexelLevels(const PatchTree& tree, int maxSegments);
+/// The (outer, inner) pairs the sub-texel joins of those levels read: inner n beside every other
+/// outer level, inner a n (a > 1) beside outer b n (b >= 1, b != a); all at most maxSegments.
+std::vector<std::array<int, 2>> subTexelJoins(const PatchTree& tree, int maxSegments);
+/// The floats ErrorBounds::subTexel holds for `tree`.
+std::int64_t subTexelFloats(const PatchTree& tree, int maxSegments);
 
 struct ErrorBounds {
     /// Tens of megabytes on a large tree: on huge pages (core::HugeVector).
@@ -89,6 +100,24 @@ struct ErrorBounds {
     /// kExactRingTexels (larger ones would need gigabytes of stencils); above them the policy
     /// takes the window bound.
     int ringLevels = 0;
+    /// Sub-texel joins: an inner level s = a n at or finer than a square patch's n texels (a >= 1)
+    /// beside an edge of another level. The strip between lies in the texel row beside the edge,
+    /// where the surface is linear across at any point along, so a strip triangle's largest error
+    /// lies on its sides; RingPatterns::coefficientsOf() bounds those per unit of J, the largest
+    /// slope change along the edge at its inner texels, and of T, the largest twist of the row.
+    /// The bound is bend J + twist T (subTexelStrip()), and at least the edge's own error at its
+    /// level, for the sides along it (chooseInnerLevel()). The ring tables measure strips at texels,
+    /// which at these levels lie only on the two lines: the driver fans an edge of 36 segments
+    /// into a ring of 12 over 1.7 texels, and on Puget Sound such a fan over a valley drew 58 m
+    /// above the surface where every texel measured none.
+    /// Levels below subTexelLevels only. subTexel holds [patch * 8 + side * 2 + 0/1]: J and T per
+    /// side of those levels' patches, then from subTexelPairs[k] level k's pairs,
+    /// [((side * m + a - 1) * maxSegments + outer - 1) * 2 + 0/1] with m = maxSegments / n: the
+    /// pattern's bend and twist coefficients, +infinity for a pair not captured
+    /// (subTexelJoins()) or with a vertex off the two lines.
+    int subTexelLevels = 0;
+    Table subTexel;
+    std::vector<int> subTexelPairs, subTexelSide;
     /// Per patch: min height, max height, normal-cone axis (3), sine of the cone half-angle
     /// (2 when the cone is wider than a hemisphere: never back-facing), then two unused floats.
     Table patchBounds;
@@ -120,6 +149,19 @@ struct ErrorBounds {
         const auto pairs = static_cast<std::size_t>(ringInner[std::size_t(level)] * RingPatterns::pairsPerInner());
         return ringError[std::size_t(ringBase[std::size_t(level)]) + (static_cast<std::size_t>(patch) * 4 + std::size_t(side)) * pairs +
                          std::size_t(RingPatterns::pairRow(outer, inner))];
+    }
+    /// The sub-texel bound (subTexel) on side `side` of patch `global` of `level`, extent texels,
+    /// joining an edge of `outer` segments to an inner level of `inner` >= n; +infinity where the
+    /// tables do not cover it.
+    float subTexelStrip(int level, int global, int side, int outer, int inner, int extentX, int extentZ) const {
+        if (level >= subTexelLevels) return std::numeric_limits<float>::infinity();
+        const int n = subTexelSide[std::size_t(level)], m = maxSegments / n;
+        if (extentX != n || extentZ != n || inner % n != 0 || inner < n || inner > maxSegments || outer < 1 || outer > maxSegments)
+            return std::numeric_limits<float>::infinity();
+        const float* pattern = &subTexel[std::size_t(subTexelPairs[std::size_t(level)]) +
+                                         std::size_t(((side * m + inner / n - 1) * maxSegments + outer - 1) * 2)];
+        const float* roughness = &subTexel[static_cast<std::size_t>(global) * 8 + std::size_t(side) * 2];
+        return pattern[0] * roughness[0] + pattern[1] * roughness[1];
     }
     float edge(int id, int segments) const { return edgeError[static_cast<std::size_t>(id) * maxSegments + segments - 1]; }
     float interior(int patch, int segments) const {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -73,57 +74,101 @@ std::array<float, 4> quarterDepths(const ErrorBounds& b, const PatchGrid& grid, 
     return d;
 }
 
-// Whether every quarter of patch q meets the target at level s, each at its own distance.
-bool quartersMeet(const ErrorBounds& b, int q, int s, const std::array<float, 4>& distance, const LodParams& p) {
+// The larger of two errors, NaN kept (so that it never meets a target).
+float worse(float a, float b) { return b <= a ? a : b; }
+
+// The largest error in pixels of patch q's quarters at level s, each at its own distance.
+float quartersError(const ErrorBounds& b, int q, int s, const std::array<float, 4>& distance, const LodParams& p) {
+    float worst = 0.0f;
     for (int k = 0; k < 4; ++k)
-        if (!(b.quarterError[(static_cast<std::size_t>(q) * 4 + k) * b.maxSegments + s - 1] * errorScale(distance[std::size_t(k)], p) <=
-              p.knob))
-            return false;
-    return true;
+        worst = worse(worst, b.quarterError[(static_cast<std::size_t>(q) * 4 + std::size_t(k)) * b.maxSegments + s - 1] *
+                                 errorScale(distance[std::size_t(k)], p));
+    return worst;
 }
 
-// The interior level with exact rings: the smallest candidate all four quarters meet.
-float chooseQuarterLevel(const ErrorBounds& b, int q, const std::array<float, 4>& distance, const LodParams& p) {
+// The interior level with exact rings: the smallest candidate all four quarters meet. Where none
+// does, a patch whose least error lies finer than a segment per texel (size texels across) takes
+// that level (the first of equals): the last may not put a vertex on every texel, so that its
+// quarters are unmeasured and no strip could join edges at it. Otherwise the last, which above
+// kSplitLevel tells the selection to split the patch.
+float chooseQuarterLevel(const ErrorBounds& b, int q, const std::array<float, 4>& distance, int size, const LodParams& p) {
     const LevelRange r = levelRange(p.spacing, static_cast<int>(p.maxLevel));
-    for (int s = r.first; s <= r.last; s += r.step)
-        if (quartersMeet(b, q, s, distance, p)) return float(s);
-    return float(r.last);
+    int best = r.last;
+    float least = std::numeric_limits<float>::infinity();
+    for (int s = r.first; s <= r.last; s += r.step) {
+        const float e = quartersError(b, q, s, distance, p);
+        if (e <= p.knob) return float(s);
+        if (e < least) {
+            least = e;
+            best = s;
+        }
+    }
+    return float(best > size ? best : r.last);
+}
+
+// What the inner-level search reads of a patch: its tree level, its index in that level and among
+// all levels, its edges' global numbers (as GL's outer levels) and its extent in texels.
+struct PatchRef {
+    int level, patch, global;
+    std::array<int, 4> edges;
+    glm::ivec2 extent;
+};
+
+// The largest error in pixels of inner level s beside the outer levels, over the four quarters
+// and the four strips; once past `limit` it stops, returning what it has. Coarser than a segment
+// per texel, a strip takes its ring table, and an outer level beyond the tabulated band is
+// infinite. From a segment per texel on, a side at the same level is the regular grid the quarters
+// cover; any other is its edge's own error at that level (the strip's sides along the edge) or
+// the sub-texel bound (ErrorBounds::subTexel), whichever is larger. A side whose strip is at
+// least the patch's extent across (a patch cut short at the map's border) holds no texel.
+float innerError(const ErrorBounds& b, const PatchRef& r, const std::array<float, 4>& outer, int s, const std::array<float, 4>& distance,
+                 const std::array<float, 4>& strips, float limit, const LodParams& p) {
+    const int size = std::max(r.extent.x, r.extent.y);
+    float worst = quartersError(b, r.global, s, distance, p);
+    for (int e = 0; e < 4 && worst <= limit; ++e) {
+        const int o = int(outer[std::size_t(e)]), k = o - s;
+        float error = 0.0f;
+        if (s >= size) {
+            // The bound is infinite wherever it does not cover the pair (an outer level past the
+            // tables' rows among them): only then is the edge's own row read.
+            const float bound = o == s ? 0.0f : b.subTexelStrip(r.level, r.global, e, o, s, r.extent.x, r.extent.y);
+            error = o == s || std::isinf(bound) ? bound : worse(b.edge(r.edges[std::size_t(e)], o), bound);
+        } else if (s >= (e % 2 == 0 ? r.extent.x : r.extent.y))  // sides u=0, u=1 run along z; their strips span x
+            error = 0.0f;
+        else if (k < -kRingBand || k > kRingBand || s > b.ringInner[std::size_t(r.level)])
+            error = std::numeric_limits<float>::infinity();
+        else
+            error = b.ring(r.level, r.patch, e, o, s);
+        worst = worse(worst, error * errorScale(strips[std::size_t(e)], p));
+    }
+    return worst;
 }
 
 // With exact rings (equal spacing): the smallest inner level, from the interior's own, that meets
-// the target inside and along all four strips given the edges' outer levels, whether an edge is
-// finer or coarser than the interior. Once the level reaches the patch's size across a strip no
-// texel lies inside it, so that side passes; an outer level beyond the tabulated band does not,
-// and the level rises until it does. An inner level of one only stands when every edge is one
-// too (otherwise the tessellator makes it two).
-float chooseInnerLevel(const ErrorBounds& b, int level, int patch, int global, const std::array<float, 4>& outer, float interior,
-                       glm::ivec2 extent, const std::array<float, 4>& distance, const LodParams& p) {
+// the target inside and along all four strips given the edges' outer levels (innerError()),
+// whether an edge is finer or coarser than the interior. Where none does (an edge raised by a
+// neighbour's interior can leave no inner level that joins it), the one of least error, the
+// smallest of equals; where every one is infinite, a segment per texel. An inner level of one
+// only stands when every edge is one too (otherwise the tessellator makes it two).
+float chooseInnerLevel(const ErrorBounds& b, const PatchRef& r, const std::array<float, 4>& outer, float interior,
+                       const std::array<float, 4>& distance, const LodParams& p) {
     // A strip lies in the two quarters along its edge: [0] u=0 in quarters 0 and 2, [1] v=0 in 0
     // and 1, [2] u=1 in 1 and 3, [3] v=1 in 2 and 3.
     const std::array<float, 4> strip{std::min(distance[0], distance[2]), std::min(distance[0], distance[1]),
                                      std::min(distance[1], distance[3]), std::min(distance[2], distance[3])};
-    const int last = static_cast<int>(p.maxLevel), size = std::max(extent.x, extent.y);
+    const int last = static_cast<int>(p.maxLevel), size = std::max(r.extent.x, r.extent.y);
     const bool coarsest = outer[0] == 1.0f && outer[1] == 1.0f && outer[2] == 1.0f && outer[3] == 1.0f;
-    const bool even = outer[0] == outer[1] && outer[1] == outer[2] && outer[2] == outer[3];
-    for (int s = std::max(int(interior), coarsest ? 1 : 2); s <= last; ++s) {
-        // Finer than a segment per texel only where every edge has the same level: a strip
-        // joining two different sub-texel spacings crosses texel lines between vertices, where the
-        // surface bends and no texel sees it.
-        if (s > size && !(even && outer[0] == float(s))) continue;
-        if (!quartersMeet(b, global, s, distance, p)) continue;
-        bool met = true;
-        for (int e = 0; e < 4 && met; ++e) {
-            if (s >= (e % 2 == 0 ? extent.x : extent.y)) continue;  // sides u=0, u=1 run along z; their strips span x
-            const int k = int(outer[std::size_t(e)]) - s;
-            if (k < -kRingBand || k > kRingBand || s > b.ringInner[std::size_t(level)]) {
-                met = false;
-                continue;
-            }
-            met = b.ring(level, patch, e, int(outer[std::size_t(e)]), s) * errorScale(strip[std::size_t(e)], p) <= p.knob;
+    const int first = std::max(int(interior), coarsest ? 1 : 2);
+    for (int s = first; s <= last; ++s)
+        if (innerError(b, r, outer, s, distance, strip, p.knob, p) <= p.knob) return float(s);
+    int best = 0;
+    float least = std::numeric_limits<float>::infinity();
+    for (int s = first; s <= last; ++s)
+        if (const float e = innerError(b, r, outer, s, distance, strip, least, p); e < least) {
+            least = e;
+            best = s;
         }
-        if (met) return float(s);
-    }
-    return float(std::min(last, size));
+    return float(best > 0 ? best : std::min(last, size));
 }
 
 bool culled(const glm::vec3 local[8], const float* bounds, const LodView& v) {
@@ -210,7 +255,11 @@ float LevelPicker::interiorLevel(int level, int qx, int qz) const {
     const int q = qz * grid.patchesX + qx, g = mTree.global(level, qx, qz);
     float& known = mInterior[std::size_t(g)];
     if (!std::isnan(known)) return known;
-    if (exact(level)) return known = chooseQuarterLevel(*mBounds, g, quarterDepths(*mBounds, grid, q, g, mTexel, mView, mParams), mParams);
+    if (exact(level)) {
+        const glm::vec2 extent = grid.corners[static_cast<std::size_t>(q) * 4 + 2] - grid.corners[static_cast<std::size_t>(q) * 4];
+        return known = chooseQuarterLevel(*mBounds, g, quarterDepths(*mBounds, grid, q, g, mTexel, mView, mParams),
+                                          int(std::max(extent.x, extent.y)), mParams);
+    }
     const glm::vec2 lo = grid.corners[static_cast<std::size_t>(q) * 4], hi = grid.corners[static_cast<std::size_t>(q) * 4 + 2];
     const float* qb = &mBounds->patchBounds[static_cast<std::size_t>(g) * 8];
     const float depth = boxDepth({lo.x * mTexel.x, qb[0], lo.y * mTexel.y}, {hi.x * mTexel.x, qb[1], hi.y * mTexel.y}, mView, mParams);
@@ -309,9 +358,11 @@ QuadLevels LevelPicker::levels(const PatchNode& node) const {
         if (node.join[std::size_t(e)] != 0) l.outer[std::size_t(e)] = float(std::abs(node.join[std::size_t(e)]));
     if (mParams.policy == LodPolicy::ErrorBounded && exact(node.level)) {
         const int g = mTree.global(node.level, px, pz);
-        const glm::ivec2 extent(grid.corners[std::size_t(patch) * 4 + 2] - grid.corners[std::size_t(patch) * 4]);
-        const float level = chooseInnerLevel(*mBounds, node.level, patch, g, l.outer, l.inner[0], extent,
-                                             quarterDepths(*mBounds, grid, patch, g, mTexel, mView, mParams), mParams);
+        PatchRef r{node.level, patch, g, mBounds->edges[std::size_t(node.level)].ofPatch(px, pz),
+                   glm::ivec2(grid.corners[std::size_t(patch) * 4 + 2] - grid.corners[std::size_t(patch) * 4])};
+        for (int& id : r.edges) id = mBounds->edgeId(node.level, id);
+        const float level = chooseInnerLevel(*mBounds, r, l.outer, l.inner[0], quarterDepths(*mBounds, grid, patch, g, mTexel, mView, mParams),
+                                             mParams);
         l.inner = {level, level};
     }
     return l;

@@ -21,11 +21,21 @@ struct RingTriangle {
     std::array<glm::vec2, 3> uv;
 };
 
+/// A strip's sub-texel bound (ErrorBounds::subTexel) per unit of slope change along its edge
+/// (bend, metres per metre-per-texel) and per unit of twist of the texel row beside it (twist).
+struct StripCoefficients {
+    float bend = 0.0f, twist = 0.0f;
+};
+
 struct RingPatterns {
     int maxInner = 0;  // inner levels 2..maxInner are tabulated
     int maxLevel = 0;  // outer levels stay within 1..maxLevel
     /// [side][pairIndex(outer, inner)]: side as GL's outer levels, [0] u=0, [1] v=0, [2] u=1, [3] v=1.
     std::array<std::vector<std::vector<RingTriangle>>, 4> strips;
+    /// Pairs (outer, inner) outside the band, captured for the sub-texel joins
+    /// (ErrorBounds::subTexelJoins()): wideStrips[side][i] is widePairs[i]'s strip.
+    std::vector<std::array<int, 2>> widePairs;
+    std::array<std::vector<std::vector<RingTriangle>>, 4> wideStrips;
 
     static int pairsPerInner() { return 2 * kRingBand + 1; }
     int pairCount() const { return maxInner * pairsPerInner(); }
@@ -42,6 +52,14 @@ struct RingPatterns {
     /// centroid lies nearer that edge than any other and short of the first inner ring (the
     /// smallest positive distance from the edge among the vertices).
     static std::vector<RingTriangle> stripOf(const std::vector<RingTriangle>& patch, int side);
+    /// The strip of (outer, inner) on `side`, from the band or the wide pairs; null where neither
+    /// holds it.
+    const std::vector<RingTriangle>* strip(int side, int outer, int inner) const;
+    /// The coefficients of a strip of `side` between its edge and the first inner ring (1 / inner
+    /// in), beside an edge of `texels` texels whose strip lies in one texel row (inner at least
+    /// texels), over the triangle sides off the edge (those along it are the edge's polyline);
+    /// both +infinity where a vertex lies off the two lines, or the strip is empty.
+    static StripCoefficients coefficientsOf(const std::vector<RingTriangle>& strip, int side, int inner, int texels);
 };
 
 }  // namespace tessera::terrain

@@ -34,12 +34,15 @@ uniform int u_levelFirst, u_levelLast, u_levelStep;  // candidate levels with th
 #endif
 #ifdef LOD_ERROR_BOUNDED
 layout(std430, binding = 5) readonly buffer RingWindowErrors { float ringWindowError[]; } u_ringWindow;
+// ErrorBounds::ringError, then ErrorBounds::subTexel from u_subTexel on.
 layout(std430, binding = 6) readonly buffer RingErrors { float ringError[]; } u_rings;
 // ErrorBounds::quarterError, then quarterMinMax from u_quarterRanges on.
 layout(std430, binding = 7) readonly buffer Quarters { float quarter[]; } u_quarters;
 uniform int u_ringLevels;  // ErrorBounds::ringLevels under equal spacing, else 0
 uniform int u_ringBand, u_quarterRanges;
 uniform int u_ringBase[8], u_ringInner[8];  // per tree level with rings: ErrorBounds::ringBase, ringInner
+uniform int u_subTexel, u_subTexelLevels;   // ErrorBounds::subTexel's start in u_rings, subTexelLevels (0 unless exact)
+uniform int u_subTexelPairs[8];             // ErrorBounds::subTexelPairs
 #endif
 
 // The drawn patch's tree level: its grid's patch counts, first patch and first edge in the
@@ -47,7 +50,7 @@ uniform int u_ringBase[8], u_ringInner[8];  // per tree level with rings: ErrorB
 ivec2 g_count;
 int g_patchBase, g_edgeBase, g_texels;
 bool g_exact;  // error-bounded: its level has exact rings
-int g_ringBase, g_ringInner;
+int g_ringBase, g_ringInner, g_level;
 void useLevel(int level) {
     g_count = u_nodes.levels[level].xy;
     g_patchBase = u_nodes.levels[level].z;
@@ -55,6 +58,7 @@ void useLevel(int level) {
     g_texels = u_patchTexels << level;
 #ifdef LOD_ERROR_BOUNDED
     g_exact = level < u_ringLevels;
+    g_level = level;
     g_ringBase = g_exact ? u_ringBase[level] : 0;
     g_ringInner = g_exact ? u_ringInner[level] : 0;
 #endif
@@ -131,7 +135,7 @@ float patchDepth(int qx, int qz) {
                     vec3(hi.x * u_texelSize.x, u_patchBounds.patchBounds[q * 8 + 1], hi.y * u_texelSize.y));
 }
 
-// quarterDepths(), quartersMeet() and chooseQuarterLevel() in engine/terrain/LodPolicy.cpp.
+// quarterDepths(), quartersError() and chooseQuarterLevel() in engine/terrain/LodPolicy.cpp.
 vec4 quarterDepths(int qx, int qz) {
     int q = g_patchBase + qz * g_count.x + qx;
     vec2 lo = patchLo(qx, qz), hi = patchHi(qx, qz);
@@ -147,10 +151,12 @@ vec4 quarterDepths(int qx, int qz) {
     return d;
 }
 
-bool quartersMeet(int q, int s, vec4 d) {
-    for (int k = 0; k < 4; ++k)
-        if (!(u_quarters.quarter[(q * 4 + k) * u_maxSegments + s - 1] * errorScale(d[k]) <= u_lodKnob)) return false;
-    return true;
+float worse(float a, float b) { return b <= a ? a : b; }
+
+float quartersError(int q, int s, vec4 d) {
+    float worst = 0.0;
+    for (int k = 0; k < 4; ++k) worst = worse(worst, u_quarters.quarter[(q * 4 + k) * u_maxSegments + s - 1] * errorScale(d[k]));
+    return worst;
 }
 
 // The interior level of patch (qx, qz); 1 outside the grid.
@@ -159,40 +165,82 @@ float interiorLevel(int qx, int qz) {
     if (g_exact) {
         vec4 d = quarterDepths(qx, qz);
         int q = g_patchBase + qz * g_count.x + qx;
-        for (int s = u_levelFirst; s <= u_levelLast; s += u_levelStep)
-            if (quartersMeet(q, s, d)) return float(s);
-        return float(u_levelLast);
+        ivec2 extent = ivec2(patchHi(qx, qz) - patchLo(qx, qz));
+        int best = u_levelLast;
+        float least = uintBitsToFloat(0x7F800000u);
+        for (int s = u_levelFirst; s <= u_levelLast; s += u_levelStep) {
+            float e = quartersError(q, s, d);
+            if (e <= u_lodKnob) return float(s);
+            if (e < least) {
+                least = e;
+                best = s;
+            }
+        }
+        return float(best > max(extent.x, extent.y) ? best : u_levelLast);
     }
     return chooseErrorLevel(true, (g_patchBase + qz * g_count.x + qx) * u_maxSegments, patchDepth(qx, qz));
 }
 
+// ErrorBounds::subTexelStrip() in engine/terrain/ErrorBounds.h: the patch's level side is g_texels.
+float subTexelStrip(int q, int side, int outer, int inner, ivec2 extent) {
+    int n = g_texels, m = u_maxSegments / n;
+    if (g_level >= u_subTexelLevels || extent.x != n || extent.y != n || inner % n != 0 || inner < n || inner > u_maxSegments ||
+        outer < 1 || outer > u_maxSegments)
+        return uintBitsToFloat(0x7F800000u);  // +infinity
+    int pattern = u_subTexel + u_subTexelPairs[g_level] + ((side * m + inner / n - 1) * u_maxSegments + outer - 1) * 2;
+    int roughness = u_subTexel + q * 8 + side * 2;
+    return u_rings.ringError[pattern] * u_rings.ringError[roughness] + u_rings.ringError[pattern + 1] * u_rings.ringError[roughness + 1];
+}
+
+// innerError() in engine/terrain/LodPolicy.cpp.
+float innerError(int q, ivec4 edges, float outer[4], int s, ivec2 extent, vec4 d, vec4 strip, float limit) {
+    int size = max(extent.x, extent.y);
+    float worst = quartersError(q, s, d);
+    for (int e = 0; e < 4 && worst <= limit; ++e) {
+        int o = int(outer[e]), k = o - s;
+        float error = 0.0;
+        if (s >= size) {
+            float bound = o == s ? 0.0 : subTexelStrip(q, e, o, s, extent);
+            error = o == s || isinf(bound) ? bound : worse(u_edgeErrors.edgeError[edges[e] * u_maxSegments + o - 1], bound);
+        } else if (s >= (e % 2 == 0 ? extent.x : extent.y)) {
+            error = 0.0;
+        } else if (k < -u_ringBand || k > u_ringBand || s > g_ringInner) {
+            error = uintBitsToFloat(0x7F800000u);
+        } else {
+            int row = g_ringBase + ((q - g_patchBase) * 4 + e) * g_ringInner * (2 * u_ringBand + 1);  // + RingPatterns::pairRow(outer, s)
+            error = u_rings.ringError[row + (s - 1) * (2 * u_ringBand + 1) + k + u_ringBand];
+        }
+        worst = worse(worst, error * errorScale(strip[e]));
+    }
+    return worst;
+}
+
 // chooseInnerLevel() in engine/terrain/LodPolicy.cpp, split over the control shader's invocations:
 // `lane` of `lanes` tries every lanes-th candidate from the first and returns the first that meets
-// the target, or 0; the smallest of the lanes' answers is the serial scan's. Past every candidate
-// the twin falls back to innerFallback().
-float chooseInnerLevel(int px, int pz, float outer[4], float interior, int lane, int lanes) {
+// the target, or 0; the smallest of the lanes' answers is the serial scan's. Where it finds none,
+// `best` is its candidate of least error `least` (the first of equals; 0 and +infinity where all
+// are infinite), and the least of the lanes' is the twin's fall-back; past those, innerFallback().
+float chooseInnerLevel(int px, int pz, float outer[4], float interior, int lane, int lanes, out float best, out float least) {
     int q = g_patchBase + pz * g_count.x + px;
     vec4 d = quarterDepths(px, pz);
     vec4 strip = vec4(min(d[0], d[2]), min(d[0], d[1]), min(d[1], d[3]), min(d[2], d[3]));
     ivec2 extent = ivec2(patchHi(px, pz) - patchLo(px, pz));
-    int last = int(u_maxLevel), size = max(extent.x, extent.y);
+    int last = int(u_maxLevel);
     bool coarsest = outer[0] == 1.0 && outer[1] == 1.0 && outer[2] == 1.0 && outer[3] == 1.0;
-    bool even = outer[0] == outer[1] && outer[1] == outer[2] && outer[2] == outer[3];
-    for (int s = max(int(interior), coarsest ? 1 : 2) + lane; s <= last; s += lanes) {
-        if (s > size && !(even && outer[0] == float(s))) continue;
-        if (!quartersMeet(q, s, d)) continue;
-        bool met = true;
-        for (int e = 0; e < 4 && met; ++e) {
-            if (s >= (e % 2 == 0 ? extent.x : extent.y)) continue;
-            int k = int(outer[e]) - s;
-            if (k < -u_ringBand || k > u_ringBand || s > g_ringInner) {
-                met = false;
-                continue;
-            }
-            int row = g_ringBase + ((q - g_patchBase) * 4 + e) * g_ringInner * (2 * u_ringBand + 1);  // + RingPatterns::pairRow(outer, s)
-            met = u_rings.ringError[row + (s - 1) * (2 * u_ringBand + 1) + k + u_ringBand] * errorScale(strip[e]) <= u_lodKnob;
+    int first = max(int(interior), coarsest ? 1 : 2) + lane;
+    // Edge numbering of engine/terrain/ErrorBounds.h (EdgeIds), as GL's outer levels.
+    int alongZ = g_edgeBase + g_count.x * (g_count.y + 1) + pz * (g_count.x + 1) + px, alongX = g_edgeBase + pz * g_count.x + px;
+    ivec4 edges = ivec4(alongZ, alongX, alongZ + 1, alongX + g_count.x);
+    best = 0.0;
+    least = uintBitsToFloat(0x7F800000u);
+    for (int s = first; s <= last; s += lanes)
+        if (innerError(q, edges, outer, s, extent, d, strip, u_lodKnob) <= u_lodKnob) return float(s);
+    for (int s = first; s <= last; s += lanes) {
+        float e = innerError(q, edges, outer, s, extent, d, strip, least);
+        if (e < least) {
+            least = e;
+            best = float(s);
         }
-        if (met) return float(s);
     }
     return 0.0;
 }

@@ -55,10 +55,10 @@ vec3 cornerModel(vec2 texel) {
 
 #ifdef LOD_ERROR_BOUNDED
 // Error-bounded LOD shares its search among the four invocations, which run side by side: lane i
-// finds side i's outer level (p_side), then every fourth inner candidate (p_inner, 0: none met);
-// invocation 0 gathers them after each barrier. On llvmpipe this took a frame of Everest's low
+// finds side i's outer level (p_side), then every fourth inner candidate (p_inner, 0: none met;
+// p_best of error p_least where none did); invocation 0 gathers them after each barrier. On llvmpipe this took a frame of Everest's low
 // flight from 11.0 to 9.4 ms of CPU time (its overview: within the noise).
-patch out float p_side[4], p_inner[4];
+patch out float p_side[4], p_inner[4], p_best[4], p_least[4];
 const ivec2 kNeighbour[4] = ivec2[4](ivec2(-1, 0), ivec2(0, -1), ivec2(1, 0), ivec2(0, 1));
 const ivec2 kSideCorners[4] = ivec2[4](ivec2(0, 3), ivec2(0, 1), ivec2(1, 2), ivec2(3, 2));
 #endif
@@ -97,7 +97,12 @@ void main() {
     }
     barrier();
     float sides[4] = joined(float[4](p_side[0], p_side[1], p_side[2], p_side[3]), node.join);
-    if (!culled && g_exact) p_inner[lane] = chooseInnerLevel(px, pz, sides, level, lane, 4);
+    if (!culled && g_exact) {
+        float best, least;
+        p_inner[lane] = chooseInnerLevel(px, pz, sides, level, lane, 4, best, least);
+        p_best[lane] = best;
+        p_least[lane] = least;
+    }
     barrier();
     if (gl_InvocationID != 0) return;
 #endif
@@ -126,10 +131,15 @@ void main() {
         outer = sides;
         inner = float[2](level, level);
         if (g_exact) {
-            float found = 0.0;
-            for (int i = 0; i < 4; ++i)
+            float found = 0.0, best = 0.0, least = uintBitsToFloat(0x7F800000u);
+            for (int i = 0; i < 4; ++i) {
                 if (p_inner[i] > 0.0 && (found == 0.0 || p_inner[i] < found)) found = p_inner[i];
-            inner[0] = inner[1] = found > 0.0 ? found : innerFallback(px, pz);
+                if (p_least[i] < least || (p_least[i] == least && p_best[i] > 0.0 && p_best[i] < best)) {
+                    least = p_least[i];
+                    best = p_best[i];
+                }
+            }
+            inner[0] = inner[1] = found > 0.0 ? found : best > 0.0 ? best : innerFallback(px, pz);
         }
 #endif
 #ifndef LOD_ERROR_BOUNDED

@@ -107,7 +107,8 @@ TEST_F(PlanGLTest, PlannedTableSizesAreTheBuiltTables) {
         EXPECT_EQ(f.plan.bytes(FrameBuffer::InteriorErrors), bytes(b->interiorError));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::RingWindowErrors), bytes(b->ringWindowError));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::Quarters), bytes(b->quarterError) + bytes(b->quarterMinMax));
-        EXPECT_EQ(f.plan.bytes(FrameBuffer::RingErrors), spacing == terrain::Spacing::Equal ? bytes(b->ringError) : 4);
+        EXPECT_EQ(f.plan.bytes(FrameBuffer::RingErrors),
+                  spacing == terrain::Spacing::Equal ? bytes(b->ringError) + bytes(b->subTexel) : 4);
     }
 }
 

@@ -84,7 +84,7 @@ protected:
 TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
     const std::pair<LodPolicy, float> policies[] = {
         {LodPolicy::Uniform, 7.5f}, {LodPolicy::Distance, 300.0f}, {LodPolicy::EdgePixels, 6.0f}, {LodPolicy::ErrorBounded, 1.0f}};
-    int totalCulled = 0, totalJoins = 0;
+    int totalCulled = 0, totalJoins = 0, subTexelJoins = 0;
     // The fixture's fixed grid, then a tree of sizes from 16 texels up with its 2:1 joins.
     for (int levels : {1, 0}) {
     if (levels == 0) {
@@ -123,6 +123,14 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
                 }
             }
             EXPECT_LE(differing, static_cast<int>(gpu.size() * 6 / 100)) << terrain::lodPolicyName(policy);
+            // Patches finer than a segment per texel beside an edge of another level: the
+            // sub-texel bound's branch of both twins.
+            for (std::size_t p = 0; p < gpu.size(); ++p) {
+                const int texels = mRig->terrain.tree().levels[std::size_t(mRig->renderer.drawnPatches()[p].level)].patchTexels;
+                const auto& l = cpu[p];
+                subTexelJoins += policy == LodPolicy::ErrorBounded && spacing == Spacing::Equal && l.inner[0] > float(texels) &&
+                                 (l.outer[0] != l.inner[0] || l.outer[1] != l.inner[0] || l.outer[2] != l.inner[0] || l.outer[3] != l.inner[0]);
+            }
             totalCulled += culled;
             for (const terrain::PatchNode& n : mRig->renderer.drawnPatches())
                 for (int j : n.join) totalJoins += levels == 0 && j != 0;
@@ -131,6 +139,7 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
     }
     EXPECT_GT(totalCulled, 0) << "no pose culls anything: the per-patch comparison compares nothing";
     EXPECT_GT(totalJoins, 0) << "no frame of the tree joins two sizes";
+    EXPECT_GT(subTexelJoins, 0) << "no sub-texel patch joins an edge of another level";
 }
 
 TEST_F(PolicyGLTest, CulledPatchesGenerateNothing) {

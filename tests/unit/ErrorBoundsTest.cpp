@@ -367,3 +367,52 @@ TEST(ErrorBoundsTest, WindowBoundsOnLevelsWithRingsAreMeasuredOnDemand) {
     EXPECT_EQ(terrain.errorTables(fractional).ringWindowError, full.ringWindowError);
     EXPECT_GT(terrain.boundsVersion(), version) << "so that a GPU copy is made again";
 }
+
+// A hand-made strip beside the v=0 edge of an 8-texel patch, inner level 8 (the ring a texel in):
+// one triangle from the edge's texels 0 and 4 to the ring at texel 2. Its side along the edge is
+// the edge's polyline (its table's), not counted; each crossing side spans 2 texels over one
+// kink, its hat (1)(1) / 2 = 0.5 per unit of slope change, and bends with the twist by
+// w X / 4 = 1 * 2 / 4.
+TEST(ErrorBoundsTest, SubTexelCoefficientsOfAStrip) {
+    const std::vector<RingTriangle> strip{{{glm::vec2(0.0f, 0.0f), glm::vec2(0.5f, 0.0f), glm::vec2(0.25f, 0.125f)}}};
+    const StripCoefficients c = RingPatterns::coefficientsOf(strip, 1, 8, 8);
+    EXPECT_FLOAT_EQ(c.bend, 0.5f);
+    EXPECT_FLOAT_EQ(c.twist, 0.5f);
+    // At inner level 16 the ring lies half a texel in: the same triangle has a vertex off both lines.
+    EXPECT_TRUE(std::isinf(RingPatterns::coefficientsOf(strip, 1, 16, 8).bend));
+    EXPECT_TRUE(std::isinf(RingPatterns::coefficientsOf({}, 1, 8, 8).twist)) << "no strip captured";
+    // Side 0 (u=0) runs along v: the same triangle turned.
+    const std::vector<RingTriangle> turned{{{glm::vec2(0.0f, 0.0f), glm::vec2(0.0f, 0.5f), glm::vec2(0.125f, 0.25f)}}};
+    const StripCoefficients t = RingPatterns::coefficientsOf(turned, 0, 8, 8);
+    EXPECT_FLOAT_EQ(t.bend, 0.5f);
+    EXPECT_FLOAT_EQ(t.twist, 0.5f);
+}
+
+// The sub-texel tables' per-side roughness against a direct measure: the largest slope change
+// along each edge at its inner texels and the largest twist of the texel row beside it.
+TEST(ErrorBoundsTest, SubTexelRoughnessEqualsADirectMeasureOfEachSide) {
+    const Heightmap map = bumpyMap(4 * 7 + 1, 4 * 5 + 1);
+    const PatchTree tree = PatchTree::build(4 * 7 + 1, 4 * 5 + 1, 4, 2);
+    const RingPatterns rings = tessera::test::madeUpRings(5, 16);
+    const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2, &rings);
+    ASSERT_EQ(e.subTexelLevels, 2) << "patches of 4 and 8 texels take a segment per texel at most 16";
+    int compared = 0;
+    forEachPatch(tree, [&](int k, int p, int x0, int z0, int pw, int pd) {
+        for (int side = 0; side < 4; ++side) {
+            const bool alongZ = side % 2 == 0;
+            const int n = alongZ ? pd : pw;
+            const int line = side == 0 ? x0 : side == 1 ? z0 : side == 2 ? x0 + pw : z0 + pd;  // the edge's texel line
+            const int row = side < 2 ? line : line - 1;                                          // its cells' low line
+            const auto h = [&](int i, int across) { return alongZ ? map.at(across, z0 + i) : map.at(x0 + i, across); };
+            float bend = 0.0f, twist = 0.0f;
+            for (int i = 1; i < n; ++i) bend = std::max(bend, std::fabs(h(i - 1, line) - 2.0f * h(i, line) + h(i + 1, line)));
+            for (int i = 0; i < n; ++i) twist = std::max(twist, std::fabs(h(i, row) + h(i + 1, row + 1) - h(i + 1, row) - h(i, row + 1)));
+            const std::size_t at = std::size_t(tree.patchBase[std::size_t(k)] + p) * 8 + std::size_t(side) * 2;
+            // Sums of heights up to 160 m taken in another order: an ulp or two of them apart.
+            EXPECT_NEAR(e.subTexel[at], bend, 1e-4f) << "level " << k << " patch " << p << " side " << side;
+            EXPECT_NEAR(e.subTexel[at + 1], twist, 1e-4f) << "level " << k << " patch " << p << " side " << side;
+            ++compared;
+        }
+    });
+    EXPECT_EQ(compared, (7 * 5 + 3 * 2) * 4) << "every side of both levels' drawable patches (8 texels: where all four children are)";
+}

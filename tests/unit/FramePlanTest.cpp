@@ -166,8 +166,12 @@ TEST(FramePlanTest, ErrorBoundedLodPlansItsTablesAndEqualSpacingItsExactRings) {
     r.key.spacing = terrain::Spacing::Equal;
     // All three levels (16..64 texels) have exact rings, 4 sides a patch, with 17 outer levels for
     // each inner level up to kMaxExactInner (24), or up to the patch's side less one: 64 patches of
-    // 16 texels with 15 inner levels, 16 of 32 and 4 of 64 texels with 24.
-    EXPECT_EQ(render::planFrame(r).bytes(FrameBuffer::RingErrors), (64 * 15 + 16 * 24 + 4 * 24) * 4 * 17 * 4);
+    // 16 texels with 15 inner levels, 16 of 32 and 4 of 64 texels with 24. Then the sub-texel
+    // tables of the levels whose patches take a segment per texel (all three): 8 floats a patch,
+    // and per side 2 floats for each outer level 1..64 beside each inner multiple of the side up
+    // to 64 (4, 2 and 1 of them).
+    EXPECT_EQ(render::planFrame(r).bytes(FrameBuffer::RingErrors),
+              ((64 * 15 + 16 * 24 + 4 * 24) * 4 * 17 + (64 + 16 + 4) * 8 + 4 * (4 + 2 + 1) * 64 * 2) * 4);
 }
 
 TEST(FramePlanTest, MultisamplingPlansAMultisampledColourAndDepth) {
