@@ -2,7 +2,8 @@
 // edge and inner level s (equal spacing, the other three edges at s), the triangles of the strip
 // between that edge and the first inner ring, in the patch's (u, v) domain. The error tables
 // measure these exact triangles (ErrorBounds), so the error-bounded policy may join any outer
-// level within kRingBand of the inner one without the loose window bound.
+// level within kRingBand of the inner one without the loose window bound; pairs past the band
+// that sub-texel joins read (wide pairs) are captured too, and bounded by their spans.
 #pragma once
 
 #include <array>
@@ -21,8 +22,8 @@ struct RingTriangle {
     std::array<glm::vec2, 3> uv;
 };
 
-/// A strip's sub-texel bound (ErrorBounds::subTexel) per unit of slope change along its edge
-/// (bend, metres per metre-per-texel) and per unit of twist of the texel row beside it (twist).
+/// A strip's sub-texel bound (ErrorBounds::subTexel) per unit of the largest slope change along
+/// its edge (bend, in texels) and per unit of the largest twist of the texel row beside it (twist).
 struct StripCoefficients {
     float bend = 0.0f, twist = 0.0f;
 };
