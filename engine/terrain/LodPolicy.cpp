@@ -129,10 +129,12 @@ float innerError(const ErrorBounds& b, const PatchRef& r, const std::array<float
         const int o = int(outer[std::size_t(e)]), k = o - s;
         float error = 0.0f;
         if (s >= size) {
-            // The bound is infinite wherever it does not cover the pair (an outer level past the
-            // tables' rows among them): only then is the edge's own row read.
-            const float bound = o == s ? 0.0f : b.subTexelStrip(r.level, r.global, e, o, s, r.extent.x, r.extent.y);
-            error = o == s || std::isinf(bound) ? bound : worse(b.edge(r.edges[std::size_t(e)], o), bound);
+            if (o != s) {
+                // The bound is infinite wherever it does not cover the pair (an outer level past
+                // the tables' rows among them): only then is the edge's own row read.
+                const float bound = b.subTexelStrip(r.level, r.global, e, o, s, r.extent.x, r.extent.y);
+                error = std::isinf(bound) ? bound : worse(b.edge(r.edges[std::size_t(e)], o), bound);
+            }
         } else if (s >= (e % 2 == 0 ? r.extent.x : r.extent.y))  // sides u=0, u=1 run along z; their strips span x
             error = 0.0f;
         else if (k < -kRingBand || k > kRingBand || s > b.ringInner[std::size_t(r.level)])

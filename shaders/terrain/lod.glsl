@@ -43,6 +43,7 @@ uniform int u_ringBand, u_quarterRanges;
 uniform int u_ringBase[8], u_ringInner[8];  // per tree level with rings: ErrorBounds::ringBase, ringInner
 uniform int u_subTexel, u_subTexelLevels;   // ErrorBounds::subTexel's start in u_rings, subTexelLevels (0 unless exact)
 uniform int u_subTexelPairs[8];             // ErrorBounds::subTexelPairs
+const float kInfinity = uintBitsToFloat(0x7F800000u);
 #endif
 
 // The drawn patch's tree level: its grid's patch counts, first patch and first edge in the
@@ -167,7 +168,7 @@ float interiorLevel(int qx, int qz) {
         int q = g_patchBase + qz * g_count.x + qx;
         ivec2 extent = ivec2(patchHi(qx, qz) - patchLo(qx, qz));
         int best = u_levelLast;
-        float least = uintBitsToFloat(0x7F800000u);
+        float least = kInfinity;
         for (int s = u_levelFirst; s <= u_levelLast; s += u_levelStep) {
             float e = quartersError(q, s, d);
             if (e <= u_lodKnob) return float(s);
@@ -186,7 +187,7 @@ float subTexelStrip(int q, int side, int outer, int inner, ivec2 extent) {
     int n = g_texels, m = u_maxSegments / n;
     if (g_level >= u_subTexelLevels || extent.x != n || extent.y != n || inner % n != 0 || inner < n || inner > u_maxSegments ||
         outer < 1 || outer > u_maxSegments)
-        return uintBitsToFloat(0x7F800000u);  // +infinity
+        return kInfinity;
     int pattern = u_subTexel + u_subTexelPairs[g_level] + ((side * m + inner / n - 1) * u_maxSegments + outer - 1) * 2;
     int roughness = u_subTexel + q * 8 + side * 2;
     return u_rings.ringError[pattern] * u_rings.ringError[roughness] + u_rings.ringError[pattern + 1] * u_rings.ringError[roughness + 1];
@@ -200,12 +201,14 @@ float innerError(int q, ivec4 edges, float outer[4], int s, ivec2 extent, vec4 d
         int o = int(outer[e]), k = o - s;
         float error = 0.0;
         if (s >= size) {
-            float bound = o == s ? 0.0 : subTexelStrip(q, e, o, s, extent);
-            error = o == s || isinf(bound) ? bound : worse(u_edgeErrors.edgeError[edges[e] * u_maxSegments + o - 1], bound);
+            if (o != s) {
+                float bound = subTexelStrip(q, e, o, s, extent);
+                error = isinf(bound) ? bound : worse(u_edgeErrors.edgeError[edges[e] * u_maxSegments + o - 1], bound);
+            }
         } else if (s >= (e % 2 == 0 ? extent.x : extent.y)) {
             error = 0.0;
         } else if (k < -u_ringBand || k > u_ringBand || s > g_ringInner) {
-            error = uintBitsToFloat(0x7F800000u);
+            error = kInfinity;
         } else {
             int row = g_ringBase + ((q - g_patchBase) * 4 + e) * g_ringInner * (2 * u_ringBand + 1);  // + RingPatterns::pairRow(outer, s)
             error = u_rings.ringError[row + (s - 1) * (2 * u_ringBand + 1) + k + u_ringBand];
@@ -215,12 +218,14 @@ float innerError(int q, ivec4 edges, float outer[4], int s, ivec2 extent, vec4 d
     return worst;
 }
 
-// chooseInnerLevel() in engine/terrain/LodPolicy.cpp, split over the control shader's invocations:
+// chooseInnerLevel() in engine/terrain/LodPolicy.cpp (edges: the patch's edge numbers, as GL's
+// outer levels), split over the control shader's invocations:
 // `lane` of `lanes` tries every lanes-th candidate from the first and returns the first that meets
 // the target, or 0; the smallest of the lanes' answers is the serial scan's. Where it finds none,
 // `best` is its candidate of least error `least` (the first of equals; 0 and +infinity where all
 // are infinite), and the least of the lanes' is the twin's fall-back; past those, innerFallback().
-float chooseInnerLevel(int px, int pz, float outer[4], float interior, int lane, int lanes, out float best, out float least) {
+float chooseInnerLevel(int px, int pz, ivec4 edges, float outer[4], float interior, int lane, int lanes, out float best,
+                       out float least) {
     int q = g_patchBase + pz * g_count.x + px;
     vec4 d = quarterDepths(px, pz);
     vec4 strip = vec4(min(d[0], d[2]), min(d[0], d[1]), min(d[1], d[3]), min(d[2], d[3]));
@@ -228,11 +233,8 @@ float chooseInnerLevel(int px, int pz, float outer[4], float interior, int lane,
     int last = int(u_maxLevel);
     bool coarsest = outer[0] == 1.0 && outer[1] == 1.0 && outer[2] == 1.0 && outer[3] == 1.0;
     int first = max(int(interior), coarsest ? 1 : 2) + lane;
-    // Edge numbering of engine/terrain/ErrorBounds.h (EdgeIds), as GL's outer levels.
-    int alongZ = g_edgeBase + g_count.x * (g_count.y + 1) + pz * (g_count.x + 1) + px, alongX = g_edgeBase + pz * g_count.x + px;
-    ivec4 edges = ivec4(alongZ, alongX, alongZ + 1, alongX + g_count.x);
     best = 0.0;
-    least = uintBitsToFloat(0x7F800000u);
+    least = kInfinity;
     for (int s = first; s <= last; s += lanes)
         if (innerError(q, edges, outer, s, extent, d, strip, u_lodKnob) <= u_lodKnob) return float(s);
     for (int s = first; s <= last; s += lanes) {

@@ -56,8 +56,9 @@ vec3 cornerModel(vec2 texel) {
 #ifdef LOD_ERROR_BOUNDED
 // Error-bounded LOD shares its search among the four invocations, which run side by side: lane i
 // finds side i's outer level (p_side), then every fourth inner candidate (p_inner, 0: none met;
-// p_best of error p_least where none did); invocation 0 gathers them after each barrier. On llvmpipe this took a frame of Everest's low
-// flight from 11.0 to 9.4 ms of CPU time (its overview: within the noise).
+// p_best of error p_least where none did); invocation 0 gathers them after each barrier. On
+// llvmpipe this took a frame of Everest's low flight from 11.0 to 9.4 ms of CPU time (its
+// overview: within the noise).
 patch out float p_side[4], p_inner[4], p_best[4], p_least[4];
 const ivec2 kNeighbour[4] = ivec2[4](ivec2(-1, 0), ivec2(0, -1), ivec2(1, 0), ivec2(0, 1));
 const ivec2 kSideCorners[4] = ivec2[4](ivec2(0, 3), ivec2(0, 1), ivec2(1, 2), ivec2(3, 2));
@@ -86,20 +87,19 @@ void main() {
     // interior levels on both its sides; with exact rings the interior may rise above it.
     int lane = gl_InvocationID;
     float level = 0.0;
+    int alongZ = g_edgeBase + g_count.x * (g_count.y + 1) + pz * (g_count.x + 1) + px, alongX = g_edgeBase + pz * g_count.x + px;
+    ivec4 edges = ivec4(alongZ, alongX, alongZ + 1, alongX + g_count.x);  // as GL's outer levels
     if (!culled) {
-        int alongZ = g_edgeBase + g_count.x * (g_count.y + 1) + pz * (g_count.x + 1) + px;
-        int alongX = g_edgeBase + pz * g_count.x + px;
-        int edge = lane == 0 ? alongZ : lane == 1 ? alongX : lane == 2 ? alongZ + 1 : alongX + g_count.x;
         level = interiorLevel(px, pz);
         ivec2 n = ivec2(px, pz) + kNeighbour[lane];
-        p_side[lane] = max(max(errorEdgeLevel(l[kSideCorners[lane].x], l[kSideCorners[lane].y], edge), level),
+        p_side[lane] = max(max(errorEdgeLevel(l[kSideCorners[lane].x], l[kSideCorners[lane].y], edges[lane]), level),
                            interiorLevel(n.x, n.y));
     }
     barrier();
     float sides[4] = joined(float[4](p_side[0], p_side[1], p_side[2], p_side[3]), node.join);
     if (!culled && g_exact) {
         float best, least;
-        p_inner[lane] = chooseInnerLevel(px, pz, sides, level, lane, 4, best, least);
+        p_inner[lane] = chooseInnerLevel(px, pz, edges, sides, level, lane, 4, best, least);
         p_best[lane] = best;
         p_least[lane] = least;
     }
@@ -131,7 +131,7 @@ void main() {
         outer = sides;
         inner = float[2](level, level);
         if (g_exact) {
-            float found = 0.0, best = 0.0, least = uintBitsToFloat(0x7F800000u);
+            float found = 0.0, best = 0.0, least = kInfinity;
             for (int i = 0; i < 4; ++i) {
                 if (p_inner[i] > 0.0 && (found == 0.0 || p_inner[i] < found)) found = p_inner[i];
                 if (p_least[i] < least || (p_least[i] == least && p_best[i] > 0.0 && p_best[i] < best)) {
