@@ -49,6 +49,7 @@ terrain::LodView lodView(const math::Camera& camera, const TerrainSettings& s) {
     v.cameraWorld = glm::vec3(lodEye - v.origin);
     v.cameraModel = glm::vec3(glm::inverse(s.modelToWorld) * glm::dvec4(lodEye, 1.0));
     v.forwardModel = glm::vec3(glm::normalize(glm::inverse(s.modelToWorld) * glm::dvec4(lod.desc().target - lodEye, 0.0)));
+    v.modelToClip = glm::mat4(glm::dmat4(lod.cameraToClassicClip()) * lod.worldToCameraD() * s.modelToWorld);
     return v;
 }
 

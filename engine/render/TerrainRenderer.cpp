@@ -294,6 +294,7 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         const terrain::LevelRange range = terrain::levelRange(key.spacing, mInfo.maxTessLevel);
         p.set("u_cornerSecant", lod.cornerSecant);
         p.set("u_forwardModel", view.forwardModel);
+        p.set("u_modelToClip", view.modelToClip);
         const bool exact = bounds && bounds->exactRings() && key.spacing == terrain::Spacing::Equal;
         p.set("u_ringLevels", exact ? bounds->ringLevels : 0);
         std::vector<int> ringBase(terrain::kMaxPatchLevels, 0), ringInner(terrain::kMaxPatchLevels, 0);

@@ -13,6 +13,39 @@
 namespace tessera::terrain {
 namespace {
 
+float boxDistance(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& p) {
+    return glm::length(glm::max(glm::max(lo - p, glm::vec3(0.0f)), p - hi));
+}
+
+// Drawn points have |x| and |y| in clip space at most w, their camera depth, so none of the box
+// is drawn nearer than its least |x| or |y|. A drawn point lies up to its error e off the box in
+// height, and its error's segment spans e in height: with g the clip x or y and w per metre of
+// height, the segment lies no nearer than that bound less e g. A level meets the target only
+// where e is at most knob / (focal secant) of the depth used, so the bound over
+// 1 + knob g / (focal secant) covers it. Zero without a frustum (LodView::modelToClip).
+float seenDepth(const glm::vec3& lo, const glm::vec3& hi, const LodView& v, const LodParams& p) {
+    const glm::mat4& m = v.modelToClip;
+    glm::vec2 least = glm::vec2(m * glm::vec4(lo, 1.0f)), most = least;
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec2 step = glm::vec2(m[i]) * (hi[i] - lo[i]);
+        least += glm::min(step, glm::vec2(0.0f)), most += glm::max(step, glm::vec2(0.0f));
+    }
+    const glm::vec2 across = glm::max(glm::max(least, -most), glm::vec2(0.0f));
+    const float g = std::max(std::fabs(m[1][0]), std::fabs(m[1][1])) + std::fabs(m[1][3]);
+    return std::max(across.x, across.y) / (1.0f + p.knob * g / (p.focalPx * p.cornerSecant));
+}
+
+}  // namespace
+
+float boxDepth(const glm::vec3& lo, const glm::vec3& hi, const LodView& v, const LodParams& p) {
+    const glm::vec3 f = v.forwardModel;
+    float z = glm::dot(lo - v.cameraModel, f);
+    for (int i = 0; i < 3; ++i) z += std::min(0.0f, f[i] * (hi[i] - lo[i]));
+    return std::max({z, boxDistance(lo, hi, v.cameraModel) / p.cornerSecant, seenDepth(lo, hi, v, p)});
+}
+
+namespace {
+
 constexpr std::string_view kPolicyNames[] = {TESSERA_LOD_POLICIES(TESSERA_REGISTRY_NAME)};
 constexpr std::string_view kKnobNames[] = {
 #define TESSERA_LOD_POLICY_KNOB(e, name, knob) knob,
@@ -34,21 +67,8 @@ float edgePixelsLevel(glm::vec3 a, glm::vec3 b, const glm::vec3& camera, const L
     return clampLevel(diameter * p.focalPx / d / p.knob, p.maxLevel);
 }
 
-float boxDistance(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& p) {
-    return glm::length(glm::max(glm::max(lo - p, glm::vec3(0.0f)), p - hi));
-}
-
 // Pixels per metre of error at a box's least camera depth (offAxisFactor()).
 float errorScale(float depth, const LodParams& p) { return p.focalPx * p.cornerSecant / std::max(depth, kMinLodDistance); }
-
-// The least camera depth a visible point of the box can have: its corners' least depth along the
-// view, or its nearest distance times the cosine of the frame corner's angle, whichever is larger.
-float boxDepth(const glm::vec3& lo, const glm::vec3& hi, const LodView& v, const LodParams& p) {
-    const glm::vec3 f = v.forwardModel;
-    float z = glm::dot(lo - v.cameraModel, f);
-    for (int i = 0; i < 3; ++i) z += std::min(0.0f, f[i] * (hi[i] - lo[i]));
-    return std::max(z, boxDistance(lo, hi, v.cameraModel) / p.cornerSecant);
-}
 
 // The smallest candidate level whose error (the larger of the two rows, when a second is given)
 // meets the target at this distance.

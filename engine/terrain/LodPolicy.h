@@ -67,6 +67,7 @@ struct LodView {
     glm::mat4 cameraToScreen{1.0f};  // the drawing camera's projection, in its own depth mode
     bool reversedZ = false;          // that projection is reversed-Z (window depth = NDC z)
     glm::vec3 forwardModel{0.0f};    // the LOD camera's view direction in model space (zero: by distance alone)
+    glm::mat4 modelToClip{0.0f};     // the LOD camera's model to [-1, 1] clip space (zero: frustum unknown)
 };
 
 /// Below this distance (metres) an edge counts as this far: keeps levels finite at the camera.
@@ -82,11 +83,18 @@ LevelRange levelRange(Spacing spacing, int maxLevel);
 /// A segment of length e at camera depth Z, seen at angle theta off the view axis, spans at most
 /// e * focal / (Z cos theta) pixels (the projection magnifies across the view ray by 1 / cos theta
 /// beyond the on-axis focal / Z); theta is largest at the frame's corners, where
-/// 1 / cos^2 = 1 + tan^2(fovY / 2) (1 + aspect^2): this factor. Error-bounded LOD takes for Z the
-/// larger of a box's least camera depth and its nearest distance times cos theta (Z = d cos theta
-/// for a visible point), and multiplies by 1 / cos theta, so that its bound covers the projected
-/// error measured at every pixel, not only on the axis.
+/// 1 / cos^2 = 1 + tan^2(fovY / 2) (1 + aspect^2): this factor. Error-bounded LOD takes for Z
+/// boxDepth(), at least a box's nearest distance times cos theta (Z = d cos theta for a visible
+/// point), and multiplies by 1 / cos theta, so that its bound covers the projected error measured
+/// at every pixel, not only on the axis.
 float offAxisFactor(double fovYDegrees, double aspect);
+
+/// The least camera depth error-bounded LOD takes for a drawn point of the model-space box lo..hi:
+/// the largest of its corners' least depth along the view, its nearest distance times the cosine
+/// of the frame corner's angle (offAxisFactor()), and, with LodView::modelToClip, the depth at
+/// which the frustum first shows any of it (a box below the frame's bottom edge is seen only
+/// farther off), less what the error's own extent in height can take off that at the target.
+float boxDepth(const glm::vec3& lo, const glm::vec3& hi, const LodView& v, const LodParams& p);
 
 /// The distance policy's level of one edge.
 float distanceEdgeLevel(glm::vec3 a, glm::vec3 b, const glm::vec3& camera, float lodScale, float maxLevel);

@@ -10,6 +10,7 @@ uniform float u_focalPx;   // viewport height / (2 tan(fovY / 2))
 #ifdef LOD_ERROR_BOUNDED
 uniform float u_cornerSecant;  // LodParams::cornerSecant
 uniform vec3 u_forwardModel;   // LodView::forwardModel
+uniform mat4 u_modelToClip;    // LodView::modelToClip
 #endif
 uniform vec3 u_lodEye;       // the camera levels are chosen for, in the shaders' world space
 uniform vec3 u_cameraModel;  // that camera in model space
@@ -101,13 +102,25 @@ float boxDistance(vec3 lo, vec3 hi, vec3 p) { return length(max(max(lo - p, vec3
 #endif
 
 #ifdef LOD_ERROR_BOUNDED
-// errorScale() and boxDepth() in engine/terrain/LodPolicy.cpp.
+// errorScale(), seenDepth() and boxDepth() in engine/terrain/LodPolicy.cpp.
 float errorScale(float depth) { return u_focalPx * u_cornerSecant / max(depth, kMinLodDistance); }
+
+float seenDepth(vec3 lo, vec3 hi) {
+    vec2 least = (u_modelToClip * vec4(lo, 1.0)).xy, most = least;
+    for (int i = 0; i < 3; ++i) {
+        vec2 step = u_modelToClip[i].xy * (hi[i] - lo[i]);
+        least += min(step, vec2(0.0));
+        most += max(step, vec2(0.0));
+    }
+    vec2 across = max(max(least, -most), vec2(0.0));
+    float g = max(abs(u_modelToClip[1][0]), abs(u_modelToClip[1][1])) + abs(u_modelToClip[1][3]);
+    return max(across.x, across.y) / (1.0 + u_lodKnob * g / (u_focalPx * u_cornerSecant));
+}
 
 float boxDepth(vec3 lo, vec3 hi) {
     float z = dot(lo - u_cameraModel, u_forwardModel);
     for (int i = 0; i < 3; ++i) z += min(0.0, u_forwardModel[i] * (hi[i] - lo[i]));
-    return max(z, boxDistance(lo, hi, u_cameraModel) / u_cornerSecant);
+    return max(max(z, boxDistance(lo, hi, u_cameraModel) / u_cornerSecant), seenDepth(lo, hi));
 }
 
 // The smallest level whose tabulated error, projected at the nearest distance, meets the target:

@@ -193,6 +193,64 @@ TEST_F(LodPolicyTest, ErrorBoundedAtAFineTargetReachesFullResolutionUpClose) {
     EXPECT_EQ(levels[0].outer[1], 64.0f);
 }
 
+// Where the frustum decides a box's depth (a box below the frame's bottom edge, or beside it), no
+// drawn point of the box, nor the error's segment from it to the truth in the box, lies nearer,
+// for the largest error a level meeting the target can have there.
+TEST_F(LodPolicyTest, ErrorBoundedJudgesABoxFromWhereTheFrustumFirstShowsIt) {
+    const LodParams p{LodPolicy::ErrorBounded, 2.0f, 64.0f, 200.0f, Spacing::Equal, false,
+                      std::sqrt(offAxisFactor(50.0, 4.0 / 3.0))};
+    struct Pose {
+        glm::vec3 eye, target;
+    };
+    // Low over the map to the horizon, pitched down, and looking up a slope.
+    const Pose poses[] = {{{320, 60, 100}, {320, 60, 640}}, {{100, 120, 100}, {500, 0, 400}}, {{320, 20, 320}, {0, 200, 0}}};
+    int decided = 0;
+    std::uint32_t seed = 12345;
+    const auto next = [&seed](float lo, float hi) {
+        seed = seed * 1664525u + 1013904223u;
+        return lo + (hi - lo) * float(seed >> 8) / float(1u << 24);
+    };
+    for (const Pose& pose : poses) {
+        tessera::math::CameraDesc d;
+        d.eye = pose.eye;
+        d.target = pose.target;
+        d.aspect = 4.0 / 3.0;
+        d.near = 1.0;
+        d.far = 1e6;
+        const auto c = tessera::math::Camera::create(d).value();
+        LodView v{glm::mat4(1.0f), pose.eye, pose.eye, c.worldToCamera(), c.cameraToClassicClip() * c.worldToCamera()};
+        v.forwardModel = glm::normalize(pose.target - pose.eye);
+        LodView blind = v;
+        v.modelToClip = v.worldToClip;
+        for (int box = 0; box < 400; ++box) {
+            const glm::vec3 lo(next(-100, 740), next(-40, 100), next(-100, 740));
+            const glm::vec3 hi = lo + glm::vec3(next(1, 200), next(0, 80), next(1, 200));
+            const float depth = boxDepth(lo, hi, v, p);
+            ASSERT_GE(depth, boxDepth(lo, hi, blind, p));
+            if (depth <= boxDepth(lo, hi, blind, p)) continue;  // the corners or the distance decided
+            // The largest error meeting the target at this depth.
+            const float e = p.knob * depth / (p.focalPx * p.cornerSecant);
+            bool seen = false;
+            for (int i = 0; i <= 8; ++i)
+                for (int j = 0; j <= 8; ++j)
+                    for (int k = 0; k <= 8; ++k) {
+                        const glm::vec3 truth = lo + (hi - lo) * glm::vec3(i, j, k) / 8.0f;
+                        for (float offset : {-e, 0.0f, e}) {
+                            const glm::vec3 drawn = truth + glm::vec3(0, offset, 0);
+                            const glm::vec4 clip = v.modelToClip * glm::vec4(drawn, 1.0f);
+                            if (clip.w <= 0.0f || std::fabs(clip.x) > clip.w || std::fabs(clip.y) > clip.w) continue;
+                            seen = true;
+                            // Float rounding of the clip coordinates: 1e-5 of the depth.
+                            const float nearest = std::min(glm::dot(drawn - pose.eye, v.forwardModel), glm::dot(truth - pose.eye, v.forwardModel));
+                            EXPECT_GE(nearest, depth * (1.0f - 1e-5f)) << "box " << box << " point " << i << j << k;
+                        }
+                    }
+            decided += seen;
+        }
+    }
+    EXPECT_GT(decided, 20);  // boxes in view whose depth the frustum raised: 52 of these 1,200
+}
+
 TEST_F(LodPolicyTest, CullingRemovesPatchesBehindTheCameraAndKeepsThoseInView) {
     LodParams p{LodPolicy::Distance, 64.0f, 64.0f, 500.0f, Spacing::Equal, true};
     // Standing at the west edge looking west: the whole map is behind.
