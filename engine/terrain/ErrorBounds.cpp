@@ -19,6 +19,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <span>
 #include <thread>
 #include <type_traits>
 
@@ -377,7 +378,10 @@ void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, cons
     std::vector<std::array<RingStencils, 4>> stencils(all.sizes.size());
     parallelFor(int(all.sizes.size() * 4), threads, [&](int job) {
         const auto [w, d] = all.sizes[std::size_t(job / 4)];
-        stencils[std::size_t(job / 4)][std::size_t(job % 4)] = RingStencils::build(rings.strips[std::size_t(job % 4)], w, d);
+        // The strips of inner levels up to `inner` come first (RingPatterns::pairRow()).
+        const auto& strips = rings.strips[std::size_t(job % 4)];
+        stencils[std::size_t(job / 4)][std::size_t(job % 4)] =
+            RingStencils::build(std::span(strips).first(std::min(strips.size(), sidePairs)), w, d);
     });
     parallelFor(int(all.batches.size() * 4), threads, [&](int job) {
         const std::vector<int>& patches = all.patches[std::size_t(job / 4)];

@@ -10,7 +10,7 @@
 
 namespace tessera::terrain {
 
-RingStencils RingStencils::build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth) {
+RingStencils RingStencils::build(std::span<const std::vector<RingTriangle>> strips, int width, int depth) {
     RingStencils s;
     s.width = width;
     s.depth = depth;

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -33,8 +34,8 @@ struct RingStencils {
     core::HugeVector<Row> rows;
     std::vector<std::size_t> stripBegin;
 
-    /// For patches of width x depth texels.
-    static RingStencils build(const std::vector<std::vector<RingTriangle>>& strips, int width, int depth);
+    /// For patches of width x depth texels, the strips a level measures (a prefix of a side's).
+    static RingStencils build(std::span<const std::vector<RingTriangle>> strips, int width, int depth);
     /// The surface at every vertex of each of the batch's patches, [vertex * lanes + patch].
     std::vector<float> sampleVertices(const PatchBatch& batch) const;
     /// worst[i] = the largest |height - triangle| at strip `strip`'s texels on the batch's patch i,
