@@ -21,6 +21,7 @@ namespace {
 
 struct BenchOptions {
     std::string scene;
+    int textureLimit = 0;  // 0: the context's
     std::vector<std::string> heightmaps;
     TerrainOptions terrain;
     std::string flight;
@@ -114,12 +115,12 @@ int run(BenchOptions& o) {
 
     auto context = gl::HeadlessContext::create({false});
     if (!context) return report(context.error());
-    const gl::ContextInfo& info = context.value().info();
+    const gl::ContextInfo info = withTextureLimit(context.value().info(), o.textureLimit);
 
     std::vector<bench::HeightmapRun> runs;
     for (const std::string& file : files) {
-        auto map = sc ? loadSceneHeightmap(*sc, info.maxTextureSize)
-                      : loadHeightmap(file, heightmapOptions(o.terrain, info.maxTextureSize));
+        auto map = sc ? loadSceneHeightmap(*sc, render::loadableSide(info))
+                      : loadHeightmap(file, heightmapOptions(o.terrain, render::loadableSide(info)));
         if (!map) return report(map.error());
         const terrain::Heightmap& m = map.value();
         const double focal = math::focalPixels(config.height, config.fovYDegrees);
@@ -179,6 +180,7 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     cmd->add_option("--frames", o.frames, "measured frames along the flight per configuration")->capture_default_str();
     cmd->add_option("--warmup", o.warmup, "unmeasured frames before each configuration")->capture_default_str();
     cmd->add_option("--size", o.size, "frame size WxH")->capture_default_str();
+    addTextureLimitOption(*cmd, o.textureLimit);
     cmd->add_option("--spacing", o.spacing, terrain::spacingNames())->capture_default_str();
     cmd->add_option("--policies", o.policies, "comma-separated policies: " + terrain::lodPolicyNames())
         ->delimiter(',')

@@ -59,12 +59,12 @@ void addHeightScaleOptions(CLI::App& app, TerrainOptions& o) {
     app.add_flag("--fill-voids", o.fillVoids, "fill no-data and NaN samples from the voids' rims instead of refusing the map");
 }
 
-terrain::HeightmapOptions heightmapOptions(const TerrainOptions& o, int maxTextureSize) {
+terrain::HeightmapOptions heightmapOptions(const TerrainOptions& o, int maxSide) {
     terrain::HeightmapOptions h;
     h.heightScale = o.heightScale;
     h.heightOffset = o.heightOffset;
     if (!o.texelSize.empty()) h.texelSize = glm::dvec2(o.texelSize.front(), o.texelSize.back());
-    h.maxSize = maxTextureSize;
+    h.maxSize = maxSide;
     h.encoding = raster::parseEncoding(o.encoding).value_or(raster::Encoding::None);
     h.fillVoids = o.fillVoids;
     return h;
@@ -78,12 +78,22 @@ core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path
     return map;
 }
 
-core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& sc, int maxTextureSize) {
+core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& sc, int maxSide) {
     terrain::HeightmapOptions options = sc.heightmapOptions;
-    options.maxSize = maxTextureSize;
+    options.maxSize = maxSide;
     auto map = loadHeightmap(sc.heightmap, options);
     if (!map && !sc.source.empty()) return core::Error{map.error().code, "scene '" + sc.source + "': " + map.error().message};
     return map;
+}
+
+void addTextureLimitOption(CLI::App& app, int& limit) {
+    app.add_option("--texture-limit", limit, "tile the heights past N texels a side instead of GL_MAX_TEXTURE_SIZE (tests the tiled path)")
+        ->check(CLI::Range(2, 1 << 20));
+}
+
+gl::ContextInfo withTextureLimit(gl::ContextInfo info, int limit) {
+    if (limit > 0) info.maxTextureSize = std::min(info.maxTextureSize, limit);
+    return info;
 }
 
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text) {

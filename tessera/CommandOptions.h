@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "engine/core/Result.h"
+#include "engine/gl/ContextInfo.h"
 #include "engine/scene/Scene.h"
 #include "engine/terrain/Heightmap.h"
 
@@ -30,14 +31,20 @@ void addTerrainOptions(CLI::App& app, TerrainOptions& options);
 /// --height-scale, --height-offset, --texel-size, --encoding, --fill-voids alone (for commands
 /// that take several heightmaps).
 void addHeightScaleOptions(CLI::App& app, TerrainOptions& options);
-terrain::HeightmapOptions heightmapOptions(const TerrainOptions& options, int maxTextureSize);
+terrain::HeightmapOptions heightmapOptions(const TerrainOptions& options, int maxSide);
 
 /// Loads a heightmap, printing its warnings and its description (size, spacing and where the
 /// spacing came from, voids filled) to standard error.
 core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path, const terrain::HeightmapOptions& options);
-/// The scene's heightmap within the context's texture limit, as loadHeightmap(); an error names
-/// the scene file it came from (none for a scene made from options).
-core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxTextureSize);
+/// The scene's heightmap of at most maxSide a side (render::loadableSide()), as loadHeightmap();
+/// an error names the scene file it came from (none for a scene made from options).
+core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxSide);
+
+/// --texture-limit: heights tiled past N texels a side instead of the context's limit (tests the
+/// tiled path on small maps).
+void addTextureLimitOption(CLI::App& app, int& limit);
+/// The context's limits with GL_MAX_TEXTURE_SIZE lowered to `limit` (0: as it is).
+gl::ContextInfo withTextureLimit(gl::ContextInfo info, int limit);
 
 /// "X,Y,Z" with finite numbers; InvalidValue names the option.
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text);

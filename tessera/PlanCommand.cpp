@@ -49,7 +49,7 @@ int run(const std::string& scenePath, const std::string& out) {
     auto context = gl::HeadlessContext::create({});
     if (!context) return report(context.error());
     const gl::ContextInfo& info = context.value().info();
-    auto map = loadSceneHeightmap(sc.value(), info.maxTextureSize);
+    auto map = loadSceneHeightmap(sc.value(), render::loadableSide(info));
     if (!map) return report(map.error());
     const scene::Scene& s = sc.value();
     const auto terrainData = terrain::Terrain::create(map.value(), s.patchTexels, s.patchLevels, info.maxTessLevel);

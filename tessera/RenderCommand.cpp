@@ -42,6 +42,7 @@ struct RenderOptions {
     std::string stats;
     bool glDebug = false;
     bool wireframe = false;
+    int textureLimit = 0;  // 0: the context's
 };
 
 nlohmann::json statsJson(const render::FrameStats& s, std::int64_t predictedCpu, const gl::ContextInfo& info) {
@@ -70,6 +71,12 @@ nlohmann::json preprocessingJson(const terrain::Terrain& t) {
     j["bounds_ms"] = b ? b->buildMs : 0.0;
     j["bounds_bytes"] = b ? b->bytes() : 0;
     return j;
+}
+
+// How the heights lie on the GPU: null for one texture.
+nlohmann::json heightTilesJson(const render::HeightTiles& t) {
+    if (!t.tiled()) return nullptr;
+    return {{"side", {t.side.x, t.side.y}}, {"count", {t.count.x, t.count.y}}};
 }
 
 // What the map is and where its spacing and placement came from.
@@ -141,9 +148,9 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     };
     auto context = gl::HeadlessContext::create({o.glDebug});
     if (!context) return report(context.error());
-    const gl::ContextInfo& info = context.value().info();
+    const gl::ContextInfo info = withTextureLimit(context.value().info(), o.textureLimit);
 
-    auto map = loadSceneHeightmap(sc, info.maxTextureSize);
+    auto map = loadSceneHeightmap(sc, render::loadableSide(info));
     if (!map) return report(map.error());
     const glm::dvec3 worldOffset = sc.worldOffset ? *sc.worldOffset : map.value().placement();
 
@@ -212,6 +219,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
         auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
         json["heightmap"] = heightmapJson(map.value(), worldOffset);
         json["preprocessing"] = preprocessingJson(terrainData.value());
+        json["preprocessing"]["height_tiles"] = heightTilesJson(r.heightTiles());
         std::ofstream file(o.stats);
         file << json.dump(2) << "\n";
         if (!file) return report({core::ErrorCode::OutputFailed, "cannot write '" + o.stats + "'"});
@@ -259,6 +267,7 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     cmd->add_option("--exr", o.exr, "also write the frame as float OpenEXR here");
     cmd->add_option("--stats", o.stats, "write JSON statistics here (turns on level capture)");
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");
+    addTextureLimitOption(*cmd, o.textureLimit);
     for (CLI::Option* opt : cmd->get_options())
         if (opt != sceneOption && opt->get_name() != "--help" && opt->get_name() != "--out" && opt->get_name() != "--exr" &&
             opt->get_name() != "--stats" && opt->get_name() != "--gl-debug")

@@ -17,6 +17,7 @@ ContextInfo ContextInfo::query() {
     info.version = str(GL_VERSION);
     glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &info.maxTessLevel);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
+    glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &info.maxArrayTextureLayers);
     info.pipelineStatistics = epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query") || epoxy_gl_version() >= 46;
     if (info.renderer.find("llvmpipe") != std::string::npos || info.renderer.find("softpipe") != std::string::npos)
         info.tessVerticesPerDraw = std::min(65536, 4 * (info.maxTessLevel + 1) * (info.maxTessLevel + 1));

@@ -10,6 +10,7 @@ struct ContextInfo {
     std::string version;
     int maxTessLevel = 0;    // GL_MAX_TESS_GEN_LEVEL
     int maxTextureSize = 0;  // GL_MAX_TEXTURE_SIZE
+    int maxArrayTextureLayers = 0;  // GL_MAX_ARRAY_TEXTURE_LAYERS
     bool pipelineStatistics = false;  // ARB_pipeline_statistics_query
     bool debugOutput = false;         // KHR_debug callback installed
     /// Most tessellated vertices one draw should make, 0 for no limit. llvmpipe (Mesa 22) indexes

@@ -13,7 +13,7 @@ core::Status checkSize(std::int64_t width, std::int64_t height, int maxSize, con
         return rasterError(core::ErrorCode::ImageTooSmall, name, "size " + size + " is too small (at least 2x2 texels)");
     if (width > maxSize || height > maxSize)
         return rasterError(core::ErrorCode::ImageTooLarge, name,
-                           "size " + size + " exceeds the texture limit of " + std::to_string(maxSize));
+                           "size " + size + " exceeds the largest map side, " + std::to_string(maxSize));
     return core::Ok{};
 }
 

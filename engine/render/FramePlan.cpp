@@ -161,7 +161,7 @@ FramePlan planFrame(const FrameRequest& r) {
     if (r.tree) {
         const terrain::PatchTree& tree = *r.tree;
         const std::int64_t base = tree.levels.front().patchCount(), patches = tree.patchCount();
-        plan.buffers.push_back({FrameBuffer::Heightmap, std::int64_t(r.mapWidth) * r.mapHeight * 4});
+        plan.buffers.push_back({FrameBuffer::Heightmap, r.heightTiles.bytes(r.mapWidth, r.mapHeight)});
         plan.buffers.push_back({FrameBuffer::PatchCorners, patches * 4 * 8});
         // A frame draws at most one patch per base patch.
         plan.buffers.push_back({FrameBuffer::DrawnPatches, kNodeHeaderBytes + base * kNodeBytes});

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/render/HeightTiles.h"
 #include "engine/render/Meshes.h"
 #include "engine/render/RenderKey.h"
 #include "engine/render/TerrainSettings.h"
@@ -52,6 +53,7 @@ struct FrameRequest {
     int supersample = 1;      // the targets are this many times the size; the output is width x height
     bool floatDepth = false;  // reversed-Z
     int mapWidth = 0, mapHeight = 0;
+    HeightTiles heightTiles;  // how the renderer holds the map's heights
     const terrain::PatchTree* tree = nullptr;
     int maxTessLevel = 64;
     int particleCount = 0;  // with the particles effect

@@ -10,7 +10,8 @@ namespace {
 constexpr GLuint kLocalSize = 256;    // simulate.glsl's local_size_x
 constexpr GLuint kStateBinding = 9;  // state.glsl's (the terrain pass binds 0 to 8)
 
-core::Result<const gl::Program*> simulateProgram(ProgramCache& programs) {
+core::Result<const gl::Program*> simulateProgram(ProgramCache& programs, bool tiled) {
+    if (tiled) return programs.fixed({"particles simulate tiled", "particles/simulate.glsl", {"HEIGHT_TILES"}, {gl::Stage::Compute}, {}});
     return programs.fixed({"particles simulate", "particles/simulate.glsl", {}, {gl::Stage::Compute}, {}});
 }
 
@@ -45,7 +46,7 @@ void ParticleSystem::setVolume(const gl::Program& p, const ParticleFrame& frame)
 }
 
 core::Status ParticleSystem::advance(ProgramCache& programs, const ParticleFrame& frame, int steps, float dt) {
-    auto program = simulateProgram(programs);
+    auto program = simulateProgram(programs, frame.tiles.tiled());
     if (!program) return program.error();
     const gl::Program& p = *program.value();
     glUseProgram(p.id());
@@ -56,7 +57,7 @@ core::Status ParticleSystem::advance(ProgramCache& programs, const ParticleFrame
     p.set("u_rain", mParams.kind == ParticleKind::Rain ? 1 : 0);
     if (steps > 0) {
         // The initialising dispatch (steps 0) reads neither the terrain nor the time.
-        p.set("u_height", 0);
+        setHeightUniforms(p, frame.tiles);
         p.set("u_mapSize", frame.mapSize);
         p.set("u_texelSize", frame.texelSize);
         p.set("u_worldToModel", frame.worldToModel);

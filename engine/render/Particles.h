@@ -15,6 +15,7 @@
 #include "engine/gl/GlObject.h"
 #include "engine/render/EffectParams.h"
 #include "engine/render/FramePlan.h"
+#include "engine/render/HeightTiles.h"
 #include "engine/render/ProgramCache.h"
 
 namespace tessera::render {
@@ -25,6 +26,7 @@ inline constexpr float kParticleStep = 1.0f / 60.0f;
 /// What the simulation and the draw read of a frame besides the particles.
 struct ParticleFrame {
     GLuint heightTexture = 0;
+    HeightTiles tiles;
     glm::vec2 mapSize{0.0f}, texelSize{1.0f};
     glm::mat4 worldToModel{1.0f};  // the shaders' world to the map's model space
     glm::vec3 drawEye{0.0f};       // the eye in the shaders' world

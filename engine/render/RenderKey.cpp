@@ -83,7 +83,7 @@ std::vector<std::string> RenderKey::shadedDefines(std::uint32_t reached) const {
 }
 
 RenderKey RenderKey::wireframeOverlay() const {
-    return {Shading::Phong, spacing, policy, kEffectWireframe | (effects & kEffectCulling)};
+    return {Shading::Phong, spacing, policy, kEffectWireframe | (effects & (kEffectCulling | kEffectHeightTiles))};
 }
 
 std::vector<RenderKey> RenderKey::all() {
@@ -94,6 +94,8 @@ std::vector<RenderKey> RenderKey::all() {
                 for (std::uint32_t e = 0; e < kEffectWireframe; ++e) keys.push_back({s, sp, p, e});
             for (std::uint32_t cull : {0u, std::uint32_t(kEffectCulling)})
                 keys.push_back({Shading::Phong, sp, p, kEffectWireframe | cull});
+            keys.push_back({Shading::Phong, sp, p, kEffectHeightTiles | kEffectCulling});
+            keys.push_back({Shading::Phong, sp, p, kEffectWireframe | kEffectHeightTiles});
             keys.push_back({Shading::Phong, sp, p, kEffectVertexCapture | kEffectLevelCapture});
             for (std::uint32_t cull : {0u, std::uint32_t(kEffectCulling)})
                 keys.push_back({Shading::Phong, sp, p, kEffectEdgeNudge | cull});

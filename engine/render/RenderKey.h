@@ -52,7 +52,8 @@ enum Need : unsigned {
 };
 
 // X(enumerator, name, define, stages, needs, public): public effects are the ones a scene names in
-// `[render] effects`; the others are the tests' and the benchmark's instruments. Materials reach
+// `[render] effects`; the others are the tests' and the benchmark's instruments, and height tiles,
+// which the renderer adds for a map past the texture limit (HeightTiles.h). Materials reach
 // the evaluation stage for Gouraud, which lights the tessellated vertices there.
 #define TESSERA_EFFECTS(X)                                                                                          \
     X(LevelCapture, "level-capture", "EFFECT_LEVEL_CAPTURE", kTessControl, kNeedLevelBuffer, false)                 \
@@ -67,7 +68,8 @@ enum Need : unsigned {
     X(Contours, "contours", "EFFECT_CONTOURS", kFragment, 0u, true)                                                 \
     X(Fog, "fog", "EFFECT_FOG", kFragment, 0u, true)                                                                \
     X(Edges, "edges", "EFFECT_EDGES", kFragment, kNeedEdgeData | kNeedEdgePass, true)                               \
-    X(Particles, "particles", "EFFECT_PARTICLES", 0u, kNeedParticles, true)
+    X(Particles, "particles", "EFFECT_PARTICLES", 0u, kNeedParticles, true)                                       \
+    X(HeightTiles, "height-tiles", "HEIGHT_TILES", kTessControl | kTessEvaluation, 0u, false)
 
 enum class EffectIndex { TESSERA_EFFECTS(TESSERA_REGISTRY_ENUMERATOR) };
 
@@ -120,7 +122,8 @@ struct RenderKey {
     std::vector<std::string> shadedDefines(std::uint32_t effects) const;
     /// Every key the renderer draws with, for the tests that compile them all: each combination of
     /// the effects that reach the tessellation stages for every shading, spacing and policy; the
-    /// overlay pass (no shading and no other effect but culling); vertex capture with level capture
+    /// overlay pass (no shading and no other effect but culling); height tiles with culling, and
+    /// under the overlay; vertex capture with level capture
     /// and Phong, and the edge nudge with Phong and optionally culling (the shared-edge tests); and
     /// the surface effects, which reach no control stage, alone and together under one spacing.
     static std::vector<RenderKey> all();

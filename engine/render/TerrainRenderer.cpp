@@ -21,11 +21,8 @@ namespace tessera::render {
 core::Result<TerrainRenderer> TerrainRenderer::create(terrain::Terrain& terrain, const gl::ContextInfo& info,
                                                       ProgramCache& programs) {
     const terrain::Heightmap& map = terrain.heightmap();
-    if (map.width() > info.maxTextureSize || map.height() > info.maxTextureSize)
-        return core::makeError(core::ErrorCode::ImageTooLarge,
-                               "heightmap '" + map.name() + "': " + std::to_string(map.width()) + "x" +
-                                   std::to_string(map.height()) + " exceeds GL_MAX_TEXTURE_SIZE " +
-                                   std::to_string(info.maxTextureSize));
+    auto tiles = planHeightTiles(map.width(), map.height(), info.maxTextureSize, info.maxArrayTextureLayers);
+    if (!tiles) return core::makeError(tiles.error().code, "heightmap '" + map.name() + "': " + tiles.error().message);
     if (terrain.maxSegments() != info.maxTessLevel)
         return core::makeError(core::ErrorCode::InvalidValue,
                                "terrain tables for " + std::to_string(terrain.maxSegments()) +
@@ -35,13 +32,8 @@ core::Result<TerrainRenderer> TerrainRenderer::create(terrain::Terrain& terrain,
     r.mInfo = info;
     r.mPrograms = &programs;
 
-    r.mHeight = gl::Texture::create(std::string(frameBufferName(FrameBuffer::Heightmap)) + " " + map.name(), GL_TEXTURE_2D);
-    glTextureStorage2D(r.mHeight.id(), 1, GL_R32F, map.width(), map.height());
-    glTextureSubImage2D(r.mHeight.id(), 0, 0, 0, map.width(), map.height(), GL_RED, GL_FLOAT, map.metres().data());
-    glTextureParameteri(r.mHeight.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(r.mHeight.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(r.mHeight.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(r.mHeight.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    r.mTiles = tiles.value();
+    r.mHeight = uploadHeights(map, r.mTiles, std::string(frameBufferName(FrameBuffer::Heightmap)) + " " + map.name());
 
     std::vector<glm::vec2> corners;
     for (const terrain::PatchGrid& grid : terrain.tree().levels) corners.insert(corners.end(), grid.corners.begin(), grid.corners.end());
@@ -116,7 +108,10 @@ gl::Buffer storage(FrameBuffer id, std::initializer_list<std::span<const float>>
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings) const { return plan(settings, 0, 0); }
 
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int height) const {
-    return planFrame(frameRequest(settings, *mTerrain, mInfo.maxTessLevel, width, height));
+    FrameRequest request = frameRequest(settings, *mTerrain, mInfo.maxTessLevel, width, height);
+    if (mTiles.tiled()) request.key.effects |= kEffectHeightTiles;
+    request.heightTiles = mTiles;
+    return planFrame(request);
 }
 
 void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodParams& lod) {
@@ -276,7 +271,7 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     const bool culling = key.effects & kEffectCulling, nudge = key.effects & kEffectEdgeNudge;
     const terrain::Heightmap& map = mTerrain->heightmap();
     const terrain::ErrorBounds* bounds = mTerrain->bounds();
-    p.set("u_height", 0);
+    setHeightUniforms(p, mTiles);
     p.set("u_mapSize", glm::vec2(map.width(), map.height()));
     p.set("u_texelSize", map.spacing());
     p.set("u_modelToWorld", view.modelToWorld);
@@ -377,6 +372,7 @@ ParticleFrame TerrainRenderer::particleFrame(const math::Camera& camera, const t
     const terrain::Heightmap& map = mTerrain->heightmap();
     ParticleFrame f;
     f.heightTexture = mHeight.id();
+    f.tiles = mTiles;
     f.mapSize = glm::vec2(map.width(), map.height());
     f.texelSize = map.spacing();
     f.worldToModel = glm::inverse(view.modelToWorld);

@@ -61,6 +61,8 @@ public:
     std::vector<terrain::QuadLevels> capturedLevels() const;
     /// The patches the last frame drew, in draw order.
     const std::vector<terrain::PatchNode>& drawnPatches() const { return mDrawn; }
+    /// How the heights lie on the GPU (one texture, or tiles past the texture limit).
+    const HeightTiles& heightTiles() const { return mTiles; }
     /// The triangles' vertices of the last frame drawn with kEffectVertexCapture, three per
     /// triangle, patch after patch in draw order.
     std::vector<CapturedVertex> capturedVertices(std::int64_t triangles) const;
@@ -109,6 +111,7 @@ private:
     ProgramCache* mPrograms = nullptr;
     // The terrain's data on the GPU.
     gl::Texture mHeight;
+    HeightTiles mTiles;
     gl::Buffer mCorners;
     gl::Buffer mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds, mRingWindowErrors, mRingErrors,
         mQuarters;

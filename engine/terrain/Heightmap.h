@@ -21,7 +21,7 @@ struct HeightmapOptions {
     double heightScale = 1.0;   // metres per stored unit
     double heightOffset = 0.0;  // metres added after scaling
     std::optional<glm::dvec2> texelSize;  // metres east and south; unset: the file's georeferencing, else 1
-    int maxSize = 16384;        // largest width or height accepted (GL_MAX_TEXTURE_SIZE)
+    int maxSize = 16384;        // largest width or height accepted (the CLI: render::loadableSide())
     raster::Encoding encoding = raster::Encoding::None;  // colour-encoded elevation to decode
     bool fillVoids = false;     // fill no-data and NaN samples instead of refusing the file
 };

@@ -8,8 +8,8 @@ layout(local_size_x = 256) in;
 
 #include "particles/state.glsl"
 
-uniform sampler2D u_height;   // metres, as the terrain reads it
 uniform vec2 u_mapSize;       // texels
+#include "terrain/height.glsl"
 uniform vec2 u_texelSize;     // metres
 uniform mat4 u_worldToModel;  // the shaders' world to the map's model space
 uniform uint u_count;
@@ -42,7 +42,7 @@ vec3 fallVelocity(uint i, float time) {
 float groundAt(vec3 model) {
     vec2 texel = model.xz / u_texelSize;
     if (any(lessThan(texel, vec2(0.0))) || any(greaterThan(texel, u_mapSize - 1.0))) return -1e30;
-    return textureLod(u_height, (texel + 0.5) / u_mapSize, 0.0).r;
+    return heightAt(texel);
 }
 
 vec3 toModel(vec3 offset) { return (u_worldToModel * vec4(u_drawEye + offset, 1.0)).xyz; }

@@ -5,7 +5,6 @@
 // control stage, the spacing the evaluation stage, the shading model the fragment stage (and the
 // evaluation stage for Gouraud).
 
-uniform sampler2D u_height;  // metres; texel (i, j) is the height at texel position (i, j)
 uniform vec2 u_mapSize;      // width, height in texels
 uniform vec2 u_texelSize;    // metres between texels: x east, y south (model z)
 uniform mat4 u_modelToWorld;
@@ -27,6 +26,7 @@ layout(std430, binding = 8) readonly buffer PatchNodes {
 } u_nodes;
 uniform int u_firstPatch;  // draw order of the draw's first patch (gl_PrimitiveID restarts in each draw)
 int globalPatch(ivec4 cell) { return u_nodes.levels[cell.x].z + cell.z * u_nodes.levels[cell.x].x + cell.y; }
+#include "terrain/height.glsl"
 #endif
 
 #ifdef STAGE_VERTEX
@@ -50,7 +50,7 @@ patch out float o_patchLevel;  // the patch's highest level over the maximum, fo
 patch out ivec4 o_join;  // PatchNode::join
 
 vec3 cornerModel(vec2 texel) {
-    return vec3(texel.x * u_texelSize.x, texelFetch(u_height, ivec2(texel), 0).r, texel.y * u_texelSize.y);
+    return vec3(texel.x * u_texelSize.x, heightTexel(ivec2(texel)), texel.y * u_texelSize.y);
 }
 
 #ifdef LOD_ERROR_BOUNDED
@@ -178,8 +178,6 @@ patch in ivec4 o_join;
 out SurfaceData {
 #include "terrain/surface_data.glsl"
 } o_surface;
-
-float heightAt(vec2 texel) { return textureLod(u_height, (texel + 0.5) / u_mapSize, 0.0).r; }
 
 // A vertex on a side with a 2:1 join (PatchNode::join), placed along the side: its index i among
 // the coarse side's 2f segments from that side's low end, then start + i * (length / 2f), the

@@ -47,6 +47,24 @@ if(NOT bounds STREQUAL "patch bounds")  # culling reads them; distance LOD needs
   fail("a culled distance frame built '${bounds}'")
 endif()
 
+# The same frame with its heights tiled past 64 texels: 5 x 5 tiles of 53, reported, and the
+# primitives still as predicted; without tiles the statistics say null.
+string(JSON tiles TYPE "${stats}" preprocessing height_tiles)
+if(NOT tiles STREQUAL "NULL")
+  fail("one texture reported as tiles (${tiles})")
+endif()
+expect_run(0 "wrote ${WORK}/tiled.json" render --heightmap ${HILLS} --size 160x120 --msaa 0 --texture-limit 64
+           --out ${WORK}/tiled.png --stats ${WORK}/tiled.json)
+file(READ ${WORK}/tiled.json tiled)
+string(JSON tiledGenerated GET "${tiled}" primitives_generated)
+string(JSON tiledPredicted GET "${tiled}" primitives_predicted)
+string(JSON tileSide GET "${tiled}" preprocessing height_tiles side 0)
+string(JSON tileCount GET "${tiled}" preprocessing height_tiles count 1)
+if(NOT tiledGenerated EQUAL generated OR NOT tiledPredicted EQUAL generated OR NOT tileSide EQUAL 53 OR NOT tileCount EQUAL 5)
+  fail("tiled frame: ${tiledGenerated} generated, ${tiledPredicted} predicted (one texture: ${generated}), tiles ${tileSide} x ${tileCount}")
+endif()
+expect_run(2 "--texture-limit: Value 1 not in range" render --heightmap ${HILLS} --texture-limit 1 --out ${WORK}/no.png)
+
 # An error-bounded frame over a tree reports the tables it built, their time and their memory.
 expect_run(0 "wrote ${WORK}/bounded.json" render --heightmap ${HILLS} --size 160x120 --msaa 0 --policy error-bounded
            --knob 2 --spacing equal --patch-texels 16 --patch-levels 0 --out ${WORK}/bounded.png --stats ${WORK}/bounded.json)

@@ -24,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                        : bytes.starts_with("II*") || bytes.starts_with("MM\0*") ? "input.tif"
                        : bytes.starts_with("\x76\x2f\x31\x01")                ? "input.exr"
                                                                                : kNames[data[0] % 3];
-    // A 256 texture limit keeps each input's decode small and fast; the checks are the same at 16384.
+    // A 256 side limit keeps each input's decode small and fast; the checks are the same at 16384.
     tessera::terrain::HeightmapOptions options;
     options.maxSize = 256;
     options.fillVoids = data[size - 1] & 1;

@@ -24,11 +24,13 @@ render::ProgramCache& programs() {
 }
 
 core::Result<std::unique_ptr<TerrainRig>> terrainRig(const terrain::Heightmap& map, int patchTexels, int levels,
-                                                     render::ProgramCache* cache) {
+                                                     render::ProgramCache* cache, int textureLimit) {
     auto terrain = terrain::Terrain::create(map, patchTexels, levels, contextInfo().maxTessLevel);
     if (!terrain) return terrain.error();
     auto rig = std::make_unique<TerrainRig>(TerrainRig{std::move(terrain).value(), {}});
-    auto renderer = render::TerrainRenderer::create(rig->terrain, contextInfo(), cache ? *cache : programs());
+    gl::ContextInfo info = contextInfo();
+    if (textureLimit > 0) info.maxTextureSize = std::min(info.maxTextureSize, textureLimit);
+    auto renderer = render::TerrainRenderer::create(rig->terrain, info, cache ? *cache : programs());
     if (!renderer) return renderer.error();
     rig->renderer = std::move(renderer).value();
     return rig;

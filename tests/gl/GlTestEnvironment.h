@@ -25,9 +25,10 @@ struct TerrainRig {
     render::TerrainRenderer renderer;
 };
 /// A rig over `map` (which must outlive it) with `levels` patch sizes from patchTexels up, on
-/// `cache` (programs() unless given: a test that counts GL objects brings its own).
+/// `cache` (programs() unless given: a test that counts GL objects brings its own), its heights
+/// tiled past `textureLimit` texels a side (0: the context's limit).
 core::Result<std::unique_ptr<TerrainRig>> terrainRig(const terrain::Heightmap& map, int patchTexels, int levels = 1,
-                                                     render::ProgramCache* cache = nullptr);
+                                                     render::ProgramCache* cache = nullptr, int textureLimit = 0);
 
 class GlTest : public ::testing::Test {
 protected:

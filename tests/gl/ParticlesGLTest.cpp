@@ -49,8 +49,8 @@ protected:
 
     // One frame of a fresh renderer: its image, and the renderer for its particles.
     std::vector<std::uint8_t> frame(const render::ParticleParams& p, std::unique_ptr<test::TerrainRig>* keep = nullptr,
-                                    bool particles = true) {
-        auto rig = test::terrainRig(*mMap, 16);
+                                    bool particles = true, int textureLimit = 0) {
+        auto rig = test::terrainRig(*mMap, 16, 1, nullptr, textureLimit);
         EXPECT_TRUE(rig) << rig.error().message;
         auto target = gl::OffscreenTarget::create(kWidth, kHeight, 0);
         EXPECT_TRUE(target);
@@ -120,9 +120,13 @@ TEST_F(ParticlesGLTest, ASeedGivesTheSameFrameEveryRunAndAnotherSeedAnother) {
     EXPECT_NE(first, frame(snow(120), nullptr, false)) << "the particles drew nothing";
 }
 
-TEST_F(ParticlesGLTest, SnowSettlesOnTheGroundTheHeightmapDescribes) {
+// In one texture and in tiles of at most 64 texels (5 x 5 of 53: the compute shader's tiled ground).
+class ParticlesTiledGLTest : public ParticlesGLTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(ParticlesTiledGLTest, SnowSettlesOnTheGroundTheHeightmapDescribes) {
     std::unique_ptr<test::TerrainRig> rig;
-    frame(snow(600), &rig);  // 10 s: flakes fall 1 m/s through a 60 m volume whose floor is ground
+    frame(snow(600), &rig, true, GetParam());  // 10 s: flakes fall 1 m/s through a 60 m volume whose floor is ground
+    ASSERT_EQ(rig->renderer.heightTiles().tiled(), GetParam() > 0);
     const std::vector<float> state = rig->renderer.particles()->readState();
     const glm::dvec3 eye = camera().desc().eye;
     const double l = 60.0;
@@ -158,6 +162,9 @@ TEST_F(ParticlesGLTest, SnowSettlesOnTheGroundTheHeightmapDescribes) {
     EXPECT_EQ(offGround, 0) << "of " << landed << " settled flakes, some lie off the ground";
     EXPECT_EQ(belowGround, 0) << "of " << falling << " falling flakes, some fell into the ground";
 }
+
+INSTANTIATE_TEST_SUITE_P(Heights, ParticlesTiledGLTest, ::testing::Values(0, 64),
+                         [](const ::testing::TestParamInfo<int>& i) { return i.param ? "tiled" : "oneTexture"; });
 
 // Every variant the plan can name compiles, links and draws: each shading model, with and without
 // fog, snow and rain (the renderer sets exactly the uniforms each uses, or fails the frame).

@@ -67,17 +67,21 @@ TEST_F(ProgramGLTest, TheRendererSetsExactlyEachProgramsActiveUniforms) {
     for (std::size_t i = 0; i < heights.size(); ++i) heights[i] = float((i * 37) % 11);
     const auto map = terrain::Heightmap::fromSamples(17, 17, heights, terrain::squareTexels(1.0, 0.0, 10.0, 16384), "small").value();
     auto renderer = test::terrainRig(map, 8);
+    auto tiled = test::terrainRig(map, 8, 1, nullptr, 8);  // heights in 3 x 3 tiles of 7
     ASSERT_TRUE(renderer) << renderer.error().message;
+    ASSERT_TRUE(tiled) << tiled.error().message;
     const auto camera = math::Camera::create(terrain::overviewCamera(map, 1.0, 50.0)).value();
     for (const render::RenderKey& key : render::RenderKey::all()) {
+        // Height tiles come with the map: the renderer of a tiled map draws those keys.
+        auto& rig = key.effects & render::kEffectHeightTiles ? tiled : renderer;
         render::TerrainSettings s;
         s.key = key;
         s.knob = 4.0f;
         s.viewportHeight = 16;
         const auto program = test::programs().get(key);
         ASSERT_TRUE(program) << program.error().message;
-        renderer.value()->renderer.setUniforms(*program.value(), key, camera, s, render::lodParams(camera, s, renderer.value()->renderer.maxLevel()),
-                                     render::lodView(camera, s));
+        rig.value()->renderer.setUniforms(*program.value(), key, camera, s, render::lodParams(camera, s, rig.value()->renderer.maxLevel()),
+                                          render::lodView(camera, s));
         const auto set = program.value()->requestedUniforms(), active = program.value()->activeUniforms();
         std::vector<std::string> unused, unset;
         std::set_difference(set.begin(), set.end(), active.begin(), active.end(), std::back_inserter(unused));

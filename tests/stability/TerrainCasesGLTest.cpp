@@ -117,4 +117,79 @@ TEST_F(TerrainCasesGLTest, HardTerrainIsWatertightWithUnitNormalsAndKeepsItsErro
     }
 }
 
+// The hard cases with their heights in tiles of at most 24 texels (a 65-texel map in 3 x 3 of 23,
+// 97 x 33 in 5 x 2 of 21 x 17), under patches of 16 and a tree from 16 up, so that patches and
+// 2:1 joins straddle the tiles' seams: watertight with unit normals, the same levels and
+// triangles as the map in one texture, and the same surface.
+TEST_F(TerrainCasesGLTest, TiledHeightsAreWatertightAndDrawTheSurfaceOfOneTexture) {
+    auto target = gl::OffscreenTarget::create(kWidth, kHeight, 0, true);
+    ASSERT_TRUE(target);
+    target.value().bind();
+    constexpr int kLimit = 24;
+    int seams = 0;
+    for (const Case& c : cases(test::contextInfo().maxTextureSize)) {
+        if (c.width <= kLimit && c.height <= kLimit) continue;
+        if (c.width > 1000 || c.height > 1000) continue;  // the strips: a 16,384-texel side in tiles of 24 passes the layer limit
+        const terrain::Heightmap map = build(c);
+        const auto camera = math::Camera::create(terrain::overviewCamera(map, double(kWidth) / kHeight, 50.0));
+        ASSERT_TRUE(camera);
+        // The same texels filtered at coordinates normalised by a tile's size instead of the map's:
+        // a sample may then take the next step of the filter's weights along x and along z, 1/256
+        // of a texel where they have the 8 bits of fraction common in GL implementations, so a
+        // height may move by 1/256 of the steepest rise between texels on each axis (llvmpipe's
+        // move by at most 6e-5 of it, measured on texel noise).
+        float rise = 0.0f;
+        for (int z = 0; z < map.height(); ++z)
+            for (int x = 0; x < map.width(); ++x) {
+                if (x + 1 < map.width()) rise = std::max(rise, std::fabs(map.at(x + 1, z) - map.at(x, z)));
+                if (z + 1 < map.height()) rise = std::max(rise, std::fabs(map.at(x, z + 1) - map.at(x, z)));
+            }
+        const double tolerance = 2.0 * rise / 256.0 + 1e-6 * std::max(std::fabs(map.minHeight()), std::fabs(map.maxHeight()));
+        for (int levels : {1, 0}) {
+            auto whole = test::terrainRig(map, 16, levels);
+            auto tiled = test::terrainRig(map, 16, levels, nullptr, kLimit);
+            ASSERT_TRUE(whole && tiled) << c.name;
+            ASSERT_TRUE(tiled.value()->renderer.heightTiles().tiled()) << c.name;
+            seams += tiled.value()->renderer.heightTiles().layers() > 1;
+            for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd})
+                for (auto [policy, knob] : {std::pair{LodPolicy::Uniform, 7.4f}, {LodPolicy::Distance, 300.0f},
+                                            {LodPolicy::EdgePixels, 3.0f}, {LodPolicy::ErrorBounded, 1.0f}}) {
+                    const std::string what = c.name + " tiled, " + std::to_string(levels) + " levels, " +
+                                             std::string(terrain::spacingName(spacing)) + " " + std::string(terrain::lodPolicyName(policy));
+                    render::TerrainSettings s;
+                    s.key = {render::Shading::Phong, spacing, policy,
+                             render::kEffectWorldPosition | render::kEffectCulling | render::kEffectLevelCapture};
+                    s.knob = knob;
+                    s.viewportHeight = kHeight;
+                    test::expectWatertight(tiled.value()->renderer, camera.value(), s, what);
+                    target.value().clear(0.0f, 0.0f, 0.0f);
+                    const auto one = whole.value()->renderer.draw(camera.value(), s);
+                    const auto reference = target.value().readWorldPosition();
+                    target.value().clear(0.0f, 0.0f, 0.0f);
+                    const auto many = tiled.value()->renderer.draw(camera.value(), s);
+                    const auto world = target.value().readWorldPosition();
+                    ASSERT_TRUE(one && many) << what;
+                    EXPECT_EQ(many.value().counts.primitivesGenerated, one.value().counts.primitivesGenerated) << what;
+                    EXPECT_EQ(many.value().counts.primitivesGenerated, many.value().predictedFromLevels.value_or(-1)) << what;
+                    // The world position of every pixel both frames cover.
+                    double worst = 0.0;
+                    int covered = 0, differing = 0;
+                    for (std::size_t i = 0; i < world.size(); i += 4) {
+                        if (world[i + 3] == 0.0f || reference[i + 3] == 0.0f) {
+                            differing += (world[i + 3] == 0.0f) != (reference[i + 3] == 0.0f);
+                            continue;
+                        }
+                        ++covered;
+                        for (int k = 0; k < 3; ++k) worst = std::max(worst, double(std::fabs(world[i + k] - reference[i + k])));
+                    }
+                    EXPECT_GT(covered, kWidth * kHeight / 20) << what;
+                    EXPECT_LE(worst, tolerance) << what;
+                    // Heights that moved by the tolerance may move a silhouette by a pixel here and there.
+                    EXPECT_LE(differing, kWidth * kHeight / 500) << what;
+                }
+        }
+    }
+    EXPECT_GT(seams, 0);
+}
+
 }  // namespace

@@ -197,7 +197,7 @@ TEST_F(HeightmapTest, RefusesChunksAndAttributesReachingPastTheEndOfTheFile) {
     for (std::int32_t v : {0, 0, 99999, 1}) wide.append(reinterpret_cast<const char*>(&v), 4);  // little-endian x86
     wide += '\0';
     expectError(Heightmap::decode(wide, "w.exr", squareTexels(1, 0, 1, 16384)), ErrorCode::ImageTooLarge, "w.exr",
-                "size 100000x2 exceeds the texture limit of 16384");
+                "size 100000x2 exceeds the largest map side, 16384");
     // The same through a file.
     const fs::path file = writeBytes("e.exr", exr);
     expectError(Heightmap::load(file, {}), ErrorCode::FileCorrupt, file.string(), "attribute 'comments' declares");
@@ -221,13 +221,13 @@ TEST_F(HeightmapTest, RefusesADeclaredHugeSizeBeforeReadingPixels) {
     putBigEndian(png, 29, crc32(png.substr(12, 17)));
     const fs::path huge = writeBytes("huge.png", png);
     expectError(Heightmap::load(huge, squareTexels(1, 0, 1, 16384)), ErrorCode::ImageTooLarge, huge.string(),
-                "100000x100000 exceeds the texture limit of 16384");
+                "100000x100000 exceeds the largest map side, 16384");
 }
 
 TEST_F(HeightmapTest, RefusesSizesAboveTheTextureLimit) {
     const std::vector<std::uint8_t> v(40 * 3, 1);
     expectError(Heightmap::load(write("wide.png", 40, 3, 1, OIIO::TypeDesc::UINT8, v), squareTexels(1, 0, 1, 32)),
-                ErrorCode::ImageTooLarge, "wide.png", "exceeds the texture limit of 32");
+                ErrorCode::ImageTooLarge, "wide.png", "exceeds the largest map side, 32");
 }
 
 TEST_F(HeightmapTest, RefusesNaNAndInfiniteSamplesSayingHowManyAndWhere) {

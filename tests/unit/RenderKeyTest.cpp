@@ -12,9 +12,10 @@ using tessera::terrain::Spacing;
 
 TEST(RenderKeyTest, AllKeysHaveDistinctBitsAndNames) {
     const auto keys = RenderKey::all();
-    // 3 spacings x 4 policies x (3 shadings x 16 effect sets + 2 wireframe overlays + vertex capture
-    // + 2 edge nudges), and for one spacing 4 policies x 3 shadings x 5 surface-effect sets.
-    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 5u) + 4u * 3u * 5u);
+    // 3 spacings x 4 policies x (3 shadings x 16 effect sets + 2 wireframe overlays + 2 with height
+    // tiles + vertex capture + 2 edge nudges), and for one spacing 4 policies x 3 shadings x 5
+    // surface-effect sets.
+    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 7u) + 4u * 3u * 5u);
     std::set<std::uint32_t> bits;
     std::set<std::string> names;
     for (const auto& k : keys) {

@@ -1,0 +1,79 @@
+// Height tiles: planning and upload.
+#include "engine/render/HeightTiles.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace tessera::render {
+namespace {
+
+// n tiles of side s cover n (s - 1) + 1 texels: the tiles along an axis of `texels`, and their side.
+std::pair<int, int> tilesAlong(int texels, int limit) {
+    if (texels <= limit) return {1, texels};
+    const int n = (texels - 2) / (limit - 1) + 1;
+    return {n, (texels - 2) / n + 2};
+}
+
+}  // namespace
+
+std::int64_t HeightTiles::bytes(int width, int height) const {
+    return tiled() ? std::int64_t(side.x) * side.y * layers() * 4 : std::int64_t(width) * height * 4;
+}
+
+core::Result<HeightTiles> planHeightTiles(int width, int height, int maxTextureSize, int maxLayers) {
+    if (width <= maxTextureSize && height <= maxTextureSize) return HeightTiles{};
+    if (maxTextureSize < 2)
+        return core::makeError(core::ErrorCode::InvalidValue, "texture limit " + std::to_string(maxTextureSize) + " holds no tile");
+    HeightTiles t;
+    std::tie(t.count.x, t.side.x) = tilesAlong(width, maxTextureSize);
+    std::tie(t.count.y, t.side.y) = tilesAlong(height, maxTextureSize);
+    if (t.layers() > maxLayers)
+        return core::makeError(core::ErrorCode::ImageTooLarge,
+                               std::to_string(width) + "x" + std::to_string(height) + " heights need " + std::to_string(t.layers()) +
+                                   " tiles of " + std::to_string(t.side.x) + "x" + std::to_string(t.side.y) +
+                                   ", past GL_MAX_ARRAY_TEXTURE_LAYERS " + std::to_string(maxLayers));
+    return t;
+}
+
+int loadableSide(const gl::ContextInfo& info) {
+    // n x n tiles of the largest side hold n (limit - 1) + 1 texels a side.
+    int side = info.maxTextureSize;
+    for (int n = 2; n * n <= info.maxArrayTextureLayers && side < kMaxMapSide; ++n) side = n * (info.maxTextureSize - 1) + 1;
+    return std::min(side, kMaxMapSide);
+}
+
+gl::Texture uploadHeights(const terrain::Heightmap& map, const HeightTiles& tiles, std::string_view label) {
+    gl::Texture texture = gl::Texture::create(label, tiles.tiled() ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D);
+    if (!tiles.tiled()) {
+        glTextureStorage2D(texture.id(), 1, GL_R32F, map.width(), map.height());
+        glTextureSubImage2D(texture.id(), 0, 0, 0, map.width(), map.height(), GL_RED, GL_FLOAT, map.metres().data());
+    } else {
+        glTextureStorage3D(texture.id(), 1, GL_R32F, tiles.side.x, tiles.side.y, tiles.layers());
+        std::vector<float> tile(static_cast<std::size_t>(tiles.side.x) * tiles.side.y);
+        for (int j = 0; j < tiles.count.y; ++j)
+            for (int i = 0; i < tiles.count.x; ++i) {
+                const glm::ivec2 start = glm::ivec2(i, j) * (tiles.side - 1);
+                for (int z = 0; z < tiles.side.y; ++z)
+                    for (int x = 0; x < tiles.side.x; ++x)
+                        tile[static_cast<std::size_t>(z) * tiles.side.x + x] =
+                            map.at(std::min(start.x + x, map.width() - 1), std::min(start.y + z, map.height() - 1));
+                glTextureSubImage3D(texture.id(), 0, 0, 0, j * tiles.count.x + i, tiles.side.x, tiles.side.y, 1, GL_RED, GL_FLOAT,
+                                    tile.data());
+            }
+    }
+    glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+void setHeightUniforms(const gl::Program& program, const HeightTiles& tiles) {
+    program.set("u_height", 0);
+    if (!tiles.tiled()) return;
+    program.set("u_tileSide", tiles.side);
+    program.set("u_tileCount", tiles.count);
+}
+
+}  // namespace tessera::render
