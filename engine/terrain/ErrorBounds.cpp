@@ -249,31 +249,62 @@ void measureRoughness(const Heightmap& map, const PatchBox& b, float* out) {
     }
 }
 
-// Every texel's normal (Heightmap::normalAt), found once for all levels' normal cones.
-struct MapNormals {
-    int width = 0;
-    core::HugeVector<glm::vec3> normals;
-    const glm::vec3& at(int x, int z) const { return normals[static_cast<std::size_t>(z) * width + x]; }
-};
+// The stored cone of half-angle alpha: its sine, or 2 past 1.5 radians (wider than a hemisphere
+// with the margin: never back-facing).
+float coneSine(float alpha) { return alpha < 1.5f ? std::sin(alpha) : 2.0f; }
 
-// The patch's heights and normal cone.
-void measureBounds(const Heightmap& map, const MapNormals& normals, const PatchBox& b, float* out) {
+// A base patch's heights and normal cone, from every texel's normal (Heightmap::normalAt()).
+void measureBounds(const Heightmap& map, const PatchBox& b, float* out) {
     float lo = map.at(b.x0, b.z0), hi = lo;
     glm::vec3 sum(0.0f);
     for (int z = b.z0; z <= b.z1; ++z)
         for (int x = b.x0; x <= b.x1; ++x) {
             lo = std::min(lo, map.at(x, z));
             hi = std::max(hi, map.at(x, z));
-            sum += normals.at(x, z);
+            sum += map.normalAt(x, z);
         }
     const glm::vec3 axis = glm::normalize(sum);
     float minCos = 1.0f;
     for (int z = b.z0; z <= b.z1; ++z)
-        for (int x = b.x0; x <= b.x1; ++x) minCos = std::min(minCos, glm::dot(axis, normals.at(x, z)));
+        for (int x = b.x0; x <= b.x1; ++x) minCos = std::min(minCos, glm::dot(axis, map.normalAt(x, z)));
     // The shader's normals come from filtered samples between texels; widen the cone a little.
     const float alpha = std::acos(std::clamp(minCos, -1.0f, 1.0f)) + 0.05f;
-    const float values[8] = {lo, hi, axis.x, axis.y, axis.z, alpha < 1.5f ? std::sin(alpha) : 2.0f, 0.0f, 0.0f};
+    const float values[8] = {lo, hi, axis.x, axis.y, axis.z, coneSine(alpha), 0.0f, 0.0f};
     std::copy(values, values + 8, out);
+}
+
+// A patch above the base from its four children's bounds (a complete patch's children are
+// complete and cover its texels): their heights, and a cone about their axes' mean that holds
+// each child's cone, so every normal of the patch, margin included. Wider than the patch's own by
+// at most the children's spread; it saves a normal per texel (12 bytes: 3.4 GB on a 16,801^2 map).
+void mergeBounds(const float* children[4], float* out) {
+    float lo = children[0][0], hi = children[0][1];
+    glm::vec3 sum(0.0f);
+    for (int c = 0; c < 4; ++c) {
+        lo = std::min(lo, children[c][0]);
+        hi = std::max(hi, children[c][1]);
+        sum += glm::vec3(children[c][2], children[c][3], children[c][4]);
+    }
+    const glm::vec3 axis = glm::normalize(sum);
+    float alpha = 0.0f;
+    for (int c = 0; c < 4; ++c) {
+        const float sine = children[c][5];
+        const float own = sine > 1.0f ? 2.0f : std::asin(sine);
+        const float apart = std::acos(std::clamp(glm::dot(axis, glm::vec3(children[c][2], children[c][3], children[c][4])), -1.0f, 1.0f));
+        alpha = std::max(alpha, apart + own);
+    }
+    const float values[8] = {lo, hi, axis.x, axis.y, axis.z, coneSine(alpha), 0.0f, 0.0f};
+    std::copy(values, values + 8, out);
+}
+
+// Patch p's bounds: measured at the base, merged from the finer level's above it.
+void patchBoundsOf(const Heightmap& map, const PatchGrid& grid, int p, const PatchGrid* finerGrid, const float* finerBounds, float* out) {
+    if (!finerGrid) return measureBounds(map, box(grid, p), out);
+    const int px = p % grid.patchesX, pz = p / grid.patchesX;
+    const float* children[4];
+    for (int q = 0; q < 4; ++q)
+        children[q] = &finerBounds[static_cast<std::size_t>((pz * 2 + (q >> 1)) * finerGrid->patchesX + px * 2 + (q & 1)) * 8];
+    mergeBounds(children, out);
 }
 
 // work(i) for i in [0, count), or work(i, thread) where a job keeps scratch per thread; jobs are
@@ -308,15 +339,6 @@ void parallelAssign(ErrorBounds::Table& table, std::size_t n, float value, unsig
     });
 }
 
-MapNormals mapNormals(const Heightmap& map, unsigned threads) {
-    MapNormals n;
-    n.width = map.width();
-    n.normals.resize(static_cast<std::size_t>(map.width()) * map.height());
-    parallelFor(map.height(), threads, [&](int z) {
-        for (int x = 0; x < map.width(); ++x) n.normals[static_cast<std::size_t>(z) * n.width + x] = map.normalAt(x, z);
-    });
-    return n;
-}
 
 // A level's drawable patches by size (a grid has at most four: whole patches and the shorter ones
 // along its far sides), a batch's lanes at a time (PatchBatch::kFewLanes for a size with fewer
@@ -458,10 +480,9 @@ LevelTables levelTables(ErrorBounds& e, const PatchTree& tree, int level) {
 // One level's tables but the rings and the window bounds, into `out`. Above the base, a drawable
 // patch's regular grid of 2m segments is its four children's grids of m (finer: the level below's
 // interior table, and its grid), so those counts are taken from the children instead of measured
-// again.
-void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const MapNormals& normals,
-                int maxSegments, int measuredSegments, unsigned threads, const float* finer, const PatchGrid* finerGrid,
-                const LevelTables& out) {
+// again, and its bounds merged from theirs (finerBounds).
+void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments, int measuredSegments,
+                unsigned threads, const float* finer, const float* finerBounds, const PatchGrid* finerGrid, const LevelTables& out) {
     const EdgeIds edges{grid.patchesX, grid.patchesZ};
     const int edgeCount = edges.count();
     // Each edge once, from its end points in texels.
@@ -546,7 +567,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
             }
             setInterior(p, s, own);
         }
-        measureBounds(map, normals, b, &out.patchBounds[static_cast<std::size_t>(p) * 8]);
+        patchBoundsOf(map, grid, p, finerGrid, finerBounds, &out.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
     const Batches all = batchBySize(grid, drawable, map, threads);
     std::vector<std::pair<int, int>> jobs;  // (batch, s)
@@ -696,12 +717,11 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     parallelAssign(e.quarterError, patches * 4 * m, kInf, threads);
     e.quarterMinMax.assign(patches * 8, 0.0f);
     e.patchBounds.assign(patches * 8, 0.0f);
-    const MapNormals normals = mapNormals(map, threads);
     for (int k = 0; k < tree.levelCount(); ++k) {
         const LevelTables out = levelTables(e, tree, k);
-        const float* finer = k > 0 ? levelTables(e, tree, k - 1).interiorError : nullptr;
-        buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, normals, maxSegments, measuredSegments(tree, k, maxSegments),
-                   threads, finer, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
+        const LevelTables finer = k > 0 ? levelTables(e, tree, k - 1) : LevelTables{};
+        buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments), threads,
+                   finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
     }
     parallelAssign(e.ringWindowError, e.interiorError.size(), kInf, threads);
     e.windowsFrom = rings ? exactRingLevels(tree) : 0;
@@ -725,14 +745,15 @@ ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap
     ErrorBounds e;
     e.maxSegments = 0;
     e.patchBounds.assign(static_cast<std::size_t>(tree.patchCount()) * 8, 0.0f);
-    const MapNormals normals = mapNormals(map, threads);
     numberEdges(e, tree);
     for (int k = 0; k < tree.levelCount(); ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         const std::vector<char> drawable = drawablePatches(tree, k);
         float* out = &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
+        const float* finer = k > 0 ? &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k - 1)]) * 8] : nullptr;
         parallelFor(grid.patchCount(), threads, [&](int p) {
-            if (drawable[std::size_t(p)]) measureBounds(map, normals, box(grid, p), out + static_cast<std::size_t>(p) * 8);
+            if (drawable[std::size_t(p)])
+                patchBoundsOf(map, grid, p, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, finer, out + static_cast<std::size_t>(p) * 8);
         });
     }
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -416,3 +416,40 @@ TEST(ErrorBoundsTest, SubTexelRoughnessEqualsADirectMeasureOfEachSide) {
     });
     EXPECT_EQ(compared, (7 * 5 + 3 * 2) * 4) << "every side of both levels' drawable patches (8 texels: where all four children are)";
 }
+
+// Every drawable patch of a tree, measured at the base and merged above it: its heights are the
+// least and largest of its texels, and every texel's normal lies in its cone less the 0.05 rad
+// margin kept for the shader's filtered normals. Merged cones may be wider than the patch's own,
+// but on these hills (slopes up to 30 degrees, 30 m texels) every level's stay under a
+// hemisphere, so that back faces can still be culled; patch bounds alone (culling without
+// tables) are the same bounds.
+TEST(ErrorBoundsTest, PatchBoundsHoldEveryTexelAtEveryLevel) {
+    std::vector<float> v(std::size_t(12 * 16 + 1) * (12 * 8 + 1));
+    for (int z = 0; z <= 12 * 8; ++z)
+        for (int x = 0; x <= 12 * 16; ++x) v[std::size_t(z) * (12 * 16 + 1) + x] = 150.0f * std::sin(x * 0.11f) * std::cos(z * 0.07f);
+    const Heightmap map = Heightmap::fromSamples(12 * 16 + 1, 12 * 8 + 1, std::move(v), squareTexels(1.0, 0.0, 30.0), "hills").value();
+    const PatchTree tree = PatchTree::build(map.width(), map.height(), 12, 0);
+    ASSERT_GE(tree.levelCount(), 4);
+    const ErrorBounds e = ErrorBounds::build(tree, map, 64, 2), bounds = ErrorBounds::buildPatchBounds(tree, map, 2);
+    int checked = 0;
+    forEachPatch(tree, [&](int k, int p, int x0, int z0, int w, int d) {
+        const float* b = &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)] + p) * 8];
+        for (int i = 0; i < 8; ++i) EXPECT_EQ(b[i], bounds.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)] + p) * 8 + i]);
+        float lo = map.at(x0, z0), hi = lo;
+        const glm::vec3 axis(b[2], b[3], b[4]);
+        ASSERT_LE(b[5], 1.0f) << "level " << k << " patch " << p;
+        const float alpha = std::asin(b[5]) - 0.05f;
+        for (int z = z0; z <= z0 + d; ++z)
+            for (int x = x0; x <= x0 + w; ++x) {
+                lo = std::min(lo, map.at(x, z));
+                hi = std::max(hi, map.at(x, z));
+                // 1e-4 rad: acos and the normalisations in float.
+                EXPECT_LE(std::acos(std::min(1.0f, glm::dot(axis, map.normalAt(x, z)))), alpha + 1e-4f)
+                    << "level " << k << " patch " << p << " texel " << x << "," << z;
+            }
+        EXPECT_EQ(b[0], lo);
+        EXPECT_EQ(b[1], hi);
+        ++checked;
+    });
+    EXPECT_GT(checked, 128 + 32 + 8);
+}
