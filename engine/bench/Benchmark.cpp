@@ -283,6 +283,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     run.rtinBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rtinStart).count();
     // Whatever the frames needed: the patch bounds alone, or the error tables with them (the exact
     // rings only under equal spacing).
+    run.heightTiles = r.heightTiles();
     if (const terrain::ErrorBounds* b = r.terrain().bounds()) {
         run.boundsBuildMs = b->buildMs;
         run.errorTables = b->hasTables();

@@ -17,6 +17,7 @@
 #include "engine/gl/ContextInfo.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Camera.h"
+#include "engine/render/HeightTiles.h"
 #include "engine/render/ImageFile.h"
 #include "engine/render/RenderKey.h"
 #include "engine/render/TerrainRenderer.h"
@@ -103,6 +104,7 @@ struct HeightmapRun {
     std::vector<FrameRecord> frames;
     double floorMaxPx = 0.0;     // the full-resolution reference's own max error over the flight
     double boundsBuildMs = 0.0;  // building the patch bounds, and the error tables where a policy read them
+    render::HeightTiles heightTiles;  // how the frames held the heights
     bool errorTables = false;    // the error tables were built (an error-bounded sweep ran)
     int patches = 0;  // base patches
     int patchTexels = 0;

@@ -219,7 +219,12 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
                                                       : "";
         md += "## " + run.name + "\n\nFlight: " + run.flight + ". " + std::to_string(run.patches) + " base patches of " +
               std::to_string(run.patchTexels) + " texels" + sizes + (run.errorTables ? "; error tables" : "; patch bounds") +
-              " built in " + num(run.boundsBuildMs, 1) + " ms. Full-resolution floor (the reference's own max error, one segment per texel): " +
+              " built in " + num(run.boundsBuildMs, 1) + " ms" +
+              (run.heightTiles.tiled() ? "; heights past the texture limit in " + std::to_string(run.heightTiles.count.x) + " x " +
+                                             std::to_string(run.heightTiles.count.y) + " tiles of " + std::to_string(run.heightTiles.side.x) +
+                                             " x " + std::to_string(run.heightTiles.side.y) + " texels"
+                                       : "") +
+              ". Full-resolution floor (the reference's own max error, one segment per texel): " +
               num(run.floorMaxPx, 3) + " px" +
               (run.aboveFloor ? ", above the target, so each policy is asked for the target above each frame's floor"
                               : "") +
@@ -227,6 +232,9 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
         json["runs"][run.name] = {{"flight", run.flight}, {"patch_texels", run.patchTexels}, {"patch_levels", run.patchLevels},
                                   {"floor_max_px", run.floorMaxPx}, {"target_px", run.targetPx},
                                   {"above_floor", run.aboveFloor}, {"bounds_build_ms", run.boundsBuildMs},
+                                  {"height_tiles", run.heightTiles.tiled() ? nlohmann::json{{"side", {run.heightTiles.side.x, run.heightTiles.side.y}},
+                                                                                            {"count", {run.heightTiles.count.x, run.heightTiles.count.y}}}
+                                                                           : nlohmann::json()},
                                   {"rtin", {{"nearest_approach_m", run.nearestApproachM},
                                             {"world_error_m", run.rtinErrorM},
                                             {"triangles", run.rtinTriangles},

@@ -142,6 +142,23 @@ TEST_P(CommonEdgeGLTest, NoBackgroundShowsThroughNudgedJoinsOfMixedPatchSizes) {
     EXPECT_GT(joins, 0) << "no frame joined two patch sizes";
 }
 
+// The same with the heights in tiles of at most 64 texels, so that shared edges, 2:1 joins and
+// the nudged vertices beside them straddle the tiles' seams.
+TEST_P(CommonEdgeGLTest, NoBackgroundShowsThroughNudgedEdgesOfTiledHeights) {
+    auto r = test::terrainRig(mTerrain->map, 16, 0, nullptr, 64);
+    ASSERT_TRUE(r) << r.error().message;
+    mRig = std::move(r).value();
+    ASSERT_GT(mRig->renderer.heightTiles().layers(), 1);
+    const std::pair<LodPolicy, float> cases[] = {{LodPolicy::Uniform, 9.3f}, {LodPolicy::Distance, 90.0f}, {LodPolicy::ErrorBounded, 0.8f}};
+    int pose = 0;
+    for (const math::Camera& camera : poses(mTerrain->map)) {
+        if (pose++ % 3) continue;  // every third pose, as for the tree above
+        for (const auto& [policy, knob] : cases)
+            EXPECT_EQ(backgroundPixels(camera, settings(policy, knob, render::kEffectEdgeNudge | render::kEffectCulling)), 0)
+                << mTerrain->name << " tiled, pose " << pose - 1 << " " << terrain::lodPolicyName(policy);
+    }
+}
+
 TEST_P(CommonEdgeGLTest, OneFlippedBitOnSharedEdgesOpensVisibleGaps) {
     auto s = settings(LodPolicy::Uniform, 9.3f, render::kEffectEdgeNudge);
     s.edgeNudge.breakLowestBit = true;

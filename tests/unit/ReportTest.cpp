@@ -3,6 +3,7 @@
 // drawn even where a path or name holds a quote.
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -88,4 +89,24 @@ TEST(ReportTest, WritesEveryFileAndPlotsWhereNamesHoldQuotes) {
     // gnuplot (installed by tools/deps) ran, without a shell to trip over the quotes.
     for (const char* plot : {"o'brien_accuracy_vs_time.png", "o'brien_accuracy_vs_triangles.png"})
         EXPECT_GT(fs::exists(dir / plot) ? fs::file_size(dir / plot) : 0, 1000u) << plot;
+}
+
+// A run whose heights lay in tiles says so in the report and in results.json; one texture says null.
+TEST(ReportTest, TiledHeightsAreReported) {
+    const fs::path dir = test::scratchDir();
+    auto tiled = run(), whole = run();
+    whole.name = "whole";
+    for (auto& f : whole.frames) f.heightmap = whole.name;
+    tiled.heightTiles.side = {53, 41};
+    tiled.heightTiles.count = {5, 7};
+    bench::BenchConfig config;
+    config.frames = 2;
+    ASSERT_TRUE(bench::writeReport(dir, {tiled, whole}, {"device", "tessera bench (test)", config}));
+    std::stringstream md;
+    md << std::ifstream(dir / "report.md").rdbuf();
+    EXPECT_NE(md.str().find("heights past the texture limit in 5 x 7 tiles of 53 x 41 texels"), std::string::npos);
+    const auto json = nlohmann::json::parse(std::ifstream(dir / "results.json"));
+    EXPECT_EQ(json["runs"][tiled.name]["height_tiles"]["side"], nlohmann::json({53, 41}));
+    EXPECT_EQ(json["runs"][tiled.name]["height_tiles"]["count"], nlohmann::json({5, 7}));
+    EXPECT_TRUE(json["runs"]["whole"]["height_tiles"].is_null());
 }
