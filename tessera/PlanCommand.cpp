@@ -59,7 +59,10 @@ int run(const std::string& scenePath, const std::string& out) {
     settings.wireframeOverlay = s.wireframe;
     settings.params = s.params;
     settings.objects = scene::placeObjects(s.objects, s.time, map.value());
-    render::FrameRequest r = render::frameRequest(settings, terrainData.value(), info.maxTessLevel, s.width, s.height);
+    const auto tiles = render::planHeightTiles(map.value().width(), map.value().height(), info.maxTextureSize, info.maxArrayTextureLayers);
+    if (!tiles) return report(tiles.error());
+    render::FrameRequest r = render::withHeightTiles(
+        render::frameRequest(settings, terrainData.value(), info.maxTessLevel, s.width, s.height), tiles.value());
     r.msaa = s.msaa;
     r.supersample = s.supersample;
     r.floatDepth = s.camera.depth == math::DepthMode::ReversedZ;

@@ -111,6 +111,12 @@ FrameRequest frameRequest(const TerrainSettings& settings, const terrain::Terrai
     return r;
 }
 
+FrameRequest withHeightTiles(FrameRequest request, const HeightTiles& tiles) {
+    request.heightTiles = tiles;
+    if (tiles.tiled()) request.key.effects |= kEffectHeightTiles;
+    return request;
+}
+
 FramePlan planFrame(const FrameRequest& r) {
     FramePlan plan;
     const unsigned needs = needsOf(r);

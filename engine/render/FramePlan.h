@@ -130,6 +130,9 @@ inline constexpr std::string_view kObjectsProgram = "objects";
 
 /// Pure: no GL, no heights.
 FramePlan planFrame(const FrameRequest& request);
+/// The request with the map's heights held as `tiles`: the buffer's bytes, and height tiles in its
+/// key where there are several.
+FrameRequest withHeightTiles(FrameRequest request, const HeightTiles& tiles);
 /// What a frame of `settings` over `terrain` asks for into a width x height target (0: the
 /// caller's framebuffer) on a driver whose largest tessellation level is maxTessLevel; msaa,
 /// supersample and float depth, which describe the caller's targets, stay at their defaults.

@@ -108,10 +108,7 @@ gl::Buffer storage(FrameBuffer id, std::initializer_list<std::span<const float>>
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings) const { return plan(settings, 0, 0); }
 
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int height) const {
-    FrameRequest request = frameRequest(settings, *mTerrain, mInfo.maxTessLevel, width, height);
-    if (mTiles.tiled()) request.key.effects |= kEffectHeightTiles;
-    request.heightTiles = mTiles;
-    return planFrame(request);
+    return planFrame(withHeightTiles(frameRequest(settings, *mTerrain, mInfo.maxTessLevel, width, height), mTiles));
 }
 
 void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodParams& lod) {

@@ -116,6 +116,26 @@ TEST(FramePlanTest, EachEffectPlansExactlyItsDefinesBuffersTargetsAndNothingElse
     EXPECT_EQ(plan.bytes(FrameBuffer::VertexCapture), std::int64_t(64) * 2 * 64 * 64 * 3 * 24);
 }
 
+// A map in tiles: the heights' bytes are the tiles', and the terrain and overlay programs sample
+// them (HEIGHT_TILES in the control and evaluation stages only); one texture plans neither.
+TEST(FramePlanTest, HeightTilesPlanTheirBytesAndTheirPermutation) {
+    const auto t = tree();
+    auto r = request(t);
+    r.wireframeOverlay = true;
+    render::HeightTiles tiles;
+    EXPECT_EQ(render::withHeightTiles(r, tiles).key.effects, 0u);
+    tiles.side = {53, 41};
+    tiles.count = {3, 4};
+    const auto plan = render::planFrame(render::withHeightTiles(r, tiles));
+    EXPECT_EQ(plan.bytes(FrameBuffer::Heightmap), 53 * 41 * 12 * 4);
+    ASSERT_EQ(plan.programs.size(), 2u);
+    for (const auto& p : plan.programs) {
+        EXPECT_TRUE(p.key.effects & render::kEffectHeightTiles) << p.name;
+        for (int stage : {1, 2}) EXPECT_NE(std::find(p.defines[stage].begin(), p.defines[stage].end(), "HEIGHT_TILES"), p.defines[stage].end());
+        for (int stage : {0, 3}) EXPECT_EQ(std::find(p.defines[stage].begin(), p.defines[stage].end(), "HEIGHT_TILES"), p.defines[stage].end());
+    }
+}
+
 TEST(FramePlanTest, TheWireframeIsASecondPassWithItsOwnProgram) {
     const auto t = tree();
     render::FrameRequest r = request(t);
