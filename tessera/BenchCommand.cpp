@@ -115,7 +115,7 @@ int run(BenchOptions& o) {
 
     auto context = gl::HeadlessContext::create({false});
     if (!context) return report(context.error());
-    const gl::ContextInfo info = withTextureLimit(context.value().info(), o.textureLimit);
+    const gl::ContextInfo info = context.value().info().withTextureLimit(o.textureLimit);
 
     std::vector<bench::HeightmapRun> runs;
     for (const std::string& file : files) {

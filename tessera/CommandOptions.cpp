@@ -91,11 +91,6 @@ void addTextureLimitOption(CLI::App& app, int& limit) {
         ->check(CLI::Range(2, 1 << 20));
 }
 
-gl::ContextInfo withTextureLimit(gl::ContextInfo info, int limit) {
-    if (limit > 0) info.maxTextureSize = std::min(info.maxTextureSize, limit);
-    return info;
-}
-
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text) {
     const auto parts = split(text, ',');
     glm::dvec3 v;

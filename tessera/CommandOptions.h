@@ -9,7 +9,6 @@
 #include <glm/vec3.hpp>
 
 #include "engine/core/Result.h"
-#include "engine/gl/ContextInfo.h"
 #include "engine/scene/Scene.h"
 #include "engine/terrain/Heightmap.h"
 
@@ -40,11 +39,9 @@ core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path
 /// an error names the scene file it came from (none for a scene made from options).
 core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxSide);
 
-/// --texture-limit: heights tiled past N texels a side instead of the context's limit (tests the
-/// tiled path on small maps).
+/// --texture-limit: heights tiled past N texels a side instead of the context's limit
+/// (gl::ContextInfo::withTextureLimit()).
 void addTextureLimitOption(CLI::App& app, int& limit);
-/// The context's limits with GL_MAX_TEXTURE_SIZE lowered to `limit` (0: as it is).
-gl::ContextInfo withTextureLimit(gl::ContextInfo info, int limit);
 
 /// "X,Y,Z" with finite numbers; InvalidValue names the option.
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text);

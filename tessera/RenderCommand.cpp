@@ -148,7 +148,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     };
     auto context = gl::HeadlessContext::create({o.glDebug});
     if (!context) return report(context.error());
-    const gl::ContextInfo info = withTextureLimit(context.value().info(), o.textureLimit);
+    const gl::ContextInfo info = context.value().info().withTextureLimit(o.textureLimit);
 
     auto map = loadSceneHeightmap(sc, render::loadableSide(info));
     if (!map) return report(map.error());

@@ -24,4 +24,10 @@ ContextInfo ContextInfo::query() {
     return info;
 }
 
+ContextInfo ContextInfo::withTextureLimit(int limit) const {
+    ContextInfo info = *this;
+    if (limit > 0) info.maxTextureSize = std::min(info.maxTextureSize, limit);
+    return info;
+}
+
 }  // namespace tessera::gl

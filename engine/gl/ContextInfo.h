@@ -24,6 +24,9 @@ struct ContextInfo {
 
     /// Reads the limits of the current context.
     static ContextInfo query();
+    /// These limits with GL_MAX_TEXTURE_SIZE lowered to `limit` (0: as it is), so that the tiled
+    /// heights run on small maps (`--texture-limit`, the tests).
+    ContextInfo withTextureLimit(int limit) const;
 };
 
 }  // namespace tessera::gl

@@ -339,7 +339,6 @@ void parallelAssign(ErrorBounds::Table& table, std::size_t n, float value, unsig
     });
 }
 
-
 // A level's drawable patches by size (a grid has at most four: whole patches and the shorter ones
 // along its far sides), a batch's lanes at a time (PatchBatch::kFewLanes for a size with fewer
 // patches than kSize), their texels in one allocation and gathered in parallel, their patch numbers

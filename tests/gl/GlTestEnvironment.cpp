@@ -28,9 +28,7 @@ core::Result<std::unique_ptr<TerrainRig>> terrainRig(const terrain::Heightmap& m
     auto terrain = terrain::Terrain::create(map, patchTexels, levels, contextInfo().maxTessLevel);
     if (!terrain) return terrain.error();
     auto rig = std::make_unique<TerrainRig>(TerrainRig{std::move(terrain).value(), {}});
-    gl::ContextInfo info = contextInfo();
-    if (textureLimit > 0) info.maxTextureSize = std::min(info.maxTextureSize, textureLimit);
-    auto renderer = render::TerrainRenderer::create(rig->terrain, info, cache ? *cache : programs());
+    auto renderer = render::TerrainRenderer::create(rig->terrain, contextInfo().withTextureLimit(textureLimit), cache ? *cache : programs());
     if (!renderer) return renderer.error();
     rig->renderer = std::move(renderer).value();
     return rig;
