@@ -53,7 +53,8 @@ function(tessera_module name)
   target_link_libraries(tessera_${name} PUBLIC ${M_DEPS} PRIVATE tessera_warnings)
 endfunction()
 
-tessera_module(core SOURCES engine/core/Error.cpp engine/core/HugePages.cpp engine/core/Names.cpp)
+tessera_module(core SOURCES engine/core/Error.cpp engine/core/HugePages.cpp engine/core/Names.cpp
+                        engine/core/ResidentMemory.cpp)
 tessera_module(math
   SOURCES engine/math/Perspective.cpp engine/math/Camera.cpp engine/math/MatrixStack.cpp
   DEPS tessera_core glm::glm)

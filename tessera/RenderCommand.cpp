@@ -61,7 +61,7 @@ nlohmann::json statsJson(const render::FrameStats& s, std::int64_t predictedCpu,
 }
 
 // The patch tree and the bounds this frame built over it: what they are, how long they took (on
-// all cores) and what they hold.
+// all cores), what they hold, and the most memory building them held at once, beside the map's.
 nlohmann::json preprocessingJson(const terrain::Terrain& t) {
     nlohmann::json j;
     j["patch_texels"] = t.tree().basePatchTexels();
@@ -70,6 +70,8 @@ nlohmann::json preprocessingJson(const terrain::Terrain& t) {
     j["bounds"] = !b ? "none" : !b->hasTables() ? "patch bounds" : b->exactRings() ? "error tables with exact rings" : "error tables";
     j["bounds_ms"] = b ? b->buildMs : 0.0;
     j["bounds_bytes"] = b ? b->bytes() : 0;
+    j["bounds_peak_bytes"] = !b || b->peakBytes < 0 ? nlohmann::json() : nlohmann::json(b->peakBytes);
+    j["map_bytes"] = t.heightmap().bytes();
     return j;
 }
 

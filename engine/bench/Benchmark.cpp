@@ -25,7 +25,7 @@ core::Result<math::Camera> cameraAt(const FlightPath& flight, int frame, const B
     return flightCamera(flight, flight.start() + (c.frames > 1 ? flight.duration() * frame / (c.frames - 1) : 0.0), c, map);
 }
 
-// The full-resolution reference of one frame: what every configuration is compared with.
+// The reference of one frame (ReferenceMesh): what every configuration is compared with.
 struct Reference {
     std::vector<float> world;
     render::Rgba8Image colour;
@@ -38,13 +38,32 @@ double meanTriangles(const std::vector<FrameRecord>& frames) {
     return frames.empty() ? 0.0 : sum / double(frames.size());
 }
 
-// The closest any frame's eye comes to a texel of the surface.
-double nearestApproach(const std::vector<math::Camera>& cameras, const terrain::Heightmap& map) {
+// The closest any frame's eye comes to a texel of the surface. Texels are scanned only in base
+// patches whose box (patch bounds: the heights' range) lies nearer than the nearest so far, so a
+// 16,801^2 map costs a few patches per camera instead of 282 million texels.
+double nearestApproach(const std::vector<math::Camera>& cameras, terrain::Terrain& terrain) {
+    const terrain::Heightmap& map = terrain.heightmap();
+    const terrain::PatchGrid& grid = terrain.tree().levels.front();
+    const terrain::ErrorBounds& bounds = terrain.patchBounds();
+    const glm::dvec2 spacing(map.modelPoint(1, 1).x, map.modelPoint(1, 1).z);
     double nearest = std::numeric_limits<double>::infinity();
-    for (const math::Camera& c : cameras)
-        for (int z = 0; z < map.height(); ++z)
-            for (int x = 0; x < map.width(); ++x)
-                nearest = std::min(nearest, glm::length(c.desc().eye - map.modelPoint(x, z)));
+    for (const math::Camera& c : cameras) {
+        const glm::dvec3 eye = c.desc().eye;
+        std::vector<std::pair<double, int>> order;
+        for (int p = 0; p < grid.patchCount(); ++p) {
+            const glm::vec2 lo = grid.corners[std::size_t(p) * 4], hi = grid.corners[std::size_t(p) * 4 + 2];
+            const float* b = &bounds.patchBounds[std::size_t(p) * 8];
+            const glm::dvec3 boxLo(lo.x * spacing.x, b[0], lo.y * spacing.y), boxHi(hi.x * spacing.x, b[1], hi.y * spacing.y);
+            order.emplace_back(glm::length(glm::clamp(eye, boxLo, boxHi) - eye), p);
+        }
+        std::sort(order.begin(), order.end());
+        for (const auto& [boxDistance, p] : order) {
+            if (boxDistance >= nearest) break;
+            const glm::vec2 lo = grid.corners[std::size_t(p) * 4], hi = grid.corners[std::size_t(p) * 4 + 2];
+            for (int z = int(lo.y); z <= int(hi.y); ++z)
+                for (int x = int(lo.x); x <= int(hi.x); ++x) nearest = std::min(nearest, glm::length(eye - map.modelPoint(x, z)));
+        }
+    }
     return nearest;
 }
 
@@ -107,6 +126,15 @@ std::vector<PolicySweep> BenchConfig::defaultSweeps() {
             {terrain::LodPolicy::Distance, {32, 64, 128, 256, 512}},
             {terrain::LodPolicy::EdgePixels, {16, 8, 4, 2, 1}},
             {terrain::LodPolicy::ErrorBounded, {8, 4, 2, 1, 0.5f}}};
+}
+
+ReferenceMesh referenceMesh(const terrain::Heightmap& map, const BenchConfig& c, int patchTexels) {
+    ReferenceMesh m;
+    m.perTexelTriangles = 2 * std::int64_t(map.width() - 1) * (map.height() - 1);
+    m.perTexel = m.perTexelTriangles <= c.maxReferenceTriangles;
+    m.policy = m.perTexel ? terrain::LodPolicy::Uniform : terrain::LodPolicy::ErrorBounded;
+    m.knob = m.perTexel ? float(patchTexels) : kReferencePx;
+    return m;
 }
 
 bool meetsTarget(const std::vector<FrameRecord>& frames, double targetPx, bool aboveFloor) {
@@ -181,13 +209,18 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
                 if (auto s = drawTimed(r, timed, cameras.front(), settingsFor(c, map, sweep.policy, knob, userEffects)); !s)
                     return s.error();
 
+    run.reference = referenceMesh(map, c, patchTexels);
     std::vector<Reference> references;
+    double referenceTriangles = 0.0;
     for (int frame = 0; frame < c.frames; ++frame) {
         measured.bind();
         measured.clear(kSky[0], kSky[1], kSky[2]);
-        auto full = settingsFor(c, map, terrain::LodPolicy::Uniform, float(patchTexels), render::kEffectWorldPosition);
+        auto full = settingsFor(c, map, run.reference.policy, run.reference.knob,
+                                render::kEffectWorldPosition | (c.frameEffects & render::kEffectCulling));
         full.key.spacing = terrain::Spacing::Equal;
-        if (auto s = r.draw(cameras[frame], full); !s) return s.error();
+        auto drawn = r.draw(cameras[frame], full);
+        if (!drawn) return drawn.error();
+        referenceTriangles += double(drawn.value().counts.primitivesGenerated) / c.frames;
         Reference ref{measured.readWorldPosition(), {c.width, c.height, measured.readRgba8()}, 0.0};
         ref.floorMaxPx = render::measureScreenError(ref.world, measured.readDepth(), c.width, c.height,
                                                     render::lodView(cameras[frame], full), map).maxPx;
@@ -195,7 +228,8 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         references.push_back(std::move(ref));
         if (progress) progress(++done, total, name + " reference");
     }
-    // A target the full-resolution mesh itself misses is asked of each policy above its floor.
+    run.reference.meanTriangles = referenceTriangles;
+    // A target the reference itself misses is asked of each policy above its floor.
     const bool aboveFloor = run.floorMaxPx > c.targetPx;
     run.targetPx = c.targetPx;
     run.aboveFloor = aboveFloor;
@@ -274,18 +308,23 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         total -= c.frames * (10 - found.evaluations);
     }
 
-    const auto rtinStart = std::chrono::steady_clock::now();
-    const terrain::Rtin rtin = terrain::Rtin::build(map);
     const double focal = math::focalPixels(c.height, c.fovYDegrees);
-    run.nearestApproachM = nearestApproach(cameras, map);
+    run.nearestApproachM = nearestApproach(cameras, rig.value()->terrain);
     run.rtinErrorM = c.targetPx * run.nearestApproachM / (focal * terrain::offAxisFactor(c.fovYDegrees, double(c.width) / c.height));
-    run.rtinTriangles = rtin.triangles(run.rtinErrorM);
-    run.rtinBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rtinStart).count();
+    run.rtinGrid = terrain::Rtin::gridFor(map);
+    if (run.rtinGrid <= terrain::kMaxRtinGrid) {
+        const auto rtinStart = std::chrono::steady_clock::now();
+        run.rtinTriangles = terrain::Rtin::build(map).triangles(run.rtinErrorM);
+        run.rtinBuildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rtinStart).count();
+    }
     // Whatever the frames needed: the patch bounds alone, or the error tables with them (the exact
     // rings only under equal spacing).
     run.heightTiles = r.heightTiles();
+    run.mapBytes = map.bytes();
     if (const terrain::ErrorBounds* b = r.terrain().bounds()) {
         run.boundsBuildMs = b->buildMs;
+        run.boundsBytes = b->bytes();
+        run.boundsPeakBytes = b->peakBytes;
         run.errorTables = b->hasTables();
     }
 

@@ -2,8 +2,7 @@
 // its sweep, then the cheapest knob meeting the error target searched by bisection. Per frame:
 // triangles, culled patches, the time of the frame a user draws (GPU query, CPU API time, wall
 // until glFinish), and, from a separate untimed draw of the same frame with world positions and
-// level capture, the guarded screen-space error, coverage against the full-resolution reference
-// and PSNR.
+// level capture, the guarded screen-space error, coverage against the reference and PSNR.
 #pragma once
 
 #include <functional>
@@ -30,6 +29,9 @@ struct PolicySweep {
     std::vector<float> knobs;
 };
 
+/// The error-bounded reference's target, where one segment per texel is too many triangles.
+inline constexpr float kReferencePx = 0.1f;
+
 struct BenchConfig {
     std::vector<PolicySweep> sweeps;
     int frames = 24;
@@ -45,6 +47,10 @@ struct BenchConfig {
     /// Patch sizes from patchTexels up (PatchTree); 0: as many as fit the map.
     int patchLevels = 0;
     double targetPx = 1.0;  // the headline's error target
+    /// Past this many triangles for the whole map at one segment per texel, the reference is
+    /// error-bounded at kReferencePx (ReferenceMesh). 2^25: a 4,097^2 map still draws every texel,
+    /// about 4 s a frame on llvmpipe; the overview of 16,801^2 would be 564 million triangles.
+    std::int64_t maxReferenceTriangles = std::int64_t(1) << 25;
     bool search = true;     // bisect for the cheapest knob meeting targetPx (else the sweep's best)
     /// Public effects whose cost is measured (measureEffectCosts()), at the first sweep's headline.
     std::vector<render::Effect> effects;
@@ -78,7 +84,7 @@ struct FrameRecord {
     double errP999Px = 0.0;
     int coveredPixels = 0, artefactPixels = 0, firstArtefact = -1;
     double artefactMaxPx = 0.0;
-    double floorMaxPx = 0.0;  // this frame's full-resolution reference
+    double floorMaxPx = 0.0;  // the max error of this frame's reference
     int coverageMissing = 0, coverageExtra = 0, holes = 0, silhouettePx = 0;
     bool searched = false;  // a knob the bisection tried, not one of the sweep's
 };
@@ -97,13 +103,30 @@ struct WireframeFrame {
     render::Rgba8Image image;
 };
 
+/// What each frame is compared with: one segment per texel (uniform at the patch size, equal
+/// spacing), or, past BenchConfig::maxReferenceTriangles, error-bounded LOD at kReferencePx, whose
+/// tables bound every patch's error by that unless the patch is at its finest level. Either way
+/// culled as the frames are, and its own measured error is the run's floor.
+struct ReferenceMesh {
+    bool perTexel = true;
+    terrain::LodPolicy policy = terrain::LodPolicy::Uniform;
+    float knob = 0.0f;
+    std::int64_t perTexelTriangles = 0;  // the whole map at one segment per texel
+    double meanTriangles = 0.0;          // what the reference drew, per frame
+};
+ReferenceMesh referenceMesh(const terrain::Heightmap& map, const BenchConfig& config, int patchTexels);
+
 struct HeightmapRun {
     std::string name;    // heightmap and flight
     std::string flight;  // the flight's name
     std::vector<PoppingResult> popping;  // distance LOD, per spacing mode, when measured
     std::vector<FrameRecord> frames;
-    double floorMaxPx = 0.0;     // the full-resolution reference's own max error over the flight
+    ReferenceMesh reference;
+    double floorMaxPx = 0.0;     // the reference's own max error over the flight
     double boundsBuildMs = 0.0;  // building the patch bounds, and the error tables where a policy read them
+    std::int64_t boundsBytes = 0;      // what they hold
+    std::int64_t boundsPeakBytes = 0;  // the most building them held at once (ErrorBounds::peakBytes)
+    std::int64_t mapBytes = 0;         // the heights in memory
     render::HeightTiles heightTiles;  // how the frames held the heights
     bool errorTables = false;    // the error tables were built (an error-bounded sweep ran)
     int patches = 0;  // base patches
@@ -115,8 +138,9 @@ struct HeightmapRun {
     /// targetPx means at the flight's nearest approach to the terrain (on the axis, with the
     /// error-bounded policy's off-axis factor).
     double nearestApproachM = 0.0, rtinErrorM = 0.0;
-    std::int64_t rtinTriangles = 0;
+    std::int64_t rtinTriangles = 0;  // 0: not built (rtinGrid past terrain::kMaxRtinGrid)
     double rtinBuildMs = 0.0;
+    int rtinGrid = 0;  // the RTIN's grid side
     std::vector<WireframeFrame> wireframes;  // each policy that meets the target, at its headline knob
     /// BenchConfig::effects, measured at effectPolicy and effectKnob: the first sweep's headline
     /// knob, or its first knob when none met the target.
@@ -128,9 +152,9 @@ struct HeightmapRun {
 /// Progress: (done, total, what).
 using Progress = std::function<void(int, int, const std::string&)>;
 
-/// Runs one heightmap's flight. The full-resolution reference is drawn once per frame: equal
-/// spacing at one segment per texel, every texel a vertex. Ends with the wireframes of the
-/// headline configurations, drawn by the same renderer (so with the same error tables).
+/// Runs one heightmap's flight. The reference (ReferenceMesh) is drawn once per frame. Ends with
+/// the wireframes of the headline configurations, drawn by the same renderer (so with the same
+/// error tables).
 core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std::string& name, const FlightPath& flight,
                                         const BenchConfig& config, const gl::ContextInfo& info, const Progress& progress);
 
@@ -161,8 +185,8 @@ core::Result<TimedFrame> drawTimed(render::TerrainRenderer& renderer, const gl::
                                    const math::Camera& camera, const render::TerrainSettings& settings);
 
 /// Whether a configuration's frames meet the target: the guarded max error of every frame at most
-/// targetPx, or, where the full-resolution reference itself misses it (aboveFloor), at most
-/// targetPx above that frame's reference.
+/// targetPx, or, where the reference itself misses it (aboveFloor), at most targetPx above that
+/// frame's reference.
 bool meetsTarget(const std::vector<FrameRecord>& frames, double targetPx, bool aboveFloor);
 core::Result<std::unique_ptr<MeasuringRig>> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& config,
                                             const gl::ContextInfo& info, int patchTexels);

@@ -18,6 +18,7 @@
 
 #include "engine/render/Accuracy.h"
 #include "engine/render/ImageFile.h"
+#include "engine/terrain/Rtin.h"
 
 extern char** environ;
 
@@ -39,6 +40,8 @@ std::string num(double v, int precision = 3) {
     std::snprintf(b, sizeof b, "%.*f", precision, v);
     return b;
 }
+
+std::string megabytes(std::int64_t bytes) { return num(double(bytes) / 1e6, 1) + " MB"; }
 
 std::string policyName(terrain::LodPolicy p) { return std::string(terrain::lodPolicyName(p)); }
 
@@ -206,7 +209,7 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
           "pixel whose world point does not project back into its own pixel (beyond " +
           num(render::kReprojectionTolerancePx, 2) +
           " px) is an artefact: counted, reported apart, and left out of the statistics. Max over the flight; p99.9, "
-          "p99 and mean averaged over frames. Coverage: against the full-resolution reference of the same camera; "
+          "p99 and mean averaged over frames. Coverage: against the reference of the same camera (each run names it); "
           "holes are missing pixels enclosed by the surface, the silhouette error is the thickness of the band where "
           "coverage differs. PSNR: the shaded frame against the reference.\n\n" +
           timingNote(info.device);
@@ -219,33 +222,51 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
                                                       : "";
         md += "## " + run.name + "\n\nFlight: " + run.flight + ". " + std::to_string(run.patches) + " base patches of " +
               std::to_string(run.patchTexels) + " texels" + sizes + (run.errorTables ? "; error tables" : "; patch bounds") +
-              " built in " + num(run.boundsBuildMs, 1) + " ms" +
+              " built in " + num(run.boundsBuildMs, 1) + " ms, holding " + megabytes(run.boundsBytes) +
+              (run.boundsPeakBytes >= 0 ? ", at most " + megabytes(run.boundsPeakBytes) + " while built" : "") + " (the map: " +
+              megabytes(run.mapBytes) + ")" +
               (run.heightTiles.tiled() ? "; heights past the texture limit in " + std::to_string(run.heightTiles.count.x) + " x " +
                                              std::to_string(run.heightTiles.count.y) + " tiles of " + std::to_string(run.heightTiles.side.x) +
                                              " x " + std::to_string(run.heightTiles.side.y) + " texels"
                                        : "") +
-              ". Full-resolution floor (the reference's own max error, one segment per texel): " +
+              ". Reference: " +
+              (run.reference.perTexel ? std::string("one segment per texel")
+                                      : "error-bounded at " + num(run.reference.knob, 2) + " px (one segment per texel would be " +
+                                            std::to_string(run.reference.perTexelTriangles) + " triangles)") +
+              ", " + num(run.reference.meanTriangles, 0) + " triangles a frame. Floor (the reference's own max error): " +
               num(run.floorMaxPx, 3) + " px" +
               (run.aboveFloor ? ", above the target, so each policy is asked for the target above each frame's floor"
                               : "") +
               ".\n\n";
         json["runs"][run.name] = {{"flight", run.flight}, {"patch_texels", run.patchTexels}, {"patch_levels", run.patchLevels},
+                                  {"reference", {{"policy", policyName(run.reference.policy)},
+                                                 {"knob", run.reference.knob},
+                                                 {"per_texel_triangles", run.reference.perTexelTriangles},
+                                                 {"mean_triangles", run.reference.meanTriangles}}},
                                   {"floor_max_px", run.floorMaxPx}, {"target_px", run.targetPx},
                                   {"above_floor", run.aboveFloor}, {"bounds_build_ms", run.boundsBuildMs},
+                                  {"bounds_bytes", run.boundsBytes},
+                                  {"bounds_peak_bytes", run.boundsPeakBytes < 0 ? nlohmann::json() : nlohmann::json(run.boundsPeakBytes)},
+                                  {"map_bytes", run.mapBytes},
                                   {"height_tiles", run.heightTiles.tiled() ? nlohmann::json{{"side", {run.heightTiles.side.x, run.heightTiles.side.y}},
                                                                                             {"count", {run.heightTiles.count.x, run.heightTiles.count.y}}}
                                                                            : nlohmann::json()},
                                   {"rtin", {{"nearest_approach_m", run.nearestApproachM},
                                             {"world_error_m", run.rtinErrorM},
-                                            {"triangles", run.rtinTriangles},
+                                            {"grid", run.rtinGrid},
+                                            {"triangles", run.rtinTriangles ? nlohmann::json(run.rtinTriangles) : nlohmann::json()},
                                             {"build_ms", run.rtinBuildMs}}}};
 
         // Headline.
         md += "### Headline: the fewest triangles at a measured " + target + " over the whole flight\n\n";
-        md += "Each policy's knob found by bisection to within 2% in triangles. RTIN: the best static mesh for the same "
-              "guarantee, " + std::to_string(run.rtinTriangles) + " triangles (built for " + num(run.rtinErrorM, 2) +
-              " m, what " + num(run.targetPx, 2) + " px means at the flight's nearest approach, " +
-              num(run.nearestApproachM, 0) + " m).\n\n";
+        const std::string rtinWhat = "the best static mesh for the same guarantee, built for " + num(run.rtinErrorM, 2) +
+                                     " m, what " + num(run.targetPx, 2) + " px means at the flight's nearest approach, " +
+                                     num(run.nearestApproachM, 0) + " m";
+        md += "Each policy's knob found by bisection to within 2% in triangles. RTIN (" + rtinWhat + "): " +
+              (run.rtinTriangles ? std::to_string(run.rtinTriangles) + " triangles"
+                                 : "not built, its " + std::to_string(run.rtinGrid) + "^2 grid is past the largest, " +
+                                       std::to_string(terrain::kMaxRtinGrid) + "^2") +
+              ".\n\n";
         md += "| policy | knob | triangles | triangles / covered px | GPU ms | wall ms | max err px | p99.9 px | above floor px "
               "| artefact px | holes | silhouette px | triangles / cheapest other | triangles / distance | triangles / RTIN |\n";
         md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

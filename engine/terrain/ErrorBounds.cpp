@@ -341,17 +341,15 @@ void parallelAssign(ErrorBounds::Table& table, std::size_t n, float value, unsig
 
 // A level's drawable patches by size (a grid has at most four: whole patches and the shorter ones
 // along its far sides), a batch's lanes at a time (PatchBatch::kFewLanes for a size with fewer
-// patches than kSize), their texels in one allocation and gathered in parallel, their patch numbers
-// beside.
+// patches than kSize), their patch numbers beside; the texels come with inRounds().
 struct Batches {
     std::vector<PatchBatch> batches;
     std::vector<std::vector<int>> patches;  // per batch
     std::vector<int> size;                  // per batch: into sizes
     std::vector<std::pair<int, int>> sizes;
-    core::HugeVector<float> texels;
 };
 
-Batches batchBySize(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, unsigned threads) {
+Batches batchBySize(const PatchGrid& grid, const std::vector<char>& drawable) {
     std::map<std::pair<int, int>, std::vector<int>> bySize;
     for (int p = 0; p < grid.patchCount(); ++p) {
         if (!drawable[std::size_t(p)]) continue;
@@ -359,8 +357,6 @@ Batches batchBySize(const PatchGrid& grid, const std::vector<char>& drawable, co
         bySize[{b.x1 - b.x0, b.z1 - b.z0}].push_back(p);
     }
     Batches out;
-    std::vector<std::size_t> offsets;
-    std::size_t floats = 0;
     for (const auto& [size, patches] : bySize) {
         const int lanes = patches.size() < std::size_t(PatchBatch::kSize) ? PatchBatch::kFewLanes : PatchBatch::kSize;
         for (std::size_t i = 0; i < patches.size(); i += std::size_t(lanes)) {
@@ -375,15 +371,32 @@ Batches batchBySize(const PatchGrid& grid, const std::vector<char>& drawable, co
                 const PatchBox b = box(grid, p);
                 batch.corners.push_back({b.x0, b.z0});
             }
-            offsets.push_back(floats);
-            floats += PatchBatch::floats(size.first, size.second, lanes);
         }
         out.sizes.push_back(size);
     }
-    out.texels.assign(floats, 0.0f);
-    for (std::size_t i = 0; i < out.batches.size(); ++i) out.batches[i].texels = out.texels.data() + offsets[i];
-    parallelFor(int(out.batches.size()), threads, [&](int id) { out.batches[std::size_t(id)].gather(map); });
     return out;
+}
+
+// Gathers the batches' texels (in parallel) a round of at most roundFloats at a time
+// (kGatherRoundFloats), into one allocation on huge pages reused by every round, and calls
+// measure(first, last) for the round's batches [first, last); their texels are gone after it.
+template <class Measure>
+void inRounds(Batches& all, const Heightmap& map, unsigned threads, std::size_t roundFloats, Measure measure) {
+    core::HugeVector<float> texels;
+    for (std::size_t first = 0; first < all.batches.size();) {
+        std::size_t last = first, floats = 0;
+        const auto need = [&](std::size_t i) {
+            const PatchBatch& b = all.batches[i];
+            return PatchBatch::floats(b.width, b.depth, b.lanes);
+        };
+        while (last < all.batches.size() && (last == first || floats + need(last) <= roundFloats)) floats += need(last++);
+        texels.assign(floats, 0.0f);
+        for (std::size_t i = first, at = 0; i < last; at += need(i), ++i) all.batches[i].texels = texels.data() + at;
+        parallelFor(int(last - first), threads, [&](int i) { all.batches[first + std::size_t(i)].gather(map); });
+        measure(first, last);
+        for (std::size_t i = first; i < last; ++i) all.batches[i].texels = nullptr;
+        first = last;
+    }
 }
 
 // Every side's strip error for every tabulated (outer, inner) pair, at least the patch's twist, into
@@ -393,9 +406,9 @@ Batches batchBySize(const PatchGrid& grid, const std::vector<char>& drawable, co
 // the patch's size across a strip on it takes the sub-texel bound instead (no texel lies inside
 // the strip), and an inner level of one stands only beside outer levels of one.
 void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const RingPatterns& rings,
-                  int inner, unsigned threads, const std::vector<float>& twists, float* ringError) {
+                  int inner, unsigned threads, std::size_t roundFloats, const std::vector<float>& twists, float* ringError) {
     const auto sidePairs = static_cast<std::size_t>(inner * RingPatterns::pairsPerInner());
-    const Batches all = batchBySize(grid, drawable, map, threads);
+    Batches all = batchBySize(grid, drawable);
     std::vector<std::array<RingStencils, 4>> stencils(all.sizes.size());
     parallelFor(int(all.sizes.size() * 4), threads, [&](int job) {
         const auto [w, d] = all.sizes[std::size_t(job / 4)];
@@ -404,26 +417,29 @@ void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, cons
         stencils[std::size_t(job / 4)][std::size_t(job % 4)] =
             RingStencils::build(std::span(strips).first(std::min(strips.size(), sidePairs)), w, d);
     });
-    parallelFor(int(all.batches.size() * 4), threads, [&](int job) {
-        const std::vector<int>& patches = all.patches[std::size_t(job / 4)];
-        const PatchBatch& batch = all.batches[std::size_t(job / 4)];
-        const int side = job % 4;
-        const RingStencils& own = stencils[std::size_t(all.size[std::size_t(job / 4)])][std::size_t(side)];
-        const std::vector<float> heights = own.sampleVertices(batch);
-        float worst[PatchBatch::kSize];
-        const auto store = [&](int outer, int in) {
-            own.measure(rings.pairIndex(outer, in), batch, heights, worst);
-            for (std::size_t i = 0; i < patches.size(); ++i) {
-                const auto p = static_cast<std::size_t>(patches[i]);
-                ringError[(p * 4 + std::size_t(side)) * sidePairs + std::size_t(RingPatterns::pairRow(outer, in))] =
-                    std::max(worst[i], twists[p]);
-            }
-        };
-        const int across = side % 2 == 0 ? batch.width : batch.depth;
-        if (across > 1) store(1, 1);  // an inner level of one stands only beside outer levels of one
-        for (int in = 2; in <= std::min(inner, across - 1); ++in)
-            for (int outer = in - kRingBand; outer <= in + kRingBand; ++outer)
-                if (rings.pairIndex(outer, in) >= 0) store(outer, in);
+    inRounds(all, map, threads, roundFloats, [&](std::size_t first, std::size_t last) {
+        parallelFor(int((last - first) * 4), threads, [&](int job) {
+            const std::size_t b = first + std::size_t(job / 4);
+            const std::vector<int>& patches = all.patches[b];
+            const PatchBatch& batch = all.batches[b];
+            const int side = job % 4;
+            const RingStencils& own = stencils[std::size_t(all.size[b])][std::size_t(side)];
+            const std::vector<float> heights = own.sampleVertices(batch);
+            float worst[PatchBatch::kSize];
+            const auto store = [&](int outer, int in) {
+                own.measure(rings.pairIndex(outer, in), batch, heights, worst);
+                for (std::size_t i = 0; i < patches.size(); ++i) {
+                    const auto p = static_cast<std::size_t>(patches[i]);
+                    ringError[(p * 4 + std::size_t(side)) * sidePairs + std::size_t(RingPatterns::pairRow(outer, in))] =
+                        std::max(worst[i], twists[p]);
+                }
+            };
+            const int across = side % 2 == 0 ? batch.width : batch.depth;
+            if (across > 1) store(1, 1);  // an inner level of one stands only beside outer levels of one
+            for (int in = 2; in <= std::min(inner, across - 1); ++in)
+                for (int outer = in - kRingBand; outer <= in + kRingBand; ++outer)
+                    if (rings.pairIndex(outer, in) >= 0) store(outer, in);
+        });
     });
 }
 
@@ -481,7 +497,8 @@ LevelTables levelTables(ErrorBounds& e, const PatchTree& tree, int level) {
 // interior table, and its grid), so those counts are taken from the children instead of measured
 // again, and its bounds merged from theirs (finerBounds).
 void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments, int measuredSegments,
-                unsigned threads, const float* finer, const float* finerBounds, const PatchGrid* finerGrid, const LevelTables& out) {
+                unsigned threads, std::size_t roundFloats, const float* finer, const float* finerBounds, const PatchGrid* finerGrid,
+                const LevelTables& out) {
     const EdgeIds edges{grid.patchesX, grid.patchesZ};
     const int edgeCount = edges.count();
     // Each edge once, from its end points in texels.
@@ -568,20 +585,22 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
         }
         patchBoundsOf(map, grid, p, finerGrid, finerBounds, &out.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
-    const Batches all = batchBySize(grid, drawable, map, threads);
-    std::vector<std::pair<int, int>> jobs;  // (batch, s)
-    for (std::size_t i = 0; i < all.batches.size(); ++i)
-        for (int s = 1; s <= measuredSegments; ++s)
-            if (measured(s, all.batches[i].width, all.batches[i].depth)) jobs.emplace_back(int(i), s);
-    parallelFor(int(jobs.size()), threads, [&](int job) {
-        const auto [batch, s] = jobs[std::size_t(job)];
-        const auto worst = measureGrid(all.batches[std::size_t(batch)], s);
-        const std::vector<int>& patches = all.patches[std::size_t(batch)];
-        for (std::size_t i = 0; i < patches.size(); ++i) {
-            const std::array<float, 4>& twist = partTwists[std::size_t(patches[i])];
-            setInterior(patches[i], s, {std::max(worst[0][i], twist[0]), std::max(worst[1][i], twist[1]), std::max(worst[2][i], twist[2]),
-                                        std::max(worst[3][i], twist[3])});
-        }
+    Batches all = batchBySize(grid, drawable);
+    inRounds(all, map, threads, roundFloats, [&](std::size_t first, std::size_t last) {
+        std::vector<std::pair<std::size_t, int>> jobs;  // (batch, s)
+        for (std::size_t i = first; i < last; ++i)
+            for (int s = 1; s <= measuredSegments; ++s)
+                if (measured(s, all.batches[i].width, all.batches[i].depth)) jobs.emplace_back(i, s);
+        parallelFor(int(jobs.size()), threads, [&](int job) {
+            const auto [batch, s] = jobs[std::size_t(job)];
+            const auto worst = measureGrid(all.batches[batch], s);
+            const std::vector<int>& patches = all.patches[batch];
+            for (std::size_t i = 0; i < patches.size(); ++i) {
+                const std::array<float, 4>& twist = partTwists[std::size_t(patches[i])];
+                setInterior(patches[i], s, {std::max(worst[0][i], twist[0]), std::max(worst[1][i], twist[1]),
+                                            std::max(worst[2][i], twist[2]), std::max(worst[3][i], twist[3])});
+            }
+        });
     });
 }
 
@@ -700,7 +719,7 @@ int measuredSegments(const PatchTree& tree, int level, int maxSegments) {
 }
 
 ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads,
-                               const RingPatterns* rings) {
+                               const RingPatterns* rings, std::size_t roundFloats) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     ErrorBounds e;
@@ -720,13 +739,13 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
         const LevelTables out = levelTables(e, tree, k);
         const LevelTables finer = k > 0 ? levelTables(e, tree, k - 1) : LevelTables{};
         buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments), threads,
-                   finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
+                   roundFloats, finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
     }
     parallelAssign(e.ringWindowError, e.interiorError.size(), kInf, threads);
     e.windowsFrom = rings ? exactRingLevels(tree) : 0;
     measureWindows(e, tree, map, threads, e.windowsFrom, tree.levelCount());
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (rings) e.addRings(tree, map, *rings, threads);
+    if (rings) e.addRings(tree, map, *rings, threads, roundFloats);
     return e;
 }
 
@@ -759,7 +778,8 @@ ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap
     return e;
 }
 
-void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads) {
+void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads,
+                           std::size_t roundFloats) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     ringLevels = exactRingLevels(tree);
@@ -777,7 +797,7 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
         parallelFor(grid.patchCount(), threads, [&](int p) { twists[std::size_t(p)] = cellFloor(map, box(grid, p)); });
-        measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, twists,
+        measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, roundFloats, twists,
                      &ringError[std::size_t(ringBase[std::size_t(k)])]);
     }
     addSubTexel(*this, tree, map, rings, threads);

@@ -85,6 +85,8 @@ public:
     /// computes the same at every vertex.
     glm::vec3 normalAt(int x, int z) const;
     const std::vector<float>& metres() const { return mMetres; }
+    /// What the heights hold in memory.
+    std::int64_t bytes() const { return std::int64_t(mMetres.size() * sizeof(float)); }
     float minHeight() const { return mMin; }
     float maxHeight() const { return mMax; }
     const std::string& name() const { return mName; }

@@ -24,7 +24,7 @@ struct PatchBatch {
     std::vector<glm::ivec2> corners;
     /// The map's texels over each patch, row after row of width + 1, [texel * lanes + patch]
     /// (lanes past the patches are zero and ignored): floats(width, depth, lanes) of them, held by the
-    /// caller, whose level's batches share one allocation on huge pages (core::HugeVector).
+    /// caller, whose round of a level's batches shares one allocation on huge pages (core::HugeVector).
     float* texels = nullptr;
 
     static std::size_t floats(int width, int depth, int lanes) { return static_cast<std::size_t>(width + 1) * (depth + 1) * lanes; }

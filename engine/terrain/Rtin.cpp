@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/core/Check.h"
+
 namespace tessera::terrain {
 namespace {
 
@@ -31,14 +33,19 @@ Triangle decode(std::int64_t id, int tile) {
 
 }  // namespace
 
+int Rtin::gridFor(const Heightmap& map) {
+    int tile = 1;
+    while (tile + 1 < std::max(map.width(), map.height())) tile *= 2;
+    return tile + 1;
+}
+
 Rtin Rtin::build(const Heightmap& map) {
     Rtin r;
     r.mWidth = map.width();
     r.mHeight = map.height();
-    int tile = 1;
-    while (tile + 1 < std::max(map.width(), map.height())) tile *= 2;
-    r.mSize = tile + 1;
-    const int n = r.mSize;
+    r.mSize = gridFor(map);
+    const int n = r.mSize, tile = n - 1;
+    TESSERA_CHECK(n <= kMaxRtinGrid, "grid %d past kMaxRtinGrid %d", n, kMaxRtinGrid);
     std::vector<float> h(std::size_t(n) * n);
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) h[std::size_t(y) * n + x] = map.at(std::min(x, map.width() - 1), std::min(y, map.height() - 1));

@@ -11,9 +11,15 @@
 
 namespace tessera::terrain {
 
+/// The largest grid side built: 8,193^2 holds two floats a vertex in 537 MB and takes about
+/// 2 n^2 log2 n steps; a 16,801^2 map would need a 32,769^2 grid, 8.6 GB.
+inline constexpr int kMaxRtinGrid = 8193;
+
 class Rtin {
 public:
-    /// The hierarchy over the smallest (2^k + 1)^2 grid holding the map, clamped at its borders.
+    /// The side of the smallest (2^k + 1)^2 grid holding the map.
+    static int gridFor(const Heightmap& map);
+    /// The hierarchy over that grid, clamped at the map's borders; gridFor(map) <= kMaxRtinGrid.
     static Rtin build(const Heightmap& map);
 
     /// Triangles of the mesh whose vertical error at every texel is at most `metres`; only

@@ -1,8 +1,10 @@
 // Terrain: the tree and its bounds.
 #include "engine/terrain/Terrain.h"
 
+#include <algorithm>
 #include <string>
 
+#include "engine/core/ResidentMemory.h"
 #include "engine/terrain/PatchSelection.h"
 
 namespace tessera::terrain {
@@ -21,22 +23,25 @@ core::Result<Terrain> Terrain::create(const Heightmap& map, int patchTexels, int
     return t;
 }
 
+void Terrain::preprocess(const std::function<void()>& step) {
+    const std::int64_t held = mBounds ? mBounds->bytes() : 0, before = mBounds ? mBounds->peakBytes : 0;
+    const core::ResidentPeak peak;
+    step();
+    const std::int64_t rose = peak.peakAbove();
+    mBounds->peakBytes = rose < 0 || before < 0 ? -1 : std::max(before, held + rose);
+    ++mBoundsVersion;
+}
+
 const ErrorBounds& Terrain::patchBounds() {
-    if (!mBounds) {
-        mBounds = ErrorBounds::buildPatchBounds(mTree, *mMap);
-        ++mBoundsVersion;
-    }
+    if (!mBounds) preprocess([&] { mBounds = ErrorBounds::buildPatchBounds(mTree, *mMap); });
     return *mBounds;
 }
 
 const ErrorBounds& Terrain::errorTables() {
-    if (!mBounds || !mBounds->hasTables()) {
-        mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments);
-        ++mBoundsVersion;
-    } else if (mBounds->windowsFrom > 0) {
-        mBounds->addWindows(mTree, *mMap);
-        ++mBoundsVersion;
-    }
+    if (!mBounds || !mBounds->hasTables())
+        preprocess([&] { mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments); });
+    else if (mBounds->windowsFrom > 0)
+        preprocess([&] { mBounds->addWindows(mTree, *mMap); });
     return *mBounds;
 }
 
@@ -47,10 +52,9 @@ const ErrorBounds& Terrain::errorTables(const LodParams& lod) {
 
 void Terrain::addRings(const RingPatterns& rings) {
     if (!mBounds || !mBounds->hasTables())
-        mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, &rings);
+        preprocess([&] { mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, &rings); });
     else
-        mBounds->addRings(mTree, *mMap, rings);
-    ++mBoundsVersion;
+        preprocess([&] { mBounds->addRings(mTree, *mMap, rings); });
 }
 
 std::vector<PatchNode> Terrain::select(const LodParams& lod, const LodView& view) {

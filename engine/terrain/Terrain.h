@@ -3,6 +3,7 @@
 // both select and level the same patches from the same data.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -47,6 +48,9 @@ public:
     std::vector<QuadLevels> levels(const std::vector<PatchNode>& drawn, const LodParams& lod, const LodView& view) const;
 
 private:
+    /// Runs a step that builds or extends mBounds and keeps its peak memory (ErrorBounds::peakBytes).
+    void preprocess(const std::function<void()>& step);
+
     const Heightmap* mMap = nullptr;
     PatchTree mTree;
     int mMaxSegments = 0;

@@ -76,6 +76,14 @@ string(JSON levels GET "${stats}" preprocessing patch_levels)
 if(NOT bounds STREQUAL "error tables with exact rings" OR NOT boundsMs GREATER 0 OR boundsBytes LESS 1000000 OR NOT levels EQUAL 5)
   fail("error-bounded preprocessing: '${bounds}', ${boundsMs} ms, ${boundsBytes} bytes, ${levels} levels")
 endif()
+# The most it held while built counts the tables it keeps (their pages are all touched); the map is
+# 257^2 floats. Null only where /proc/self/clear_refs cannot reset the peak.
+string(JSON mapBytes GET "${stats}" preprocessing map_bytes)
+string(JSON peakType TYPE "${stats}" preprocessing bounds_peak_bytes)
+string(JSON peakBytes GET "${stats}" preprocessing bounds_peak_bytes)
+if(NOT mapBytes EQUAL 264196 OR (NOT peakType STREQUAL "NULL" AND peakBytes LESS boundsBytes))
+  fail("error-bounded preprocessing: map ${mapBytes} bytes, peak ${peakBytes} bytes for tables of ${boundsBytes}")
+endif()
 
 # Supersampling draws at 2x and resolves to the output size, with the same triangles: LOD is the
 # output's (edge-pixels, whose levels follow the viewport, would double them if it saw the 2x).

@@ -453,3 +453,23 @@ TEST(ErrorBoundsTest, PatchBoundsHoldEveryTexelAtEveryLevel) {
     });
     EXPECT_GT(checked, 128 + 32 + 8);
 }
+
+// Each level's texels are gathered a round at a time (kGatherRoundFloats), so that the gathers hold
+// a bounded part of the map, not all of it: rounds of a single batch give every table, entry for
+// entry, that one round of the whole level gives. Patches of 12 and a tree of 3 sizes, so every
+// level has several batches and sizes (the shorter patches along the far sides).
+TEST(ErrorBoundsTest, TablesDoNotDependOnTheRoundsTheirTexelsAreGatheredIn) {
+    const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
+    const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
+    const RingPatterns rings = tessera::test::madeUpRings(5, 16);
+    const ErrorBounds whole = ErrorBounds::build(tree, map, 16, 2, &rings, std::numeric_limits<std::size_t>::max());
+    const ErrorBounds single = ErrorBounds::build(tree, map, 16, 2, &rings, 1);
+    ASSERT_TRUE(whole.exactRings());
+    EXPECT_EQ(single.edgeError, whole.edgeError);
+    EXPECT_EQ(single.interiorError, whole.interiorError);
+    EXPECT_EQ(single.quarterError, whole.quarterError);
+    EXPECT_EQ(single.ringError, whole.ringError);
+    EXPECT_EQ(single.ringWindowError, whole.ringWindowError);
+    EXPECT_EQ(single.patchBounds, whole.patchBounds);
+    EXPECT_EQ(single.subTexel, whole.subTexel);
+}
