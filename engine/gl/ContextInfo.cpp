@@ -18,6 +18,9 @@ ContextInfo ContextInfo::query() {
     glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &info.maxTessLevel);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
     glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &info.maxArrayTextureLayers);
+    GLint64 textureBuffer = 0;
+    glGetInteger64v(GL_MAX_TEXTURE_BUFFER_SIZE, &textureBuffer);
+    info.maxTextureBufferTexels = textureBuffer;
     info.pipelineStatistics = epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query") || epoxy_gl_version() >= 46;
     if (info.renderer.find("llvmpipe") != std::string::npos || info.renderer.find("softpipe") != std::string::npos)
         info.tessVerticesPerDraw = std::min(65536, 4 * (info.maxTessLevel + 1) * (info.maxTessLevel + 1));

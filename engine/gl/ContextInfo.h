@@ -1,6 +1,7 @@
 // What the current GL context offers, read once after it is made current.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace tessera::gl {
@@ -11,6 +12,7 @@ struct ContextInfo {
     int maxTessLevel = 0;    // GL_MAX_TESS_GEN_LEVEL
     int maxTextureSize = 0;  // GL_MAX_TEXTURE_SIZE
     int maxArrayTextureLayers = 0;  // GL_MAX_ARRAY_TEXTURE_LAYERS
+    std::int64_t maxTextureBufferTexels = 0;  // GL_MAX_TEXTURE_BUFFER_SIZE
     bool pipelineStatistics = false;  // ARB_pipeline_statistics_query
     bool debugOutput = false;         // KHR_debug callback installed
     /// Most tessellated vertices one draw should make, 0 for no limit. llvmpipe (Mesa 22) indexes

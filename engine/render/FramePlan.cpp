@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "engine/render/TableTexture.h"
 #include "engine/terrain/ErrorBounds.h"
 #include "engine/terrain/RingPatterns.h"
 
@@ -26,28 +27,32 @@ PlannedProgram program(std::string name, const RenderKey& key) {
     return p;
 }
 
+// A table of `floats` floats (TableTexture): its bytes in whole texels, its buffer and texture.
+PlannedBuffer table(FrameBuffer id, std::int64_t floats) { return {id, tableBytes(floats), 2}; }
+
 // The error tables' sizes (ErrorBounds): per edge and per patch of every level, a row of
 // maxTessLevel floats; the exact rings for the levels up to kExactRingTexels, under equal spacing
-// (ErrorBounds::ringError's blocks) and the sub-texel joins' tables after them (ErrorBounds::subTexel).
+// (ErrorBounds::ringError's blocks) and the sub-texel joins' tables after them (ErrorBounds::subTexel);
+// each in whole texels of four floats (table()).
 void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
     const terrain::PatchTree& tree = *r.tree;
     std::int64_t edges = 0;
     for (const terrain::PatchGrid& g : tree.levels) edges += terrain::EdgeIds{g.patchesX, g.patchesZ}.count();
-    const std::int64_t patches = tree.patchCount(), row = r.maxTessLevel, f = 4;
-    out.push_back({FrameBuffer::EdgeErrors, edges * row * f});
-    out.push_back({FrameBuffer::EdgeRanges, edges * 2 * f});
-    out.push_back({FrameBuffer::InteriorErrors, patches * row * f});
-    out.push_back({FrameBuffer::RingWindowErrors, patches * row * f});
-    out.push_back({FrameBuffer::Quarters, (patches * 4 * row + patches * 8) * f});
+    const std::int64_t patches = tree.patchCount(), row = r.maxTessLevel;
+    out.push_back(table(FrameBuffer::EdgeErrors, edges * row));
+    out.push_back(table(FrameBuffer::EdgeRanges, edges * 2));
+    out.push_back(table(FrameBuffer::InteriorErrors, patches * row));
+    out.push_back(table(FrameBuffer::RingWindowErrors, patches * row));
+    out.push_back(table(FrameBuffer::Quarters, patches * 4 * row + patches * 8));
     if (r.key.spacing != terrain::Spacing::Equal) {
-        out.push_back({FrameBuffer::RingErrors, f});  // one unused float: an empty buffer cannot be bound
+        out.push_back(table(FrameBuffer::RingErrors, 1));  // one unused float: an empty buffer cannot be bound
         return;
     }
     std::int64_t ring = 0;
     for (int k = 0; k < terrain::exactRingLevels(tree); ++k)
         ring += std::int64_t(tree.levels[std::size_t(k)].patchCount()) * 4 * terrain::ringInnerLevels(tree, k, exactRingInner(tree)) *
                 terrain::RingPatterns::pairsPerInner();
-    out.push_back({FrameBuffer::RingErrors, (ring + terrain::subTexelFloats(tree, r.maxTessLevel)) * f});
+    out.push_back(table(FrameBuffer::RingErrors, ring + terrain::subTexelFloats(tree, r.maxTessLevel)));
 }
 
 }  // namespace
@@ -172,7 +177,7 @@ FramePlan planFrame(const FrameRequest& r) {
         // A frame draws at most one patch per base patch.
         plan.buffers.push_back({FrameBuffer::DrawnPatches, kNodeHeaderBytes + base * kNodeBytes});
         plan.buffers.push_back({FrameBuffer::DrawnPatchCorners, base * 4 * 4});
-        if (needs & kNeedPatchBounds) plan.buffers.push_back({FrameBuffer::PatchBounds, patches * 8 * 4});
+        if (needs & kNeedPatchBounds) plan.buffers.push_back(table(FrameBuffer::PatchBounds, patches * 8));
         if (r.key.policy == terrain::LodPolicy::ErrorBounded) planErrorTables(r, plan.buffers);
         if (needs & kNeedLevelBuffer) plan.buffers.push_back({FrameBuffer::LevelCapture, base * 6 * 4});
         if (needs & kNeedVertexBuffer) {

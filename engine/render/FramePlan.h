@@ -83,6 +83,7 @@ struct PlannedTarget {
 struct PlannedBuffer {
     FrameBuffer id;
     std::int64_t bytes = 0;
+    int objects = 1;  // the GL objects it takes: a table is a buffer and its texture (TableTexture)
 };
 
 struct PlannedPass {

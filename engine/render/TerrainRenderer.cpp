@@ -88,19 +88,6 @@ private:
     GLint mBuffers[3] = {GL_NONE, GL_NONE, GL_NONE};
 };
 
-// An immutable buffer holding the parts one after the other, uploaded from where they lie.
-gl::Buffer storage(FrameBuffer id, std::initializer_list<std::span<const float>> parts) {
-    std::size_t bytes = 0;
-    for (const auto& part : parts) bytes += part.size_bytes();
-    gl::Buffer b = gl::Buffer::create(frameBufferName(id));
-    glNamedBufferStorage(b.id(), static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    std::size_t at = 0;
-    for (const auto& part : parts) {
-        glNamedBufferSubData(b.id(), static_cast<GLintptr>(at), static_cast<GLsizeiptr>(part.size_bytes()), part.data());
-        at += part.size_bytes();
-    }
-    return b;
-}
 
 
 }  // namespace
@@ -130,22 +117,23 @@ void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodPar
     const terrain::ErrorBounds* b = mTerrain->bounds();
     if (!b || mBoundsVersion == mTerrain->boundsVersion()) return;
     mBoundsVersion = mTerrain->boundsVersion();
-    mPatchBounds = storage(FrameBuffer::PatchBounds, {b->patchBounds});
+    mPatchBounds = makeTable(FrameBuffer::PatchBounds, {b->patchBounds});
     if (!b->hasTables()) return;
-    mEdgeErrors = storage(FrameBuffer::EdgeErrors, {b->edgeError});
-    mEdgeRanges = storage(FrameBuffer::EdgeRanges, {b->edgeMinMax});
-    mInteriorErrors = storage(FrameBuffer::InteriorErrors, {b->interiorError});
-    mRingWindowErrors = storage(FrameBuffer::RingWindowErrors, {b->ringWindowError});
-    mQuarters = storage(FrameBuffer::Quarters, {b->quarterError, b->quarterMinMax});
+    mEdgeErrors = makeTable(FrameBuffer::EdgeErrors, {b->edgeError});
+    mEdgeRanges = makeTable(FrameBuffer::EdgeRanges, {b->edgeMinMax});
+    mInteriorErrors = makeTable(FrameBuffer::InteriorErrors, {b->interiorError});
+    mRingWindowErrors = makeTable(FrameBuffer::RingWindowErrors, {b->ringWindowError});
+    mQuarters = makeTable(FrameBuffer::Quarters, {b->quarterError, b->quarterMinMax});
     // An empty buffer cannot be bound; one unused float stands in until the rings are measured.
     constexpr float kUnused = 0.0f;
-    mRingErrors = b->exactRings() ? storage(FrameBuffer::RingErrors, {b->ringError, b->subTexel})
-                                  : storage(FrameBuffer::RingErrors, {std::span<const float>(&kUnused, 1)});
+    mRingErrors = b->exactRings() ? makeTable(FrameBuffer::RingErrors, {b->ringError, b->subTexel})
+                                  : makeTable(FrameBuffer::RingErrors, {std::span<const float>(&kUnused, 1)});
 }
 
 core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const TerrainSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
     const FramePlan plan = this->plan(settings);
+    if (auto fits = tablesFit(plan, mInfo); !fits) return fits.error();
     const terrain::LodParams lod = lodParams(camera, settings, mInfo.maxTessLevel);
     const terrain::LodView view = lodView(camera, settings);
     // The planned buffers, created the first time a frame plans them.
@@ -185,9 +173,9 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         if (auto st = simulateParticles(settings, particleInputs); !st) return st.error();
     uploadPatches(mTerrain->select(lod, view));  // after the bounds, whose edge numbering it passes on
     if (plan.has(FrameBuffer::PatchBounds)) {
-        const gl::Buffer* tables[] = {&mEdgeErrors, &mEdgeRanges, &mInteriorErrors, &mPatchBounds,
-                                      &mRingWindowErrors, &mRingErrors, &mQuarters};
-        for (GLuint binding = 1; binding <= 7; ++binding) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, tables[binding - 1]->id());
+        const TableTexture* tables[] = {&mEdgeErrors, &mEdgeRanges, &mInteriorErrors, &mPatchBounds,
+                                        &mRingWindowErrors, &mRingErrors, &mQuarters};  // kTables' order
+        for (GLuint i = 0; i < std::size(tables); ++i) glBindTextureUnit(kFirstTableUnit + i, tables[i]->texture.id());
     }
     if (plan.has(FrameBuffer::LevelCapture)) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mLevelCapture.id());
     const bool vertices = plan.has(FrameBuffer::VertexCapture);
@@ -282,6 +270,7 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     if (key.policy == LodPolicy::EdgePixels || errorBounded) p.set("u_focalPx", lod.focalPx);
     if (errorBounded || culling) p.set("u_cameraModel", view.cameraModel);
     if (culling) p.set("u_worldToClip", view.worldToClip);
+    if (errorBounded || culling || (key.effects & kEffectWorldPosition)) setTableSamplers(p, errorBounded);
     if (errorBounded) {
         const terrain::LevelRange range = terrain::levelRange(key.spacing, mInfo.maxTessLevel);
         p.set("u_cornerSecant", lod.cornerSecant);

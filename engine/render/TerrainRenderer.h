@@ -17,6 +17,7 @@
 #include "engine/render/Particles.h"
 #include "engine/render/ProgramCache.h"
 #include "engine/render/RenderKey.h"
+#include "engine/render/TableTexture.h"
 #include "engine/render/TerrainSettings.h"
 #include "engine/terrain/LodPolicy.h"
 #include "engine/terrain/Heightmap.h"
@@ -113,8 +114,7 @@ private:
     gl::Texture mHeight;
     HeightTiles mTiles;
     gl::Buffer mCorners;
-    gl::Buffer mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds, mRingWindowErrors, mRingErrors,
-        mQuarters;
+    TableTexture mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds, mRingWindowErrors, mRingErrors, mQuarters;
     int mBoundsVersion = 0;  // the terrain's bounds these buffers hold
     // The frame's patches (PatchNodes in the shaders) and their corners' indices.
     gl::Buffer mNodes, mIndices;

@@ -26,19 +26,20 @@ float[4] joined(float outer[4], ivec4 join) {
 }
 
 #if defined(LOD_ERROR_BOUNDED) || defined(EFFECT_CULLING)
-layout(std430, binding = 1) readonly buffer EdgeErrors { float edgeError[]; } u_edgeErrors;
-layout(std430, binding = 2) readonly buffer EdgeRanges { float edgeMinMax[]; } u_edgeRanges;
-layout(std430, binding = 3) readonly buffer InteriorErrors { float interiorError[]; } u_interiorErrors;
-layout(std430, binding = 4) readonly buffer PatchBounds { float patchBounds[]; } u_patchBounds;
+#include "terrain/tables.glsl"
+uniform samplerBuffer u_edgeErrors;
+uniform samplerBuffer u_edgeRanges;
+uniform samplerBuffer u_interiorErrors;
+uniform samplerBuffer u_patchBounds;
 uniform int u_maxSegments;  // row length of the error tables
 uniform int u_levelFirst, u_levelLast, u_levelStep;  // candidate levels with the spacing's parity
 #endif
 #ifdef LOD_ERROR_BOUNDED
-layout(std430, binding = 5) readonly buffer RingWindowErrors { float ringWindowError[]; } u_ringWindow;
+uniform samplerBuffer u_ringWindow;
 // ErrorBounds::ringError, then ErrorBounds::subTexel from u_subTexel on.
-layout(std430, binding = 6) readonly buffer RingErrors { float ringError[]; } u_rings;
+uniform samplerBuffer u_rings;
 // ErrorBounds::quarterError, then quarterMinMax from u_quarterRanges on.
-layout(std430, binding = 7) readonly buffer Quarters { float quarter[]; } u_quarters;
+uniform samplerBuffer u_quarters;
 uniform int u_ringLevels;  // ErrorBounds::ringLevels under equal spacing, else 0
 uniform int u_ringBand, u_quarterRanges;
 uniform int u_ringBase[8], u_ringInner[8];  // per tree level with rings: ErrorBounds::ringBase, ringInner
@@ -128,10 +129,10 @@ float boxDepth(vec3 lo, vec3 hi) {
 float chooseErrorLevel(bool interior, int row, float dist) {
     float scale = errorScale(dist);
     for (int s = u_levelFirst; s <= u_levelLast; s += u_levelStep) {
-        float e = u_edgeErrors.edgeError[row + s - 1];
+        float e = tableAt(u_edgeErrors, row + s - 1);
         if (interior) {
-            e = u_interiorErrors.interiorError[row + s - 1];
-            if (!g_exact) e = max(e, u_ringWindow.ringWindowError[row + s - 1]);
+            e = tableAt(u_interiorErrors, row + s - 1);
+            if (!g_exact) e = max(e, tableAt(u_ringWindow, row + s - 1));
         }
         if (e * scale <= u_lodKnob) return float(s);
     }
@@ -145,8 +146,8 @@ vec2 patchHi(int qx, int qz) { return min(patchLo(qx, qz) + float(g_texels), u_m
 float patchDepth(int qx, int qz) {
     int q = g_patchBase + qz * g_count.x + qx;
     vec2 lo = patchLo(qx, qz), hi = patchHi(qx, qz);
-    return boxDepth(vec3(lo.x * u_texelSize.x, u_patchBounds.patchBounds[q * 8], lo.y * u_texelSize.y),
-                    vec3(hi.x * u_texelSize.x, u_patchBounds.patchBounds[q * 8 + 1], hi.y * u_texelSize.y));
+    return boxDepth(vec3(lo.x * u_texelSize.x, tableAt(u_patchBounds, q * 8), lo.y * u_texelSize.y),
+                    vec3(hi.x * u_texelSize.x, tableAt(u_patchBounds, q * 8 + 1), hi.y * u_texelSize.y));
 }
 
 // quarterDepths(), quartersError() and chooseQuarterLevel() in engine/terrain/LodPolicy.cpp.
@@ -159,8 +160,8 @@ vec4 quarterDepths(int qx, int qz) {
         vec2 a = vec2((k & 1) != 0 ? mid.x : lo.x, (k & 2) != 0 ? mid.y : lo.y);
         vec2 c = vec2((k & 1) != 0 ? hi.x : mid.x, (k & 2) != 0 ? hi.y : mid.y);
         int h = u_quarterRanges + (q * 4 + k) * 2;
-        d[k] = boxDepth(vec3(a.x * u_texelSize.x, u_quarters.quarter[h], a.y * u_texelSize.y),
-                        vec3(c.x * u_texelSize.x, u_quarters.quarter[h + 1], c.y * u_texelSize.y));
+        d[k] = boxDepth(vec3(a.x * u_texelSize.x, tableAt(u_quarters, h), a.y * u_texelSize.y),
+                        vec3(c.x * u_texelSize.x, tableAt(u_quarters, h + 1), c.y * u_texelSize.y));
     }
     return d;
 }
@@ -169,7 +170,7 @@ float worse(float a, float b) { return b <= a ? a : b; }
 
 float quartersError(int q, int s, vec4 d) {
     float worst = 0.0;
-    for (int k = 0; k < 4; ++k) worst = worse(worst, u_quarters.quarter[(q * 4 + k) * u_maxSegments + s - 1] * errorScale(d[k]));
+    for (int k = 0; k < 4; ++k) worst = worse(worst, tableAt(u_quarters, (q * 4 + k) * u_maxSegments + s - 1) * errorScale(d[k]));
     return worst;
 }
 
@@ -203,7 +204,7 @@ float subTexelStrip(int q, int side, int outer, int inner, ivec2 extent) {
         return kInfinity;
     int pattern = u_subTexel + u_subTexelPairs[g_level] + ((side * m + inner / n - 1) * u_maxSegments + outer - 1) * 2;
     int roughness = u_subTexel + q * 8 + side * 2;
-    return u_rings.ringError[pattern] * u_rings.ringError[roughness] + u_rings.ringError[pattern + 1] * u_rings.ringError[roughness + 1];
+    return tableAt(u_rings, pattern) * tableAt(u_rings, roughness) + tableAt(u_rings, pattern + 1) * tableAt(u_rings, roughness + 1);
 }
 
 // innerError() in engine/terrain/LodPolicy.cpp.
@@ -216,7 +217,7 @@ float innerError(int q, ivec4 edges, float outer[4], int s, ivec2 extent, vec4 d
         if (s >= size) {
             if (o != s) {
                 float bound = subTexelStrip(q, e, o, s, extent);
-                error = isinf(bound) ? bound : worse(u_edgeErrors.edgeError[edges[e] * u_maxSegments + o - 1], bound);
+                error = isinf(bound) ? bound : worse(tableAt(u_edgeErrors, edges[e] * u_maxSegments + o - 1), bound);
             }
         } else if (s >= (e % 2 == 0 ? extent.x : extent.y)) {
             error = 0.0;
@@ -224,7 +225,7 @@ float innerError(int q, ivec4 edges, float outer[4], int s, ivec2 extent, vec4 d
             error = kInfinity;
         } else {
             int row = g_ringBase + ((q - g_patchBase) * 4 + e) * g_ringInner * (2 * u_ringBand + 1);  // + RingPatterns::pairRow(outer, s)
-            error = u_rings.ringError[row + (s - 1) * (2 * u_ringBand + 1) + k + u_ringBand];
+            error = tableAt(u_rings, row + (s - 1) * (2 * u_ringBand + 1) + k + u_ringBand);
         }
         worst = worse(worst, error * errorScale(strip[e]));
     }
@@ -267,7 +268,7 @@ float innerFallback(int px, int pz) {
 
 float errorEdgeLevel(vec3 a, vec3 b, int edge) {
     canonical(a, b);
-    float d = boxDepth(vec3(a.x, u_edgeRanges.edgeMinMax[edge * 2], a.z), vec3(b.x, u_edgeRanges.edgeMinMax[edge * 2 + 1], b.z));
+    float d = boxDepth(vec3(a.x, tableAt(u_edgeRanges, edge * 2), a.z), vec3(b.x, tableAt(u_edgeRanges, edge * 2 + 1), b.z));
     return chooseErrorLevel(false, edge * u_maxSegments, d);
 }
 #endif

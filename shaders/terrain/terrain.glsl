@@ -209,7 +209,8 @@ float alongJoin(int join, float coord, float lo, float size) {
 #ifdef EFFECT_WORLD_POSITION
 // The patch's height range (engine/terrain/ErrorBounds.h, patchBounds), which every genuine
 // fragment of the patch lies within.
-layout(std430, binding = 4) readonly buffer PatchBounds { float patchBounds[]; } u_patchBounds;
+#include "terrain/tables.glsl"
+uniform samplerBuffer u_patchBounds;
 #endif
 
 #ifdef EFFECT_EDGE_NUDGE
@@ -272,7 +273,7 @@ void main() {
     o_surface.texel = texel;
     o_surface.patchTexels = vec4(min(i_vertex[0].texel, i_vertex[2].texel), max(i_vertex[0].texel, i_vertex[2].texel));
     int boundsBase = globalPatch(u_nodes.nodes[u_firstPatch + gl_PrimitiveID].cell) * 8;
-    o_surface.patchHeights = vec2(u_patchBounds.patchBounds[boundsBase], u_patchBounds.patchBounds[boundsBase + 1]);
+    o_surface.patchHeights = vec2(tableAt(u_patchBounds, boundsBase), tableAt(u_patchBounds, boundsBase + 1));
 #endif
     gl_Position = u_cameraToScreen * (u_worldToCamera * world);
 }

@@ -48,7 +48,14 @@ Frame drawOnce(const terrain::Heightmap& map, const render::TerrainSettings& s, 
     return f;
 }
 
-int unplanned(const Frame& f) { return f.created - int(f.plan.buffers.size() + f.programs + f.stages); }
+// The GL objects of the planned buffers: a table is a buffer and its texture.
+int bufferObjects(const render::FramePlan& plan) {
+    int objects = 0;
+    for (const render::PlannedBuffer& b : plan.buffers) objects += b.objects;
+    return objects;
+}
+
+int unplanned(const Frame& f) { return f.created - int(bufferObjects(f.plan) + f.programs + f.stages); }
 
 }  // namespace
 
@@ -76,7 +83,7 @@ TEST_F(PlanGLTest, TheLiveObjectsAreThePlannedOnes) {
     for (const render::TerrainSettings& s : cases) {
         const Frame f = drawOnce(map, s);
         EXPECT_EQ(unplanned(f), fixed) << s.key.name() << (s.wireframeOverlay ? " with the overlay" : "") << ": "
-                                       << f.created << " objects for " << f.plan.buffers.size() << " planned buffers, "
+                                       << f.created << " objects for " << bufferObjects(f.plan) << " of planned buffers, "
                                        << f.programs << " programs, " << f.stages << " stages";
     }
     // Objects: their meshes' buffer is planned; their vertex array is the one object that is not
@@ -86,7 +93,7 @@ TEST_F(PlanGLTest, TheLiveObjectsAreThePlannedOnes) {
                            {render::MeshKind::Cone, glm::dmat4(2.0), glm::vec3(0.5f)}};
     const Frame f = drawOnce(map, withObjects);
     EXPECT_TRUE(f.plan.has(render::FramePass::Objects));
-    EXPECT_EQ(unplanned(f), fixed + 1) << f.created << " objects for " << f.plan.buffers.size() << " planned buffers";
+    EXPECT_EQ(unplanned(f), fixed + 1) << f.created << " objects for " << bufferObjects(f.plan) << " of planned buffers";
 }
 
 TEST_F(PlanGLTest, PlannedTableSizesAreTheBuiltTables) {
@@ -100,15 +107,16 @@ TEST_F(PlanGLTest, PlannedTableSizesAreTheBuiltTables) {
         ASSERT_TRUE(f.bounds && f.bounds->hasTables());
         const terrain::ErrorBounds* b = &*f.bounds;
         using render::FrameBuffer;
-        const auto bytes = [](const auto& v) { return std::int64_t(v.size() * sizeof(float)); };
-        EXPECT_EQ(f.plan.bytes(FrameBuffer::PatchBounds), bytes(b->patchBounds));
-        EXPECT_EQ(f.plan.bytes(FrameBuffer::EdgeErrors), bytes(b->edgeError));
-        EXPECT_EQ(f.plan.bytes(FrameBuffer::EdgeRanges), bytes(b->edgeMinMax));
-        EXPECT_EQ(f.plan.bytes(FrameBuffer::InteriorErrors), bytes(b->interiorError));
-        EXPECT_EQ(f.plan.bytes(FrameBuffer::RingWindowErrors), bytes(b->ringWindowError));
-        EXPECT_EQ(f.plan.bytes(FrameBuffer::Quarters), bytes(b->quarterError) + bytes(b->quarterMinMax));
+        // In whole texels of four floats (render::tableBytes()).
+        const auto bytes = [](std::size_t floats) { return (std::int64_t(floats) + 3) / 4 * 16; };
+        EXPECT_EQ(f.plan.bytes(FrameBuffer::PatchBounds), bytes(b->patchBounds.size()));
+        EXPECT_EQ(f.plan.bytes(FrameBuffer::EdgeErrors), bytes(b->edgeError.size()));
+        EXPECT_EQ(f.plan.bytes(FrameBuffer::EdgeRanges), bytes(b->edgeMinMax.size()));
+        EXPECT_EQ(f.plan.bytes(FrameBuffer::InteriorErrors), bytes(b->interiorError.size()));
+        EXPECT_EQ(f.plan.bytes(FrameBuffer::RingWindowErrors), bytes(b->ringWindowError.size()));
+        EXPECT_EQ(f.plan.bytes(FrameBuffer::Quarters), bytes(b->quarterError.size() + b->quarterMinMax.size()));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::RingErrors),
-                  spacing == terrain::Spacing::Equal ? bytes(b->ringError) + bytes(b->subTexel) : 4);
+                  spacing == terrain::Spacing::Equal ? bytes(b->ringError.size() + b->subTexel.size()) : 16);
     }
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/render/FramePlan.h"
+#include "engine/render/TableTexture.h"
 
 using namespace tessera;
 using render::FrameBuffer;
@@ -182,7 +183,7 @@ TEST(FramePlanTest, ErrorBoundedLodPlansItsTablesAndEqualSpacingItsExactRings) {
     EXPECT_EQ(minus(buffers(fractional), buffers(render::planFrame(request(t)))), tables);
     // Edges: 8 x 9 + 9 x 8 at the base, 4 x 5 x 2 and 2 x 3 x 2 above; rows of 64 floats.
     EXPECT_EQ(fractional.bytes(FrameBuffer::EdgeErrors), (144 + 40 + 12) * 64 * 4);
-    EXPECT_EQ(fractional.bytes(FrameBuffer::RingErrors), 4);  // unread without equal spacing
+    EXPECT_EQ(fractional.bytes(FrameBuffer::RingErrors), 16);  // unread without equal spacing: one texel
     r.key.spacing = terrain::Spacing::Equal;
     // All three levels (16..64 texels) have exact rings, 4 sides a patch, with 17 outer levels for
     // each inner level up to kMaxExactInner (24), or up to the patch's side less one: 64 patches of
@@ -294,4 +295,26 @@ TEST(FramePlanTest, ObjectsPlanTheirMeshesAndAPassBeforeTheEdges) {
             for (const std::string& d : stage) EXPECT_EQ(d.rfind("EFFECT_", 0), std::string::npos) << p.name << ": " << d;
     EXPECT_EQ(objectsOnly.passes.size(), 2u);
     EXPECT_TRUE(objectsOnly.simulation.empty());
+}
+
+// A table past the driver's texture buffer is refused before anything is built, naming the table,
+// its bytes and the limit: the largest here is the exact rings (equal spacing).
+TEST(FramePlanTest, TablesPastTheTextureBufferLimitAreRefusedByName) {
+    const auto t = tree();
+    render::FrameRequest r = request(t);
+    r.key.policy = terrain::LodPolicy::ErrorBounded;
+    r.key.spacing = terrain::Spacing::Equal;
+    const render::FramePlan plan = render::planFrame(r);
+    const std::int64_t rings = plan.bytes(FrameBuffer::RingErrors);
+    for (const render::PlannedBuffer& b : plan.buffers) EXPECT_LE(b.bytes, rings) << render::frameBufferName(b.id);
+    gl::ContextInfo info;
+    info.maxTextureBufferTexels = rings / 16;
+    EXPECT_TRUE(render::tablesFit(plan, info));
+    info.maxTextureBufferTexels = rings / 16 - 1;
+    const auto refused = render::tablesFit(plan, info);
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().message, "the exact ring errors would take " + std::to_string(rings) +
+                                           " bytes, past this driver's GL_MAX_TEXTURE_BUFFER_SIZE of " +
+                                           std::to_string(rings / 16 - 1) +
+                                           " texels of 16 bytes: draw the map in larger patches (--patch-texels)");
 }
