@@ -2,6 +2,7 @@
 // its target rebuilt every 500; resident memory and the live GL object count must stay flat, and a
 // probe frame drawn after every cycle must equal the one drawn before the first, bit for bit (state
 // one frame leaves behind, such as a depth mode or polygon mode, shows up there).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -24,7 +26,10 @@ using namespace tessera;
 
 namespace {
 
+// After handing the allocator's free pages back (glibc's malloc_trim), so that what it merely
+// keeps cached does not count.
 double residentMiB() {
+    malloc_trim(0);
     std::ifstream statm("/proc/self/statm");
     long pages = 0, resident = 0;
     statm >> pages >> resident;
@@ -62,7 +67,11 @@ TEST_F(SoakGLTest, FiveThousandFramesKeepMemoryAndGlObjectsFlat) {
     const int before = gl::liveObjectCount();
     const std::vector<std::uint8_t> probe = probeFrame(map, baseCamera);
     ASSERT_EQ(gl::liveObjectCount(), before) << "the probe frame leaves GL objects behind";
-    double warmMiB = 0.0;
+    // Resident memory after each cycle, the allocator's free pages handed back first: without that
+    // it moved 20 MiB up and down from cycle to cycle (one sample after the second cycle read
+    // anything from 292 to 316 MiB); with it, within 1 MiB. The highest of cycles 1-4 (after 1,000
+    // to 2,500 frames, the driver's caches made) against the highest of cycles 5-9.
+    double warmMiB = 0.0, endMiB = 0.0;
     for (int cycle = 0; cycle < 10; ++cycle) {
         {
             render::ProgramCache programs;  // its own, so that the programs must go with the cycle too
@@ -94,19 +103,18 @@ TEST_F(SoakGLTest, FiveThousandFramesKeepMemoryAndGlObjectsFlat) {
         // Everything the cycle made is gone with it, and it left no state behind.
         EXPECT_EQ(gl::liveObjectCount(), before) << "cycle " << cycle;
         EXPECT_TRUE(probeFrame(map, baseCamera) == probe) << "cycle " << cycle << " changed the probe frame";
-        // Memory after the first two cycles, once every program and driver cache exists.
-        if (cycle == 1) warmMiB = residentMiB();
+        if (cycle >= 1) (cycle <= 4 ? warmMiB : endMiB) = std::max(cycle <= 4 ? warmMiB : endMiB, residentMiB());
     }
-    const double endMiB = residentMiB();
-    std::printf("resident memory: %.1f MiB after 1,000 frames, %.1f MiB after 5,000\n", warmMiB, endMiB);
-    // 16 MiB: allocator high-water marks and the driver's per-thread scratch may grow a little; a
-    // leak of one small buffer or texture per frame would add far more over 4,000 frames. Under
+    std::printf("resident memory: at most %.1f MiB after 1,000 to 2,500 frames, %.1f MiB after 3,000 to 5,000\n", warmMiB, endMiB);
+    // 4 MiB: over five times the largest rise of 12 runs without a leak (0.0-0.7 MiB); a leak of
+    // 2 KiB a frame read 7.5 MiB between the two (2,500 frames apart), and the GL object count
+    // above catches any leaked GL object exactly. Under
     // AddressSanitizer freed memory waits in its quarantine (256 MiB by default), so resident memory
     // grows by up to that much without a leak; there LeakSanitizer at exit is the leak check.
 #if defined(__SANITIZE_ADDRESS__)
-    constexpr double kAllowanceMiB = 16.0 + 256.0;
+    constexpr double kAllowanceMiB = 4.0 + 256.0;
 #else
-    constexpr double kAllowanceMiB = 16.0;
+    constexpr double kAllowanceMiB = 4.0;
 #endif
     EXPECT_LT(endMiB - warmMiB, kAllowanceMiB);
 }
