@@ -25,6 +25,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/core/Check.h"
 #include "engine/core/WideLoops.h"
 #include "engine/terrain/PatchBatch.h"
 #include "engine/terrain/RingStencils.h"
@@ -99,14 +100,22 @@ struct Residual {
 };
 
 // Sums of h, x h and z h over a patch's texels (x, z from its low corner), summed-area style:
-// any window's height moments in four lookups.
+// any window's height moments in four lookups. Past BuildLimits::summedTexels the sums are not
+// kept (24 bytes a texel, the largest transient of a 16,801^2 map's preprocessing): measureRing()
+// sums each of its strips instead (StripMoments).
 class Moments {
 public:
     /// Over patch b; the storage is kept for the next patch, since a worker measures many and the
     /// first touch of fresh pages is what a large patch's sums cost most.
-    void over(const Heightmap& map, const PatchBox& b) {
+    void over(const Heightmap& map, const PatchBox& b, std::size_t summedTexels) {
         mX0 = b.x0, mZ0 = b.z0, mStride = b.x1 - b.x0 + 2;
-        mSums.assign(static_cast<std::size_t>(mStride) * (b.z1 - b.z0 + 2), {});
+        const auto texels = static_cast<std::size_t>(mStride) * (b.z1 - b.z0 + 2);
+        mSummed = texels <= summedTexels;
+        if (!mSummed) {
+            mSums = {};
+            return;
+        }
+        mSums.assign(texels, {});
         for (int z = b.z0; z <= b.z1; ++z)
             for (int x = b.x0; x <= b.x1; ++x) {
                 const double h = map.at(x, z);
@@ -115,6 +124,7 @@ public:
                     at(x + 1, z + 1)[k] = own[k] + at(x, z + 1)[k] + at(x + 1, z)[k] - at(x, z)[k];
             }
     }
+    bool summed() const { return mSummed; }
     /// Over the window [x0, x1] x [z0, z1] (map texels): sum h, sum u h, sum v h, with u, v from
     /// the window's own low corner.
     std::array<double, 3> sum(int x0, int z0, int x1, int z1) const {
@@ -131,7 +141,54 @@ private:
         return mSums[static_cast<std::size_t>(z - mZ0) * mStride + (x - mX0)];
     }
     int mX0 = 0, mZ0 = 0, mStride = 0;
+    bool mSummed = false;
     core::HugeVector<std::array<double, 3>> mSums;
+};
+
+// The same sums over windows of one strip along a patch's side: rows lo..hi across the whole
+// patch (along x) or columns lo..hi (along z), its lines summed across and prefixed along, so that
+// a window of the strip takes two lookups. A strip is 1/s of the patch deep, so the four of one
+// segment count cost 4/s of the patch to sum, where its windows' residuals scan 16/s.
+class StripMoments {
+public:
+    StripMoments(const Heightmap& map, const PatchBox& b, bool alongX, int lo, int hi)
+        : mAlongX(alongX), mLo(lo), mStart(alongX ? b.x0 : b.z0) {
+        const auto n = static_cast<std::size_t>(alongX ? b.x1 - b.x0 + 1 : b.z1 - b.z0 + 1);
+        // Each line summed across: its heights, and their offsets from lo times them; the map's rows
+        // read in order either way.
+        std::vector<std::array<double, 2>> lines(n, {0.0, 0.0});
+        const auto width = static_cast<std::size_t>(map.width());
+        if (alongX) {
+            for (int a = lo; a <= hi; ++a) {
+                const float* row = &map.metres()[std::size_t(a) * width + std::size_t(mStart)];
+                for (std::size_t i = 0; i < n; ++i) lines[i][0] += row[i], lines[i][1] += double(a - lo) * row[i];
+            }
+        } else {
+            for (std::size_t i = 0; i < n; ++i) {
+                const float* row = &map.metres()[(std::size_t(mStart) + i) * width + std::size_t(lo)];
+                for (int a = 0; a <= hi - lo; ++a) lines[i][0] += row[a], lines[i][1] += double(a) * row[a];
+            }
+        }
+        mPrefix.assign(n + 1, {});
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::array<double, 3>& before = mPrefix[i];
+            mPrefix[i + 1] = {before[0] + lines[i][0], before[1] + double(i) * lines[i][0], before[2] + lines[i][1]};
+        }
+    }
+    /// As Moments::sum() over the window [x0, x1] x [z0, z1], which spans the strip across.
+    std::array<double, 3> sum(int x0, int z0, int x1, int z1) const {
+        const int a = (mAlongX ? x0 : z0) - mStart, b = (mAlongX ? x1 : z1) - mStart + 1;
+        const auto& p = mPrefix[std::size_t(b)];
+        const auto& q = mPrefix[std::size_t(a)];
+        const double h = p[0] - q[0], along = p[1] - q[1] - double(a) * h, across = p[2] - q[2];
+        TESSERA_CHECK((mAlongX ? z0 : x0) == mLo, "window across %d, strip from %d", mAlongX ? z0 : x0, mLo);
+        return mAlongX ? std::array<double, 3>{h, along, across} : std::array<double, 3>{h, across, along};
+    }
+
+private:
+    bool mAlongX;
+    int mLo, mStart;
+    std::vector<std::array<double, 3>> mPrefix;
 };
 
 // |row[i] - (base + slope i)|, and its maximum over i < n (a reduction the compiler may reorder,
@@ -145,7 +202,8 @@ inline float deviationAt(const float* row, int i, float base, float slope) { ret
     return worst;
 }
 
-[[gnu::always_inline]] inline Residual planeResidual(const Heightmap& map, const Moments& moments, int x0, int z0, int x1, int z1,
+template <class Sums>
+[[gnu::always_inline]] inline Residual planeResidual(const Heightmap& map, const Sums& moments, int x0, int z0, int x1, int z1,
                                                      bool alongX, int edgeLine, int ringLine) {
     // The moments of u and v over a whole window are sums of integers, in closed form; those with
     // the heights come from the patch's summed moments.
@@ -202,18 +260,25 @@ TESSERA_WIDE_LOOPS float measureRing(const Heightmap& map, const PatchBox& b, co
     if (s >= std::max(w, d)) return 0.0f;
     const int depthX = std::max(1, (w + s - 1) / s), depthZ = std::max(1, (d + s - 1) / s);
     const int ringX = w / s, ringZ = d / s;  // the inner ring lies between this line and the next
-    float worst = 0.0f;
-    const auto bound = [](const Residual& r) { return r.all + r.vertexLines; };
-    for (int k = -1; k < s; ++k) {
-        const int xa = std::clamp(b.x0 + k * w / s, b.x0, b.x1), xb = std::clamp(b.x0 + (k + 4) * w / s + 1, b.x0, b.x1);
-        const int za = std::clamp(b.z0 + k * d / s, b.z0, b.z1), zb = std::clamp(b.z0 + (k + 4) * d / s + 1, b.z0, b.z1);
-        worst = std::max({worst,
-                          bound(planeResidual(map, moments, xa, b.z0, xb, std::min(b.z1, b.z0 + depthZ), true, b.z0, b.z0 + ringZ)),
-                          bound(planeResidual(map, moments, xa, std::max(b.z0, b.z1 - depthZ), xb, b.z1, true, b.z1, b.z1 - ringZ - 1)),
-                          bound(planeResidual(map, moments, b.x0, za, std::min(b.x1, b.x0 + depthX), zb, false, b.x0, b.x0 + ringX)),
-                          bound(planeResidual(map, moments, std::max(b.x0, b.x1 - depthX), za, b.x1, zb, false, b.x1, b.x1 - ringX - 1))});
-    }
-    return worst;
+    // The four strips, rows or columns across: low z, high z, low x, high x.
+    const int lowZ = std::min(b.z1, b.z0 + depthZ), highZ = std::max(b.z0, b.z1 - depthZ);
+    const int lowX = std::min(b.x1, b.x0 + depthX), highX = std::max(b.x0, b.x1 - depthX);
+    const auto windows = [&](const auto& bottom, const auto& top, const auto& left, const auto& right) {
+        float worst = 0.0f;
+        const auto bound = [](const Residual& r) { return r.all + r.vertexLines; };
+        for (int k = -1; k < s; ++k) {
+            const int xa = std::clamp(b.x0 + k * w / s, b.x0, b.x1), xb = std::clamp(b.x0 + (k + 4) * w / s + 1, b.x0, b.x1);
+            const int za = std::clamp(b.z0 + k * d / s, b.z0, b.z1), zb = std::clamp(b.z0 + (k + 4) * d / s + 1, b.z0, b.z1);
+            worst = std::max({worst, bound(planeResidual(map, bottom, xa, b.z0, xb, lowZ, true, b.z0, b.z0 + ringZ)),
+                              bound(planeResidual(map, top, xa, highZ, xb, b.z1, true, b.z1, b.z1 - ringZ - 1)),
+                              bound(planeResidual(map, left, b.x0, za, lowX, zb, false, b.x0, b.x0 + ringX)),
+                              bound(planeResidual(map, right, highX, za, b.x1, zb, false, b.x1, b.x1 - ringX - 1))});
+        }
+        return worst;
+    };
+    if (moments.summed()) return windows(moments, moments, moments, moments);
+    return windows(StripMoments(map, b, true, b.z0, lowZ), StripMoments(map, b, true, highZ, b.z1),
+                   StripMoments(map, b, false, b.x0, lowX), StripMoments(map, b, false, highX, b.x1));
 }
 
 float cellFloor(const Heightmap& map, const PatchBox& b) {
@@ -378,7 +443,7 @@ Batches batchBySize(const PatchGrid& grid, const std::vector<char>& drawable) {
 }
 
 // Gathers the batches' texels (in parallel) a round of at most roundFloats at a time
-// (kGatherRoundFloats), into one allocation on huge pages reused by every round, and calls
+// (BuildLimits::roundFloats), into one allocation on huge pages reused by every round, and calls
 // measure(first, last) for the round's batches [first, last); their texels are gone after it.
 template <class Measure>
 void inRounds(Batches& all, const Heightmap& map, unsigned threads, std::size_t roundFloats, Measure measure) {
@@ -453,7 +518,7 @@ std::vector<char> drawablePatches(const PatchTree& tree, int level) {
 
 // One level's window bounds (ErrorBounds::ringWindowError), its patch p's row at out + p * maxSegments.
 void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
-                         int measuredSegments, unsigned threads, float* out) {
+                         int measuredSegments, unsigned threads, std::size_t summedTexels, float* out) {
     // A top level of a few large patches: one patch at a time, its counts shared out (a thread
     // measured the top level's only patch alone).
     if (std::count(drawable.begin(), drawable.end(), char(1)) < 4 * std::ptrdiff_t(threads)) {
@@ -461,7 +526,7 @@ void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawabl
         for (int p = 0; p < grid.patchCount(); ++p) {
             if (!drawable[std::size_t(p)]) continue;
             const PatchBox b = box(grid, p);
-            moments.over(map, b);
+            moments.over(map, b, summedTexels);
             parallelFor(measuredSegments, threads, [&](int i) {
                 out[static_cast<std::size_t>(p) * maxSegments + std::size_t(i)] = measureRing(map, b, moments, i + 1);
             });
@@ -472,7 +537,7 @@ void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawabl
     parallelFor(grid.patchCount(), threads, [&](int p, unsigned thread) {
         if (!drawable[std::size_t(p)]) return;
         const PatchBox b = box(grid, p);
-        moments[thread].over(map, b);
+        moments[thread].over(map, b, summedTexels);
         for (int s = 1; s <= measuredSegments; ++s)
             out[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureRing(map, b, moments[thread], s);
     });
@@ -616,10 +681,11 @@ int numberEdges(ErrorBounds& e, const PatchTree& tree) {
 }
 
 // The window bounds of levels from..to-1 of e's tree.
-void measureWindows(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, int from, int to) {
+void measureWindows(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, std::size_t summedTexels,
+                    int from, int to) {
     for (int k = from; k < to; ++k)
         measureLevelWindows(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, e.maxSegments,
-                            measuredSegments(tree, k, e.maxSegments), threads,
+                            measuredSegments(tree, k, e.maxSegments), threads, summedTexels,
                             &e.ringWindowError[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * e.maxSegments]);
 }
 
@@ -719,7 +785,7 @@ int measuredSegments(const PatchTree& tree, int level, int maxSegments) {
 }
 
 ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads,
-                               const RingPatterns* rings, std::size_t roundFloats) {
+                               const RingPatterns* rings, const BuildLimits& limits) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     ErrorBounds e;
@@ -739,20 +805,20 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
         const LevelTables out = levelTables(e, tree, k);
         const LevelTables finer = k > 0 ? levelTables(e, tree, k - 1) : LevelTables{};
         buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments), threads,
-                   roundFloats, finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
+                   limits.roundFloats, finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
     }
     parallelAssign(e.ringWindowError, e.interiorError.size(), kInf, threads);
     e.windowsFrom = rings ? exactRingLevels(tree) : 0;
-    measureWindows(e, tree, map, threads, e.windowsFrom, tree.levelCount());
+    measureWindows(e, tree, map, threads, limits.summedTexels, e.windowsFrom, tree.levelCount());
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (rings) e.addRings(tree, map, *rings, threads, roundFloats);
+    if (rings) e.addRings(tree, map, *rings, threads, limits);
     return e;
 }
 
-void ErrorBounds::addWindows(const PatchTree& tree, const Heightmap& map, unsigned threads) {
+void ErrorBounds::addWindows(const PatchTree& tree, const Heightmap& map, unsigned threads, const BuildLimits& limits) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    measureWindows(*this, tree, map, threads, 0, windowsFrom);
+    measureWindows(*this, tree, map, threads, limits.summedTexels, 0, windowsFrom);
     windowsFrom = 0;
     buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -779,7 +845,7 @@ ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap
 }
 
 void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads,
-                           std::size_t roundFloats) {
+                           const BuildLimits& limits) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     ringLevels = exactRingLevels(tree);
@@ -797,7 +863,7 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
         parallelFor(grid.patchCount(), threads, [&](int p) { twists[std::size_t(p)] = cellFloor(map, box(grid, p)); });
-        measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, roundFloats, twists,
+        measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, limits.roundFloats, twists,
                      &ringError[std::size_t(ringBase[std::size_t(k)])]);
     }
     addSubTexel(*this, tree, map, rings, threads);

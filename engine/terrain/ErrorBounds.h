@@ -65,11 +65,20 @@ std::vector<std::array<int, 2>> subTexelJoins(const PatchTree& tree, int maxSegm
 /// The floats ErrorBounds::subTexel holds for `tree`.
 std::int64_t subTexelFloats(const PatchTree& tree, int maxSegments);
 
-/// The texels the error tables' measures gather at once, a round of a level's patches at a time
-/// (or one batch of patches, if larger). Gathered whole, a level of 64-texel patches held 1.03
-/// times the map (1.16 GB on 16,801^2) on top of the tables; a round of 64 MiB still holds about
-/// 240 batches of such patches to share out.
-inline constexpr std::size_t kGatherRoundFloats = (std::size_t(64) << 20) / sizeof(float);
+/// What building the error tables may hold at once besides them; neither limit changes what they
+/// bound, only how the work is cut up.
+struct BuildLimits {
+    /// The texels the measures gather at once, a round of a level's patches at a time (or one
+    /// batch of patches, if larger). Gathered whole, a level of 64-texel patches held 1.03 times
+    /// the map (1.16 GB on 16,801^2) on top of the tables; a round of 64 MiB still holds about 240
+    /// batches of such patches to share out. Changes no entry.
+    std::size_t roundFloats = (std::size_t(64) << 20) / sizeof(float);
+    /// The largest patch, in texels, whose window bounds read summed-area moments (24 bytes a
+    /// texel: 1.6 GB for one patch of 8,192 texels a side); larger ones add up each window's
+    /// moments from the map. Either gives a plane whose residuals bound the window; the planes
+    /// differ by rounding.
+    std::size_t summedTexels = (std::size_t(64) << 20) / (3 * sizeof(double));
+};
 
 struct ErrorBounds {
     /// Tens of megabytes on a large tree: on huge pages (core::HugeVector).
@@ -134,18 +143,17 @@ struct ErrorBounds {
     std::int64_t peakBytes = 0;
 
     /// Built on `threads` threads (0: hardware concurrency); rings: the driver's patterns, or null
-    /// (then every window bound is measured); each level's texels gathered for measuring a round
-    /// of at most roundFloats at a time (kGatherRoundFloats), which changes no entry.
+    /// (then every window bound is measured); within `limits`.
     static ErrorBounds build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads = 0,
-                             const RingPatterns* rings = nullptr, std::size_t roundFloats = kGatherRoundFloats);
+                             const RingPatterns* rings = nullptr, const BuildLimits& limits = {});
     /// The patch bounds alone (culling and the world-position check read nothing else), with the
     /// edge numbering; the error tables stay empty.
     static ErrorBounds buildPatchBounds(const PatchTree& tree, const Heightmap& map, unsigned threads = 0);
     /// Measures the window bounds build() left out (windowsFrom), which the fractional spacings read.
-    void addWindows(const PatchTree& tree, const Heightmap& map, unsigned threads = 0);
+    void addWindows(const PatchTree& tree, const Heightmap& map, unsigned threads = 0, const BuildLimits& limits = {});
     /// Adds the exact ring tables (equal spacing reads them) to tables built without.
     void addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads = 0,
-                  std::size_t roundFloats = kGatherRoundFloats);
+                  const BuildLimits& limits = {});
     /// The global number of edge `id` (EdgeIds) of `level`.
     int edgeId(int level, int id) const { return edgeBase[std::size_t(level)] + id; }
     bool exactRings() const { return !ringError.empty(); }

@@ -454,16 +454,16 @@ TEST(ErrorBoundsTest, PatchBoundsHoldEveryTexelAtEveryLevel) {
     EXPECT_GT(checked, 128 + 32 + 8);
 }
 
-// Each level's texels are gathered a round at a time (kGatherRoundFloats), so that the gathers hold
-// a bounded part of the map, not all of it: rounds of a single batch give every table, entry for
-// entry, that one round of the whole level gives. Patches of 12 and a tree of 3 sizes, so every
-// level has several batches and sizes (the shorter patches along the far sides).
+// Each level's texels are gathered a round at a time (BuildLimits::roundFloats), so that the
+// gathers hold a bounded part of the map, not all of it: rounds of a single batch give every
+// table, entry for entry, that one round of the whole level gives. Patches of 12 and a tree of 3
+// sizes, so every level has several batches and sizes (the shorter patches along the far sides).
 TEST(ErrorBoundsTest, TablesDoNotDependOnTheRoundsTheirTexelsAreGatheredIn) {
     const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
     const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
     const RingPatterns rings = tessera::test::madeUpRings(5, 16);
-    const ErrorBounds whole = ErrorBounds::build(tree, map, 16, 2, &rings, std::numeric_limits<std::size_t>::max());
-    const ErrorBounds single = ErrorBounds::build(tree, map, 16, 2, &rings, 1);
+    const ErrorBounds whole = ErrorBounds::build(tree, map, 16, 2, &rings, {std::numeric_limits<std::size_t>::max()});
+    const ErrorBounds single = ErrorBounds::build(tree, map, 16, 2, &rings, {1});
     ASSERT_TRUE(whole.exactRings());
     EXPECT_EQ(single.edgeError, whole.edgeError);
     EXPECT_EQ(single.interiorError, whole.interiorError);
@@ -472,4 +472,33 @@ TEST(ErrorBoundsTest, TablesDoNotDependOnTheRoundsTheirTexelsAreGatheredIn) {
     EXPECT_EQ(single.ringWindowError, whole.ringWindowError);
     EXPECT_EQ(single.patchBounds, whole.patchBounds);
     EXPECT_EQ(single.subTexel, whole.subTexel);
+}
+
+// Past BuildLimits::summedTexels a patch's window bounds add up each window's moments from the
+// map instead of reading them from summed-area sums. Both fit the window's plane in double; its
+// coefficients go to float for the residuals, as every entry is, so the bounds may differ by a
+// few float roundings of the heights (6e-8 of their magnitude each): allowed 1e-6 of the largest
+// height. Without rings, so that every level's windows are measured.
+TEST(ErrorBoundsTest, WindowBoundsDoNotDependOnWhetherTheMomentsAreSummed) {
+    const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
+    const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
+    const ErrorBounds summed = ErrorBounds::build(tree, map, 16, 2, nullptr, {.summedTexels = std::numeric_limits<std::size_t>::max()});
+    const ErrorBounds added = ErrorBounds::build(tree, map, 16, 2, nullptr, {.summedTexels = 0});
+    ASSERT_EQ(added.ringWindowError.size(), summed.ringWindowError.size());
+    const float tolerance = 1e-6f * std::max(std::fabs(map.minHeight()), std::fabs(map.maxHeight()));
+    int finite = 0;
+    float largest = 0.0f;
+    for (std::size_t i = 0; i < summed.ringWindowError.size(); ++i) {
+        const float a = summed.ringWindowError[i], b = added.ringWindowError[i];
+        if (std::isinf(a)) {
+            EXPECT_TRUE(std::isinf(b)) << i;
+            continue;
+        }
+        ++finite;
+        largest = std::max(largest, a);
+        EXPECT_NEAR(b, a, tolerance) << i;
+    }
+    EXPECT_GT(finite, 1000);
+    EXPECT_GT(largest, 1000.0f * tolerance) << "bounds that could tell the two apart";
+    EXPECT_EQ(added.interiorError, summed.interiorError);
 }
