@@ -1,10 +1,7 @@
 // Tables as texture buffers.
 #include "engine/render/TableTexture.h"
 
-#include <algorithm>
-#include <iterator>
 #include <string>
-
 
 namespace tessera::render {
 
@@ -32,8 +29,7 @@ void setTableSamplers(const gl::Program& program, bool errorTables) {
 
 core::Status tablesFit(const FramePlan& plan, const gl::ContextInfo& info) {
     for (const PlannedBuffer& b : plan.buffers) {
-        const bool table = std::any_of(std::begin(kTables), std::end(kTables), [&](const TableSampler& t) { return t.id == b.id; });
-        if (!table || b.bytes / 16 <= info.maxTextureBufferTexels) continue;
+        if (tableIndex(b.id) == std::size(kTables) || b.bytes / 16 <= info.maxTextureBufferTexels) continue;
         return core::makeError(core::ErrorCode::InvalidValue,
                                "the " + std::string(frameBufferName(b.id)) + " would take " + std::to_string(b.bytes) +
                                    " bytes, past this driver's GL_MAX_TEXTURE_BUFFER_SIZE of " +

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <iterator>
 #include <span>
 
 #include "engine/core/Result.h"
@@ -34,6 +35,14 @@ inline constexpr TableSampler kTables[] = {
     {FrameBuffer::InteriorErrors, "u_interiorErrors"}, {FrameBuffer::PatchBounds, "u_patchBounds"},
     {FrameBuffer::RingWindowErrors, "u_ringWindow"},  {FrameBuffer::RingErrors, "u_rings"},
     {FrameBuffer::Quarters, "u_quarters"}};
+
+/// The position of table `id` in kTables (its unit less kFirstTableUnit); std::size(kTables) for a
+/// buffer that is not a table.
+constexpr std::size_t tableIndex(FrameBuffer id) {
+    std::size_t i = 0;
+    while (i < std::size(kTables) && kTables[i].id != id) ++i;
+    return i;
+}
 
 /// A table of `floats` floats in whole texels of four.
 constexpr std::int64_t tableBytes(std::int64_t floats) { return (floats + 3) / 4 * 16; }

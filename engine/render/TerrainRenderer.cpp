@@ -88,8 +88,6 @@ private:
     GLint mBuffers[3] = {GL_NONE, GL_NONE, GL_NONE};
 };
 
-
-
 }  // namespace
 
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings) const { return plan(settings, 0, 0); }
@@ -117,17 +115,22 @@ void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodPar
     const terrain::ErrorBounds* b = mTerrain->bounds();
     if (!b || mBoundsVersion == mTerrain->boundsVersion()) return;
     mBoundsVersion = mTerrain->boundsVersion();
-    mPatchBounds = makeTable(FrameBuffer::PatchBounds, {b->patchBounds});
+    const auto upload = [&](FrameBuffer id, std::initializer_list<std::span<const float>> parts) {
+        mTables[tableIndex(id)] = makeTable(id, parts);
+    };
+    upload(FrameBuffer::PatchBounds, {b->patchBounds});
     if (!b->hasTables()) return;
-    mEdgeErrors = makeTable(FrameBuffer::EdgeErrors, {b->edgeError});
-    mEdgeRanges = makeTable(FrameBuffer::EdgeRanges, {b->edgeMinMax});
-    mInteriorErrors = makeTable(FrameBuffer::InteriorErrors, {b->interiorError});
-    mRingWindowErrors = makeTable(FrameBuffer::RingWindowErrors, {b->ringWindowError});
-    mQuarters = makeTable(FrameBuffer::Quarters, {b->quarterError, b->quarterMinMax});
+    upload(FrameBuffer::EdgeErrors, {b->edgeError});
+    upload(FrameBuffer::EdgeRanges, {b->edgeMinMax});
+    upload(FrameBuffer::InteriorErrors, {b->interiorError});
+    upload(FrameBuffer::RingWindowErrors, {b->ringWindowError});
+    upload(FrameBuffer::Quarters, {b->quarterError, b->quarterMinMax});
     // An empty buffer cannot be bound; one unused float stands in until the rings are measured.
     constexpr float kUnused = 0.0f;
-    mRingErrors = b->exactRings() ? makeTable(FrameBuffer::RingErrors, {b->ringError, b->subTexel})
-                                  : makeTable(FrameBuffer::RingErrors, {std::span<const float>(&kUnused, 1)});
+    if (b->exactRings())
+        upload(FrameBuffer::RingErrors, {b->ringError, b->subTexel});
+    else
+        upload(FrameBuffer::RingErrors, {std::span<const float>(&kUnused, 1)});
 }
 
 core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const TerrainSettings& settings) {
@@ -172,11 +175,8 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     if (!plan.simulation.empty())
         if (auto st = simulateParticles(settings, particleInputs); !st) return st.error();
     uploadPatches(mTerrain->select(lod, view));  // after the bounds, whose edge numbering it passes on
-    if (plan.has(FrameBuffer::PatchBounds)) {
-        const TableTexture* tables[] = {&mEdgeErrors, &mEdgeRanges, &mInteriorErrors, &mPatchBounds,
-                                        &mRingWindowErrors, &mRingErrors, &mQuarters};  // kTables' order
-        for (GLuint i = 0; i < std::size(tables); ++i) glBindTextureUnit(kFirstTableUnit + i, tables[i]->texture.id());
-    }
+    if (plan.has(FrameBuffer::PatchBounds))
+        for (GLuint i = 0; i < mTables.size(); ++i) glBindTextureUnit(kFirstTableUnit + i, mTables[i].texture.id());
     if (plan.has(FrameBuffer::LevelCapture)) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mLevelCapture.id());
     const bool vertices = plan.has(FrameBuffer::VertexCapture);
     if (vertices) glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, mVertexCapture.id());

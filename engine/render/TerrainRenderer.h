@@ -1,6 +1,7 @@
 // Draws a heightmap as GL_PATCHES over the patches of its tree the frame selects, and reports the counters.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -114,7 +115,7 @@ private:
     gl::Texture mHeight;
     HeightTiles mTiles;
     gl::Buffer mCorners;
-    TableTexture mEdgeErrors, mEdgeRanges, mInteriorErrors, mPatchBounds, mRingWindowErrors, mRingErrors, mQuarters;
+    std::array<TableTexture, std::size(kTables)> mTables;  // in kTables' order
     int mBoundsVersion = 0;  // the terrain's bounds these buffers hold
     // The frame's patches (PatchNodes in the shaders) and their corners' indices.
     gl::Buffer mNodes, mIndices;

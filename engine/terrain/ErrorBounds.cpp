@@ -110,8 +110,7 @@ public:
     void over(const Heightmap& map, const PatchBox& b, std::size_t summedTexels) {
         mX0 = b.x0, mZ0 = b.z0, mStride = b.x1 - b.x0 + 2;
         const auto texels = static_cast<std::size_t>(mStride) * (b.z1 - b.z0 + 2);
-        mSummed = texels <= summedTexels;
-        if (!mSummed) {
+        if (texels > summedTexels) {
             mSums = {};
             return;
         }
@@ -124,7 +123,7 @@ public:
                     at(x + 1, z + 1)[k] = own[k] + at(x, z + 1)[k] + at(x + 1, z)[k] - at(x, z)[k];
             }
     }
-    bool summed() const { return mSummed; }
+    bool summed() const { return !mSums.empty(); }
     /// Over the window [x0, x1] x [z0, z1] (map texels): sum h, sum u h, sum v h, with u, v from
     /// the window's own low corner.
     std::array<double, 3> sum(int x0, int z0, int x1, int z1) const {
@@ -141,7 +140,6 @@ private:
         return mSums[static_cast<std::size_t>(z - mZ0) * mStride + (x - mX0)];
     }
     int mX0 = 0, mZ0 = 0, mStride = 0;
-    bool mSummed = false;
     core::HugeVector<std::array<double, 3>> mSums;
 };
 
@@ -447,13 +445,13 @@ Batches batchBySize(const PatchGrid& grid, const std::vector<char>& drawable) {
 // measure(first, last) for the round's batches [first, last); their texels are gone after it.
 template <class Measure>
 void inRounds(Batches& all, const Heightmap& map, unsigned threads, std::size_t roundFloats, Measure measure) {
+    const auto need = [&](std::size_t i) {
+        const PatchBatch& b = all.batches[i];
+        return PatchBatch::floats(b.width, b.depth, b.lanes);
+    };
     core::HugeVector<float> texels;
     for (std::size_t first = 0; first < all.batches.size();) {
         std::size_t last = first, floats = 0;
-        const auto need = [&](std::size_t i) {
-            const PatchBatch& b = all.batches[i];
-            return PatchBatch::floats(b.width, b.depth, b.lanes);
-        };
         while (last < all.batches.size() && (last == first || floats + need(last) <= roundFloats)) floats += need(last++);
         texels.assign(floats, 0.0f);
         for (std::size_t i = first, at = 0; i < last; at += need(i), ++i) all.batches[i].texels = texels.data() + at;

@@ -6,15 +6,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <optional>
 #include <vector>
 
 #include <malloc.h>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "engine/core/ResidentMemory.h"
 #include "engine/gl/GlObject.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/render/TerrainRenderer.h"
@@ -30,10 +29,7 @@ namespace {
 // keeps cached does not count.
 double residentMiB() {
     malloc_trim(0);
-    std::ifstream statm("/proc/self/statm");
-    long pages = 0, resident = 0;
-    statm >> pages >> resident;
-    return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+    return double(core::residentBytes()) / (1024.0 * 1024.0);
 }
 
 class SoakGLTest : public test::GlTest {};
