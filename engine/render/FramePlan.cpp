@@ -40,7 +40,7 @@ void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
     for (const terrain::PatchGrid& g : tree.levels) edges += terrain::EdgeIds{g.patchesX, g.patchesZ}.count();
     const std::int64_t patches = tree.patchCount(), row = r.maxTessLevel;
     out.push_back(table(FrameBuffer::EdgeErrors, edges * row));
-    out.push_back(table(FrameBuffer::EdgeRanges, edges * 2));
+    out.push_back(table(FrameBuffer::EdgeRanges, edges * 3));  // heights, then shifts
     out.push_back(table(FrameBuffer::InteriorErrors, patches * row));
     out.push_back(table(FrameBuffer::RingWindowErrors, patches * row));
     out.push_back(table(FrameBuffer::Quarters, patches * 4 * row + patches * 8));
@@ -116,9 +116,11 @@ FrameRequest frameRequest(const TerrainSettings& settings, const terrain::Terrai
     return r;
 }
 
-FrameRequest withHeightTiles(FrameRequest request, const HeightTiles& tiles) {
+FrameRequest withHeightTiles(FrameRequest request, const HeightTiles& tiles, const PyramidTiles& pyramid) {
     request.heightTiles = tiles;
+    request.pyramid = pyramid;
     if (tiles.tiled()) request.key.effects |= kEffectHeightTiles;
+    if (pyramid.present()) request.key.effects |= kEffectHeightPyramid;
     return request;
 }
 
@@ -173,6 +175,7 @@ FramePlan planFrame(const FrameRequest& r) {
         const terrain::PatchTree& tree = *r.tree;
         const std::int64_t base = tree.levels.front().patchCount(), patches = tree.patchCount();
         plan.buffers.push_back({FrameBuffer::Heightmap, r.heightTiles.bytes(r.mapWidth, r.mapHeight)});
+        if (r.pyramid.present()) plan.buffers.push_back({FrameBuffer::HeightPyramid, r.pyramid.bytes()});
         plan.buffers.push_back({FrameBuffer::PatchCorners, patches * 4 * 8});
         // A frame draws at most one patch per base patch.
         plan.buffers.push_back({FrameBuffer::DrawnPatches, kNodeHeaderBytes + base * kNodeBytes});

@@ -22,12 +22,13 @@ namespace tessera::render {
 // X(enumerator, name): every GPU buffer (and texture) a frame can have, in creation order.
 #define TESSERA_FRAME_BUFFERS(X)                           \
     X(Heightmap, "heightmap texture")                      \
+    X(HeightPyramid, "height pyramid texture")             \
     X(PatchCorners, "patch corners")                       \
     X(DrawnPatches, "drawn patches")                       \
     X(DrawnPatchCorners, "drawn patch corners")            \
     X(PatchBounds, "patch bounds")                         \
     X(EdgeErrors, "edge error table")                      \
-    X(EdgeRanges, "edge height ranges")                    \
+    X(EdgeRanges, "edge height ranges and join shifts")    \
     X(InteriorErrors, "interior error table")              \
     X(RingWindowErrors, "ring window bounds")              \
     X(Quarters, "patch quarter errors and heights")        \
@@ -54,6 +55,7 @@ struct FrameRequest {
     bool floatDepth = false;  // reversed-Z
     int mapWidth = 0, mapHeight = 0;
     HeightTiles heightTiles;  // how the renderer holds the map's heights
+    PyramidTiles pyramid;     // and the pyramid above them
     const terrain::PatchTree* tree = nullptr;
     int maxTessLevel = 64;
     int particleCount = 0;  // with the particles effect
@@ -133,7 +135,7 @@ inline constexpr std::string_view kObjectsProgram = "objects";
 FramePlan planFrame(const FrameRequest& request);
 /// The request with the map's heights held as `tiles`: the buffer's bytes, and height tiles in its
 /// key where there are several.
-FrameRequest withHeightTiles(FrameRequest request, const HeightTiles& tiles);
+FrameRequest withHeightTiles(FrameRequest request, const HeightTiles& tiles, const PyramidTiles& pyramid = {});
 /// What a frame of `settings` over `terrain` asks for into a width x height target (0: the
 /// caller's framebuffer) on a driver whose largest tessellation level is maxTessLevel; msaa,
 /// supersample and float depth, which describe the caller's targets, stay at their defaults.

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/terrain/HeightPyramid.h"
+#include "engine/terrain/PatchTree.h"
+
 namespace tessera::render {
 namespace {
 
@@ -41,6 +44,65 @@ int loadableSide(const gl::ContextInfo& info) {
     int side = info.maxTextureSize;
     for (int n = 2; n * n <= info.maxArrayTextureLayers && side < kMaxMapSide; ++n) side = n * (info.maxTextureSize - 1) + 1;
     return std::min(side, kMaxMapSide);
+}
+
+core::Result<PyramidTiles> planPyramid(int width, int height, const std::vector<int>& treeLevels, int maxTextureSize, int maxLayers) {
+    const int top = treeLevels.empty() ? 0 : *std::max_element(treeLevels.begin(), treeLevels.end());
+    if (top == 0) return PyramidTiles{};
+    PyramidTiles best;
+    for (int side = 3; side <= maxTextureSize; side = side * 2 - 1) {
+        PyramidTiles p;
+        p.side = side;
+        p.ofTreeLevel = treeLevels;
+        p.firstLayer.assign(std::size_t(top) + 1, 0);
+        for (int l = 1; l <= top; ++l) {
+            p.firstLayer[std::size_t(l)] = p.layers;
+            p.layers += pyramidTilesAlong(terrain::latticeTexels(width, l), side) * pyramidTilesAlong(terrain::latticeTexels(height, l), side);
+        }
+        if (p.layers <= maxLayers && (!best.present() || p.bytes() < best.bytes())) best = p;
+        if (side > (maxTextureSize + 1) / 2) break;
+    }
+    if (!best.present())
+        return core::makeError(core::ErrorCode::ImageTooLarge, std::to_string(width) + "x" + std::to_string(height) +
+                                                                   " heights' pyramid needs more tiles than GL_MAX_ARRAY_TEXTURE_LAYERS " +
+                                                                   std::to_string(maxLayers) + " within the texture limit " +
+                                                                   std::to_string(maxTextureSize));
+    return best;
+}
+
+gl::Texture uploadPyramid(const terrain::Heightmap& map, const PyramidTiles& pyramid, std::string_view label) {
+    gl::Texture texture = gl::Texture::create(label, GL_TEXTURE_2D_ARRAY);
+    const int side = pyramid.side;
+    glTextureStorage3D(texture.id(), 1, GL_R32F, side, side, pyramid.layers);
+    std::vector<float> tile(static_cast<std::size_t>(side) * side);
+    for (std::size_t l = 1; l < pyramid.firstLayer.size(); ++l) {
+        const int step = 1 << l, w = terrain::latticeTexels(map.width(), int(l)), h = terrain::latticeTexels(map.height(), int(l));
+        const int across = pyramidTilesAlong(w, side), down = pyramidTilesAlong(h, side);
+        for (int j = 0; j < down; ++j)
+            for (int i = 0; i < across; ++i) {
+                for (int z = 0; z < side; ++z)
+                    for (int x = 0; x < side; ++x)
+                        tile[static_cast<std::size_t>(z) * side + x] =
+                            map.at(std::min(i * (side - 1) + x, w - 1) * step, std::min(j * (side - 1) + z, h - 1) * step);
+                glTextureSubImage3D(texture.id(), 0, 0, 0, pyramid.firstLayer[l] + j * across + i, side, side, 1, GL_RED, GL_FLOAT,
+                                    tile.data());
+            }
+    }
+    glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+void setPyramidUniforms(const gl::Program& program, const PyramidTiles& pyramid) {
+    program.set("u_pyramid", int(kPyramidUnit));
+    program.set("u_pyramidSide", pyramid.side);
+    std::vector<int> layers(terrain::kMaxPatchLevels, 0), of(terrain::kMaxPatchLevels, pyramid.ofTreeLevel.back());
+    std::copy(pyramid.firstLayer.begin(), pyramid.firstLayer.end(), layers.begin());
+    std::copy(pyramid.ofTreeLevel.begin(), pyramid.ofTreeLevel.end(), of.begin());
+    program.set("u_pyramidLayer", layers);
+    program.set("u_pyramidOf", of);
 }
 
 gl::Texture uploadHeights(const terrain::Heightmap& map, const HeightTiles& tiles, std::string_view label) {

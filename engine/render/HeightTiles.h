@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
@@ -46,5 +47,34 @@ int loadableSide(const gl::ContextInfo& info);
 gl::Texture uploadHeights(const terrain::Heightmap& map, const HeightTiles& tiles, std::string_view label);
 /// The sampler (texture unit 0) and, for tiles, their sides and counts.
 void setHeightUniforms(const gl::Program& program, const HeightTiles& tiles);
+
+/// The height pyramid's levels 1 up to the tree's coarsest (terrain/HeightPyramid.h), each level's
+/// lattice in square tiles of `side` overlapping by one texel, in one 2-D array: level L's tile
+/// (i, j) is layer firstLayer[L] + j * tiles along x + i (shaders/terrain/height.glsl).
+struct PyramidTiles {
+    int side = 0;                 // 0: no pyramid, the tree samples the map alone
+    std::vector<int> firstLayer;  // per pyramid level; [0], the map itself, unused
+    /// The pyramid level each tree level samples.
+    std::vector<int> ofTreeLevel;
+    int layers = 0;
+
+    bool present() const { return side > 0; }
+    /// The GPU bytes the tiles take (R32F).
+    std::int64_t bytes() const { return std::int64_t(side) * side * layers * 4; }
+};
+
+/// Tiles of `side` along an axis of `points` lattice points.
+inline int pyramidTilesAlong(int points, int side) { return points <= side ? 1 : (points - 2) / (side - 1) + 1; }
+
+/// The pyramid for the levels the tree samples (pyramidLevels()): none where they are all 0. The
+/// tiles' side is the one of 2^j + 1 within maxTextureSize whose tiles take the fewest bytes; an
+/// error names the limit when they would exceed maxLayers.
+core::Result<PyramidTiles> planPyramid(int width, int height, const std::vector<int>& treeLevels, int maxTextureSize, int maxLayers);
+
+/// The pyramid `pyramid` plans, decimated from the map tile by tile, linear filtering, clamped.
+gl::Texture uploadPyramid(const terrain::Heightmap& map, const PyramidTiles& pyramid, std::string_view label);
+/// Its sampler (texture unit kPyramidUnit), tile side, layers and the levels the tree samples.
+void setPyramidUniforms(const gl::Program& program, const PyramidTiles& pyramid);
+inline constexpr unsigned kPyramidUnit = 1;
 
 }  // namespace tessera::render

@@ -14,6 +14,7 @@
 #include "engine/core/Check.h"
 #include "engine/math/Perspective.h"
 #include "engine/render/RingCapture.h"
+#include "engine/terrain/HeightPyramid.h"
 #include "engine/terrain/PrimitiveCount.h"
 
 namespace tessera::render {
@@ -34,6 +35,12 @@ core::Result<TerrainRenderer> TerrainRenderer::create(terrain::Terrain& terrain,
 
     r.mTiles = tiles.value();
     r.mHeight = uploadHeights(map, r.mTiles, std::string(frameBufferName(FrameBuffer::Heightmap)) + " " + map.name());
+    auto pyramid = planPyramid(map.width(), map.height(), terrain::pyramidLevels(terrain.tree(), info.maxTessLevel), info.maxTextureSize,
+                               info.maxArrayTextureLayers);
+    if (!pyramid) return core::makeError(pyramid.error().code, "heightmap '" + map.name() + "': " + pyramid.error().message);
+    r.mPyramidTiles = pyramid.value();
+    if (r.mPyramidTiles.present())
+        r.mPyramid = uploadPyramid(map, r.mPyramidTiles, std::string(frameBufferName(FrameBuffer::HeightPyramid)) + " " + map.name());
 
     std::vector<glm::vec2> corners;
     for (const terrain::PatchGrid& grid : terrain.tree().levels) corners.insert(corners.end(), grid.corners.begin(), grid.corners.end());
@@ -93,7 +100,7 @@ private:
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings) const { return plan(settings, 0, 0); }
 
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int height) const {
-    return planFrame(withHeightTiles(frameRequest(settings, *mTerrain, mInfo.maxTessLevel, width, height), mTiles));
+    return planFrame(withHeightTiles(frameRequest(settings, *mTerrain, mInfo.maxTessLevel, width, height), mTiles, mPyramidTiles));
 }
 
 void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodParams& lod) {
@@ -121,7 +128,7 @@ void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodPar
     upload(FrameBuffer::PatchBounds, {b->patchBounds});
     if (!b->hasTables()) return;
     upload(FrameBuffer::EdgeErrors, {b->edgeError});
-    upload(FrameBuffer::EdgeRanges, {b->edgeMinMax});
+    upload(FrameBuffer::EdgeRanges, {b->edgeMinMax, b->edgeShift});
     upload(FrameBuffer::InteriorErrors, {b->interiorError});
     upload(FrameBuffer::RingWindowErrors, {b->ringWindowError});
     upload(FrameBuffer::Quarters, {b->quarterError, b->quarterMinMax});
@@ -186,6 +193,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     glClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
     glDepthFunc(reversed ? GL_GREATER : GL_LESS);
     glBindTextureUnit(0, mHeight.id());
+    if (mPyramidTiles.present()) glBindTextureUnit(kPyramidUnit, mPyramid.id());
     glBindVertexArray(mVao.id());
     glPatchParameteri(GL_PATCH_VERTICES, 4);
     for (std::size_t i = 0; i < plan.passes.size(); ++i) {
@@ -257,6 +265,7 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     const terrain::Heightmap& map = mTerrain->heightmap();
     const terrain::ErrorBounds* bounds = mTerrain->bounds();
     setHeightUniforms(p, mTiles);
+    if (mPyramidTiles.present()) setPyramidUniforms(p, mPyramidTiles);
     p.set("u_mapSize", glm::vec2(map.width(), map.height()));
     p.set("u_texelSize", map.spacing());
     p.set("u_modelToWorld", view.modelToWorld);
@@ -296,6 +305,7 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
         p.set("u_subTexelPairs", subTexelPairs);
         p.set("u_ringBand", terrain::kRingBand);
         p.set("u_quarterRanges", bounds ? static_cast<int>(bounds->quarterError.size()) : 0);
+        p.set("u_edgeShifts", bounds ? static_cast<int>(bounds->edgeMinMax.size()) : 0);
         p.set("u_maxSegments", mInfo.maxTessLevel);
         p.set("u_patchTexels", mTerrain->tree().basePatchTexels());
         p.set("u_levelFirst", range.first);

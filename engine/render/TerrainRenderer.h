@@ -65,6 +65,7 @@ public:
     const std::vector<terrain::PatchNode>& drawnPatches() const { return mDrawn; }
     /// How the heights lie on the GPU (one texture, or tiles past the texture limit).
     const HeightTiles& heightTiles() const { return mTiles; }
+    const PyramidTiles& pyramid() const { return mPyramidTiles; }
     /// The triangles' vertices of the last frame drawn with kEffectVertexCapture, three per
     /// triangle, patch after patch in draw order.
     std::vector<CapturedVertex> capturedVertices(std::int64_t triangles) const;
@@ -112,8 +113,9 @@ private:
     gl::ContextInfo mInfo;
     ProgramCache* mPrograms = nullptr;
     // The terrain's data on the GPU.
-    gl::Texture mHeight;
+    gl::Texture mHeight, mPyramid;
     HeightTiles mTiles;
+    PyramidTiles mPyramidTiles;
     gl::Buffer mCorners;
     std::array<TableTexture, std::size(kTables)> mTables;  // in kTables' order
     int mBoundsVersion = 0;  // the terrain's bounds these buffers hold

@@ -27,25 +27,28 @@
 
 #include "engine/core/Check.h"
 #include "engine/core/WideLoops.h"
+#include "engine/terrain/HeightPyramid.h"
 #include "engine/terrain/PatchBatch.h"
 #include "engine/terrain/RingStencils.h"
 
 namespace tessera::terrain {
 namespace {
 
-// `segments` equal segments over an edge of n texels, vertices sampled linearly between texels
-// (as the texture filter does): where each vertex and each texel falls, the same for every edge of
-// that length, so found once per length and count instead of per edge.
+// `segments` equal segments over an edge of n texels, vertices sampled linearly between the
+// texels of the pyramid lattice `step` apart (as the texture filter does; 1: the map's own): where
+// each vertex and each texel falls, the same for every edge of that length, so found once per
+// length and count instead of per edge. Both the edge and the polyline are linear between texels
+// and vertices, so the largest gap lies on a texel or, off the map's own lattice, on a vertex.
 class Polyline {
 public:
-    Polyline(int n, int segments) : mN(n) {
+    Polyline(int n, int segments, int step) : mN(n) {
+        if (n % step != 0) step = 1;  // an edge cut short at the map's border: never drawn above the base
         std::vector<float> positions;  // of the vertices, in texels
         for (int k = 0; k <= segments; ++k) {
             const float t = float(k) * n / segments;
-            const int i = std::min(static_cast<int>(t), n - 1);
             positions.push_back(t);
-            mVertexTexel.push_back(i);
-            mVertexFraction.push_back(t - float(i));
+            mVertex.push_back(along(t, step, n));
+            if (step > 1) mOwn.push_back(along(t, 1, n));
         }
         for (int i = 0; i <= n; ++i) {
             const float t = float(i) * segments / n;
@@ -56,12 +59,12 @@ public:
     }
     /// Max |h - polyline| for heights h[0..n]; `ends`: scratch for the vertex heights.
     float error(const float* h, std::vector<float>& ends) const {
-        ends.resize(mVertexTexel.size());
-        for (std::size_t k = 0; k < ends.size(); ++k) {
-            const int i = mVertexTexel[k];
-            ends[k] = h[i] + (h[i + 1] - h[i]) * mVertexFraction[k];
-        }
+        ends.resize(mVertex.size());
         float worst = 0.0f;
+        for (std::size_t k = 0; k < ends.size(); ++k) {
+            ends[k] = mVertex[k].at(h);
+            if (!mOwn.empty()) worst = std::max(worst, std::fabs(ends[k] - mOwn[k].at(h)));
+        }
         for (int i = 0; i <= mN; ++i) {
             const auto k = static_cast<std::size_t>(mTexelSegment[std::size_t(i)]);
             worst = std::max(worst, std::fabs(h[i] - (ends[k] + (ends[k + 1] - ends[k]) * mTexelFraction[std::size_t(i)])));
@@ -70,9 +73,20 @@ public:
     }
 
 private:
+    // A point between texels i and i + step.
+    struct Between {
+        int i, step;
+        float fraction;
+        float at(const float* h) const { return h[i] + (h[i + step] - h[i]) * fraction; }
+    };
+    static Between along(float t, int step, int n) {
+        const int i = std::min(static_cast<int>(t) / step * step, n - step);
+        return {i, step, (t - float(i)) / float(step)};
+    }
     int mN;
-    std::vector<float> mVertexFraction, mTexelFraction;
-    std::vector<int> mVertexTexel, mTexelSegment;
+    std::vector<Between> mVertex, mOwn;  // mOwn: on the map's own lattice, where the pyramid's is coarser
+    std::vector<float> mTexelFraction;
+    std::vector<int> mTexelSegment;
 };
 
 struct PatchBox {
@@ -82,6 +96,28 @@ struct PatchBox {
 PatchBox box(const PatchGrid& g, int p) {
     const glm::vec2 a = g.corners[static_cast<std::size_t>(p) * 4], b = g.corners[static_cast<std::size_t>(p) * 4 + 2];
     return {int(a.x), int(a.y), int(b.x), int(b.y)};
+}
+
+// The pyramid levels (HeightPyramid.h) a tree level's vertices sample, and those of the levels
+// below and above it (0 where there is none): a fine side of a 2:1 join samples the coarser's.
+struct LevelPyramid {
+    int own = 0, finer = 0, coarser = 0;
+};
+
+LevelPyramid levelPyramid(const std::vector<int>& pyramid, int level) {
+    const auto at = [&](int k) { return k >= 0 && k < int(pyramid.size()) ? pyramid[std::size_t(k)] : 0; };
+    return {at(level), at(level - 1), level + 1 < int(pyramid.size()) ? at(level + 1) : at(level)};
+}
+
+// How far a vertex of patch b can lie from the map: its own pyramid level's departure over the
+// patch, and, on a side that is a fine side of a join, the coarser level's along the edge.
+float vertexDeparture(const Heightmap& map, const PatchBox& b, const LevelPyramid& pyramid) {
+    float worst = pyramidDeparture(map, pyramid.own, b.x0, b.z0, b.x1, b.z1);
+    if (pyramid.coarser == 0) return worst;
+    for (const auto& [xa, za, xb, zb] : {std::array{b.x0, b.z0, b.x0, b.z1}, std::array{b.x0, b.z0, b.x1, b.z0},
+                                         std::array{b.x1, b.z0, b.x1, b.z1}, std::array{b.x0, b.z1, b.x1, b.z1}})
+        worst = std::max(worst, pyramidLineShift(map, 0, pyramid.coarser, xa, za, xb, zb));
+    return worst;
 }
 
 // The texel ranges of a patch's quarters, [0] x0..xm x z0..zm, [1] xm..x1 x z0..zm, [2] x0..xm x
@@ -515,8 +551,10 @@ std::vector<char> drawablePatches(const PatchTree& tree, int level) {
 }
 
 // One level's window bounds (ErrorBounds::ringWindowError), its patch p's row at out + p * maxSegments.
+// Each bound also takes how far the patch's vertices can lie from the map (vertexDeparture()): the
+// windows' residuals hold for vertices on it.
 void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
-                         int measuredSegments, unsigned threads, std::size_t summedTexels, float* out) {
+                         int measuredSegments, unsigned threads, std::size_t summedTexels, const LevelPyramid& pyramid, float* out) {
     // A top level of a few large patches: one patch at a time, its counts shared out (a thread
     // measured the top level's only patch alone).
     if (std::count(drawable.begin(), drawable.end(), char(1)) < 4 * std::ptrdiff_t(threads)) {
@@ -525,8 +563,9 @@ void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawabl
             if (!drawable[std::size_t(p)]) continue;
             const PatchBox b = box(grid, p);
             moments.over(map, b, summedTexels);
+            const float departure = vertexDeparture(map, b, pyramid);
             parallelFor(measuredSegments, threads, [&](int i) {
-                out[static_cast<std::size_t>(p) * maxSegments + std::size_t(i)] = measureRing(map, b, moments, i + 1);
+                out[static_cast<std::size_t>(p) * maxSegments + std::size_t(i)] = measureRing(map, b, moments, i + 1) + departure;
             });
         }
         return;
@@ -536,22 +575,23 @@ void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawabl
         if (!drawable[std::size_t(p)]) return;
         const PatchBox b = box(grid, p);
         moments[thread].over(map, b, summedTexels);
+        const float departure = vertexDeparture(map, b, pyramid);
         for (int s = 1; s <= measuredSegments; ++s)
-            out[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureRing(map, b, moments[thread], s);
+            out[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureRing(map, b, moments[thread], s) + departure;
     });
 }
 
 // Where one level's tables go in the whole tree's (ErrorBounds's tables, presized): its rows of
 // each, its edges numbered from 0.
 struct LevelTables {
-    float *edgeError, *edgeMinMax, *interiorError, *quarterError, *quarterMinMax, *patchBounds;
+    float *edgeError, *edgeMinMax, *edgeShift, *interiorError, *quarterError, *quarterMinMax, *patchBounds;
 };
 
 LevelTables levelTables(ErrorBounds& e, const PatchTree& tree, int level) {
     const auto patch = static_cast<std::size_t>(tree.patchBase[std::size_t(level)]);
     const auto edge = static_cast<std::size_t>(e.edgeBase[std::size_t(level)]);
     const auto m = static_cast<std::size_t>(e.maxSegments);
-    return {&e.edgeError[edge * m], &e.edgeMinMax[edge * 2], &e.interiorError[patch * m], &e.quarterError[patch * 4 * m],
+    return {&e.edgeError[edge * m], &e.edgeMinMax[edge * 2], &e.edgeShift[edge], &e.interiorError[patch * m], &e.quarterError[patch * 4 * m],
             &e.quarterMinMax[patch * 8], &e.patchBounds[patch * 8]};
 }
 
@@ -561,7 +601,8 @@ LevelTables levelTables(ErrorBounds& e, const PatchTree& tree, int level) {
 // again, and its bounds merged from theirs (finerBounds).
 void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments, int measuredSegments,
                 unsigned threads, std::size_t roundFloats, const float* finer, const float* finerBounds, const PatchGrid* finerGrid,
-                const LevelTables& out) {
+                const LevelPyramid& pyramid, const LevelTables& out) {
+    const int step = 1 << pyramid.own;
     const EdgeIds edges{grid.patchesX, grid.patchesZ};
     const int edgeCount = edges.count();
     // Each edge once, from its end points in texels.
@@ -583,7 +624,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
         auto [at, fresh] = polylines.try_emplace(texels);
         if (!fresh) continue;
         for (int s = 1; s <= maxSegments; ++s)
-            at->second.push_back(s <= measuredSegments && (s <= texels || s % texels == 0) ? std::optional<Polyline>(Polyline(texels, s))
+            at->second.push_back(s <= measuredSegments && (s <= texels || s % texels == 0) ? std::optional<Polyline>(Polyline(texels, s, step))
                                                                                           : std::nullopt);
     }
     std::vector<std::vector<float>> ends(threads), heights(threads);
@@ -596,6 +637,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
             if (x == xb && z == zb) break;
         }
         const auto [lo, hi] = std::minmax_element(h.begin(), h.end());
+        out.edgeShift[id] = pyramidLineShift(map, pyramid.own, pyramid.coarser, xa, za, xb, zb);
         out.edgeMinMax[static_cast<std::size_t>(id) * 2] = *lo;
         out.edgeMinMax[static_cast<std::size_t>(id) * 2 + 1] = *hi;
         const std::vector<std::optional<Polyline>>& lines = polylines.at(static_cast<int>(h.size()) - 1);
@@ -607,7 +649,12 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
     // texels, or its children's grids); then the regular grid at the other counts, a batch of
     // patches of one size and one count per job.
     std::vector<std::array<float, 4>> partTwists(static_cast<std::size_t>(grid.patchCount()));
-    const auto measured = [&](int s, int w, int d) { return s <= std::max(w, d) && !(finer && s % 2 == 0); };
+    // A child's grid is this one's only where both sample the same heights at its vertices: the
+    // same pyramid level, or vertices on this level's lattice (where every level has the map's).
+    const auto measured = [&](int s, int w, int d) {
+        const bool asChildren = finer && s % 2 == 0 && (pyramid.finer == pyramid.own || w % (s * step) == 0);
+        return s <= std::max(w, d) && !asChildren;
+    };
     const auto setInterior = [&](int p, int s, const std::array<float, 4>& parts) {
         const auto row = static_cast<std::size_t>(p) * maxSegments + std::size_t(s) - 1;
         for (int q = 0; q < 4; ++q) out.quarterError[(static_cast<std::size_t>(p) * 4 + std::size_t(q)) * maxSegments + std::size_t(s) - 1] = parts[q];
@@ -633,7 +680,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
             if (s > std::max(w, d)) {
                 // A vertex on every texel only at a multiple of both sides; the twist shrinks by
                 // the segments per texel along each.
-                const bool vertexOnEveryTexel = s % w == 0 && s % d == 0;
+                const bool vertexOnEveryTexel = s % w == 0 && s % d == 0 && step == 1;
                 const float shrink = vertexOnEveryTexel ? 1.0f / (float(s / w) * float(s / d)) : 0.0f;
                 for (int q = 0; q < 4; ++q) own[q] = vertexOnEveryTexel ? partTwist[q] * shrink : std::numeric_limits<float>::infinity();
                 setInterior(p, s, own);  // the quarters' twists cover every cell: their largest is the patch's
@@ -649,6 +696,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
         patchBoundsOf(map, grid, p, finerGrid, finerBounds, &out.patchBounds[static_cast<std::size_t>(p) * 8]);
     });
     Batches all = batchBySize(grid, drawable);
+    for (PatchBatch& b : all.batches) b.step = step;
     inRounds(all, map, threads, roundFloats, [&](std::size_t first, std::size_t last) {
         std::vector<std::pair<std::size_t, int>> jobs;  // (batch, s)
         for (std::size_t i = first; i < last; ++i)
@@ -683,7 +731,7 @@ void measureWindows(ErrorBounds& e, const PatchTree& tree, const Heightmap& map,
                     int from, int to) {
     for (int k = from; k < to; ++k)
         measureLevelWindows(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, e.maxSegments,
-                            measuredSegments(tree, k, e.maxSegments), threads, summedTexels,
+                            measuredSegments(tree, k, e.maxSegments), threads, summedTexels, levelPyramid(e.pyramid, k),
                             &e.ringWindowError[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * e.maxSegments]);
 }
 
@@ -728,11 +776,11 @@ void addSubTexel(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, co
 
 std::int64_t ErrorBounds::bytes() const {
     std::int64_t n = 0;
-    for (const auto* t : {&edgeError, &edgeMinMax, &interiorError, &quarterError, &quarterMinMax, &ringWindowError, &ringError, &subTexel,
+    for (const auto* t : {&edgeError, &edgeMinMax, &edgeShift, &interiorError, &quarterError, &quarterMinMax, &ringWindowError, &ringError, &subTexel,
                           &patchBounds})
         n += static_cast<std::int64_t>(t->size() * sizeof(float));
     return n + static_cast<std::int64_t>((edges.size() * sizeof(EdgeIds)) + edgeBase.size() * sizeof(int) +
-                                         ringBase.size() * sizeof(std::int64_t) + ringInner.size() * sizeof(int) +
+                                         ringBase.size() * sizeof(std::int64_t) + (ringInner.size() + pyramid.size()) * sizeof(int) +
                                          (subTexelPairs.size() + subTexelSide.size()) * sizeof(int));
 }
 
@@ -783,11 +831,12 @@ int measuredSegments(const PatchTree& tree, int level, int maxSegments) {
 }
 
 ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads,
-                               const RingPatterns* rings, const BuildLimits& limits) {
+                               const RingPatterns* rings, const BuildLimits& limits, bool pyramid) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     ErrorBounds e;
     e.maxSegments = maxSegments;
+    e.pyramid = pyramid ? pyramidLevels(tree, maxSegments) : std::vector<int>(std::size_t(tree.levelCount()), 0);
     const int edges = numberEdges(e, tree);
     // Presized, each level measured in place: growing the tables level by level copied them and
     // touched their pages twice.
@@ -795,6 +844,7 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     constexpr float kInf = std::numeric_limits<float>::infinity();
     parallelAssign(e.edgeError, std::size_t(edges) * m, 0.0f, threads);
     e.edgeMinMax.assign(std::size_t(edges) * 2, 0.0f);
+    e.edgeShift.assign(std::size_t(edges), 0.0f);
     parallelAssign(e.interiorError, patches * m, kInf, threads);
     parallelAssign(e.quarterError, patches * 4 * m, kInf, threads);
     e.quarterMinMax.assign(patches * 8, 0.0f);
@@ -803,7 +853,8 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
         const LevelTables out = levelTables(e, tree, k);
         const LevelTables finer = k > 0 ? levelTables(e, tree, k - 1) : LevelTables{};
         buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments), threads,
-                   limits.roundFloats, finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, out);
+                   limits.roundFloats, finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr,
+                   levelPyramid(e.pyramid, k), out);
     }
     parallelAssign(e.ringWindowError, e.interiorError.size(), kInf, threads);
     e.windowsFrom = rings ? exactRingLevels(tree) : 0;

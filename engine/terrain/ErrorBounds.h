@@ -88,6 +88,14 @@ struct ErrorBounds {
     std::vector<int> edgeBase;   // per level: the index of its first edge
     Table edgeError;      // [edge * maxSegments + s - 1], metres
     Table edgeMinMax;     // [edge * 2 + 0/1], heights along the edge
+    /// The pyramid level each tree level's vertices sample (pyramidLevels()): edges, grids and
+    /// windows are measured at the heights the shader takes there.
+    std::vector<int> pyramid;
+    /// [edge]: how far the vertices along the edge move where its patch is a fine side of a 2:1
+    /// join, which samples the coarser level's pyramid (the coarse side's heights): the largest
+    /// |coarser level - own level| on its texels, both linear between them along it. The policy
+    /// adds it to that side's edge and ring errors; 0 where both levels sample the same.
+    Table edgeShift;
     /// [patch * maxSegments + s - 1], s segments along u and v: the regular grid's error and the
     /// twist between texels; +infinity for counts finer than one segment per texel that do not
     /// put a vertex on every texel (not candidates: their error is not measured).
@@ -143,9 +151,10 @@ struct ErrorBounds {
     std::int64_t peakBytes = 0;
 
     /// Built on `threads` threads (0: hardware concurrency); rings: the driver's patterns, or null
-    /// (then every window bound is measured); within `limits`.
+    /// (then every window bound is measured); within `limits`; pyramid: the levels sample the
+    /// height pyramid (pyramidLevels()), as the renderer draws them, or else the map alone.
     static ErrorBounds build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads = 0,
-                             const RingPatterns* rings = nullptr, const BuildLimits& limits = {});
+                             const RingPatterns* rings = nullptr, const BuildLimits& limits = {}, bool pyramid = true);
     /// The patch bounds alone (culling and the world-position check read nothing else), with the
     /// edge numbering; the error tables stay empty.
     static ErrorBounds buildPatchBounds(const PatchTree& tree, const Heightmap& map, unsigned threads = 0);
@@ -184,6 +193,8 @@ struct ErrorBounds {
         return pattern[0] * roughness[0] + pattern[1] * roughness[1];
     }
     float edge(int id, int segments) const { return edgeError[static_cast<std::size_t>(id) * maxSegments + segments - 1]; }
+    /// edgeShift of edge `id` where `fineJoin` (its side is a fine side of a 2:1 join), else 0.
+    float shift(int id, bool fineJoin) const { return fineJoin ? edgeShift[std::size_t(id)] : 0.0f; }
     float interior(int patch, int segments) const {
         return interiorError[static_cast<std::size_t>(patch) * maxSegments + segments - 1];
     }

@@ -70,13 +70,13 @@ float edgePixelsLevel(glm::vec3 a, glm::vec3 b, const glm::vec3& camera, const L
 // Pixels per metre of error at a box's least camera depth (offAxisFactor()).
 float errorScale(float depth, const LodParams& p) { return p.focalPx * p.cornerSecant / std::max(depth, kMinLodDistance); }
 
-// The smallest candidate level whose error (the larger of the two rows, when a second is given)
-// meets the target at this distance.
-float chooseErrorLevel(const float* errors, const float* more, float distance, const LodParams& p) {
+// The smallest candidate level whose error (the larger of the two rows, when a second is given),
+// plus `shift`, meets the target at this distance.
+float chooseErrorLevel(const float* errors, const float* more, float distance, const LodParams& p, float shift = 0.0f) {
     const LevelRange r = levelRange(p.spacing, static_cast<int>(p.maxLevel));
     const float scale = errorScale(distance, p);
     for (int s = r.first; s <= r.last; s += r.step)
-        if ((more ? std::max(errors[s - 1], more[s - 1]) : errors[s - 1]) * scale <= p.knob) return float(s);
+        if (((more ? std::max(errors[s - 1], more[s - 1]) : errors[s - 1]) + shift) * scale <= p.knob) return float(s);
     return float(r.last);
 }
 
@@ -127,11 +127,13 @@ float chooseQuarterLevel(const ErrorBounds& b, int q, const std::array<float, 4>
 }
 
 // What the inner-level search reads of a patch: its tree level, its index in that level and among
-// all levels, its edges' global numbers (as GL's outer levels) and its extent in texels.
+// all levels, its edges' global numbers (as GL's outer levels), its extent in texels, and how far
+// each side's vertices move from what its tables measured (ErrorBounds::shift()).
 struct PatchRef {
     int level, patch, global;
     std::array<int, 4> edges;
     glm::ivec2 extent;
+    std::array<float, 4> shift;
 };
 
 // The largest error in pixels of inner level s beside the outer levels, over the four quarters
@@ -140,7 +142,8 @@ struct PatchRef {
 // infinite. From a segment per texel on, a side at the same level is the regular grid the quarters
 // cover; any other is its edge's own error at that level (the strip's sides along the edge) or
 // the sub-texel bound (ErrorBounds::subTexel), whichever is larger. A side whose strip is at
-// least the patch's extent across (a patch cut short at the map's border) holds no texel.
+// least the patch's extent across (a patch cut short at the map's border) holds no texel. Each
+// side's error takes its shift: a triangle moves no more than its vertices.
 float innerError(const ErrorBounds& b, const PatchRef& r, const std::array<float, 4>& outer, int s, const std::array<float, 4>& distance,
                  const std::array<float, 4>& strips, float limit, const LodParams& p) {
     const int size = std::max(r.extent.x, r.extent.y);
@@ -161,7 +164,7 @@ float innerError(const ErrorBounds& b, const PatchRef& r, const std::array<float
             error = std::numeric_limits<float>::infinity();
         else
             error = b.ring(r.level, r.patch, e, o, s);
-        worst = worse(worst, error * errorScale(strips[std::size_t(e)], p));
+        worst = worse(worst, (error + r.shift[std::size_t(e)]) * errorScale(strips[std::size_t(e)], p));
     }
     return worst;
 }
@@ -301,18 +304,20 @@ int withParity(int n, Spacing spacing, int step) {
 }  // namespace
 
 // The level a side takes from its own edge alone (error-bounded: its table; otherwise its length).
-float LevelPicker::edgeLevel(int level, int px, int pz, int side) const {
+float LevelPicker::edgeLevel(int level, int px, int pz, int side, bool fineJoin) const {
     const PatchGrid& grid = mTree.levels[std::size_t(level)];
     const int q = pz * grid.patchesX + px;
     glm::vec3 a = cornerModel(grid, q, kEdgeCorners[side][0]), b = cornerModel(grid, q, kEdgeCorners[side][1]);
     if (mParams.policy == LodPolicy::ErrorBounded) {
         const int id = mBounds->edgeId(level, mBounds->edges[std::size_t(level)].ofPatch(px, pz)[std::size_t(side)]);
+        const float shift = mBounds->shift(id, fineJoin);
         float& known = mEdge[std::size_t(id)];
-        if (!std::isnan(known)) return known;
+        if (!std::isnan(known) && shift == 0.0f) return known;
         canonical(a, b);
         const float* range = &mBounds->edgeMinMax[static_cast<std::size_t>(id) * 2];
         const float d = boxDepth({a.x, range[0], a.z}, {b.x, range[1], b.z}, mView, mParams);
-        return known = chooseErrorLevel(&mBounds->edgeError[static_cast<std::size_t>(id) * mBounds->maxSegments], nullptr, d, mParams);
+        const float chosen = chooseErrorLevel(&mBounds->edgeError[static_cast<std::size_t>(id) * mBounds->maxSegments], nullptr, d, mParams, shift);
+        return shift == 0.0f ? (known = chosen) : chosen;
     }
     const glm::vec3 wa(mView.modelToWorld * glm::vec4(a, 1.0f)), wb(mView.modelToWorld * glm::vec4(b, 1.0f));
     if (mParams.policy == LodPolicy::Distance) return distanceEdgeLevel(wa, wb, mView.cameraWorld, mParams.knob, mParams.maxLevel);
@@ -381,8 +386,12 @@ QuadLevels LevelPicker::levels(const PatchNode& node) const {
     if (mParams.policy == LodPolicy::ErrorBounded && exact(node.level)) {
         const int g = mTree.global(node.level, px, pz);
         PatchRef r{node.level, patch, g, mBounds->edges[std::size_t(node.level)].ofPatch(px, pz),
-                   glm::ivec2(grid.corners[std::size_t(patch) * 4 + 2] - grid.corners[std::size_t(patch) * 4])};
-        for (int& id : r.edges) id = mBounds->edgeId(node.level, id);
+                   glm::ivec2(grid.corners[std::size_t(patch) * 4 + 2] - grid.corners[std::size_t(patch) * 4]), {}};
+        for (int e = 0; e < 4; ++e) {
+            int& id = r.edges[std::size_t(e)];
+            id = mBounds->edgeId(node.level, id);
+            r.shift[std::size_t(e)] = mBounds->shift(id, node.join[std::size_t(e)] < 0);
+        }
         const float level = chooseInnerLevel(*mBounds, r, l.outer, l.inner[0], quarterDepths(*mBounds, grid, patch, g, mTexel, mView, mParams),
                                              mParams);
         l.inner = {level, level};
@@ -410,7 +419,7 @@ int LevelPicker::fineJoinLevel(const PatchNode& coarse, int side) const {
     // What each drawn patch asks of the join; a culled one draws nothing and asks nothing.
     float level = 0.0f;
     for (const auto& [x, z] : finerAcross(coarse.px, coarse.pz, side))
-        if (!culled(k, x, z)) level = std::max({level, edgeLevel(k, x, z, facing), bounded ? interiorLevel(k, x, z) : 0.0f});
+        if (!culled(k, x, z)) level = std::max({level, edgeLevel(k, x, z, facing, true), bounded ? interiorLevel(k, x, z) : 0.0f});
     if (!culled(coarse.level, coarse.px, coarse.pz))
         level = std::max(level, (bounded ? interiorLevel(coarse.level, coarse.px, coarse.pz)
                                          : edgeLevel(coarse.level, coarse.px, coarse.pz, side)) * 0.5f);

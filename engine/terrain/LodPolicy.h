@@ -125,7 +125,9 @@ public:
 
 private:
     float interiorLevel(int level, int qx, int qz) const;
-    float edgeLevel(int level, int px, int pz, int side) const;
+    /// fineJoin: the side is a fine side of a 2:1 join, whose vertices move by the edge's shift
+    /// (ErrorBounds::edgeShift).
+    float edgeLevel(int level, int px, int pz, int side, bool fineJoin = false) const;
     glm::vec3 cornerModel(const PatchGrid& grid, int patch, int corner) const;
 
     const PatchTree& mTree;

@@ -17,13 +17,13 @@ void PatchBatch::gather(const Heightmap& map) {
     }
 }
 
-void PatchBatch::sample(float x, float z, float* out) const {
-    const int x0 = std::min(static_cast<int>(x), width - 1), z0 = std::min(static_cast<int>(z), depth - 1);
-    const float fx = x - float(x0), fz = z - float(z0);
+void PatchBatch::sample(float x, float z, float* out, int step) const {
+    const int x0 = std::min(static_cast<int>(x) / step * step, width - step), z0 = std::min(static_cast<int>(z) / step * step, depth - step);
+    const float fx = (x - float(x0)) / float(step), fz = (z - float(z0)) / float(step);
     const float* t00 = &texels[(static_cast<std::size_t>(z0) * (width + 1) + x0) * lanes];
-    const float* t10 = t00 + lanes;
-    const float* t01 = t00 + static_cast<std::size_t>(width + 1) * lanes;
-    const float* t11 = t01 + lanes;
+    const float* t10 = t00 + static_cast<std::size_t>(step) * lanes;
+    const float* t01 = t00 + static_cast<std::size_t>(width + 1) * step * lanes;
+    const float* t11 = t01 + static_cast<std::size_t>(step) * lanes;
     for (int i = 0; i < lanes; ++i) {
         const float top = t00[i] + (t10[i] - t00[i]) * fx, bottom = t01[i] + (t11[i] - t01[i]) * fx;
         out[i] = top + (bottom - top) * fz;
@@ -44,9 +44,16 @@ template <int n>
     const int w = batch.width, d = batch.depth;
     const auto row = static_cast<std::size_t>(s + 1) * n;
     std::vector<float> grid(row * static_cast<std::size_t>(s + 1));
+    std::array<float, n> departure{}, own;
     for (int j = 0; j <= s; ++j)
-        for (int i = 0; i <= s; ++i)
-            batch.sample(float(w) * float(i) / float(s), float(d) * float(j) / float(s), &grid[std::size_t(j) * row + std::size_t(i) * n]);
+        for (int i = 0; i <= s; ++i) {
+            const float x = float(w) * float(i) / float(s), z = float(d) * float(j) / float(s);
+            float* at = &grid[std::size_t(j) * row + std::size_t(i) * n];
+            batch.sample(x, z, at, batch.step);
+            if (batch.step == 1) continue;
+            batch.sample(x, z, own.data());
+            for (int k = 0; k < n; ++k) departure[k] = std::max(departure[k], std::fabs(at[k] - own[k]));
+        }
     std::vector<int> cells(static_cast<std::size_t>(w + 1));
     std::vector<float> fus(static_cast<std::size_t>(w + 1));
     for (int x = 0; x <= w; ++x) {
@@ -56,6 +63,7 @@ template <int n>
     }
     const int xm = w / 2, zm = d / 2;
     std::array<PatchBatch::Lanes, 4> worst{};
+    for (auto& quarter : worst) std::copy(departure.begin(), departure.end(), quarter.begin());
     for (int z = 0; z <= d; ++z) {
         const float v = float(z) / float(d) * float(s);
         const int j = std::min(static_cast<int>(v), s - 1);

@@ -21,6 +21,9 @@ struct PatchBatch {
     using Lanes = std::array<float, kSize>;
     int width = 0, depth = 0;  // texels
     int lanes = kSize;
+    /// The pyramid lattice the patches' vertices sample (HeightPyramid.h): every step-th texel, a
+    /// divisor of width and depth.
+    int step = 1;
     std::vector<glm::ivec2> corners;
     /// The map's texels over each patch, row after row of width + 1, [texel * lanes + patch]
     /// (lanes past the patches are zero and ignored): floats(width, depth, lanes) of them, held by the
@@ -30,16 +33,17 @@ struct PatchBatch {
     static std::size_t floats(int width, int depth, int lanes) { return static_cast<std::size_t>(width + 1) * (depth + 1) * lanes; }
     /// Copies the patches' texels into `texels`, zeroed beforehand.
     void gather(const Heightmap& map);
-    /// The surface, bilinear between texels as the texture filter is, at (x, z) texels from each
-    /// patch's low corner (within the patch), into out[0..lanes).
-    void sample(float x, float z, float* out) const;
+    /// The surface, bilinear between the texels of lattice `step` as the texture filter is, at
+    /// (x, z) texels from each patch's low corner (within the patch), into out[0..lanes).
+    void sample(float x, float z, float* out, int step = 1) const;
 };
 
 /// The regular grid of s x s segments against the surface at each texel of each patch of the
 /// batch: the larger error of the cell's two triangulations (the tessellator's diagonals are not
 /// known), its maximum in each quarter of the patch ([0] low x low z, [1] high x, [2] high z,
 /// [3] both; the middle lines belong to both sides), lanes past the batch's zero. Grid vertices are
-/// sampled as the shader does.
+/// sampled as the shader does; off the map's own lattice (batch.step) each quarter also takes the
+/// largest departure of any vertex from the map, which a triangle through it can reach.
 std::array<PatchBatch::Lanes, 4> measureGrid(const PatchBatch& batch, int s);
 
 }  // namespace tessera::terrain

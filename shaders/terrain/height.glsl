@@ -33,3 +33,42 @@ uniform sampler2D u_height;  // metres; texel (i, j) is the height at texel posi
 float heightAt(vec2 texel) { return textureLod(u_height, (texel + 0.5) / u_mapSize, 0.0).r; }
 float heightTexel(ivec2 texel) { return texelFetch(u_height, texel, 0).r; }
 #endif
+
+#ifdef HEIGHT_PYRAMID
+// The height pyramid's levels above the map (engine/terrain/HeightPyramid.h): one array of square
+// tiles of u_pyramidSide overlapping by one texel, level L's lattice (every 2^L-th texel) from
+// layer u_pyramidLayer[L] on, row after row (engine/render/HeightTiles.h, PyramidTiles).
+uniform sampler2DArray u_pyramid;
+uniform int u_pyramidSide;
+uniform int u_pyramidLayer[8];  // per pyramid level: its first tile's layer
+uniform int u_pyramidOf[8];     // per tree level: the pyramid level its vertices sample
+
+ivec2 latticeSide(int level) { return ((ivec2(u_mapSize) - 1) >> level) + 1; }
+
+// The layer of the tile holding lattice position q of `level`, and q within it.
+int pyramidTile(int level, vec2 q, out vec2 local) {
+    ivec2 side = latticeSide(level);
+    q = clamp(q, vec2(0.0), vec2(side - 1));
+    int span = u_pyramidSide - 1;
+    ivec2 tiles = (side - 2) / span + 1;
+    ivec2 tile = clamp(ivec2(floor(q / float(span))), ivec2(0), tiles - 1);
+    local = q - vec2(tile * span);
+    return u_pyramidLayer[level] + tile.y * tiles.x + tile.x;
+}
+
+// Level `level`'s surface at map texel position `texel` (level 0: the map's own).
+float pyramidHeightAt(int level, vec2 texel) {
+    if (level == 0) return heightAt(texel);
+    vec2 local;
+    int layer = pyramidTile(level, texel / float(1 << level), local);
+    return textureLod(u_pyramid, vec3((local + 0.5) / float(u_pyramidSide), float(layer)), 0.0).r;
+}
+
+// The height at a lattice point of `level`: the map's own texel, fetched, at every level.
+float pyramidTexel(int level, ivec2 texel) {
+    if (level == 0) return heightTexel(texel);
+    vec2 local;
+    int layer = pyramidTile(level, vec2(texel >> level), local);
+    return texelFetch(u_pyramid, ivec3(ivec2(local), layer), 0).r;
+}
+#endif

@@ -36,6 +36,7 @@ uniform int u_levelFirst, u_levelLast, u_levelStep;  // candidate levels with th
 #endif
 #ifdef LOD_ERROR_BOUNDED
 uniform samplerBuffer u_ringWindow;
+uniform int u_edgeShifts;  // ErrorBounds::edgeShift's start in u_edgeRanges
 // ErrorBounds::ringError, then ErrorBounds::subTexel from u_subTexel on.
 uniform samplerBuffer u_rings;
 // ErrorBounds::quarterError, then quarterMinMax from u_quarterRanges on.
@@ -207,8 +208,8 @@ float subTexelStrip(int q, int side, int outer, int inner, ivec2 extent) {
     return tableAt(u_rings, pattern) * tableAt(u_rings, roughness) + tableAt(u_rings, pattern + 1) * tableAt(u_rings, roughness + 1);
 }
 
-// innerError() in engine/terrain/LodPolicy.cpp.
-float innerError(int q, ivec4 edges, float outer[4], int s, ivec2 extent, vec4 d, vec4 strip, float limit) {
+// innerError() in engine/terrain/LodPolicy.cpp; shift: PatchRef::shift.
+float innerError(int q, ivec4 edges, float outer[4], int s, ivec2 extent, vec4 d, vec4 strip, vec4 shift, float limit) {
     int size = max(extent.x, extent.y);
     float worst = quartersError(q, s, d);
     for (int e = 0; e < 4 && worst <= limit; ++e) {
@@ -227,20 +228,23 @@ float innerError(int q, ivec4 edges, float outer[4], int s, ivec2 extent, vec4 d
             int row = g_ringBase + ((q - g_patchBase) * 4 + e) * g_ringInner * (2 * u_ringBand + 1);  // + RingPatterns::pairRow(outer, s)
             error = tableAt(u_rings, row + (s - 1) * (2 * u_ringBand + 1) + k + u_ringBand);
         }
-        worst = worse(worst, error * errorScale(strip[e]));
+        worst = worse(worst, (error + shift[e]) * errorScale(strip[e]));
     }
     return worst;
 }
 
 // chooseInnerLevel() in engine/terrain/LodPolicy.cpp (edges: the patch's edge numbers, as GL's
-// outer levels), split over the control shader's invocations:
+// outer levels; join: PatchNode::join), split over the control shader's invocations:
 // `lane` of `lanes` tries every lanes-th candidate from the first and returns the first that meets
 // the target, or 0; the smallest of the lanes' answers is the serial scan's. Where it finds none,
 // `best` is its candidate of least error `least` (the first of equals; 0 and +infinity where all
 // are infinite), and the least of the lanes' is the twin's fall-back; past those, innerFallback().
-float chooseInnerLevel(int px, int pz, ivec4 edges, float outer[4], float interior, int lane, int lanes, out float best,
+float chooseInnerLevel(int px, int pz, ivec4 edges, ivec4 join, float outer[4], float interior, int lane, int lanes, out float best,
                        out float least) {
     int q = g_patchBase + pz * g_count.x + px;
+    vec4 shift = vec4(0.0);
+    for (int e = 0; e < 4; ++e)
+        if (join[e] < 0) shift[e] = tableAt(u_edgeRanges, u_edgeShifts + edges[e]);
     vec4 d = quarterDepths(px, pz);
     vec4 strip = vec4(min(d[0], d[2]), min(d[0], d[1]), min(d[1], d[3]), min(d[2], d[3]));
     ivec2 extent = ivec2(patchHi(px, pz) - patchLo(px, pz));
@@ -250,9 +254,9 @@ float chooseInnerLevel(int px, int pz, ivec4 edges, float outer[4], float interi
     best = 0.0;
     least = kInfinity;
     for (int s = first; s <= last; s += lanes)
-        if (innerError(q, edges, outer, s, extent, d, strip, u_lodKnob) <= u_lodKnob) return float(s);
+        if (innerError(q, edges, outer, s, extent, d, strip, shift, u_lodKnob) <= u_lodKnob) return float(s);
     for (int s = first; s <= last; s += lanes) {
-        float e = innerError(q, edges, outer, s, extent, d, strip, least);
+        float e = innerError(q, edges, outer, s, extent, d, strip, shift, least);
         if (e < least) {
             least = e;
             best = float(s);

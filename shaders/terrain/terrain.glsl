@@ -99,7 +99,7 @@ void main() {
     float sides[4] = joined(float[4](p_side[0], p_side[1], p_side[2], p_side[3]), node.join);
     if (!culled && g_exact) {
         float best, least;
-        p_inner[lane] = chooseInnerLevel(px, pz, edges, sides, level, lane, 4, best, least);
+        p_inner[lane] = chooseInnerLevel(px, pz, edges, node.join, sides, level, lane, 4, best, least);
         p_best[lane] = best;
         p_least[lane] = least;
     }
@@ -182,10 +182,10 @@ out SurfaceData {
 // A vertex on a side with a 2:1 join (PatchNode::join), placed along the side: its index i among
 // the coarse side's 2f segments from that side's low end, then start + i * (length / 2f), the
 // same expression of the same numbers in the coarse patch and in both fine ones, so the join is
-// bit-identical; the ends and the middle are the integer corners themselves. Under fractional odd
-// spacing the coarse side has 2f + 1 segments and its middle one folds to nothing.
-// coord: the tessellation coordinate along the side; lo and size: this patch's along that axis.
-float alongJoin(int join, float coord, float lo, float size) {
+// bit-identical; the ends and the middle are the integer corners themselves (`corner` set true).
+// Under fractional odd spacing the coarse side has 2f + 1 segments and its middle one folds to
+// nothing. coord: the tessellation coordinate along the side; lo and size: this patch's along that axis.
+float alongJoin(int join, float coord, float lo, float size, inout bool corner) {
     int f, i;
     float start, length;
     if (join > 0) {
@@ -200,6 +200,7 @@ float alongJoin(int join, float coord, float lo, float size) {
         start = floor(lo / length) * length;
         i = int(round(coord * float(f))) + (lo > start ? f : 0);
     }
+    corner = corner || i == 0 || i == f || i == 2 * f;
     if (i == 0) return start;
     if (i == f) return start + size * (join > 0 ? 0.5 : 1.0);
     if (i == 2 * f) return start + length;
@@ -239,11 +240,27 @@ void main() {
     precise vec2 texel = mix(mix(i_vertex[0].texel, i_vertex[1].texel, gl_TessCoord.x),
                              mix(i_vertex[3].texel, i_vertex[2].texel, gl_TessCoord.x), gl_TessCoord.y);
     vec2 first = i_vertex[0].texel, size = i_vertex[2].texel - i_vertex[0].texel;
-    if (o_join[0] != 0 && gl_TessCoord.x == 0.0) texel.y = alongJoin(o_join[0], gl_TessCoord.y, first.y, size.y);
-    if (o_join[2] != 0 && gl_TessCoord.x == 1.0) texel.y = alongJoin(o_join[2], gl_TessCoord.y, first.y, size.y);
-    if (o_join[1] != 0 && gl_TessCoord.y == 0.0) texel.x = alongJoin(o_join[1], gl_TessCoord.x, first.x, size.x);
-    if (o_join[3] != 0 && gl_TessCoord.y == 1.0) texel.x = alongJoin(o_join[3], gl_TessCoord.x, first.x, size.x);
+    // Under HEIGHT_PYRAMID the patch samples its tree level's pyramid level, a fine side of a join
+    // the coarse side's, and every corner (and a join's middle) fetches its texel, which all
+    // levels hold alike: so both patches of any shared vertex take the same height.
+    bool corner = (gl_TessCoord.x == 0.0 || gl_TessCoord.x == 1.0) && (gl_TessCoord.y == 0.0 || gl_TessCoord.y == 1.0);
+    bool fineSide = false;
+    for (int side = 0; side < 4; ++side) {
+        bool on = side % 2 == 0 ? gl_TessCoord.x == float(side / 2) : gl_TessCoord.y == float(side / 2);
+        if (o_join[side] == 0 || !on) continue;
+        if (side % 2 == 0)
+            texel.y = alongJoin(o_join[side], gl_TessCoord.y, first.y, size.y, corner);
+        else
+            texel.x = alongJoin(o_join[side], gl_TessCoord.x, first.x, size.x, corner);
+        fineSide = fineSide || o_join[side] < 0;
+    }
+#ifdef HEIGHT_PYRAMID
+    int treeLevel = u_nodes.nodes[u_firstPatch + gl_PrimitiveID].cell.x;
+    int level = u_pyramidOf[fineSide ? min(treeLevel + 1, 7) : treeLevel];
+    float h = corner ? pyramidTexel(level, ivec2(texel)) : pyramidHeightAt(level, texel);
+#else
     float h = heightAt(texel);
+#endif
 #ifdef EFFECT_EDGE_NUDGE
     vec2 placed = edgeNudge(texel);
 #else
@@ -255,9 +272,18 @@ void main() {
 #ifndef EFFECT_WIREFRAME
     // Central differences in world units, one-sided at the map's border over the distance there
     // is (clamped samples over the full 2 texels would halve the gradient): Heightmap::normalAt().
+    // Under HEIGHT_PYRAMID over the lattice of the level the height came from.
+#ifdef HEIGHT_PYRAMID
+    float step = float(1 << level);
+    vec2 lo = max(texel - step, vec2(0.0)), hi = min(texel + step, vec2(latticeSide(level) - 1) * step);
+#define HEIGHT_SAMPLE(at) pyramidHeightAt(level, at)
+#else
     vec2 lo = max(texel - 1.0, vec2(0.0)), hi = min(texel + 1.0, u_mapSize - 1.0);
-    float dx = (heightAt(vec2(hi.x, texel.y)) - heightAt(vec2(lo.x, texel.y))) / ((hi.x - lo.x) * u_texelSize.x);
-    float dz = (heightAt(vec2(texel.x, hi.y)) - heightAt(vec2(texel.x, lo.y))) / ((hi.y - lo.y) * u_texelSize.y);
+#define HEIGHT_SAMPLE(at) heightAt(at)
+#endif
+    float dx = (HEIGHT_SAMPLE(vec2(hi.x, texel.y)) - HEIGHT_SAMPLE(vec2(lo.x, texel.y))) / ((hi.x - lo.x) * u_texelSize.x);
+    float dz = (HEIGHT_SAMPLE(vec2(texel.x, hi.y)) - HEIGHT_SAMPLE(vec2(texel.x, lo.y))) / ((hi.y - lo.y) * u_texelSize.y);
+#undef HEIGHT_SAMPLE
     vec3 normal = normalize(u_normalMatrix * vec3(-dx, 1.0, -dz));
     o_surface.normal = normal;
 #else

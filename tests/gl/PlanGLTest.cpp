@@ -111,7 +111,7 @@ TEST_F(PlanGLTest, PlannedTableSizesAreTheBuiltTables) {
         const auto bytes = [](std::size_t floats) { return (std::int64_t(floats) + 3) / 4 * 16; };
         EXPECT_EQ(f.plan.bytes(FrameBuffer::PatchBounds), bytes(b->patchBounds.size()));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::EdgeErrors), bytes(b->edgeError.size()));
-        EXPECT_EQ(f.plan.bytes(FrameBuffer::EdgeRanges), bytes(b->edgeMinMax.size()));
+        EXPECT_EQ(f.plan.bytes(FrameBuffer::EdgeRanges), bytes(b->edgeMinMax.size() + b->edgeShift.size()));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::InteriorErrors), bytes(b->interiorError.size()));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::RingWindowErrors), bytes(b->ringWindowError.size()));
         EXPECT_EQ(f.plan.bytes(FrameBuffer::Quarters), bytes(b->quarterError.size() + b->quarterMinMax.size()));

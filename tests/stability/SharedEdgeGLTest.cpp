@@ -32,17 +32,26 @@ namespace {
 
 // levels: the patch tree's (1: the fixed grid of 32-texel patches; 0: sizes 16 up to the map, so
 // that frames mix sizes and every 2:1 join is checked as well, and must occur in each case).
-void expectWatertightEverywhere(const terrain::Heightmap& map, Spacing spacing, const std::vector<Case>& cases, int levels = 1) {
+// Returns the drawn patches that sampled the height pyramid, and the joins whose fine side sampled
+// a coarser pyramid level than its own.
+struct PyramidCounts {
+    int patches = 0, joins = 0;
+};
+PyramidCounts expectWatertightEverywhere(const terrain::Heightmap& map, Spacing spacing, const std::vector<Case>& cases, int levels = 1) {
+    PyramidCounts counts;
     auto renderer = test::terrainRig(map, levels == 1 ? 32 : 16, levels);
-    ASSERT_TRUE(renderer) << renderer.error().message;
+    EXPECT_TRUE(renderer) << renderer.error().message;
+    if (!renderer) return counts;
     auto target = gl::OffscreenTarget::create(96, 72, 0);
-    ASSERT_TRUE(target);
+    EXPECT_TRUE(target);
+    if (!target) return counts;
     target.value().bind();
     const glm::dvec3 e = terrain::worldExtent(map);
 
     const glm::dvec3 eyes[] = {{-0.25 * e.x, 2500.0, 1.25 * e.z}, {0.3 * e.x, 900.0, 0.7 * e.z}, {0.55 * e.x, 1400.0, 0.45 * e.z}};
     for (const Case& c : cases) {
         int joins = 0, sizes = 0;
+        const std::vector<int>& sampled = renderer.value()->renderer.pyramid().ofTreeLevel;
         for (const glm::dvec3& eye : eyes) {
             math::CameraDesc d = terrain::overviewCamera(map, 4.0 / 3.0, 50.0);
             d.eye = eye;
@@ -56,12 +65,16 @@ void expectWatertightEverywhere(const terrain::Heightmap& map, Spacing spacing, 
             for (const terrain::PatchNode& n : renderer.value()->renderer.drawnPatches()) {
                 sizes |= 1 << n.level;
                 for (int j : n.join) joins += j > 0;
+                if (levels == 1) continue;
+                counts.patches += sampled[std::size_t(n.level)] > 0;
+                for (int j : n.join) counts.joins += j < 0 && sampled[std::size_t(n.level) + 1] > sampled[std::size_t(n.level)];
             }
         }
         if (levels == 1) continue;
         EXPECT_GT(joins, 0) << terrain::lodPolicyName(c.policy) << ": no 2:1 join in any frame";
         EXPECT_GE(std::popcount(unsigned(sizes)), 2) << terrain::lodPolicyName(c.policy) << ": one patch size only";
     }
+    return counts;
 }
 
 }  // namespace
@@ -82,8 +95,16 @@ TEST_P(SharedEdgeGLTest, NonSquareTexelsShareEdgesBitForBit) {
 // A hierarchy of patch sizes: sides where a patch meets two of half its size share every vertex
 // with them bit for bit, through the evaluation shader's placement along the join.
 TEST_P(SharedEdgeGLTest, MixedPatchSizesJoinBitForBit) {
-    expectWatertightEverywhere(test::shippedHills(), GetParam(),
-                               {{LodPolicy::Distance, 25.0f}, {LodPolicy::EdgePixels, 3.0f}, {LodPolicy::ErrorBounded, 2.0f}, {LodPolicy::ErrorBounded, 6.0f}}, 0);
+    const PyramidCounts counts = expectWatertightEverywhere(
+        test::shippedHills(), GetParam(),
+        {{LodPolicy::Distance, 25.0f}, {LodPolicy::Distance, 40.0f}, {LodPolicy::EdgePixels, 3.0f}, {LodPolicy::ErrorBounded, 2.0f},
+         {LodPolicy::ErrorBounded, 6.0f}},
+        0);
+    // Its 128- and 256-texel patches sample pyramid levels 1 and 2 (terrain/HeightPyramid.h).
+    // Distance at 40 joins 64-texel patches to 128-texel ones at 9 segments, whose vertices lie
+    // off level 1's lattice: a fine side sampling its own level there fails the join.
+    EXPECT_GT(counts.patches, 0) << "no patch sampled the height pyramid";
+    EXPECT_GT(counts.joins, 0) << "no join's fine side sampled a coarser pyramid level";
     expectWatertightEverywhere(test::shippedHillsNonSquare(), GetParam(), {{LodPolicy::ErrorBounded, 6.0f}}, 0);
 }
 

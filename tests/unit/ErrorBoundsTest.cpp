@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/terrain/ErrorBounds.h"
+#include "engine/terrain/HeightPyramid.h"
 #include "engine/terrain/Terrain.h"
 #include "tests/unit/LodFixtures.h"
 
@@ -154,7 +155,8 @@ TEST(ErrorBoundsTest, LargePatchesAreMeasuredUpToTheSplitLevel) {
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = float((i * 7919) % 23) + 0.3f * float(i % std::size_t(size));
     const Heightmap map = fromRows(size, size, v);
     const PatchTree tree = PatchTree::build(size, size, kFullTableTexels / 2, 4);
-    const ErrorBounds all = ErrorBounds::build(tree, map, 64, 2);
+    // Without the height pyramid, so that each level samples the map as the one-level trees do.
+    const ErrorBounds all = ErrorBounds::build(tree, map, 64, 2, nullptr, {}, false);
     for (int k = 2; k < 4; ++k) {
         const ErrorBounds own = ErrorBounds::build(PatchTree::build(size, size, kFullTableTexels << (k - 1), 1), map, 64, 2);
         const PatchGrid& grid = tree.levels[std::size_t(k)];
@@ -281,14 +283,22 @@ TEST(ErrorBoundsTest, GridTablesEqualADirectMeasureOfEachPatch) {
     const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
     const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
     const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2);
+    // The top level's 48 texels sample every other texel (HeightPyramid.h): 24 lattice cells a side.
+    ASSERT_EQ(e.pyramid, (std::vector<int>{0, 0, 1}));
     int compared = 0;
     forEachPatch(tree, [&](int k, int p, int x0, int z0, int pw, int pd) {
         const auto g = static_cast<std::size_t>(tree.patchBase[std::size_t(k)] + p);
+        const int level = e.pyramid[std::size_t(k)];
         for (int s = 1; s <= std::min(16, std::max(pw, pd)); ++s) {
-            // Grid vertex (i, j) and the height of the triangle (a, b, c) of grid vertices at texel (x, z).
+            // Grid vertex (i, j), sampled as the evaluation shader does, and the height of the
+            // triangle (a, b, c) of grid vertices at texel (x, z). Off the map's lattice every
+            // quarter also takes the farthest any vertex lies from the map (PatchBatch.h).
+            float departure = 0.0f;
             const auto vertex = [&](int i, int j) {
                 const glm::vec2 q(float(pw) * float(i) / float(s), float(pd) * float(j) / float(s));
-                return glm::vec3(q.x, map.sample(float(x0) + q.x, float(z0) + q.y), q.y);
+                const float h = pyramidHeight(map, level, float(x0) + q.x, float(z0) + q.y);
+                departure = std::max(departure, std::fabs(h - map.sample(float(x0) + q.x, float(z0) + q.y)));
+                return glm::vec3(q.x, h, q.y);
             };
             const auto onTriangle = [](glm::vec3 a, glm::vec3 b, glm::vec3 c, float x, float z) {
                 const float area = (b.x - a.x) * (c.z - a.z) - (c.x - a.x) * (b.z - a.z);
@@ -296,7 +306,9 @@ TEST(ErrorBoundsTest, GridTablesEqualADirectMeasureOfEachPatch) {
                 const float wc = ((b.x - a.x) * (z - a.z) - (x - a.x) * (b.z - a.z)) / area;
                 return a.y + wb * (b.y - a.y) + wc * (c.y - a.y);
             };
-            std::array<float, 4> worst{};
+            for (int j = 0; j <= s; ++j)
+                for (int i = 0; i <= s; ++i) vertex(i, j);
+            std::array<float, 4> worst{departure, departure, departure, departure};
             for (int z = 0; z <= pd; ++z)
                 for (int x = 0; x <= pw; ++x) {
                     const float u = float(x) / float(pw) * float(s), v = float(z) / float(pd) * float(s);
