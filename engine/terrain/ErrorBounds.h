@@ -3,6 +3,8 @@
 // distance between the surface that count produces and the full-resolution heightmap; and for
 // the transition rings beside each edge, either the exact error of the driver's own stitching
 // (RingPatterns, per outer and inner level) or, without it, a looser window bound per level.
+// Vertices are measured at the heights the evaluation shader gives them: above the base, from
+// the level of the height pyramid their tree level samples (HeightPyramid.h).
 #pragma once
 
 #include <array>
