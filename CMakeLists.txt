@@ -87,7 +87,7 @@ tessera_module(gl
   DEPS tessera_core PkgConfig::EPOXY PkgConfig::GLFW glm::glm ${CMAKE_DL_LIBS})
 target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 tessera_module(render
-  SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp engine/render/HeightTiles.cpp
+  SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp engine/render/HeightTiles.cpp engine/render/HeightResidency.cpp
           engine/render/ImageFile.cpp engine/render/Accuracy.cpp engine/render/RingCapture.cpp engine/render/FramePlan.cpp
           engine/render/Supersample.cpp engine/render/LodInputs.cpp engine/render/Present.cpp engine/render/TableTexture.cpp
           engine/render/EffectParams.cpp engine/render/Particles.cpp engine/render/Meshes.cpp engine/render/ObjectPass.cpp

@@ -43,6 +43,7 @@ struct RenderOptions {
     bool glDebug = false;
     bool wireframe = false;
     int textureLimit = 0;  // 0: the context's
+    double heightBudgetMb = 0.0;  // 0: the whole map on the GPU
 };
 
 nlohmann::json statsJson(const render::FrameStats& s, std::int64_t predictedCpu, const gl::ContextInfo& info) {
@@ -176,7 +177,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto terrainData = terrain::Terrain::create(map.value(), sc.patchTexels, sc.patchLevels, info.maxTessLevel);
     if (!terrainData) return fail(terrainData.error());
     render::ProgramCache programs;
-    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs);
+    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, std::int64_t(o.heightBudgetMb * double(1 << 20)));
     if (!renderer) return fail(renderer.error());
     const bool reversed = desc.depth == math::DepthMode::ReversedZ;
     const int n = sc.supersample;
@@ -222,6 +223,15 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
         json["heightmap"] = heightmapJson(map.value(), worldOffset);
         json["preprocessing"] = preprocessingJson(terrainData.value());
         json["preprocessing"]["height_tiles"] = heightTilesJson(r.heightTiles());
+        json["preprocessing"]["height_pyramid"] =
+            r.pyramid().present() ? nlohmann::json{{"tile_side", r.pyramid().side}, {"tiles", r.pyramid().layers}, {"bytes", r.pyramid().bytes()}}
+                                  : nlohmann::json(nullptr);
+        const render::HeightResidency* resident = r.residency();
+        json["preprocessing"]["height_residency"] =
+            resident ? nlohmann::json{{"tile_side", resident->tiles().side.x}, {"tiles", resident->tiles().layers()},
+                                      {"slots", resident->slots()}, {"bytes", resident->bytes()}, {"resident", resident->resident()},
+                                      {"uploads", resident->uploads()}}
+                     : nlohmann::json(nullptr);
         std::ofstream file(o.stats);
         file << json.dump(2) << "\n";
         if (!file) return report({core::ErrorCode::OutputFailed, "cannot write '" + o.stats + "'"});
@@ -270,6 +280,9 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     cmd->add_option("--stats", o.stats, "write JSON statistics here (turns on level capture)");
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");
     addTextureLimitOption(*cmd, o.textureLimit);
+    cmd->add_option("--height-budget", o.heightBudgetMb,
+                    "keep at most N MB of the map's own heights on the GPU, in tiles resident by view (a patch tree with a pyramid)")
+        ->check(CLI::Range(0.001, 1048576.0));
     for (CLI::Option* opt : cmd->get_options())
         if (opt != sceneOption && opt->get_name() != "--help" && opt->get_name() != "--out" && opt->get_name() != "--exr" &&
             opt->get_name() != "--stats" && opt->get_name() != "--gl-debug")

@@ -42,7 +42,7 @@ gtest_discover_tests(tessera_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 # Hard cases that must stay exact (ctest -L stability).
 add_executable(tessera_stability_tests gl/GlTestEnvironment.cpp gl/TestTerrain.cpp gl/ImageCompare.cpp
   stability/Watertight.cpp stability/SharedEdgeGLTest.cpp stability/CommonEdgeGLTest.cpp stability/CameraGLTest.cpp
-  stability/TerrainCasesGLTest.cpp stability/SoakGLTest.cpp stability/PoppingGLTest.cpp)
+  stability/TerrainCasesGLTest.cpp stability/SoakGLTest.cpp stability/PoppingGLTest.cpp stability/ResidencyGLTest.cpp)
 target_link_libraries(tessera_stability_tests PRIVATE tessera_bench tessera_scene tessera_test_support tessera_warnings)
 target_compile_definitions(tessera_stability_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps"
   TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")

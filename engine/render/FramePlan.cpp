@@ -120,6 +120,7 @@ FrameRequest withHeightTiles(FrameRequest request, const HeightTiles& tiles, con
     request.heightTiles = tiles;
     request.pyramid = pyramid;
     if (tiles.tiled()) request.key.effects |= kEffectHeightTiles;
+    if (tiles.resident()) request.key.effects |= kEffectHeightResident;
     if (pyramid.present()) request.key.effects |= kEffectHeightPyramid;
     return request;
 }
@@ -175,6 +176,7 @@ FramePlan planFrame(const FrameRequest& r) {
         const terrain::PatchTree& tree = *r.tree;
         const std::int64_t base = tree.levels.front().patchCount(), patches = tree.patchCount();
         plan.buffers.push_back({FrameBuffer::Heightmap, r.heightTiles.bytes(r.mapWidth, r.mapHeight)});
+        if (r.heightTiles.resident()) plan.buffers.push_back({FrameBuffer::HeightSlots, std::int64_t(r.heightTiles.layers()) * 4});
         if (r.pyramid.present()) plan.buffers.push_back({FrameBuffer::HeightPyramid, r.pyramid.bytes()});
         plan.buffers.push_back({FrameBuffer::PatchCorners, patches * 4 * 8});
         // A frame draws at most one patch per base patch.

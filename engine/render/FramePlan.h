@@ -22,6 +22,7 @@ namespace tessera::render {
 // X(enumerator, name): every GPU buffer (and texture) a frame can have, in creation order.
 #define TESSERA_FRAME_BUFFERS(X)                           \
     X(Heightmap, "heightmap texture")                      \
+    X(HeightSlots, "height tile slots")                    \
     X(HeightPyramid, "height pyramid texture")             \
     X(PatchCorners, "patch corners")                       \
     X(DrawnPatches, "drawn patches")                       \

@@ -21,7 +21,7 @@ std::pair<int, int> tilesAlong(int texels, int limit) {
 }  // namespace
 
 std::int64_t HeightTiles::bytes(int width, int height) const {
-    return tiled() ? std::int64_t(side.x) * side.y * layers() * 4 : std::int64_t(width) * height * 4;
+    return tiled() ? std::int64_t(side.x) * side.y * (resident() ? slots : layers()) * 4 : std::int64_t(width) * height * 4;
 }
 
 core::Result<HeightTiles> planHeightTiles(int width, int height, int maxTextureSize, int maxLayers) {

@@ -22,8 +22,12 @@ namespace tessera::render {
 struct HeightTiles {
     glm::ivec2 side{0};   // a tile's texels along x and z; 0: one texture holds the map
     glm::ivec2 count{1};  // tiles along x and z; tile (i, j) is layer j * count.x + i
+    /// Resident by view (HeightResidency): the pool's layers, a table giving each tile's; 0: every
+    /// tile is its own layer.
+    int slots = 0;
 
     bool tiled() const { return side.x > 0; }
+    bool resident() const { return slots > 0; }
     int layers() const { return count.x * count.y; }
     /// The GPU bytes the heights take (R32F).
     std::int64_t bytes(int width, int height) const;

@@ -83,7 +83,7 @@ std::vector<std::string> RenderKey::shadedDefines(std::uint32_t reached) const {
 }
 
 RenderKey RenderKey::wireframeOverlay() const {
-    return {Shading::Phong, spacing, policy, kEffectWireframe | (effects & (kEffectCulling | kEffectHeightTiles | kEffectHeightPyramid))};
+    return {Shading::Phong, spacing, policy, kEffectWireframe | (effects & (kEffectCulling | kEffectHeightTiles | kEffectHeightPyramid | kEffectHeightResident))};
 }
 
 std::vector<RenderKey> RenderKey::all() {

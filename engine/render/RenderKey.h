@@ -54,7 +54,8 @@ enum Need : unsigned {
 // X(enumerator, name, define, stages, needs, public): public effects are the ones a scene names in
 // `[render] effects`; the others are the tests' and the benchmark's instruments, and height tiles,
 // which the renderer adds for a map past the texture limit (HeightTiles.h), and the height pyramid,
-// for a tree whose coarse levels sample it (terrain/HeightPyramid.h). Materials reach
+// for a tree whose coarse levels sample it (terrain/HeightPyramid.h), and resident tiles, past a
+// height budget (HeightResidency.h). Materials reach
 // the evaluation stage for Gouraud, which lights the tessellated vertices there.
 #define TESSERA_EFFECTS(X)                                                                                          \
     X(LevelCapture, "level-capture", "EFFECT_LEVEL_CAPTURE", kTessControl, kNeedLevelBuffer, false)                 \
@@ -71,7 +72,8 @@ enum Need : unsigned {
     X(Edges, "edges", "EFFECT_EDGES", kFragment, kNeedEdgeData | kNeedEdgePass, true)                               \
     X(Particles, "particles", "EFFECT_PARTICLES", 0u, kNeedParticles, true)                                       \
     X(HeightTiles, "height-tiles", "HEIGHT_TILES", kTessControl | kTessEvaluation, 0u, false)                      \
-    X(HeightPyramid, "height-pyramid", "HEIGHT_PYRAMID", kTessEvaluation, 0u, false)
+    X(HeightPyramid, "height-pyramid", "HEIGHT_PYRAMID", kTessControl | kTessEvaluation, 0u, false)                \
+    X(HeightResident, "height-resident", "HEIGHT_RESIDENT", kTessControl | kTessEvaluation, 0u, false)
 
 enum class EffectIndex { TESSERA_EFFECTS(TESSERA_REGISTRY_ENUMERATOR) };
 

@@ -20,7 +20,7 @@
 namespace tessera::render {
 
 core::Result<TerrainRenderer> TerrainRenderer::create(terrain::Terrain& terrain, const gl::ContextInfo& info,
-                                                      ProgramCache& programs) {
+                                                      ProgramCache& programs, std::int64_t heightBudget) {
     const terrain::Heightmap& map = terrain.heightmap();
     auto tiles = planHeightTiles(map.width(), map.height(), info.maxTextureSize, info.maxArrayTextureLayers);
     if (!tiles) return core::makeError(tiles.error().code, "heightmap '" + map.name() + "': " + tiles.error().message);
@@ -33,10 +33,17 @@ core::Result<TerrainRenderer> TerrainRenderer::create(terrain::Terrain& terrain,
     r.mInfo = info;
     r.mPrograms = &programs;
 
-    r.mTiles = tiles.value();
-    r.mHeight = uploadHeights(map, r.mTiles, std::string(frameBufferName(FrameBuffer::Heightmap)) + " " + map.name());
-    auto pyramid = planPyramid(map.width(), map.height(), terrain::pyramidLevels(terrain.tree(), info.maxTessLevel), info.maxTextureSize,
-                               info.maxArrayTextureLayers);
+    const std::vector<int> levels = terrain::pyramidLevels(terrain.tree(), info.maxTessLevel);
+    if (heightBudget > 0 && heightBudget < std::int64_t(map.width()) * map.height() * 4) {
+        auto resident = HeightResidency::create(map, terrain.tree(), levels, heightBudget, info.maxTextureSize, info.maxArrayTextureLayers);
+        if (!resident) return core::makeError(resident.error().code, "heightmap '" + map.name() + "': " + resident.error().message);
+        r.mResidency = std::move(resident).value();
+        r.mTiles = r.mResidency->tiles();
+    } else {
+        r.mTiles = tiles.value();
+        r.mHeight = uploadHeights(map, r.mTiles, std::string(frameBufferName(FrameBuffer::Heightmap)) + " " + map.name());
+    }
+    auto pyramid = planPyramid(map.width(), map.height(), levels, info.maxTextureSize, info.maxArrayTextureLayers);
     if (!pyramid) return core::makeError(pyramid.error().code, "heightmap '" + map.name() + "': " + pyramid.error().message);
     r.mPyramidTiles = pyramid.value();
     if (r.mPyramidTiles.present())
@@ -181,7 +188,20 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     const ParticleFrame particleInputs = plan.simulation.empty() ? ParticleFrame{} : particleFrame(camera, view);
     if (!plan.simulation.empty())
         if (auto st = simulateParticles(settings, particleInputs); !st) return st.error();
-    uploadPatches(mTerrain->select(lod, view));  // after the bounds, whose edge numbering it passes on
+    // After the bounds, whose edge numbering it passes on.
+    std::vector<terrain::PatchNode> drawn = mTerrain->select(lod, view);
+    if (mResidency) {
+        if (plan.has(FrameBuffer::ParticleState))
+            return core::makeError(core::ErrorCode::InvalidValue, "particles read the map's heights anywhere: they need no height budget");
+        // Each round keeps out the farthest tiles the last selection's base patches read past the
+        // pool; a handful settle any frame (the rounds only add).
+        std::vector<char> coarse(std::size_t(mTerrain->tree().levels.front().patchCount()), 0);
+        const glm::vec2 eye(view.cameraModel.x / mTerrain->heightmap().spacing().x, view.cameraModel.z / mTerrain->heightmap().spacing().y);
+        for (int round = 0; round < 8 && mResidency->keepOut(drawn, eye, coarse); ++round) drawn = mTerrain->select(lod, view, &coarse);
+        if (auto st = mResidency->makeResident(drawn, mTerrain->heightmap()); !st) return st.error();
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, mResidency->slotTable());
+    }
+    uploadPatches(std::move(drawn));
     if (plan.has(FrameBuffer::PatchBounds))
         for (GLuint i = 0; i < mTables.size(); ++i) glBindTextureUnit(kFirstTableUnit + i, mTables[i].texture.id());
     if (plan.has(FrameBuffer::LevelCapture)) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mLevelCapture.id());
@@ -192,7 +212,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     glEnable(GL_DEPTH_TEST);
     glClipControl(GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
     glDepthFunc(reversed ? GL_GREATER : GL_LESS);
-    glBindTextureUnit(0, mHeight.id());
+    glBindTextureUnit(0, mResidency ? mResidency->texture() : mHeight.id());
     if (mPyramidTiles.present()) glBindTextureUnit(kPyramidUnit, mPyramid.id());
     glBindVertexArray(mVao.id());
     glPatchParameteri(GL_PATCH_VERTICES, 4);

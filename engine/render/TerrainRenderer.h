@@ -13,6 +13,7 @@
 #include "engine/gl/PipelineQueries.h"
 #include "engine/math/Camera.h"
 #include "engine/render/FramePlan.h"
+#include "engine/render/HeightResidency.h"
 #include "engine/render/LodInputs.h"
 #include "engine/render/ObjectPass.h"
 #include "engine/render/Particles.h"
@@ -53,7 +54,10 @@ class TerrainRenderer {
 public:
     /// Uploads the heightmap (ImageTooLarge if it exceeds GL_MAX_TEXTURE_SIZE); the terrain's
     /// tables must be sized for this context's GL_MAX_TESS_GEN_LEVEL.
-    static core::Result<TerrainRenderer> create(terrain::Terrain& terrain, const gl::ContextInfo& info, ProgramCache& programs);
+    /// heightBudget: the most bytes the map's own heights may take on the GPU (0: the whole map);
+    /// past it they are resident by view (HeightResidency).
+    static core::Result<TerrainRenderer> create(terrain::Terrain& terrain, const gl::ContextInfo& info, ProgramCache& programs,
+                                                std::int64_t heightBudget = 0);
 
     /// Draws into the bound framebuffer (depth test on, clip control and depth function from the
     /// camera's depth mode) and waits for the counters; the wireframe overlay, when asked, is drawn
@@ -66,6 +70,8 @@ public:
     /// How the heights lie on the GPU (one texture, or tiles past the texture limit).
     const HeightTiles& heightTiles() const { return mTiles; }
     const PyramidTiles& pyramid() const { return mPyramidTiles; }
+    /// Past the height budget, the resident tiles; else null.
+    const HeightResidency* residency() const { return mResidency ? &*mResidency : nullptr; }
     /// The triangles' vertices of the last frame drawn with kEffectVertexCapture, three per
     /// triangle, patch after patch in draw order.
     std::vector<CapturedVertex> capturedVertices(std::int64_t triangles) const;
@@ -128,6 +134,7 @@ private:
     // Created by the first frame whose plan has them (planFrame()).
     gl::Buffer mLevelCapture, mVertexCapture;
     std::optional<ParticleSystem> mParticles;
+    std::optional<HeightResidency> mResidency;
     std::optional<ObjectPass> mObjects;  // made by the first frame with objects, again for new meshes
     gl::PipelineQueries mQueries;
 };

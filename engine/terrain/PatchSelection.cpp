@@ -76,11 +76,23 @@ constexpr std::int64_t kFewestQuadTriangles = 2;
 // 220 patches for the same triangles, 2,093 -> 2,089; wall 3.9-4.4 -> 3.4 ms a frame).
 constexpr std::int64_t kPatchCost = 4;
 
+// Whether a level-1 patch covers base patches that may not be drawn (selectPatches()'s coarse).
+bool overCoarse(const PatchTree& tree, const std::vector<char>* coarse, const PatchNode& n) {
+    if (!coarse || n.level != 1) return false;
+    const PatchGrid& base = tree.levels.front();
+    for (int i = 0; i < 4; ++i) {
+        const int x = n.px * 2 + (i & 1), z = n.pz * 2 + (i >> 1);
+        if (x < base.patchesX && z < base.patchesZ && (*coarse)[std::size_t(z * base.patchesX + x)]) return true;
+    }
+    return false;
+}
+
 // A patch is kept when it costs no more than its four children would, each drawn itself, a
-// drawn patch counting kPatchCost more triangles.
-bool keep(const PatchTree& tree, const LevelPicker& picker, Costs& costs, int level, int px, int pz) {
+// drawn patch counting kPatchCost more triangles, or when its children may not be drawn.
+bool keep(const PatchTree& tree, const LevelPicker& picker, Costs& costs, int level, int px, int pz, const std::vector<char>* coarse) {
     if (level == 0) return true;
     if (!tree.complete(level, px, pz)) return false;
+    if (overCoarse(tree, coarse, {level, px, pz, {0, 0, 0, 0}})) return true;
     if (picker.culled(level, px, pz)) return true;
     const std::int64_t own = costs(level, px, pz);
     if (own < 0) return false;
@@ -98,14 +110,15 @@ bool keep(const PatchTree& tree, const LevelPicker& picker, Costs& costs, int le
     return own <= children;
 }
 
-void visit(const PatchTree& tree, const LevelPicker& picker, Costs& costs, int level, int px, int pz, std::vector<PatchNode>& out) {
-    if (keep(tree, picker, costs, level, px, pz)) {
+void visit(const PatchTree& tree, const LevelPicker& picker, Costs& costs, int level, int px, int pz, const std::vector<char>* coarse,
+           std::vector<PatchNode>& out) {
+    if (keep(tree, picker, costs, level, px, pz, coarse)) {
         out.push_back({level, px, pz, {0, 0, 0, 0}});
         return;
     }
     const PatchGrid& below = tree.levels[std::size_t(level - 1)];
     for (int z = pz * 2; z < std::min(pz * 2 + 2, below.patchesZ); ++z)
-        for (int x = px * 2; x < std::min(px * 2 + 2, below.patchesX); ++x) visit(tree, picker, costs, level - 1, x, z, out);
+        for (int x = px * 2; x < std::min(px * 2 + 2, below.patchesX); ++x) visit(tree, picker, costs, level - 1, x, z, coarse, out);
 }
 
 void split(const PatchNode& n, std::vector<PatchNode>& out) {
@@ -115,7 +128,7 @@ void split(const PatchNode& n, std::vector<PatchNode>& out) {
 // Split until every neighbour is within one level and every join's fine level is drawable,
 // choosing each join's coarse side. Nodes only ever split (complete patches have complete
 // children), so this ends.
-void balance(const PatchTree& tree, const LevelPicker& picker, std::vector<PatchNode>& nodes) {
+void balance(const PatchTree& tree, const LevelPicker& picker, const std::vector<char>* coarse, std::vector<PatchNode>& nodes) {
     for (bool changed = true; changed;) {
         changed = false;
         Cover cover(tree);
@@ -131,8 +144,11 @@ void balance(const PatchTree& tree, const LevelPicker& picker, std::vector<Patch
                 if (finest < n.level - 1) {
                     splitIt = true;
                 } else if (finest == n.level - 1) {
-                    const int f = picker.fineJoinLevel(n, side);
+                    int f = picker.fineJoinLevel(n, side);
                     splitIt = f > picker.maxJoinLevel() || coarsest != finest;
+                    // Over coarse base patches the neighbours across a side are one level-1 patch's
+                    // two children, so only the join's level can call for a split.
+                    if (splitIt && overCoarse(tree, coarse, n)) f = std::min(f, picker.maxJoinLevel()), splitIt = false;
                     n.join[std::size_t(side)] = picker.coarseJoinLevel(f);
                 }
             }
@@ -172,21 +188,21 @@ std::vector<PatchNode> basePatches(const PatchTree& tree) {
     return nodes;
 }
 
-std::vector<PatchNode> selectPatches(const PatchTree& tree, const LevelPicker& picker) {
+std::vector<PatchNode> selectPatches(const PatchTree& tree, const LevelPicker& picker, const std::vector<char>* coarse) {
     if (tree.levelCount() == 1 || picker.params().policy == LodPolicy::Uniform) return basePatches(tree);
     const int top = tree.levelCount() - 1;
     std::vector<PatchNode> nodes;
     Costs costs(tree, picker);
     for (int pz = 0; pz < tree.levels[std::size_t(top)].patchesZ; ++pz)
-        for (int px = 0; px < tree.levels[std::size_t(top)].patchesX; ++px) visit(tree, picker, costs, top, px, pz, nodes);
+        for (int px = 0; px < tree.levels[std::size_t(top)].patchesX; ++px) visit(tree, picker, costs, top, px, pz, coarse, nodes);
     // Each pass may split patches whose joins leave them unverified; the joins are then chosen again.
     for (bool changed = true; changed;) {
-        balance(tree, picker, nodes);
+        balance(tree, picker, coarse, nodes);
         shareJoins(tree, picker, nodes);
         std::vector<PatchNode> next;
         changed = false;
         for (const PatchNode& n : nodes) {
-            if (picker.unverified(n)) {
+            if (picker.unverified(n) && !overCoarse(tree, coarse, n)) {
                 split(n, next);
                 changed = true;
             } else {

@@ -16,6 +16,10 @@ namespace tessera::terrain {
 std::vector<PatchNode> basePatches(const PatchTree& tree);
 
 /// The frame's patches, in draw order: level after level from the coarsest, row-major in each.
-std::vector<PatchNode> selectPatches(const PatchTree& tree, const LevelPicker& picker);
+/// coarse: per base patch, nonzero where it must not be drawn itself (its heights are not
+/// resident: render::HeightResidency), so that a level-1 patch over it is drawn instead; only
+/// base patches under complete level-1 patches, all four of such a patch alike. A level-1 patch
+/// the balance would split over them stays, its joins clamped to the largest drawable level.
+std::vector<PatchNode> selectPatches(const PatchTree& tree, const LevelPicker& picker, const std::vector<char>* coarse = nullptr);
 
 }  // namespace tessera::terrain

@@ -57,10 +57,10 @@ void Terrain::addRings(const RingPatterns& rings) {
         preprocess([&] { mBounds->addRings(mTree, *mMap, rings); });
 }
 
-std::vector<PatchNode> Terrain::select(const LodParams& lod, const LodView& view) {
+std::vector<PatchNode> Terrain::select(const LodParams& lod, const LodView& view, const std::vector<char>* coarse) {
     if (mTree.levelCount() == 1 || lod.policy == LodPolicy::Uniform) return basePatches(mTree);
     const ErrorBounds* b = lod.policy == LodPolicy::ErrorBounded ? &errorTables(lod) : lod.cull ? &patchBounds() : nullptr;
-    return selectPatches(mTree, LevelPicker(mTree, *mMap, lod, view, b));
+    return selectPatches(mTree, LevelPicker(mTree, *mMap, lod, view, b), coarse);
 }
 
 std::vector<QuadLevels> Terrain::levels(const std::vector<PatchNode>& drawn, const LodParams& lod, const LodView& view) const {

@@ -42,8 +42,9 @@ public:
     /// Changes whenever the bounds do, so a GPU copy knows to upload them again.
     int boundsVersion() const { return mBoundsVersion; }
 
-    /// The patches a frame of `lod` and `view` draws, in draw order (building what it reads).
-    std::vector<PatchNode> select(const LodParams& lod, const LodView& view);
+    /// The patches a frame of `lod` and `view` draws, in draw order (building what it reads);
+    /// coarse: base patches it may not draw (selectPatches()).
+    std::vector<PatchNode> select(const LodParams& lod, const LodView& view, const std::vector<char>* coarse = nullptr);
     /// The control shader's levels for each of `drawn`, from the bounds built so far.
     std::vector<QuadLevels> levels(const std::vector<PatchNode>& drawn, const LodParams& lod, const LodView& view) const;
 

@@ -5,6 +5,10 @@
 uniform sampler2DArray u_height;
 uniform ivec2 u_tileSide;    // texels along x, z; tile (i, j) starts at texel (i, j) * (u_tileSide - 1)
 uniform ivec2 u_tileCount;   // tiles along x, z; tile (i, j) is layer j * u_tileCount.x + i
+#ifdef HEIGHT_RESIDENT
+// Or, resident by view (engine/render/HeightResidency.h), the layer its slot says.
+layout(std430, binding = 9) readonly buffer HeightSlots { int slot[]; } u_heightSlots;
+#endif
 
 // The tile of a texel position and the position within it; off the map, its border (as one
 // texture's clamp to the edge).
@@ -13,7 +17,11 @@ ivec3 heightTile(vec2 texel, out vec2 local) {
     ivec2 step = u_tileSide - 1;
     ivec2 tile = clamp(ivec2(floor(texel / vec2(step))), ivec2(0), u_tileCount - 1);
     local = texel - vec2(tile * step);
+#ifdef HEIGHT_RESIDENT
+    return ivec3(tile, u_heightSlots.slot[tile.y * u_tileCount.x + tile.x]);
+#else
     return ivec3(tile, tile.y * u_tileCount.x + tile.x);
+#endif
 }
 
 float heightAt(vec2 texel) {

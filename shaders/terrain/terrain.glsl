@@ -49,8 +49,15 @@ patch out float o_patchLevel;  // the patch's highest level over the maximum, fo
 #endif
 patch out ivec4 o_join;  // PatchNode::join
 
-vec3 cornerModel(vec2 texel) {
-    return vec3(texel.x * u_texelSize.x, heightTexel(ivec2(texel)), texel.y * u_texelSize.y);
+// A corner's height is the map's texel; under HEIGHT_PYRAMID fetched from the level the patch
+// samples (the same value), so that patches above the base read no tile of the map itself.
+vec3 cornerModel(vec2 texel, int level) {
+#ifdef HEIGHT_PYRAMID
+    float h = pyramidTexel(u_pyramidOf[level], ivec2(texel));
+#else
+    float h = heightTexel(ivec2(texel));
+#endif
+    return vec3(texel.x * u_texelSize.x, h, texel.y * u_texelSize.y);
 }
 
 #ifdef LOD_ERROR_BOUNDED
@@ -75,7 +82,7 @@ void main() {
     int px = node.cell.y, pz = node.cell.z, patchId = globalPatch(node.cell);
     vec3 l[4], c[4];
     for (int i = 0; i < 4; ++i) {
-        l[i] = cornerModel(i_vertex[i].texel);
+        l[i] = cornerModel(i_vertex[i].texel, node.cell.x);
         c[i] = (u_modelToWorld * vec4(l[i], 1.0)).xyz;
     }
     bool culled = false;

@@ -26,9 +26,11 @@ struct TerrainRig {
 };
 /// A rig over `map` (which must outlive it) with `levels` patch sizes from patchTexels up, on
 /// `cache` (programs() unless given: a test that counts GL objects brings its own), its heights
-/// tiled past `textureLimit` texels a side (0: the context's limit).
+/// tiled past `textureLimit` texels a side (0: the context's limit), at most heightBudget bytes
+/// of them on the GPU (0: all; TerrainRenderer::create()).
 core::Result<std::unique_ptr<TerrainRig>> terrainRig(const terrain::Heightmap& map, int patchTexels, int levels = 1,
-                                                     render::ProgramCache* cache = nullptr, int textureLimit = 0);
+                                                     render::ProgramCache* cache = nullptr, int textureLimit = 0,
+                                                     std::int64_t heightBudget = 0);
 
 class GlTest : public ::testing::Test {
 protected:
