@@ -91,6 +91,14 @@ void addTextureLimitOption(CLI::App& app, int& limit) {
         ->check(CLI::Range(2, 1 << 20));
 }
 
+void addHeightBudgetOption(CLI::App& app, double& megabytes) {
+    app.add_option("--height-budget", megabytes,
+                   "keep at most N MB of the map's own heights on the GPU, in tiles resident by view (a patch tree with a pyramid)")
+        ->check(CLI::Range(0.001, 1048576.0));
+}
+
+std::int64_t budgetBytes(double megabytes) { return std::int64_t(megabytes * double(1 << 20)); }
+
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text) {
     const auto parts = split(text, ',');
     glm::dvec3 v;

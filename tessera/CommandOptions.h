@@ -1,6 +1,7 @@
 // Command-line options shared by the tessera subcommands, and their parsing into engine types.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,10 @@ core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path
 /// an error names the scene file it came from (none for a scene made from options).
 core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxSide);
 
+/// --height-budget: at most N MB of the map's heights on the GPU (TerrainRenderer::create()); 0 unset
+void addHeightBudgetOption(CLI::App& app, double& megabytes);
+/// The budget in bytes.
+std::int64_t budgetBytes(double megabytes);
 /// --texture-limit: heights tiled past N texels a side instead of the context's limit
 /// (gl::ContextInfo::withTextureLimit()).
 void addTextureLimitOption(CLI::App& app, int& limit);

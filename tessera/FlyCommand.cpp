@@ -35,6 +35,7 @@ struct FlyOptions {
     double fixedStep = 0.0;
     std::string size = "1280x720";
     int msaa = 4;
+    double heightBudgetMb = 0.0;  // 0: the whole map on the GPU
     bool glDebug = false;
 };
 
@@ -110,7 +111,7 @@ int run(const FlyOptions& o) {
                                             sc ? sc->patchLevels : o.terrain.patchLevels, info.maxTessLevel);
     if (!terrainData) return report(terrainData.error());
     render::ProgramCache programs;
-    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs);
+    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budgetBytes(o.heightBudgetMb));
     if (!renderer) return report(renderer.error());
 
     std::optional<bench::FlightPath> path;
@@ -289,6 +290,7 @@ std::function<int()> addFlyCommand(CLI::App& app) {
     cmd->add_option("--fixed-step", o.fixedStep, "seconds of flight per frame instead of real time (reproducible runs)");
     cmd->add_option("--size", o.size, "window size WxH")->capture_default_str();
     cmd->add_option("--msaa", o.msaa, "MSAA samples of the window")->capture_default_str();
+    addHeightBudgetOption(*cmd, o.heightBudgetMb);
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");
     cmd->footer("Keys:\n" + std::string(fly::keyHelp()) +
                 "\nWithout a display, run it under xvfb-run, or use the headless commands (render, bench).");

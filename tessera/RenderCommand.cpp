@@ -177,7 +177,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto terrainData = terrain::Terrain::create(map.value(), sc.patchTexels, sc.patchLevels, info.maxTessLevel);
     if (!terrainData) return fail(terrainData.error());
     render::ProgramCache programs;
-    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, std::int64_t(o.heightBudgetMb * double(1 << 20)));
+    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budgetBytes(o.heightBudgetMb));
     if (!renderer) return fail(renderer.error());
     const bool reversed = desc.depth == math::DepthMode::ReversedZ;
     const int n = sc.supersample;
@@ -280,9 +280,7 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     cmd->add_option("--stats", o.stats, "write JSON statistics here (turns on level capture)");
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");
     addTextureLimitOption(*cmd, o.textureLimit);
-    cmd->add_option("--height-budget", o.heightBudgetMb,
-                    "keep at most N MB of the map's own heights on the GPU, in tiles resident by view (a patch tree with a pyramid)")
-        ->check(CLI::Range(0.001, 1048576.0));
+    addHeightBudgetOption(*cmd, o.heightBudgetMb);
     for (CLI::Option* opt : cmd->get_options())
         if (opt != sceneOption && opt->get_name() != "--help" && opt->get_name() != "--out" && opt->get_name() != "--exr" &&
             opt->get_name() != "--stats" && opt->get_name() != "--gl-debug")

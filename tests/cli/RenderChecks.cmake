@@ -65,6 +65,22 @@ if(NOT tiledGenerated EQUAL generated OR NOT tiledPredicted EQUAL generated OR N
 endif()
 expect_run(2 "--texture-limit: Value 1 not in range" render --heightmap ${HILLS} --texture-limit 1 --out ${WORK}/no.png)
 
+# A height budget of three of the four tiles of 129 (199,692 bytes): the heights resident by view,
+# reported, the primitives as predicted; the pyramid above them reported too. Without a tree it is
+# refused by name.
+expect_run(0 "wrote ${WORK}/budget.json" render --heightmap ${HILLS} --size 160x120 --msaa 0 --texture-limit 129
+           --patch-texels 64 --patch-levels 0 --height-budget 0.2 --out ${WORK}/budget.png --stats ${WORK}/budget.json)
+file(READ ${WORK}/budget.json budget)
+string(JSON budgetGenerated GET "${budget}" primitives_generated)
+string(JSON budgetPredicted GET "${budget}" primitives_predicted_cpu)
+string(JSON slots GET "${budget}" preprocessing height_residency slots)
+string(JSON residentTiles GET "${budget}" preprocessing height_residency tiles)
+string(JSON pyramidTiles GET "${budget}" preprocessing height_pyramid tiles)
+if(NOT budgetGenerated EQUAL budgetPredicted OR NOT slots EQUAL 3 OR NOT residentTiles EQUAL 4 OR pyramidTiles LESS 1)
+  fail("budget frame: ${budgetGenerated} generated, ${budgetPredicted} predicted, ${slots} slots of ${residentTiles} tiles, pyramid ${pyramidTiles}")
+endif()
+expect_run(2 "samples the height pyramid" render --heightmap ${HILLS} --texture-limit 129 --height-budget 0.2 --out ${WORK}/no.png)
+
 # An error-bounded frame over a tree reports the tables it built, their time and their memory.
 expect_run(0 "wrote ${WORK}/bounded.json" render --heightmap ${HILLS} --size 160x120 --msaa 0 --policy error-bounded
            --knob 2 --spacing equal --patch-texels 16 --patch-levels 0 --out ${WORK}/bounded.png --stats ${WORK}/bounded.json)
