@@ -10,17 +10,17 @@
 namespace tessera::render {
 namespace {
 
-std::string megabytes(std::int64_t bytes) { return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MB"; }
+std::string bytesText(std::int64_t bytes) { return std::to_string(bytes) + " bytes"; }
 
 }  // namespace
 
 core::Result<HeightResidency> HeightResidency::create(const terrain::Heightmap& map, const terrain::PatchTree& tree,
                                                       const std::vector<int>& pyramid, std::int64_t budgetBytes, int maxTextureSize,
                                                       int maxLayers) {
-    const std::string budget = "height budget " + megabytes(budgetBytes);
+    const std::string budget = "height budget of " + bytesText(budgetBytes);
     if (pyramid.size() < 2 || pyramid[1] == 0)
         return core::makeError(core::ErrorCode::InvalidValue,
-                               budget + " is below the map's " + megabytes(std::int64_t(map.width()) * map.height() * 4) +
+                               budget + " is below the map's " + bytesText(std::int64_t(map.width()) * map.height() * 4) +
                                    ", which needs a patch tree whose second level samples the height pyramid (--patch-levels 0 and "
                                    "--patch-texels at least GL_MAX_TESS_GEN_LEVEL)");
     HeightResidency r;
