@@ -109,17 +109,6 @@ LevelPyramid levelPyramid(const std::vector<int>& pyramid, int level) {
     return {at(level), at(level - 1), level + 1 < int(pyramid.size()) ? at(level + 1) : at(level)};
 }
 
-// How far a vertex of patch b can lie from the map: its own pyramid level's departure over the
-// patch, and, on a side that is a fine side of a join, the coarser level's along the edge.
-float vertexDeparture(const Heightmap& map, const PatchBox& b, const LevelPyramid& pyramid) {
-    float worst = pyramidDeparture(map, pyramid.own, b.x0, b.z0, b.x1, b.z1);
-    if (pyramid.coarser == 0) return worst;
-    for (const auto& [xa, za, xb, zb] : {std::array{b.x0, b.z0, b.x0, b.z1}, std::array{b.x0, b.z0, b.x1, b.z0},
-                                         std::array{b.x1, b.z0, b.x1, b.z1}, std::array{b.x0, b.z1, b.x1, b.z1}})
-        worst = std::max(worst, pyramidLineShift(map, 0, pyramid.coarser, xa, za, xb, zb));
-    return worst;
-}
-
 // The texel ranges of a patch's quarters, [0] x0..xm x z0..zm, [1] xm..x1 x z0..zm, [2] x0..xm x
 // zm..z1, [3] xm..x1 x zm..z1: the middle lines belong to both sides.
 std::array<PatchBox, 4> quarters(const PatchBox& b) {
@@ -236,9 +225,35 @@ inline float deviationAt(const float* row, int i, float base, float slope) { ret
     return worst;
 }
 
+// Where a level samples the pyramid, the heights its vertices take on a strip's vertex lines
+// (HeightPyramid.h): [0] the edge's line, [1] and [2] the two around the first inner ring, at the
+// level's own; [3] the edge's line at the coarser level's (a fine side of a join). Both are linear
+// between texels along a line, so their texels bound the vertices' distance from a plane.
+struct VertexLines {
+    int first = 0;  // the texel along the side of entry 0
+    std::array<int, 3> line{};
+    std::array<std::vector<float>, 4> heights;
+
+    VertexLines(const Heightmap& map, const LevelPyramid& pyramid, bool alongX, std::array<int, 3> lines, int from, int to)
+        : first(from), line(lines) {
+        for (int i = 0; i < 4; ++i) {
+            heights[std::size_t(i)].resize(std::size_t(to - from + 1));
+            pyramidLine(map, i == 3 ? pyramid.coarser : pyramid.own, alongX, line[std::size_t(i % 3 == 0 ? 0 : i)], from, to,
+                        heights[std::size_t(i)].data());
+        }
+    }
+    /// The largest distance from base + slope (a - a0) of the vertices at texel a along line i.
+    float deviation(int i, int a, int a0, float base, float slope) const {
+        const float plane = base + slope * float(a - a0);
+        const float own = std::fabs(heights[std::size_t(i)][std::size_t(a - first)] - plane);
+        return i == 0 ? std::max(own, std::fabs(heights[3][std::size_t(a - first)] - plane)) : own;
+    }
+};
+
+// lines: the heights the vertices take on the window's vertex lines, or null where they are the map's.
 template <class Sums>
 [[gnu::always_inline]] inline Residual planeResidual(const Heightmap& map, const Sums& moments, int x0, int z0, int x1, int z1,
-                                                     bool alongX, int edgeLine, int ringLine) {
+                                                     bool alongX, int edgeLine, int ringLine, const VertexLines* lines) {
     // The moments of u and v over a whole window are sums of integers, in closed form; those with
     // the heights come from the patch's summed moments.
     const double nx = x1 - x0 + 1, nz = z1 - z0 + 1, n = nx * nz;
@@ -271,10 +286,19 @@ template <class Sums>
         const float base = float(coef[0] + coef[2] * (z - z0)), slope = float(coef[1]);
         const float worst = maxDeviation(row, x1 - x0 + 1, base, slope);
         res.all = std::max(res.all, worst);
-        if (alongX && vertexLine(z)) res.vertexLines = std::max(res.vertexLines, worst);
+        if (alongX && !lines && vertexLine(z)) res.vertexLines = std::max(res.vertexLines, worst);
+        if (alongX && lines)
+            for (int i = 0; i < 3; ++i)
+                for (int x = x0; z == lines->line[std::size_t(i)] && x <= x1; ++x)
+                    res.vertexLines = std::max(res.vertexLines, lines->deviation(i, x, x0, base, slope));
         if (!alongX)
-            for (int x : {edgeLine, ringLine, ringLine + 1})
-                if (x >= x0 && x <= x1) res.vertexLines = std::max(res.vertexLines, deviationAt(row, x - x0, base, slope));
+            for (int i = 0; i < 3; ++i) {
+                const int x = std::array{edgeLine, ringLine, ringLine + 1}[std::size_t(i)];
+                if (x < x0 || x > x1) continue;
+                // Across a column the plane is base + slope (x - x0) at this row.
+                res.vertexLines = std::max(res.vertexLines, lines ? lines->deviation(i, z, z, base + slope * float(x - x0), 0.0f)
+                                                                  : deviationAt(row, x - x0, base, slope));
+            }
     }
     return res;
 }
@@ -287,7 +311,7 @@ template <class Sums>
 // vertices within r_v, so the triangle (linear between its vertices) departs from the surface by
 // at most r + r_v. Multi-versioned as a whole (its windows are often a few texels wide, too short
 // for a call per row).
-TESSERA_WIDE_LOOPS float measureRing(const Heightmap& map, const PatchBox& b, const Moments& moments, int s) {
+TESSERA_WIDE_LOOPS float measureRing(const Heightmap& map, const PatchBox& b, const Moments& moments, int s, const LevelPyramid& pyramid) {
     const int w = b.x1 - b.x0, d = b.z1 - b.z0;
     // At a segment per texel or finer the ring lies in the first row of texel cells, where the
     // surface departs from any triangulation by the full-resolution floor alone.
@@ -297,16 +321,23 @@ TESSERA_WIDE_LOOPS float measureRing(const Heightmap& map, const PatchBox& b, co
     // The four strips, rows or columns across: low z, high z, low x, high x.
     const int lowZ = std::min(b.z1, b.z0 + depthZ), highZ = std::max(b.z0, b.z1 - depthZ);
     const int lowX = std::min(b.x1, b.x0 + depthX), highX = std::max(b.x0, b.x1 - depthX);
+    std::optional<std::array<VertexLines, 4>> lines;
+    if (pyramid.own != 0 || pyramid.coarser != 0)
+        lines.emplace(std::array{VertexLines(map, pyramid, true, {b.z0, b.z0 + ringZ, b.z0 + ringZ + 1}, b.x0, b.x1),
+                                 VertexLines(map, pyramid, true, {b.z1, b.z1 - ringZ - 1, b.z1 - ringZ}, b.x0, b.x1),
+                                 VertexLines(map, pyramid, false, {b.x0, b.x0 + ringX, b.x0 + ringX + 1}, b.z0, b.z1),
+                                 VertexLines(map, pyramid, false, {b.x1, b.x1 - ringX - 1, b.x1 - ringX}, b.z0, b.z1)});
+    const auto side = [&](int i) { return lines ? &(*lines)[std::size_t(i)] : nullptr; };
     const auto windows = [&](const auto& bottom, const auto& top, const auto& left, const auto& right) {
         float worst = 0.0f;
         const auto bound = [](const Residual& r) { return r.all + r.vertexLines; };
         for (int k = -1; k < s; ++k) {
             const int xa = std::clamp(b.x0 + k * w / s, b.x0, b.x1), xb = std::clamp(b.x0 + (k + 4) * w / s + 1, b.x0, b.x1);
             const int za = std::clamp(b.z0 + k * d / s, b.z0, b.z1), zb = std::clamp(b.z0 + (k + 4) * d / s + 1, b.z0, b.z1);
-            worst = std::max({worst, bound(planeResidual(map, bottom, xa, b.z0, xb, lowZ, true, b.z0, b.z0 + ringZ)),
-                              bound(planeResidual(map, top, xa, highZ, xb, b.z1, true, b.z1, b.z1 - ringZ - 1)),
-                              bound(planeResidual(map, left, b.x0, za, lowX, zb, false, b.x0, b.x0 + ringX)),
-                              bound(planeResidual(map, right, highX, za, b.x1, zb, false, b.x1, b.x1 - ringX - 1))});
+            worst = std::max({worst, bound(planeResidual(map, bottom, xa, b.z0, xb, lowZ, true, b.z0, b.z0 + ringZ, side(0))),
+                              bound(planeResidual(map, top, xa, highZ, xb, b.z1, true, b.z1, b.z1 - ringZ - 1, side(1))),
+                              bound(planeResidual(map, left, b.x0, za, lowX, zb, false, b.x0, b.x0 + ringX, side(2))),
+                              bound(planeResidual(map, right, highX, za, b.x1, zb, false, b.x1, b.x1 - ringX - 1, side(3)))});
         }
         return worst;
     };
@@ -551,8 +582,6 @@ std::vector<char> drawablePatches(const PatchTree& tree, int level) {
 }
 
 // One level's window bounds (ErrorBounds::ringWindowError), its patch p's row at out + p * maxSegments.
-// Each bound also takes how far the patch's vertices can lie from the map (vertexDeparture()): the
-// windows' residuals hold for vertices on it.
 void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments,
                          int measuredSegments, unsigned threads, std::size_t summedTexels, const LevelPyramid& pyramid, float* out) {
     // A top level of a few large patches: one patch at a time, its counts shared out (a thread
@@ -563,9 +592,8 @@ void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawabl
             if (!drawable[std::size_t(p)]) continue;
             const PatchBox b = box(grid, p);
             moments.over(map, b, summedTexels);
-            const float departure = vertexDeparture(map, b, pyramid);
             parallelFor(measuredSegments, threads, [&](int i) {
-                out[static_cast<std::size_t>(p) * maxSegments + std::size_t(i)] = measureRing(map, b, moments, i + 1) + departure;
+                out[static_cast<std::size_t>(p) * maxSegments + std::size_t(i)] = measureRing(map, b, moments, i + 1, pyramid);
             });
         }
         return;
@@ -575,9 +603,8 @@ void measureLevelWindows(const PatchGrid& grid, const std::vector<char>& drawabl
         if (!drawable[std::size_t(p)]) return;
         const PatchBox b = box(grid, p);
         moments[thread].over(map, b, summedTexels);
-        const float departure = vertexDeparture(map, b, pyramid);
         for (int s = 1; s <= measuredSegments; ++s)
-            out[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureRing(map, b, moments[thread], s) + departure;
+            out[static_cast<std::size_t>(p) * maxSegments + s - 1] = measureRing(map, b, moments[thread], s, pyramid);
     });
 }
 

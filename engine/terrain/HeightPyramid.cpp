@@ -1,4 +1,4 @@
-// Height pyramid levels and their departures from the map.
+// Height pyramid levels: which a tree level samples, their surface, and shifts between them.
 #include "engine/terrain/HeightPyramid.h"
 
 #include <algorithm>
@@ -41,26 +41,30 @@ float pyramidHeight(const Heightmap& map, int level, float x, float z) {
     return top + (bottom - top) * cz.fraction;
 }
 
-float pyramidDeparture(const Heightmap& map, int level, int x0, int z0, int x1, int z1) {
-    if (level == 0) return 0.0f;
+void pyramidLine(const Heightmap& map, int level, bool alongX, int line, int from, int to, float* out) {
     const int step = 1 << level;
-    // Each column's lattice cell, once; then each row between its two lattice rows.
-    std::vector<Cell> columns;
-    for (int x = x0; x <= x1; ++x) columns.push_back(cellAt(float(x), step, map.width()));
-    float worst = 0.0f;
-    for (int z = z0; z <= z1; ++z) {
-        const Cell cz = cellAt(float(z), step, map.height());
-        const float* a = &map.metres()[static_cast<std::size_t>(cz.lo) * map.width()];
-        const float* b = &map.metres()[static_cast<std::size_t>(std::min(cz.lo + step, map.height() - 1)) * map.width()];
-        const float* own = &map.metres()[static_cast<std::size_t>(z) * map.width()];
-        for (int x = x0; x <= x1; ++x) {
-            const Cell& cx = columns[std::size_t(x - x0)];
-            const int hi = std::min(cx.lo + step, map.width() - 1);
-            const float top = a[cx.lo] + (a[hi] - a[cx.lo]) * cx.fraction, bottom = b[cx.lo] + (b[hi] - b[cx.lo]) * cx.fraction;
-            worst = std::max(worst, std::fabs(top + (bottom - top) * cz.fraction - own[x]));
-        }
+    const int along = alongX ? map.width() : map.height(), across = alongX ? map.height() : map.width();
+    const auto at = [&](int a, int c) { return alongX ? map.at(a, c) : map.at(c, a); };  // a along, c across
+    line = std::clamp(line, 0, across - 1);  // a strip's ring line may lie one past its patch
+    if (level == 0) {
+        for (int a = from; a <= to; ++a) out[a - from] = at(a, line);
+        return;
     }
-    return worst;
+    // Across: the line between two lattice lines; along: linear between lattice points.
+    const Cell c = cellAt(float(line), step, across);
+    const int c1 = std::min(c.lo + step, across - 1);
+    const auto lattice = [&](int a) { return at(a, c.lo) + (at(a, c1) - at(a, c.lo)) * c.fraction; };
+    int cached = -1;
+    float lo = 0.0f, up = 0.0f;
+    for (int a = from; a <= to; ++a) {
+        const Cell cell = cellAt(float(a), step, along);
+        if (cell.lo != cached) {
+            cached = cell.lo;
+            lo = lattice(cell.lo);
+            up = lattice(std::min(cell.lo + step, along - 1));
+        }
+        out[a - from] = lo + (up - lo) * cell.fraction;
+    }
 }
 
 float pyramidLineShift(const Heightmap& map, int levelA, int levelB, int x0, int z0, int x1, int z1) {

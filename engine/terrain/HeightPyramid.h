@@ -26,9 +26,10 @@ inline int latticeTexels(int texels, int level) { return ((texels - 1) >> level)
 /// evaluation shader's filter samples it; within the level's lattice.
 float pyramidHeight(const Heightmap& map, int level, float x, float z);
 
-/// The largest |level L's surface - the map| over the texels [x0, x1] x [z0, z1], whose corners
-/// are lattice points of L: both are bilinear over each texel cell, so the texels bound it.
-float pyramidDeparture(const Heightmap& map, int level, int x0, int z0, int x1, int z1);
+/// Level L's surface along the texel row z = line from x = from to to (alongX), or along the
+/// column x = line from z = from to to, into out[0..to - from]: pyramidHeight() at each texel
+/// within float rounding (across first, then along), a lattice cell at a time.
+void pyramidLine(const Heightmap& map, int level, bool alongX, int line, int from, int to, float* out);
 
 /// The largest |level A's surface - level B's| over the texels of the line from (x0, z0) to
 /// (x1, z1), along x or along z, whose ends are lattice points of both: both are linear between

@@ -35,12 +35,31 @@ TEST(HeightPyramidTest, LatticePointsHoldTheMapsHeightsAndTheRestInterpolateThem
                 ASSERT_NEAR(mid, 0.5f * (map.at(x, z) + map.at(x + step, z)), 1e-4f) << level << " " << x << " " << z;
             }
     }
-    EXPECT_EQ(pyramidDeparture(map, 0, 0, 0, 48, 48), 0.0f);
-    // Level 1 departs where odd texels are not the mean of their even neighbours.
+    // Along a row, level 1 moves where odd texels are not the mean of their even neighbours.
     float worst = 0.0f;
     for (int x = 1; x < 48; x += 2) worst = std::max(worst, std::fabs(map.at(x, 0) - 0.5f * (map.at(x - 1, 0) + map.at(x + 1, 0))));
-    EXPECT_GE(pyramidDeparture(map, 1, 0, 0, 48, 48), worst);
     EXPECT_EQ(pyramidLineShift(map, 0, 1, 0, 0, 48, 0), worst);
+    EXPECT_EQ(pyramidLineShift(map, 1, 1, 0, 0, 48, 0), 0.0f);
+}
+
+// The window bounds read whole lines of a level's surface at once (ErrorBounds' VertexLines).
+TEST(HeightPyramidTest, LinesAreTheSurfaceAtEachTexel) {
+    const Heightmap map = test::syntheticMap(
+        97, 65, [](int x, int z) { return 150.0f * std::sin(float(x) * 0.11f) * std::cos(float(z) * 0.07f) + float((x * 7919 + z * 104729) % 17); },
+        "bumps");
+    std::vector<float> line(97);
+    for (int level = 0; level <= 3; ++level)
+        for (bool alongX : {true, false})
+            for (int at : {0, 5, 17, 32, 63, 64}) {
+                const int from = 3, to = alongX ? 96 : 64;
+                pyramidLine(map, level, alongX, at, from, to, line.data());
+                for (int a = from; a <= to; ++a) {
+                    const float expected = alongX ? pyramidHeight(map, level, float(a), float(at)) : pyramidHeight(map, level, float(at), float(a));
+                    // Within 1e-4 m: the line lerps across first, pyramidHeight() along first; heights
+                    // reach 170 m (float spacing 1.5e-5).
+                    ASSERT_NEAR(line[std::size_t(a - from)], expected, 1e-4f) << level << " " << alongX << " " << at << " " << a;
+                }
+            }
 }
 
 TEST(HeightPyramidTest, TilesCoverEveryLevelInTheFewestBytesWithinTheLimits) {
