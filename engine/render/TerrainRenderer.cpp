@@ -185,14 +185,15 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         programs.push_back(program.value());
         setUniforms(*program.value(), planned.key, camera, settings, lod, view);
     }
+    if (mResidency && plan.has(FrameBuffer::ParticleState))
+        return core::makeError(core::ErrorCode::InvalidValue,
+                               "particles read the map's heights anywhere, so they need all of them on the GPU: drop the height budget");
     const ParticleFrame particleInputs = plan.simulation.empty() ? ParticleFrame{} : particleFrame(camera, view);
     if (!plan.simulation.empty())
         if (auto st = simulateParticles(settings, particleInputs); !st) return st.error();
     // After the bounds, whose edge numbering it passes on.
     std::vector<terrain::PatchNode> drawn = mTerrain->select(lod, view);
     if (mResidency) {
-        if (plan.has(FrameBuffer::ParticleState))
-            return core::makeError(core::ErrorCode::InvalidValue, "particles read the map's heights anywhere: they need no height budget");
         // Each round keeps out the farthest tiles the last selection's base patches read past the
         // pool; a handful settle any frame (the rounds only add).
         std::vector<char> coarse(std::size_t(mTerrain->tree().levels.front().patchCount()), 0);

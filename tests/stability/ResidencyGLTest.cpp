@@ -138,6 +138,14 @@ TEST_F(ResidencyGLTest, BudgetsThatCannotWorkAreRefusedByName) {
         << tiny.error().message;
     EXPECT_TRUE(test::terrainRig(cut, 64, 0, nullptr, kLimit, 17 * kTileBytes));
     const terrain::Heightmap map = hills();
+    // Particles read heights anywhere: a frame with them is refused, not drawn over missing tiles.
+    auto resident = test::terrainRig(map, 64, 0, nullptr, kLimit, 8 * kTileBytes);
+    ASSERT_TRUE(resident);
+    auto particles = settings(LodPolicy::Distance, 60.0f);
+    particles.key.effects |= render::kEffectParticles;
+    const auto refused = resident.value()->renderer.draw(lowCamera(map), particles);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().message.find("particles read the map's heights anywhere"), std::string::npos) << refused.error().message;
     // Without a tree whose second level samples the pyramid nothing can be kept out.
     auto grid = test::terrainRig(map, 64, 1, nullptr, kLimit, 8 * kTileBytes);
     ASSERT_FALSE(grid);
