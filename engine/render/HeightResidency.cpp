@@ -29,7 +29,7 @@ core::Result<HeightResidency> HeightResidency::create(const terrain::Heightmap& 
     r.mMapHeight = map.height();
     const int side = std::min(kResidentTileSide, maxTextureSize);
     r.mTiles.side = {side, side};
-    r.mTiles.count = {pyramidTilesAlong(map.width(), side), pyramidTilesAlong(map.height(), side)};
+    r.mTiles.count = {tilesOfSideAlong(map.width(), side), tilesOfSideAlong(map.height(), side)};
     const std::int64_t tileBytes = std::int64_t(side) * side * 4;
     r.mSlots = int(std::min<std::int64_t>({budgetBytes / tileBytes, r.mTiles.layers(), maxLayers}));
     r.mTiles.slots = r.mSlots;
@@ -49,8 +49,7 @@ core::Result<HeightResidency> HeightResidency::create(const terrain::Heightmap& 
     r.mLastUsed.assign(std::size_t(r.mSlots), -1);
     r.mTexture = gl::Texture::create(std::string(frameBufferName(FrameBuffer::Heightmap)) + " " + map.name(), GL_TEXTURE_2D_ARRAY);
     glTextureStorage3D(r.mTexture.id(), 1, GL_R32F, side, side, r.mSlots);
-    for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTextureParameteri(r.mTexture.id(), p, GL_LINEAR);
-    for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glTextureParameteri(r.mTexture.id(), p, GL_CLAMP_TO_EDGE);
+    setHeightSampling(r.mTexture);
     r.mSlotTable = gl::Buffer::create(frameBufferName(FrameBuffer::HeightSlots));
     glNamedBufferStorage(r.mSlotTable.id(), GLsizeiptr(r.mSlotOf.size() * sizeof(int)), r.mSlotOf.data(), GL_DYNAMIC_STORAGE_BIT);
     return r;
@@ -118,7 +117,7 @@ core::Status HeightResidency::makeResident(const std::vector<terrain::PatchNode>
     for (int t : tiles)
         if (mSlotOf[std::size_t(t)] >= 0) mLastUsed[std::size_t(mSlotOf[std::size_t(t)])] = mFrame;
     const int side = mTiles.side.x;
-    std::vector<float> texels(std::size_t(side) * side);
+    std::vector<float> texels;
     bool changed = false;
     for (int t : tiles) {
         if (mSlotOf[std::size_t(t)] >= 0) continue;
@@ -128,10 +127,7 @@ core::Status HeightResidency::makeResident(const std::vector<terrain::PatchNode>
         mTileIn[slot] = t;
         mSlotOf[std::size_t(t)] = int(slot);
         mLastUsed[slot] = mFrame;
-        const glm::ivec2 start = glm::ivec2(t % mTiles.count.x, t / mTiles.count.x) * (side - 1);
-        for (int z = 0; z < side; ++z)
-            for (int x = 0; x < side; ++x)
-                texels[std::size_t(z) * side + x] = map.at(std::min(start.x + x, map.width() - 1), std::min(start.y + z, map.height() - 1));
+        fillTile(map, 1, glm::ivec2(t % mTiles.count.x, t / mTiles.count.x) * (side - 1), mTiles.side, texels);
         glTextureSubImage3D(mTexture.id(), 0, 0, 0, GLint(slot), side, side, 1, GL_RED, GL_FLOAT, texels.data());
         ++mUploads;
         changed = true;

@@ -57,7 +57,7 @@ core::Result<PyramidTiles> planPyramid(int width, int height, const std::vector<
         p.firstLayer.assign(std::size_t(top) + 1, 0);
         for (int l = 1; l <= top; ++l) {
             p.firstLayer[std::size_t(l)] = p.layers;
-            p.layers += pyramidTilesAlong(terrain::latticeTexels(width, l), side) * pyramidTilesAlong(terrain::latticeTexels(height, l), side);
+            p.layers += tilesOfSideAlong(terrain::latticeTexels(width, l), side) * tilesOfSideAlong(terrain::latticeTexels(height, l), side);
         }
         if (p.layers <= maxLayers && (!best.present() || p.bytes() < best.bytes())) best = p;
         if (side > (maxTextureSize + 1) / 2) break;
@@ -74,24 +74,19 @@ gl::Texture uploadPyramid(const terrain::Heightmap& map, const PyramidTiles& pyr
     gl::Texture texture = gl::Texture::create(label, GL_TEXTURE_2D_ARRAY);
     const int side = pyramid.side;
     glTextureStorage3D(texture.id(), 1, GL_R32F, side, side, pyramid.layers);
-    std::vector<float> tile(static_cast<std::size_t>(side) * side);
+    std::vector<float> tile;
     for (std::size_t l = 1; l < pyramid.firstLayer.size(); ++l) {
-        const int step = 1 << l, w = terrain::latticeTexels(map.width(), int(l)), h = terrain::latticeTexels(map.height(), int(l));
-        const int across = pyramidTilesAlong(w, side), down = pyramidTilesAlong(h, side);
+        const int step = 1 << l;
+        const int across = tilesOfSideAlong(terrain::latticeTexels(map.width(), int(l)), side),
+                  down = tilesOfSideAlong(terrain::latticeTexels(map.height(), int(l)), side);
         for (int j = 0; j < down; ++j)
             for (int i = 0; i < across; ++i) {
-                for (int z = 0; z < side; ++z)
-                    for (int x = 0; x < side; ++x)
-                        tile[static_cast<std::size_t>(z) * side + x] =
-                            map.at(std::min(i * (side - 1) + x, w - 1) * step, std::min(j * (side - 1) + z, h - 1) * step);
+                fillTile(map, step, glm::ivec2(i, j) * (side - 1), glm::ivec2(side), tile);
                 glTextureSubImage3D(texture.id(), 0, 0, 0, pyramid.firstLayer[l] + j * across + i, side, side, 1, GL_RED, GL_FLOAT,
                                     tile.data());
             }
     }
-    glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    setHeightSampling(texture);
     return texture;
 }
 
@@ -112,23 +107,31 @@ gl::Texture uploadHeights(const terrain::Heightmap& map, const HeightTiles& tile
         glTextureSubImage2D(texture.id(), 0, 0, 0, map.width(), map.height(), GL_RED, GL_FLOAT, map.metres().data());
     } else {
         glTextureStorage3D(texture.id(), 1, GL_R32F, tiles.side.x, tiles.side.y, tiles.layers());
-        std::vector<float> tile(static_cast<std::size_t>(tiles.side.x) * tiles.side.y);
+        std::vector<float> tile;
         for (int j = 0; j < tiles.count.y; ++j)
             for (int i = 0; i < tiles.count.x; ++i) {
-                const glm::ivec2 start = glm::ivec2(i, j) * (tiles.side - 1);
-                for (int z = 0; z < tiles.side.y; ++z)
-                    for (int x = 0; x < tiles.side.x; ++x)
-                        tile[static_cast<std::size_t>(z) * tiles.side.x + x] =
-                            map.at(std::min(start.x + x, map.width() - 1), std::min(start.y + z, map.height() - 1));
+                fillTile(map, 1, glm::ivec2(i, j) * (tiles.side - 1), tiles.side, tile);
                 glTextureSubImage3D(texture.id(), 0, 0, 0, j * tiles.count.x + i, tiles.side.x, tiles.side.y, 1, GL_RED, GL_FLOAT,
                                     tile.data());
             }
     }
+    setHeightSampling(texture);
+    return texture;
+}
+
+void fillTile(const terrain::Heightmap& map, int step, glm::ivec2 start, glm::ivec2 side, std::vector<float>& out) {
+    const glm::ivec2 last((map.width() - 1) / step, (map.height() - 1) / step);
+    out.resize(static_cast<std::size_t>(side.x) * side.y);
+    for (int z = 0; z < side.y; ++z)
+        for (int x = 0; x < side.x; ++x)
+            out[static_cast<std::size_t>(z) * side.x + x] = map.at(std::min(start.x + x, last.x) * step, std::min(start.y + z, last.y) * step);
+}
+
+void setHeightSampling(const gl::Texture& texture) {
     glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    return texture;
 }
 
 void setHeightUniforms(const gl::Program& program, const HeightTiles& tiles) {

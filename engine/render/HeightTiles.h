@@ -52,6 +52,13 @@ gl::Texture uploadHeights(const terrain::Heightmap& map, const HeightTiles& tile
 /// The sampler (texture unit 0) and, for tiles, their sides and counts.
 void setHeightUniforms(const gl::Program& program, const HeightTiles& tiles);
 
+/// One tile of `side` texels of the map's lattice `step` apart (1: the map itself; the pyramid's
+/// levels, terrain/HeightPyramid.h), from lattice point `start`, row after row into out; past the
+/// lattice's last point it repeats it, as the clamp does.
+void fillTile(const terrain::Heightmap& map, int step, glm::ivec2 start, glm::ivec2 side, std::vector<float>& out);
+/// Linear filtering, clamped to the edge: how every height texture is sampled.
+void setHeightSampling(const gl::Texture& texture);
+
 /// The height pyramid's levels 1 up to the tree's coarsest (terrain/HeightPyramid.h), each level's
 /// lattice in square tiles of `side` overlapping by one texel, in one 2-D array: level L's tile
 /// (i, j) is layer firstLayer[L] + j * tiles along x + i (shaders/terrain/height.glsl).
@@ -68,7 +75,7 @@ struct PyramidTiles {
 };
 
 /// Tiles of `side` along an axis of `points` lattice points.
-inline int pyramidTilesAlong(int points, int side) { return points <= side ? 1 : (points - 2) / (side - 1) + 1; }
+inline int tilesOfSideAlong(int points, int side) { return points <= side ? 1 : (points - 2) / (side - 1) + 1; }
 
 /// The pyramid for the levels the tree samples (pyramidLevels()): none where they are all 0. The
 /// tiles' side is the one of 2^j + 1 within maxTextureSize whose tiles take the fewest bytes; an

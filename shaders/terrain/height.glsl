@@ -1,6 +1,15 @@
 // The map's heights (engine/render/HeightTiles.h): one texture, or with HEIGHT_TILES an array of
 // tiles overlapping by one texel, each sample taking the tile its own position picks, so
 // that the two texels of its bilinear footprint lie in it. The includer declares u_mapSize.
+
+// Of tiles `count` along x and z, each `span` + 1 texels overlapping the next by one, the tile
+// holding position p (clamped to 0..last) and p within it.
+ivec2 tileOf(vec2 p, vec2 last, ivec2 span, ivec2 count, out vec2 local) {
+    p = clamp(p, vec2(0.0), last);
+    ivec2 tile = clamp(ivec2(floor(p / vec2(span))), ivec2(0), count - 1);
+    local = p - vec2(tile * span);
+    return tile;
+}
 #ifdef HEIGHT_TILES
 uniform sampler2DArray u_height;
 uniform ivec2 u_tileSide;    // texels along x, z; tile (i, j) starts at texel (i, j) * (u_tileSide - 1)
@@ -13,10 +22,7 @@ layout(std430, binding = 9) readonly buffer HeightSlots { int slot[]; } u_height
 // The tile of a texel position and the position within it; off the map, its border (as one
 // texture's clamp to the edge).
 ivec3 heightTile(vec2 texel, out vec2 local) {
-    texel = clamp(texel, vec2(0.0), u_mapSize - 1.0);
-    ivec2 step = u_tileSide - 1;
-    ivec2 tile = clamp(ivec2(floor(texel / vec2(step))), ivec2(0), u_tileCount - 1);
-    local = texel - vec2(tile * step);
+    ivec2 tile = tileOf(texel, u_mapSize - 1.0, u_tileSide - 1, u_tileCount, local);
 #ifdef HEIGHT_RESIDENT
     return ivec3(tile, u_heightSlots.slot[tile.y * u_tileCount.x + tile.x]);
 #else
@@ -55,12 +61,8 @@ ivec2 latticeSide(int level) { return ((ivec2(u_mapSize) - 1) >> level) + 1; }
 
 // The layer of the tile holding lattice position q of `level`, and q within it.
 int pyramidTile(int level, vec2 q, out vec2 local) {
-    ivec2 side = latticeSide(level);
-    q = clamp(q, vec2(0.0), vec2(side - 1));
-    int span = u_pyramidSide - 1;
-    ivec2 tiles = (side - 2) / span + 1;
-    ivec2 tile = clamp(ivec2(floor(q / float(span))), ivec2(0), tiles - 1);
-    local = q - vec2(tile * span);
+    ivec2 side = latticeSide(level), span = ivec2(u_pyramidSide - 1), tiles = (side - 2) / span + 1;
+    ivec2 tile = tileOf(q, vec2(side - 1), span, tiles, local);
     return u_pyramidLayer[level] + tile.y * tiles.x + tile.x;
 }
 

@@ -73,7 +73,7 @@ TEST(HeightPyramidTest, TilesCoverEveryLevelInTheFewestBytesWithinTheLimits) {
     for (int l = 1; l <= 7; ++l) lattice += std::int64_t(latticeTexels(16801, l)) * latticeTexels(16801, l) * 4;
     EXPECT_LT(p.value().bytes(), lattice * 11 / 10);
     for (int l = 1; l <= 7; ++l) {
-        const int n = render::pyramidTilesAlong(latticeTexels(16801, l), p.value().side);
+        const int n = render::tilesOfSideAlong(latticeTexels(16801, l), p.value().side);
         EXPECT_GE(n * (p.value().side - 1) + 1, latticeTexels(16801, l)) << l;
     }
     // Fewer layers allowed: larger tiles; none that fit: an error naming the limit.
