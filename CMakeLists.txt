@@ -54,7 +54,7 @@ function(tessera_module name)
 endfunction()
 
 tessera_module(core SOURCES engine/core/Error.cpp engine/core/HugePages.cpp engine/core/Names.cpp
-                        engine/core/ResidentMemory.cpp)
+                        engine/core/ResidentMemory.cpp engine/core/ScratchMapping.cpp)
 tessera_module(math
   SOURCES engine/math/Perspective.cpp engine/math/Camera.cpp engine/math/MatrixStack.cpp
   DEPS tessera_core glm::glm)

@@ -78,9 +78,10 @@ core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path
     return map;
 }
 
-core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& sc, int maxSide) {
+core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& sc, int maxSide, std::int64_t memoryBudget) {
     terrain::HeightmapOptions options = sc.heightmapOptions;
     options.maxSize = maxSide;
+    options.memoryBudget = memoryBudget;
     auto map = loadHeightmap(sc.heightmap, options);
     if (!map && !sc.source.empty()) return core::Error{map.error().code, "scene '" + sc.source + "': " + map.error().message};
     return map;
@@ -93,7 +94,8 @@ void addTextureLimitOption(CLI::App& app, int& limit) {
 
 void addHeightBudgetOption(CLI::App& app, double& megabytes) {
     app.add_option("--height-budget", megabytes,
-                   "keep at most N MB of the map's own heights on the GPU, in tiles resident by view (a patch tree with a pyramid)")
+                   "keep at most N MB of the map's own heights on the GPU, in tiles resident by view (a patch tree with a "
+                   "pyramid), and in memory: a larger map is read by blocks into a scratch file in $TMPDIR and mapped")
         ->check(CLI::Range(0.001, 1048576.0));
 }
 

@@ -36,11 +36,13 @@ terrain::HeightmapOptions heightmapOptions(const TerrainOptions& options, int ma
 /// Loads a heightmap, printing its warnings and its description (size, spacing and where the
 /// spacing came from, voids filled) to standard error.
 core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path, const terrain::HeightmapOptions& options);
-/// The scene's heightmap of at most maxSide a side (render::loadableSide()), as loadHeightmap();
-/// an error names the scene file it came from (none for a scene made from options).
-core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxSide);
+/// The scene's heightmap of at most maxSide a side (render::loadableSide()), as loadHeightmap(),
+/// out of core past memoryBudget bytes (0: none); an error names the scene file it came from
+/// (none for a scene made from options).
+core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxSide, std::int64_t memoryBudget = 0);
 
-/// --height-budget: at most N MB of the map's heights on the GPU (TerrainRenderer::create()); 0 unset
+/// --height-budget: at most N MB of the map's heights on the GPU (TerrainRenderer::create()) and
+/// in memory (HeightmapOptions::memoryBudget); 0 unset
 void addHeightBudgetOption(CLI::App& app, double& megabytes);
 /// The budget in bytes.
 std::int64_t budgetBytes(double megabytes);

@@ -103,8 +103,10 @@ int run(const FlyOptions& o) {
     auto window = gl::Window::create({size.value().first, size.value().second, "Tessera: fly", o.glDebug, sc ? sc->msaa : o.msaa});
     if (!window) return report(window.error());
     const gl::ContextInfo& info = window.value().info();
-    auto map = sc ? loadSceneHeightmap(*sc, render::loadableSide(info))
-                  : loadHeightmap(o.terrain.heightmap, heightmapOptions(o.terrain, render::loadableSide(info)));
+    terrain::HeightmapOptions options = heightmapOptions(o.terrain, render::loadableSide(info));
+    options.memoryBudget = budgetBytes(o.heightBudgetMb);
+    auto map = sc ? loadSceneHeightmap(*sc, render::loadableSide(info), options.memoryBudget)
+                  : loadHeightmap(o.terrain.heightmap, options);
     if (!map) return report(map.error());
     const terrain::Heightmap& m = map.value();
     auto terrainData = terrain::Terrain::create(m, sc ? sc->patchTexels : o.terrain.patchTexels,

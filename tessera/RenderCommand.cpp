@@ -73,6 +73,7 @@ nlohmann::json preprocessingJson(const terrain::Terrain& t) {
     j["bounds_bytes"] = b ? b->bytes() : 0;
     j["bounds_peak_bytes"] = !b || b->peakBytes < 0 ? nlohmann::json() : nlohmann::json(b->peakBytes);
     j["map_bytes"] = t.heightmap().bytes();
+    j["map_out_of_core"] = t.heightmap().outOfCore();
     return j;
 }
 
@@ -153,7 +154,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     if (!context) return report(context.error());
     const gl::ContextInfo info = context.value().info().withTextureLimit(o.textureLimit);
 
-    auto map = loadSceneHeightmap(sc, render::loadableSide(info));
+    auto map = loadSceneHeightmap(sc, render::loadableSide(info), budgetBytes(o.heightBudgetMb));
     if (!map) return report(map.error());
     const glm::dvec3 worldOffset = sc.worldOffset ? *sc.worldOffset : map.value().placement();
 

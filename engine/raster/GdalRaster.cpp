@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <span>
 
 #include <cpl_error.h>
 #include <cpl_multiproc.h>
@@ -65,79 +66,97 @@ bool realType(GDALDataType t) {
     }
 }
 
-// Rows per RasterIO call: whole blocks, about 4 M samples, so a large map is never staged whole.
-int rowsPerRead(GDALRasterBand& band, int width, int height) {
+// Rows per RasterIO call: whole blocks, about request.bandSamples samples, so a large map is
+// never staged whole.
+int rowsPerRead(GDALRasterBand& band, int width, int height, std::int64_t bandSamples) {
     int blockX = 0, blockY = 0;
     band.GetBlockSize(&blockX, &blockY);
-    const int rows = std::max(1, (1 << 22) / width);
+    const int rows = int(std::clamp<std::int64_t>(bandSamples / width, 1, std::numeric_limits<int>::max()));
     return std::min(height, std::max(blockY, rows - rows % std::max(blockY, 1)));
 }
 
-core::Status readBlocks(GDALDataset& ds, const ReadRequest& request, Raster& r, ErrorCapture& errors,
-                        const std::string& name) {
+// The band's signed bytes, scale, offset and unit, and no-data to NaN, for any run of samples.
+class Conversion {
+public:
+    static core::Result<Conversion> of(GDALRasterBand& band, const ReadRequest& request, const std::string& name) {
+        Conversion c;
+        if (request.encoding != Encoding::None) return c;
+        const char* pixelType = band.GetMetadataItem("PIXELTYPE", "IMAGE_STRUCTURE");
+        c.mSignedByte = band.GetRasterDataType() == GDT_Byte && pixelType && std::string(pixelType) == "SIGNEDBYTE";
+        int hasNoData = 0, hasScale = 0, hasOffset = 0;
+        c.mNoData = band.GetNoDataValue(&hasNoData);
+        c.mHasNoData = hasNoData != 0;
+        const double scale = band.GetScale(&hasScale), offset = band.GetOffset(&hasOffset);
+        const auto unit = unitMetres(band.GetUnitType() ? band.GetUnitType() : "");
+        if (!unit)
+            return rasterError(ErrorCode::UnsupportedFormat, name,
+                               "height unit '" + std::string(band.GetUnitType()) + "' is not metres or feet");
+        c.mK = (hasScale ? scale : 1.0) * *unit;
+        c.mB = (hasOffset ? offset : 0.0) * *unit;
+        return c;
+    }
+    double noData() const { return mNoData; }
+    /// Converts `samples` in place; returns how many were declared no-data.
+    std::uint64_t apply(std::span<float> samples) const {
+        const float noDataAsRead = static_cast<float>(mNoData);
+        const bool convert = mSignedByte || mK != 1.0 || mB != 0.0;
+        std::uint64_t voids = 0;
+        for (float& v : samples) {
+            if (mHasNoData && (v == noDataAsRead || (std::isnan(mNoData) && std::isnan(v)))) {
+                ++voids;
+                v = std::numeric_limits<float>::quiet_NaN();
+            } else if (convert) {
+                const double stored = mSignedByte && v > 127.0f ? v - 256.0 : v;
+                v = static_cast<float>(mB + mK * stored);
+            }
+        }
+        return voids;
+    }
+
+private:
+    bool mSignedByte = false, mHasNoData = false;
+    double mNoData = 0.0, mK = 1.0, mB = 0.0;
+};
+
+// One band of rows as the file holds them: the first band as float, or 8-bit RGB decoded.
+CPLErr readRows(GDALDataset& ds, const ReadRequest& request, int row, int rows, int width, float* out,
+                std::vector<std::uint8_t>& rgb) {
+    const std::size_t n = std::size_t(width) * std::size_t(rows);
+    if (request.encoding == Encoding::None)
+        return ds.GetRasterBand(1)->RasterIO(GF_Read, 0, row, width, rows, out, width, rows, GDT_Float32, 0, 0, nullptr);
+    rgb.resize(n * 3);
+    int bands[3] = {1, 2, 3};
+    const CPLErr err = ds.RasterIO(GF_Read, 0, row, width, rows, rgb.data(), width, rows, GDT_Byte, 3, bands, 3, 3 * width,
+                                   1, nullptr);
+    for (std::size_t i = 0; i < n && err == CE_None; ++i)
+        out[i] = static_cast<float>(decodeElevation(request.encoding, rgb[i * 3], rgb[i * 3 + 1], rgb[i * 3 + 2]));
+    return err;
+}
+
+// Reads band after band, turned to the map's orientation (row 0 north, column 0 west).
+core::Status readBands(GDALDataset& ds, const ReadRequest& request, const GeoGrid& grid, const Conversion& conversion,
+                       Raster& r, RowSink& sink, ErrorCapture& errors, const std::string& name) {
     const std::size_t w = static_cast<std::size_t>(r.width);
-    r.samples.resize(w * static_cast<std::size_t>(r.height));
-    GDALRasterBand& first = *ds.GetRasterBand(1);
-    const int step = rowsPerRead(first, r.width, r.height);
+    const int step = rowsPerRead(*ds.GetRasterBand(1), r.width, r.height, request.bandSamples);
+    std::vector<float> band(w * std::size_t(step));
     std::vector<std::uint8_t> rgb;
     for (int row = 0; row < r.height; row += step) {
         const int rows = std::min(step, r.height - row);
-        float* out = r.samples.data() + static_cast<std::size_t>(row) * w;
-        CPLErr err;
-        if (request.encoding == Encoding::None) {
-            err = first.RasterIO(GF_Read, 0, row, r.width, rows, out, r.width, rows, GDT_Float32, 0, 0, nullptr);
-        } else {
-            rgb.resize(w * rows * 3);
-            int bands[3] = {1, 2, 3};
-            err = ds.RasterIO(GF_Read, 0, row, r.width, rows, rgb.data(), r.width, rows, GDT_Byte, 3, bands, 3, 3 * r.width,
-                              1, nullptr);
-            for (std::size_t i = 0; i < w * rows && err == CE_None; ++i)
-                out[i] = static_cast<float>(decodeElevation(request.encoding, rgb[i * 3], rgb[i * 3 + 1], rgb[i * 3 + 2]));
-        }
-        if (err != CE_None || !errors.failure.empty())
+        const std::span<float> samples(band.data(), w * std::size_t(rows));
+        if (readRows(ds, request, row, rows, r.width, samples.data(), rgb) != CE_None || !errors.failure.empty())
             return rasterError(ErrorCode::FileCorrupt, name, "truncated or corrupt pixel data: " + errors.failure);
+        r.noData += conversion.apply(samples);
+        if (grid.flipX)
+            for (int z = 0; z < rows; ++z) std::reverse(samples.begin() + z * w, samples.begin() + (z + 1) * w);
+        if (grid.flipZ)
+            for (int z = 0; z < rows / 2; ++z)
+                std::swap_ranges(samples.begin() + z * w, samples.begin() + (z + 1) * w, samples.begin() + (rows - 1 - z) * w);
+        if (auto s = sink.rows(grid.flipZ ? r.height - row - rows : row, rows, samples); !s) return s;
     }
     return core::Ok{};
 }
 
-// Signed bytes, the band's scale, offset and unit, and no-data to NaN, counting what was declared.
-core::Status toMetres(GDALRasterBand& band, const ReadRequest& request, Raster& r, const std::string& name) {
-    if (request.encoding != Encoding::None) return core::Ok{};
-    const char* pixelType = band.GetMetadataItem("PIXELTYPE", "IMAGE_STRUCTURE");
-    const bool signedByte = band.GetRasterDataType() == GDT_Byte && pixelType && std::string(pixelType) == "SIGNEDBYTE";
-    int hasNoData = 0, hasScale = 0, hasOffset = 0;
-    const double noData = band.GetNoDataValue(&hasNoData);
-    const double scale = band.GetScale(&hasScale), offset = band.GetOffset(&hasOffset);
-    const auto unit = unitMetres(band.GetUnitType() ? band.GetUnitType() : "");
-    if (!unit)
-        return rasterError(ErrorCode::UnsupportedFormat, name,
-                           "height unit '" + std::string(band.GetUnitType()) + "' is not metres or feet");
-    const float noDataAsRead = static_cast<float>(noData);
-    const double k = (hasScale ? scale : 1.0) * *unit, b = (hasOffset ? offset : 0.0) * *unit;
-    const bool convert = signedByte || k != 1.0 || b != 0.0;
-    r.noDataValue = noData;
-    for (float& v : r.samples) {
-        if (hasNoData && (v == noDataAsRead || (std::isnan(noData) && std::isnan(v)))) {
-            ++r.noData;
-            v = std::numeric_limits<float>::quiet_NaN();
-        } else if (convert) {
-            const double stored = signedByte && v > 127.0f ? v - 256.0 : v;
-            v = static_cast<float>(b + k * stored);
-        }
-    }
-    return core::Ok{};
-}
-
-void flip(Raster& r, bool columns, bool rows) {
-    const std::size_t w = static_cast<std::size_t>(r.width), h = static_cast<std::size_t>(r.height);
-    if (columns)
-        for (std::size_t z = 0; z < h; ++z) std::reverse(r.samples.begin() + z * w, r.samples.begin() + (z + 1) * w);
-    if (rows)
-        for (std::size_t z = 0; z < h / 2; ++z)
-            std::swap_ranges(r.samples.begin() + z * w, r.samples.begin() + (z + 1) * w, r.samples.begin() + (h - 1 - z) * w);
-}
-
-core::Result<Raster> read(const std::string& path, const std::string& name, const ReadRequest& request) {
+core::Result<Raster> stream(const std::string& path, const std::string& name, const ReadRequest& request, RowSink& sink) {
     registerGdal();
     ErrorCapture errors;
     GDALDatasetUniquePtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
@@ -174,11 +193,18 @@ core::Result<Raster> read(const std::string& path, const std::string& name, cons
     auto grid = readGeoGrid(*ds, name, r.warnings);
     if (!grid) return grid.error();
     r.geo = grid.value().geo;
-    if (auto s = readBlocks(*ds, request, r, errors, name); !s) return s.error();
-    if (auto s = toMetres(*ds->GetRasterBand(1), request, r, name); !s) return s.error();
-    flip(r, grid.value().flipX, grid.value().flipZ);
+    auto conversion = Conversion::of(*ds->GetRasterBand(1), request, name);
+    if (!conversion) return conversion.error();
+    r.noDataValue = conversion.value().noData();
+    if (auto s = sink.begin(r); !s) return s.error();
+    if (auto s = readBands(*ds, request, grid.value(), conversion.value(), r, sink, errors, name); !s) return s.error();
     for (const std::string& w : errors.warnings) r.warnings.push_back("heightmap '" + name + "': " + w);
     return r;
+}
+
+core::Result<Raster> read(const std::string& path, const std::string& name, const ReadRequest& request) {
+    WholeRaster whole;
+    return whole.take(stream(path, name, request, whole));
 }
 
 }  // namespace
@@ -196,7 +222,9 @@ void registerGdal() {
     });
 }
 
-core::Result<Raster> readGdal(const std::string& path, const ReadRequest& request) { return read(path, path, request); }
+core::Result<Raster> streamGdal(const std::string& path, const ReadRequest& request, RowSink& sink) {
+    return stream(path, path, request, sink);
+}
 
 core::Result<Raster> decodeGdal(std::string_view bytes, const std::string& name, const ReadRequest& request) {
     registerGdal();

@@ -1,7 +1,25 @@
 // Errors and size limits shared by the raster readers.
 #include "engine/raster/Raster.h"
 
+#include <algorithm>
+
 namespace tessera::raster {
+
+core::Status WholeRaster::begin(const Raster& header) {
+    mWidth = std::size_t(header.width);
+    mSamples.resize(mWidth * std::size_t(header.height));
+    return core::Ok{};
+}
+
+core::Status WholeRaster::rows(int row, int, std::span<float> samples) {
+    std::copy(samples.begin(), samples.end(), mSamples.begin() + std::ptrdiff_t(std::size_t(row) * mWidth));
+    return core::Ok{};
+}
+
+core::Result<Raster> WholeRaster::take(core::Result<Raster> read) {
+    if (read) read.value().samples = std::move(mSamples);
+    return read;
+}
 
 core::Error rasterError(core::ErrorCode code, const std::string& name, const std::string& reason) {
     return core::makeError(code, "heightmap '" + name + "': " + reason);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,32 @@ struct Raster {
 struct ReadRequest {
     int maxSize = 16384;
     Encoding encoding = Encoding::None;
+    std::int64_t bandSamples = std::int64_t(1) << 22;  // samples per read, rounded to whole blocks of rows
+};
+
+/// Where a streamed read puts its samples: told what the file is before any pixel is read, then
+/// handed bands of rows in the map's orientation (row 0 north, column 0 west), in metres, voids
+/// as NaN, in the file's order (north first, or south first in a south-up file).
+class RowSink {
+public:
+    virtual ~RowSink() = default;
+    /// Everything but the samples (and the no-data count, which the read is still making).
+    virtual core::Status begin(const Raster& header) = 0;
+    /// Rows [row, row + count) of the map, `samples` count x width of them.
+    virtual core::Status rows(int row, int count, std::span<float> samples) = 0;
+};
+
+/// A sink that keeps the whole map in memory.
+class WholeRaster final : public RowSink {
+public:
+    core::Status begin(const Raster& header) override;
+    core::Status rows(int row, int count, std::span<float> samples) override;
+    /// What the read returned, with the samples kept.
+    core::Result<Raster> take(core::Result<Raster> read);
+
+private:
+    std::size_t mWidth = 0;
+    std::vector<float> mSamples;
 };
 
 /// "heightmap 'name': reason" with `code`.

@@ -48,6 +48,7 @@ core::Result<TerrainRenderer> TerrainRenderer::create(terrain::Terrain& terrain,
     r.mPyramidTiles = pyramid.value();
     if (r.mPyramidTiles.present())
         r.mPyramid = uploadPyramid(map, r.mPyramidTiles, std::string(frameBufferName(FrameBuffer::HeightPyramid)) + " " + map.name());
+    map.releasePages();  // out of core, frames read only the resident tiles' pages from here on
 
     std::vector<glm::vec2> corners;
     for (const terrain::PatchGrid& grid : terrain.tree().levels) corners.insert(corners.end(), grid.corners.begin(), grid.corners.end());

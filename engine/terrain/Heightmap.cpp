@@ -5,12 +5,16 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <span>
 
 #include <glm/geometric.hpp>
 
+#include "engine/core/ScratchMapping.h"
 #include "engine/raster/ExrRaster.h"
 #include "engine/raster/GdalRaster.h"
 #include "engine/raster/VoidFill.h"
@@ -24,13 +28,14 @@ using raster::rasterError;
 
 // The container's declared sizes, before any decoder allocates for them: chunks and attributes
 // inside the file, and the image within the texture limit (a declared 0 is the decoder's to judge).
-core::Status checkDeclared(const ReadAt& read, std::uint64_t size, const std::string& name, const HeightmapOptions& options) {
+core::Result<DeclaredSize> checkDeclared(const ReadAt& read, std::uint64_t size, const std::string& name,
+                                         const HeightmapOptions& options) {
     const auto declared = checkDeclaredSizes(read, size, name);
     if (!declared) return declared.error();
     const DeclaredSize d = declared.value();
     if (d.width > options.maxSize || d.height > options.maxSize)
-        return raster::checkSize(d.width, d.height, options.maxSize, name);
-    return core::Ok{};
+        if (auto s = raster::checkSize(d.width, d.height, options.maxSize, name); !s) return s.error();
+    return d;
 }
 
 std::string position(std::size_t index, int width) {
@@ -49,24 +54,173 @@ std::string spacingText(glm::dvec2 s) {
     return text;
 }
 
-// Declared no-data is refused unless filling was asked for; filling takes NaN samples too.
-core::Status resolveVoids(raster::Raster& r, const HeightmapOptions& options, const std::string& name, std::uint64_t& filled) {
-    if (r.noData > 0 && !options.fillVoids) {
-        const auto first = std::find_if(r.samples.begin(), r.samples.end(), [](float v) { return std::isnan(v); });
-        return rasterError(ErrorCode::NoDataSample, name,
-                           std::to_string(r.noData) + " no-data sample" + (r.noData > 1 ? "s" : "") + " (value " +
-                               number(r.noDataValue) + "), the first at " +
-                               position(static_cast<std::size_t>(first - r.samples.begin()), r.width) +
-                               "; --fill-voids (scene: fill_voids = true) fills them");
+std::string bytesText(std::int64_t n) { return std::to_string(n) + " bytes"; }
+
+// Heights scaled to metres in place, a run of samples at a time, and what was wrong with them.
+class SampleScan {
+public:
+    explicit SampleScan(const HeightmapOptions& o) : mScale(o.heightScale), mOffset(o.heightOffset) {}
+    /// `first`: the run's index in the map.
+    void scale(std::span<float> samples, std::size_t first) {
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            if (std::isnan(samples[i]) && mVoids++ == 0) mFirstVoid = first + i;
+            const float value = static_cast<float>(mOffset + mScale * samples[i]);
+            if (!std::isfinite(value)) {
+                if (mBad++ == 0) mFirstBad = first + i;
+            } else {
+                mMin = std::min(mMin, value);
+                mMax = std::max(mMax, value);
+            }
+            samples[i] = value;
+        }
     }
-    if (!options.fillVoids) return core::Ok{};
-    auto count = raster::fillVoids(r.samples, r.width, r.height, name);
-    if (!count) return count.error();
-    filled = count.value();
-    return core::Ok{};
-}
+    /// Declared no-data is refused unless filling was asked for; voids left to fill (out of core,
+    /// where nothing fills them) and whatever scales to NaN or infinity are refused.
+    core::Status verdict(const raster::Raster& r, const HeightmapOptions& options, const std::string& name) const {
+        if (r.noData > 0 && !options.fillVoids)
+            return rasterError(ErrorCode::NoDataSample, name,
+                               std::to_string(r.noData) + " no-data sample" + (r.noData > 1 ? "s" : "") + " (value " +
+                                   number(r.noDataValue) + "), the first at " + position(mFirstVoid, r.width) +
+                                   "; --fill-voids (scene: fill_voids = true) fills them");
+        if (mVoids > 0 && options.fillVoids)
+            return rasterError(ErrorCode::NoDataSample, name,
+                               std::to_string(mVoids) + " void" + (mVoids > 1 ? "s" : "") + ", the first at " +
+                                   position(mFirstVoid, r.width) + ": filling needs the whole map in memory, " +
+                                   bytesText(std::int64_t(r.width) * r.height * 4) + " past the memory budget of " +
+                                   bytesText(options.memoryBudget) +
+                                   "; raise the budget or fill the file first (gdal_fillnodata.py)");
+        if (mBad > 0)
+            return rasterError(ErrorCode::NonFiniteSample, name,
+                               std::to_string(mBad) + " NaN or infinite sample" + (mBad > 1 ? "s" : "") + ", the first at " +
+                                   position(mFirstBad, r.width));
+        return core::Ok{};
+    }
+    float min() const { return mMin; }
+    float max() const { return mMax; }
+
+private:
+    double mScale, mOffset;
+    std::size_t mVoids = 0, mFirstVoid = 0, mBad = 0, mFirstBad = 0;
+    float mMin = std::numeric_limits<float>::infinity(), mMax = -std::numeric_limits<float>::infinity();
+};
 
 raster::ReadRequest request(const HeightmapOptions& options) { return {options.maxSize, options.encoding}; }
+
+bool pastBudget(std::int64_t width, std::int64_t height, const HeightmapOptions& options) {
+    return options.memoryBudget > 0 && width * height * std::int64_t(sizeof(float)) > options.memoryBudget;
+}
+
+}  // namespace
+
+// What every way of loading shares once the samples are in metres: the checks that need all of
+// them, and the map's description.
+class HeightmapBuilder {
+public:
+    static core::Result<glm::dvec2> spacing(const raster::Raster& r, const HeightmapOptions& options, const std::string& name) {
+        if (!std::isfinite(options.heightScale) || !std::isfinite(options.heightOffset))
+            return rasterError(ErrorCode::InvalidValue, name, "height scale and offset must be finite");
+        const glm::dvec2 spacing = options.texelSize ? *options.texelSize : r.geo ? r.geo->spacing : glm::dvec2(1.0);
+        for (double s : {spacing.x, spacing.y})
+            if (!(s > 0.0) || !std::isfinite(s) || !std::isfinite(float(s)) || float(s) == 0.0f)
+                return rasterError(ErrorCode::InvalidValue, name, "texel size " + number(s) + " must be positive and finite");
+        return spacing;
+    }
+
+    static core::Result<Heightmap> build(raster::Raster& r, const HeightmapOptions& options, const std::string& name,
+                                         std::uint64_t filled, const SampleScan& scan, std::shared_ptr<const void> store,
+                                         const float* data, bool outOfCore) {
+        if (auto s = scan.verdict(r, options, name); !s) return s.error();
+        const auto spacing = HeightmapBuilder::spacing(r, options, name);
+        if (!spacing) return spacing.error();
+        Heightmap map;
+        map.mWidth = r.width;
+        map.mHeight = r.height;
+        map.mSpacing = glm::vec2(spacing.value());
+        map.mSpacingSource = spacingSource(r, options);
+        map.mGeo = r.geo;
+        if (!r.sampleType.empty()) map.mSampleType = r.sampleType;
+        map.mFilledVoids = filled;
+        map.mMin = scan.min();
+        map.mMax = scan.max();
+        map.mStore = std::move(store);
+        map.mData = data;
+        map.mOutOfCore = outOfCore;
+        map.mName = name;
+        map.mWarnings = std::move(r.warnings);
+        return map;
+    }
+
+private:
+    static std::string spacingSource(const raster::Raster& r, const HeightmapOptions& options) {
+        if (options.texelSize) return "the texel size option";
+        if (!r.geo) return "the default (the file is not georeferenced)";
+        char where[160];
+        if (r.geo->geographic)
+            std::snprintf(where, sizeof where, "the file's georeferencing (%s, geographic, converted at %.3f%c)",
+                          r.geo->crs.c_str(), std::abs(r.geo->latitude), r.geo->latitude < 0 ? 'S' : 'N');
+        else
+            std::snprintf(where, sizeof where, "the file's georeferencing (%s)", r.geo->crs.c_str());
+        return where;
+    }
+};
+
+namespace {
+
+// A GDAL read that keeps the map in memory, or past the memory budget writes it band by band,
+// scaled and checked, to a scratch file that is then mapped.
+class LoadSink final : public raster::RowSink {
+public:
+    LoadSink(const HeightmapOptions& options, const std::string& name) : mOptions(options), mName(name), mScan(options) {}
+
+    core::Status begin(const raster::Raster& header) override {
+        mWidth = std::size_t(header.width);
+        if (!pastBudget(header.width, header.height, mOptions)) return mWhole.begin(header);
+        if (auto s = HeightmapBuilder::spacing(header, mOptions, mName); !s) return s.error();  // before any pixel
+        const std::string past = "past the memory budget of " + bytesText(mOptions.memoryBudget) + ": ";
+        std::error_code ec;
+        const std::filesystem::path folder =
+            mOptions.scratchFolder.empty() ? std::filesystem::temp_directory_path(ec) : mOptions.scratchFolder;
+        if (ec) {
+            const char* tmp = std::getenv("TMPDIR");
+            return rasterError(ErrorCode::OutputFailed, mName,
+                               past + "no temporary folder for the scratch file (TMPDIR '" + (tmp ? tmp : "") + "'): " + ec.message());
+        }
+        auto mapping = core::ScratchMapping::create(folder, mWidth * std::size_t(header.height) * sizeof(float));
+        if (!mapping) return rasterError(ErrorCode::OutputFailed, mName, past + mapping.error().message);
+        mMapping = std::make_shared<core::ScratchMapping>(std::move(mapping).value());
+        return core::Ok{};
+    }
+
+    core::Status rows(int row, int count, std::span<float> samples) override {
+        if (!mMapping) return mWhole.rows(row, count, samples);
+        const std::size_t first = std::size_t(row) * mWidth;
+        mScan.scale(samples, first);
+        if (auto s = mMapping->write(first * sizeof(float), samples.data(), samples.size_bytes()); !s)
+            return rasterError(ErrorCode::OutputFailed, mName, s.error().message);
+        return core::Ok{};
+    }
+
+    core::Result<Heightmap> finish(core::Result<raster::Raster> read) {
+        if (!mMapping) {
+            auto whole = mWhole.take(std::move(read));
+            if (!whole) return whole.error();
+            return Heightmap::fromRaster(std::move(whole).value(), mOptions, mName);
+        }
+        if (!read) return read.error();
+        if (auto s = mScan.verdict(read.value(), mOptions, mName); !s) return s.error();
+        if (auto s = mMapping->map(); !s) return rasterError(ErrorCode::OutputFailed, mName, s.error().message);
+        const auto* data = static_cast<const float*>(mMapping->data());
+        return HeightmapBuilder::build(read.value(), mOptions, mName, 0, mScan, std::move(mMapping), data, true);
+    }
+
+private:
+    const HeightmapOptions& mOptions;
+    const std::string& mName;
+    std::size_t mWidth = 0;
+    SampleScan mScan;
+    raster::WholeRaster mWhole;
+    std::shared_ptr<core::ScratchMapping> mMapping;
+};
 
 }  // namespace
 
@@ -82,12 +236,21 @@ core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const
         file.clear();
         return bool(file.seekg(static_cast<std::streamoff>(offset)).read(static_cast<char*>(out), static_cast<std::streamsize>(n)));
     };
-    if (auto s = checkDeclared(read, size, name, options); !s) return s.error();
+    const auto declared = checkDeclared(read, size, name, options);
+    if (!declared) return declared.error();
     char magic[4] = {};
-    const bool exr = read(0, magic, sizeof magic) && raster::isExr(std::string_view(magic, sizeof magic));
-    auto r = exr ? raster::readExr(name, request(options)) : raster::readGdal(name, request(options));
-    if (!r) return r.error();
-    return fromRaster(std::move(r).value(), options, name);
+    if (read(0, magic, sizeof magic) && raster::isExr(std::string_view(magic, sizeof magic))) {
+        if (pastBudget(declared.value().width, declared.value().height, options))
+            return rasterError(ErrorCode::UnsupportedFormat, name,
+                               "OpenEXR is read whole, and its " + std::to_string(declared.value().width) + "x" +
+                                   std::to_string(declared.value().height) + " heights are past the memory budget of " +
+                                   bytesText(options.memoryBudget) + "; convert it to GeoTIFF (gdal_translate) or raise the budget");
+        auto r = raster::readExr(name, request(options));
+        if (!r) return r.error();
+        return fromRaster(std::move(r).value(), options, name);
+    }
+    LoadSink sink(options, name);
+    return sink.finish(raster::streamGdal(name, request(options), sink));
 }
 
 core::Result<Heightmap> Heightmap::decode(std::string_view bytes, const std::string& name, const HeightmapOptions& options) {
@@ -117,56 +280,18 @@ core::Result<Heightmap> Heightmap::fromRaster(raster::Raster r, const HeightmapO
     if (auto size = raster::checkSize(r.width, r.height, options.maxSize, name); !size) return size.error();
     if (r.samples.size() != static_cast<std::size_t>(r.width) * r.height)
         return rasterError(ErrorCode::InvalidValue, name, "sample count does not match the size");
-    if (!std::isfinite(options.heightScale) || !std::isfinite(options.heightOffset))
-        return rasterError(ErrorCode::InvalidValue, name, "height scale and offset must be finite");
-    const glm::dvec2 spacing = options.texelSize ? *options.texelSize : r.geo ? r.geo->spacing : glm::dvec2(1.0);
-    for (double s : {spacing.x, spacing.y})
-        if (!(s > 0.0) || !std::isfinite(s) || !std::isfinite(float(s)) || float(s) == 0.0f)
-            return rasterError(ErrorCode::InvalidValue, name, "texel size " + number(s) + " must be positive and finite");
+    if (auto s = HeightmapBuilder::spacing(r, options, name); !s) return s.error();
     std::uint64_t filled = 0;
-    if (auto s = resolveVoids(r, options, name, filled); !s) return s.error();
-
-    std::size_t bad = 0, firstBad = 0;
-    for (std::size_t i = 0; i < r.samples.size(); ++i) {
-        const double metres = options.heightOffset + options.heightScale * r.samples[i];
-        const float value = static_cast<float>(metres);
-        if (!std::isfinite(value)) {
-            if (bad++ == 0) firstBad = i;
-        }
-        r.samples[i] = value;
+    if (options.fillVoids) {
+        auto count = raster::fillVoids(r.samples, r.width, r.height, name);
+        if (!count) return count.error();
+        filled = count.value();
     }
-    if (bad > 0)
-        return rasterError(ErrorCode::NonFiniteSample, name,
-                           std::to_string(bad) + " NaN or infinite sample" + (bad > 1 ? "s" : "") + ", the first at " +
-                               position(firstBad, r.width));
-
-    Heightmap map;
-    map.mWidth = r.width;
-    map.mHeight = r.height;
-    map.mSpacing = glm::vec2(spacing);
-    if (options.texelSize) {
-        map.mSpacingSource = "the texel size option";
-    } else if (r.geo) {
-        char where[160];
-        if (r.geo->geographic)
-            std::snprintf(where, sizeof where, "the file's georeferencing (%s, geographic, converted at %.3f%c)",
-                          r.geo->crs.c_str(), std::abs(r.geo->latitude), r.geo->latitude < 0 ? 'S' : 'N');
-        else
-            std::snprintf(where, sizeof where, "the file's georeferencing (%s)", r.geo->crs.c_str());
-        map.mSpacingSource = where;
-    } else {
-        map.mSpacingSource = "the default (the file is not georeferenced)";
-    }
-    map.mGeo = r.geo;
-    if (!r.sampleType.empty()) map.mSampleType = r.sampleType;
-    map.mFilledVoids = filled;
-    const auto [lo, hi] = std::minmax_element(r.samples.begin(), r.samples.end());
-    map.mMin = *lo;
-    map.mMax = *hi;
-    map.mMetres = std::move(r.samples);
-    map.mName = name;
-    map.mWarnings = std::move(r.warnings);
-    return map;
+    SampleScan scan(options);
+    scan.scale(r.samples, 0);
+    auto store = std::make_shared<std::vector<float>>(std::move(r.samples));
+    const float* data = store->data();
+    return HeightmapBuilder::build(r, options, name, filled, scan, std::move(store), data, false);
 }
 
 glm::dvec3 Heightmap::placement() const {
@@ -191,6 +316,7 @@ std::string Heightmap::describe() const {
     }
     if (mFilledVoids > 0)
         line += "; " + std::to_string(mFilledVoids) + " voids filled by inverse-distance interpolation from their rims";
+    if (mOutOfCore) line += "; out of core: read by blocks into a mapped scratch file";
     return line;
 }
 
@@ -202,8 +328,8 @@ core::Result<Heightmap> Heightmap::crop(int x, int z, int width, int height) con
     std::vector<float> samples;
     samples.reserve(static_cast<std::size_t>(width) * height);
     for (int row = z; row < z + height; ++row)
-        samples.insert(samples.end(), mMetres.begin() + static_cast<std::ptrdiff_t>(row) * mWidth + x,
-                       mMetres.begin() + static_cast<std::ptrdiff_t>(row) * mWidth + x + width);
+        samples.insert(samples.end(), mData + static_cast<std::ptrdiff_t>(row) * mWidth + x,
+                       mData + static_cast<std::ptrdiff_t>(row) * mWidth + x + width);
     HeightmapOptions options;
     options.texelSize = glm::dvec2(mSpacing);
     options.maxSize = std::max(width, height);
@@ -213,6 +339,10 @@ core::Result<Heightmap> Heightmap::crop(int x, int z, int width, int height) con
         cropped.value().mSampleType = mSampleType;
     }
     return cropped;
+}
+
+void Heightmap::releasePages() const {
+    if (mOutOfCore) static_cast<const core::ScratchMapping*>(mStore.get())->release();
 }
 
 float Heightmap::sample(float x, float z) const {

@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +26,11 @@ struct HeightmapOptions {
     int maxSize = 16384;        // largest width or height accepted (the CLI: render::loadableSide())
     raster::Encoding encoding = raster::Encoding::None;  // colour-encoded elevation to decode
     bool fillVoids = false;     // fill no-data and NaN samples instead of refusing the file
+    // Bytes of heights a loaded map may hold in memory (0: any). A GDAL map past it is read by
+    // blocks into a scratch file in scratchFolder (empty: the system's temporary folder, TMPDIR)
+    // and mapped, so that the kernel pages it; see Heightmap::outOfCore().
+    std::int64_t memoryBudget = 0;
+    std::filesystem::path scratchFolder;
 };
 
 /// Options for square texels `texel` metres on a side, the common case in tests and tools.
@@ -42,6 +49,8 @@ public:
     /// then metres = offset + scale * that. Refuses missing, unreadable or truncated files, sizes
     /// below 2 or above maxSize (before reading any pixel), unsupported sample types, declared
     /// no-data (NoDataSample) and NaN (NonFiniteSample) samples unless fillVoids, and infinities.
+    /// Past the memory budget the same checks run band by band; refused there too: voids to fill
+    /// (filling needs the whole map) and OpenEXR files (read whole).
     static core::Result<Heightmap> load(const std::filesystem::path& path, const HeightmapOptions& options);
     /// The same from an encoded image already in memory (no file is touched); `name` names it in
     /// errors, and its extension picks the reader tried first.
@@ -71,7 +80,7 @@ public:
     /// One line for the log: size, sample type, height range, spacing and its source, voids filled.
     std::string describe() const;
     /// Metres at texel (x, z); row z = 0 is the north edge.
-    float at(int x, int z) const { return mMetres[static_cast<std::size_t>(z) * mWidth + x]; }
+    float at(int x, int z) const { return mData[static_cast<std::size_t>(z) * mWidth + x]; }
     /// Bilinear height in metres at a texel-space position, clamped to the map.
     float sample(float x, float z) const;
     /// The same at a model-space position in metres (x east, z south).
@@ -84,15 +93,22 @@ public:
     /// at the border (over the one texel there is, not half the gradient). The evaluation shader
     /// computes the same at every vertex.
     glm::vec3 normalAt(int x, int z) const;
-    const std::vector<float>& metres() const { return mMetres; }
-    /// What the heights hold in memory.
-    std::int64_t bytes() const { return std::int64_t(mMetres.size() * sizeof(float)); }
+    std::span<const float> metres() const { return {mData, static_cast<std::size_t>(mWidth) * mHeight}; }
+    /// What the heights take, in memory or mapped.
+    std::int64_t bytes() const { return std::int64_t(mWidth) * mHeight * std::int64_t(sizeof(float)); }
+    /// Whether the heights lie in a mapped scratch file (past HeightmapOptions::memoryBudget)
+    /// rather than in memory.
+    bool outOfCore() const { return mOutOfCore; }
+    /// Out of core, hands the pages read so far back to the kernel (reads fault them in again);
+    /// in memory, nothing.
+    void releasePages() const;
     float minHeight() const { return mMin; }
     float maxHeight() const { return mMax; }
     const std::string& name() const { return mName; }
     const std::vector<std::string>& warnings() const { return mWarnings; }
 
 private:
+    friend class HeightmapBuilder;
     int mWidth = 0;
     int mHeight = 0;
     glm::vec2 mSpacing{1.0f};
@@ -102,7 +118,10 @@ private:
     std::uint64_t mFilledVoids = 0;
     float mMin = 0.0f;
     float mMax = 0.0f;
-    std::vector<float> mMetres;
+    // Immutable once built, so copies share it: a vector or a mapping, which mData points into.
+    std::shared_ptr<const void> mStore;
+    const float* mData = nullptr;
+    bool mOutOfCore = false;
     std::string mName;
     std::vector<std::string> mWarnings;
 };

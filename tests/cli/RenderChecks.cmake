@@ -7,6 +7,7 @@ string(RANDOM LENGTH 6 salt)
 set(WORK ${SCRATCH}/cli.render_checks-${stamp}-${salt})
 file(MAKE_DIRECTORY ${WORK})
 set(HILLS ${HEIGHTMAPS}/hills_257.png --height-scale 0.02 --texel-size 30)
+set(ENV{TMPDIR} ${WORK})  # where a map past its memory budget is mapped from
 
 macro(fail text)
   message(FATAL_ERROR "${text}\nscratch directory kept: ${WORK}")
@@ -66,8 +67,8 @@ endif()
 expect_run(2 "--texture-limit: Value 1 not in range" render --heightmap ${HILLS} --texture-limit 1 --out ${WORK}/no.png)
 
 # A height budget of three of the four tiles of 129 (199,692 bytes): the heights resident by view,
-# reported, the primitives as predicted; the pyramid above them reported too. Without a tree it is
-# refused by name.
+# reported, the primitives as predicted; the pyramid above them reported too; the map, past the
+# budget, out of core. Without a tree it is refused by name.
 expect_run(0 "wrote ${WORK}/budget.json" render --heightmap ${HILLS} --size 160x120 --msaa 0 --texture-limit 129
            --patch-texels 64 --patch-levels 0 --height-budget 0.2 --out ${WORK}/budget.png --stats ${WORK}/budget.json)
 file(READ ${WORK}/budget.json budget)
@@ -76,8 +77,11 @@ string(JSON budgetPredicted GET "${budget}" primitives_predicted_cpu)
 string(JSON slots GET "${budget}" preprocessing height_residency slots)
 string(JSON residentTiles GET "${budget}" preprocessing height_residency tiles)
 string(JSON pyramidTiles GET "${budget}" preprocessing height_pyramid tiles)
-if(NOT budgetGenerated EQUAL budgetPredicted OR NOT slots EQUAL 3 OR NOT residentTiles EQUAL 4 OR pyramidTiles LESS 1)
-  fail("budget frame: ${budgetGenerated} generated, ${budgetPredicted} predicted, ${slots} slots of ${residentTiles} tiles, pyramid ${pyramidTiles}")
+string(JSON outOfCore GET "${budget}" preprocessing map_out_of_core)
+if(NOT budgetGenerated EQUAL budgetPredicted OR NOT slots EQUAL 3 OR NOT residentTiles EQUAL 4 OR pyramidTiles LESS 1
+   OR NOT outOfCore)
+  fail("budget frame: ${budgetGenerated} generated, ${budgetPredicted} predicted, ${slots} slots of ${residentTiles} tiles, "
+       "pyramid ${pyramidTiles}, out of core ${outOfCore}")
 endif()
 expect_run(2 "samples the height pyramid" render --heightmap ${HILLS} --texture-limit 129 --height-budget 0.2 --out ${WORK}/no.png)
 

@@ -4,6 +4,8 @@
 // work are refused by name.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,6 +13,7 @@
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "tests/gl/GlTestEnvironment.h"
+#include "tests/support/Scratch.h"
 #include "tests/stability/Watertight.h"
 
 using namespace tessera;
@@ -31,6 +34,19 @@ terrain::Heightmap hills(int side = kSide) {
         for (int x = 0; x < side; ++x)
             s[std::size_t(z) * side + x] = float(600.0 * std::sin(x * 0.013) * std::cos(z * 0.011) + 40.0 * std::sin(x * 0.21 + z * 0.17));
     return terrain::Heightmap::fromSamples(side, side, std::move(s), terrain::squareTexels(1.0, 0.0, 30.0, 16384), "hills").value();
+}
+
+// The map as raw floats behind a GDAL VRT, to be read back through Heightmap::load().
+std::filesystem::path writeRaw(const terrain::Heightmap& map) {
+    const std::filesystem::path dir = test::scratchDir();
+    std::ofstream(dir / "hills.f32", std::ios::binary)
+        .write(reinterpret_cast<const char*>(map.metres().data()), std::streamsize(map.bytes()));
+    std::ofstream(dir / "hills.vrt") << "<VRTDataset rasterXSize=\"" << map.width() << "\" rasterYSize=\"" << map.height()
+                                     << "\"><VRTRasterBand dataType=\"Float32\" band=\"1\" subClass=\"VRTRawRasterBand\">"
+                                     << "<SourceFilename relativeToVRT=\"1\">hills.f32</SourceFilename><PixelOffset>4</PixelOffset>"
+                                     << "<LineOffset>" << 4 * map.width() << "</LineOffset><ByteOrder>LSB</ByteOrder>"
+                                     << "</VRTRasterBand></VRTDataset>";
+    return dir / "hills.vrt";
 }
 
 class ResidencyGLTest : public test::GlTest {};
@@ -102,6 +118,20 @@ TEST_F(ResidencyGLTest, ABudgetHoldingTheFramesTilesDrawsItBitForBit) {
     const std::int64_t uploads = resident->uploads();
     ASSERT_TRUE(half.value()->renderer.draw(camera, s));
     EXPECT_EQ(resident->uploads(), uploads);
+    // The map out of core, mapped from a scratch file that the tables, the pyramid and the
+    // resident tiles read: the same frame.
+    terrain::HeightmapOptions options = terrain::squareTexels(1.0, 0.0, 30.0, 16384);
+    options.memoryBudget = 15 * kTileBytes;
+    options.scratchFolder = test::scratchDir();
+    const auto mapped = terrain::Heightmap::load(writeRaw(map), options);
+    ASSERT_TRUE(mapped) << mapped.error().message;
+    ASSERT_TRUE(mapped.value().outOfCore());
+    auto outOfCore = test::terrainRig(mapped.value(), 64, 0, nullptr, kLimit, 15 * kTileBytes);
+    ASSERT_TRUE(outOfCore) << outOfCore.error().message;
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ASSERT_TRUE(outOfCore.value()->renderer.draw(camera, s));
+    EXPECT_EQ(outOfCore.value()->renderer.drawnPatches(), drawn);
+    EXPECT_EQ(pixels(160, 120), expected);
 }
 
 TEST_F(ResidencyGLTest, ASmallBudgetDrawsLevelOnePatchesOverTheFarTilesWatertight) {

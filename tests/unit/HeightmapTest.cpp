@@ -1,4 +1,5 @@
 // Heightmap loading: every supported format, and a clear refusal of every kind of bad file.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -111,7 +112,7 @@ TEST_F(HeightmapTest, Png8AndTiff16AndFloatTiffAndFloatAndHalfExrLoad) {
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, exact.data()) && out->close());
     auto e = Heightmap::load(half, {});
     ASSERT_TRUE(e) << e.error().message;
-    EXPECT_EQ(e.value().metres(), exact);
+    EXPECT_TRUE(std::ranges::equal(e.value().metres(), exact));
 }
 
 TEST_F(HeightmapTest, TakesGreyOfGreyAndAlphaWithAWarningAndRefusesColour) {
@@ -119,7 +120,7 @@ TEST_F(HeightmapTest, TakesGreyOfGreyAndAlphaWithAWarningAndRefusesColour) {
     const std::vector<std::uint8_t> greyAlpha{10, 255, 20, 0, 30, 128, 40, 255};
     auto map = Heightmap::load(write("ga.png", 2, 2, 2, OIIO::TypeDesc::UINT8, greyAlpha), {});
     ASSERT_TRUE(map) << map.error().message;
-    EXPECT_EQ(map.value().metres(), (std::vector<float>{10.0f, 20.0f, 30.0f, 40.0f}));
+    EXPECT_TRUE(std::ranges::equal(map.value().metres(), std::vector<float>{10.0f, 20.0f, 30.0f, 40.0f}));
     ASSERT_EQ(map.value().warnings().size(), 1u);
     EXPECT_NE(map.value().warnings()[0].find("2 channels"), std::string::npos) << map.value().warnings()[0];
 
@@ -160,7 +161,7 @@ TEST_F(HeightmapTest, DecodesFromMemoryAsFromTheFile) {
         const auto fromFile = Heightmap::load(file, squareTexels(0.1, 5.0, 160.0, 4096));
         const auto fromMemory = Heightmap::decode(readBytes(file), "in-memory" + extension, squareTexels(0.1, 5.0, 160.0, 4096));
         ASSERT_TRUE(fromFile && fromMemory) << extension << ": " << (fromMemory ? "" : fromMemory.error().message);
-        EXPECT_EQ(fromMemory.value().metres(), fromFile.value().metres()) << extension;
+        EXPECT_TRUE(std::ranges::equal(fromMemory.value().metres(), fromFile.value().metres())) << extension;
         EXPECT_EQ(fromMemory.value().name(), "in-memory" + extension);
     }
     // A wrong extension only changes which reader is tried first.
@@ -237,6 +238,20 @@ TEST_F(HeightmapTest, RefusesNaNAndInfiniteSamplesSayingHowManyAndWhere) {
         expectError(Heightmap::load(write(name, 3, 3, 1, OIIO::TypeDesc::FLOAT, f), {}), ErrorCode::NonFiniteSample,
                     name, "3 NaN or infinite samples, the first at column 2, row 1");
     }
+}
+
+// Past the memory budget the checks run band by band and say the same; OpenEXR, read whole, is
+// refused there before any pixel is read.
+TEST_F(HeightmapTest, PastTheMemoryBudgetNaNIsRefusedAsInMemoryAndOpenExrIsRefused) {
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const std::vector<float> f{1, 2, 3, 4, 5, nan, 7, inf, nan};
+    HeightmapOptions o;
+    o.memoryBudget = 1;
+    o.scratchFolder = mDir;
+    expectError(Heightmap::load(write("nan.tif", 3, 3, 1, OIIO::TypeDesc::FLOAT, f), o), ErrorCode::NonFiniteSample,
+                "nan.tif", "3 NaN or infinite samples, the first at column 2, row 1");
+    expectError(Heightmap::load(write("nan.exr", 3, 3, 1, OIIO::TypeDesc::FLOAT, f), o), ErrorCode::UnsupportedFormat,
+                "nan.exr", "OpenEXR is read whole, and its 3x3 heights are past the memory budget of 1 bytes");
 }
 
 TEST_F(HeightmapTest, ScaleThatOverflowsFloatIsRefusedAsNonFinite) {

@@ -1,5 +1,6 @@
 // Heightmaps as published: every GDAL sample type in its own units, georeferenced spacing and
 // placement (projected and geographic), no-data refused or filled, SRTM .hgt, colour encodings.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -304,7 +305,7 @@ TEST_F(RasterTest, SrtmHgtReadsWithTheSpacingItsNameImplies) {
     EXPECT_EQ(fromHgt.value().spacing(), fromTif.value().spacing());
     EXPECT_NEAR(fromHgt.value().spacing().x, 82.34, 0.01);
     EXPECT_NEAR(fromHgt.value().spacing().y, 92.34, 0.01);
-    EXPECT_EQ(fromHgt.value().metres(), fromTif.value().metres());
+    EXPECT_TRUE(std::ranges::equal(fromHgt.value().metres(), fromTif.value().metres()));
 }
 
 TEST_F(RasterTest, ColourEncodedElevationDecodesOnlyWhenAsked) {
@@ -348,7 +349,7 @@ TEST_F(RasterTest, DecodingFromMemoryGivesTheFilesMap) {
     const std::string bytes{std::istreambuf_iterator<char>(in), {}};
     const auto a = Heightmap::load(p, fill()), b = Heightmap::decode(bytes, "mem.tif", fill());
     ASSERT_TRUE(a && b);
-    EXPECT_EQ(a.value().metres(), b.value().metres());
+    EXPECT_TRUE(std::ranges::equal(a.value().metres(), b.value().metres()));
     EXPECT_EQ(a.value().spacing(), b.value().spacing());
     EXPECT_EQ(a.value().placement(), b.value().placement());
 }
@@ -391,7 +392,75 @@ TEST_F(RasterTest, PublishedSrtmTileIsRefusedThenFilledAtItsTrueSpacing) {
             }
         // Every measured sample as published (and a few filled ones that happen to agree).
         EXPECT_GE(same, 1201u * 1201u - 130953u) << file;
-        if (first.empty()) first = m.metres();
-        else EXPECT_EQ(m.metres(), first) << "the .hgt and the GeoTIFF fill differently";
+        if (first.empty()) first.assign(m.metres().begin(), m.metres().end());
+        else EXPECT_TRUE(std::ranges::equal(m.metres(), first)) << "the .hgt and the GeoTIFF fill differently";
     }
+}
+
+// Past the memory budget the map is read a band of rows at a time into a scratch file and mapped:
+// the same map to the bit as in memory. 3 x 1,500,000 texels take two bands of the reader's 4 M
+// samples, and this file is south-up, so its rows land mirrored across both.
+TEST_F(RasterTest, PastTheMemoryBudgetTheMapIsMappedBitForBitAsInMemory) {
+    Spec s;
+    s.width = 3;
+    s.height = 1500000;
+    s.type = GDT_Int16;
+    std::vector<double> v(std::size_t(s.width) * s.height);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = double(i * 7919 % 4001) - 2000.0;
+    s.bands = {v};
+    s.scale = 0.5;
+    s.offset = 10.0;
+    s.geotransform = {{500000.0, 10.0, 0.0, 4000000.0, 0.0, 10.0}};
+    s.epsg = 32610;
+    const fs::path p = write("tall.tif", s);
+    HeightmapOptions whole;
+    whole.maxSize = s.height;
+    HeightmapOptions budget = whole;
+    budget.memoryBudget = 1;
+    budget.scratchFolder = mDir / "scratch";
+    fs::create_directory(budget.scratchFolder);
+    const auto inMemory = Heightmap::load(p, whole);
+    const auto mapped = Heightmap::load(p, budget);
+    ASSERT_TRUE(inMemory && mapped) << (inMemory ? mapped.error().message : inMemory.error().message);
+    EXPECT_FALSE(inMemory.value().outOfCore());
+    EXPECT_TRUE(mapped.value().outOfCore());
+    EXPECT_TRUE(std::ranges::equal(mapped.value().metres(), inMemory.value().metres()));
+    EXPECT_EQ(mapped.value().at(0, 0), float(10.0 + 0.5 * v[v.size() - 3]));  // the file's last row is north
+    EXPECT_EQ(mapped.value().minHeight(), inMemory.value().minHeight());
+    EXPECT_EQ(mapped.value().maxHeight(), inMemory.value().maxHeight());
+    EXPECT_EQ(mapped.value().spacing(), inMemory.value().spacing());
+    EXPECT_EQ(mapped.value().placement(), inMemory.value().placement());
+    EXPECT_NE(mapped.value().describe().find("out of core"), std::string::npos) << mapped.value().describe();
+    EXPECT_TRUE(fs::is_empty(budget.scratchFolder)) << "the scratch file is unlinked as it is made";
+    // Pages handed back are read again from the file.
+    mapped.value().releasePages();
+    EXPECT_EQ(mapped.value().at(2, s.height - 1), inMemory.value().at(2, s.height - 1));
+    // A map within the budget stays in memory.
+    budget.memoryBudget = std::int64_t(v.size()) * 4;
+    const auto fits = Heightmap::load(p, budget);
+    ASSERT_TRUE(fits) << fits.error().message;
+    EXPECT_FALSE(fits.value().outOfCore());
+}
+
+TEST_F(RasterTest, PastTheMemoryBudgetVoidsAreRefusedAndTheScratchFolderIsNamed) {
+    Spec s;
+    s.width = 4;
+    s.height = 3;
+    s.type = GDT_Int16;
+    s.bands = {{5, 5, 5, 5, 5, -32768, -32768, 5, 5, 5, 5, -32768}};
+    s.noData = -32768;
+    const fs::path p = write("voids.tif", s);
+    HeightmapOptions o;
+    o.memoryBudget = 1;
+    o.scratchFolder = mDir;
+    expectError(Heightmap::load(p, o), ErrorCode::NoDataSample,
+                "3 no-data samples (value -32768), the first at column 1, row 1; --fill-voids");
+    // Filling needs the whole map: refused, not filled band by band.
+    o.fillVoids = true;
+    expectError(Heightmap::load(p, o), ErrorCode::NoDataSample,
+                "3 voids, the first at column 1, row 1: filling needs the whole map in memory, 48 bytes past the memory "
+                "budget of 1 bytes");
+    o.fillVoids = false;
+    o.scratchFolder = mDir / "missing";
+    expectError(Heightmap::load(p, o), ErrorCode::OutputFailed, "scratch file in '" + o.scratchFolder.string() + "'");
 }
