@@ -6,7 +6,9 @@
 #include <utility>
 
 #include <fcntl.h>
+#include <linux/magic.h>
 #include <sys/mman.h>
+#include <sys/vfs.h>
 #include <unistd.h>
 
 namespace tessera::core {
@@ -31,18 +33,21 @@ Result<ScratchMapping> ScratchMapping::create(const std::filesystem::path& folde
     if (fd < 0) return ioError(folder, std::strerror(errno));
     unlink(path.c_str());  // the descriptor and later the mapping keep it; nothing is left behind
     ScratchMapping m(fd, bytes, folder);
+    struct statfs fs {};
+    m.mInMemory = fstatfs(fd, &fs) == 0 && (fs.f_type == TMPFS_MAGIC || fs.f_type == RAMFS_MAGIC);
     if (ftruncate(fd, off_t(bytes)) != 0) return ioError(folder, std::strerror(errno));
     return m;
 }
 
 ScratchMapping::ScratchMapping(ScratchMapping&& other) noexcept
     : mFd(std::exchange(other.mFd, -1)), mBytes(std::exchange(other.mBytes, 0)), mData(std::exchange(other.mData, nullptr)),
-      mFolder(std::move(other.mFolder)) {}
+      mInMemory(other.mInMemory), mFolder(std::move(other.mFolder)) {}
 
 ScratchMapping& ScratchMapping::operator=(ScratchMapping&& other) noexcept {
     std::swap(mFd, other.mFd);  // other now holds what this held, and frees it
     std::swap(mBytes, other.mBytes);
     std::swap(mData, other.mData);
+    std::swap(mInMemory, other.mInMemory);
     std::swap(mFolder, other.mFolder);
     return *this;
 }
@@ -58,6 +63,9 @@ Status ScratchMapping::write(std::size_t offset, const void* data, std::size_t n
         const ssize_t done = pwrite(mFd, p, n, off_t(offset));
         if (done < 0 && errno == EINTR) continue;
         if (done <= 0) return ioError(mFolder, std::string("writing failed: ") + std::strerror(errno));
+        // Written back as it goes, so that its pages are clean, and so droppable under pressure,
+        // by the time anything reads them (dirty ones wait for writeback, or for an OOM kill).
+        sync_file_range(mFd, off_t(offset), done, SYNC_FILE_RANGE_WRITE);
         p += done;
         offset += std::size_t(done);
         n -= std::size_t(done);
@@ -66,6 +74,7 @@ Status ScratchMapping::write(std::size_t offset, const void* data, std::size_t n
 }
 
 Status ScratchMapping::map() {
+    if (fdatasync(mFd) != 0) return ioError(mFolder, std::string("writing back failed: ") + std::strerror(errno));
     void* p = mmap(nullptr, mBytes, PROT_READ, MAP_SHARED, mFd, 0);
     if (p == MAP_FAILED) return ioError(mFolder, std::string("mapping failed: ") + std::strerror(errno));
     mData = p;

@@ -28,6 +28,8 @@ public:
     /// Maps the whole file read-only and closes it; the mapping holds it from then on.
     Status map();
     const void* data() const { return mData; }
+    /// Whether the folder is memory itself (tmpfs, ramfs), where the file saves nothing.
+    bool inMemory() const { return mInMemory; }
     std::size_t size() const { return mBytes; }
     /// Hands the pages read so far back to the kernel (they stay in its cache, clean); later reads
     /// fault them in again.
@@ -38,6 +40,7 @@ private:
     int mFd = -1;
     std::size_t mBytes = 0;
     void* mData = nullptr;
+    bool mInMemory = false;
     std::filesystem::path mFolder;
 };
 

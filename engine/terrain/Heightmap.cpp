@@ -209,6 +209,9 @@ public:
         if (!read) return read.error();
         if (auto s = mScan.verdict(read.value(), mOptions, mName); !s) return s.error();
         if (auto s = mMapping->map(); !s) return rasterError(ErrorCode::OutputFailed, mName, s.error().message);
+        if (mMapping->inMemory())
+            read.value().warnings.push_back("heightmap '" + mName + "': its scratch file lies in memory (tmpfs), which "
+                                            "it was to spare; set TMPDIR to a folder on disk");
         const auto* data = static_cast<const float*>(mMapping->data());
         return HeightmapBuilder::build(read.value(), mOptions, mName, 0, mScan, std::move(mMapping), data, true);
     }
