@@ -207,7 +207,6 @@ public:
             return Heightmap::fromRaster(std::move(whole).value(), mOptions, mName);
         }
         if (!read) return read.error();
-        if (auto s = mScan.verdict(read.value(), mOptions, mName); !s) return s.error();
         if (auto s = mMapping->map(); !s) return rasterError(ErrorCode::OutputFailed, mName, s.error().message);
         if (mMapping->inMemory())
             read.value().warnings.push_back("heightmap '" + mName + "': its scratch file lies in memory (tmpfs), which "
