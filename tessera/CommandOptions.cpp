@@ -101,6 +101,17 @@ void addHeightBudgetOption(CLI::App& app, double& megabytes) {
 
 std::int64_t budgetBytes(double megabytes) { return std::int64_t(megabytes * double(1 << 20)); }
 
+void describeResidency(const render::TerrainRenderer& renderer) {
+    const render::HeightResidency* r = renderer.residency();
+    if (!r) return;
+    const int side = r->tiles().side.x;
+    std::fprintf(stderr,
+                 "tessera: heights resident by view: %d of the map's %d tiles of %d^2 texels (%lld bytes) under the height "
+                 "budget, beside the height pyramid's %lld bytes, which stays whole\n",
+                 r->slots(), r->tiles().layers(), side, static_cast<long long>(r->bytes()),
+                 static_cast<long long>(renderer.pyramid().present() ? renderer.pyramid().bytes() : 0));
+}
+
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text) {
     const auto parts = split(text, ',');
     glm::dvec3 v;

@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "engine/core/Result.h"
+#include "engine/render/TerrainRenderer.h"
 #include "engine/scene/Scene.h"
 #include "engine/terrain/Heightmap.h"
 
@@ -46,6 +47,9 @@ core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, i
 void addHeightBudgetOption(CLI::App& app, double& megabytes);
 /// The budget in bytes.
 std::int64_t budgetBytes(double megabytes);
+/// Under a height budget, one line on standard error: the pool of resident tiles it holds, and
+/// the height pyramid beside it, which stays whole (what the heights take on the GPU in all).
+void describeResidency(const render::TerrainRenderer& renderer);
 /// --texture-limit: heights tiled past N texels a side instead of the context's limit
 /// (gl::ContextInfo::withTextureLimit()).
 void addTextureLimitOption(CLI::App& app, int& limit);

@@ -115,6 +115,7 @@ int run(const FlyOptions& o) {
     render::ProgramCache programs;
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budgetBytes(o.heightBudgetMb));
     if (!renderer) return report(renderer.error());
+    describeResidency(renderer.value());
 
     std::optional<bench::FlightPath> path;
     if (!o.play.empty()) {

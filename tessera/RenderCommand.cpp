@@ -180,6 +180,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     render::ProgramCache programs;
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budgetBytes(o.heightBudgetMb));
     if (!renderer) return fail(renderer.error());
+    describeResidency(renderer.value());
     const bool reversed = desc.depth == math::DepthMode::ReversedZ;
     const int n = sc.supersample;
     auto target = gl::OffscreenTarget::create(sc.width * n, sc.height * n, sc.msaa, false, reversed,

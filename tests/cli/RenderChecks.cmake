@@ -69,7 +69,7 @@ expect_run(2 "--texture-limit: Value 1 not in range" render --heightmap ${HILLS}
 # A height budget of three of the four tiles of 129 (199,692 bytes): the heights resident by view,
 # reported, the primitives as predicted; the pyramid above them reported too; the map, past the
 # budget, out of core. Without a tree it is refused by name.
-expect_run(0 "wrote ${WORK}/budget.json" render --heightmap ${HILLS} --size 160x120 --msaa 0 --texture-limit 129
+expect_run(0 "heights resident by view: 3 of the map's 4 tiles of 129^2 texels (199692 bytes)" render --heightmap ${HILLS} --size 160x120 --msaa 0 --texture-limit 129
            --patch-texels 64 --patch-levels 0 --height-budget 0.2 --out ${WORK}/budget.png --stats ${WORK}/budget.json)
 file(READ ${WORK}/budget.json budget)
 string(JSON budgetGenerated GET "${budget}" primitives_generated)
