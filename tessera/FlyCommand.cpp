@@ -103,17 +103,17 @@ int run(const FlyOptions& o) {
     auto window = gl::Window::create({size.value().first, size.value().second, "Tessera: fly", o.glDebug, sc ? sc->msaa : o.msaa});
     if (!window) return report(window.error());
     const gl::ContextInfo& info = window.value().info();
+    const std::int64_t budget = budgetBytes(o.heightBudgetMb);
     terrain::HeightmapOptions options = heightmapOptions(o.terrain, render::loadableSide(info));
-    options.memoryBudget = budgetBytes(o.heightBudgetMb);
-    auto map = sc ? loadSceneHeightmap(*sc, render::loadableSide(info), options.memoryBudget)
-                  : loadHeightmap(o.terrain.heightmap, options);
+    options.memoryBudget = budget;
+    auto map = sc ? loadSceneHeightmap(*sc, render::loadableSide(info), budget) : loadHeightmap(o.terrain.heightmap, options);
     if (!map) return report(map.error());
     const terrain::Heightmap& m = map.value();
     auto terrainData = terrain::Terrain::create(m, sc ? sc->patchTexels : o.terrain.patchTexels,
                                             sc ? sc->patchLevels : o.terrain.patchLevels, info.maxTessLevel);
     if (!terrainData) return report(terrainData.error());
     render::ProgramCache programs;
-    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budgetBytes(o.heightBudgetMb));
+    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);
     if (!renderer) return report(renderer.error());
     describeResidency(renderer.value());
 

@@ -154,7 +154,8 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     if (!context) return report(context.error());
     const gl::ContextInfo info = context.value().info().withTextureLimit(o.textureLimit);
 
-    auto map = loadSceneHeightmap(sc, render::loadableSide(info), budgetBytes(o.heightBudgetMb));
+    const std::int64_t budget = budgetBytes(o.heightBudgetMb);
+    auto map = loadSceneHeightmap(sc, render::loadableSide(info), budget);
     if (!map) return report(map.error());
     const glm::dvec3 worldOffset = sc.worldOffset ? *sc.worldOffset : map.value().placement();
 
@@ -178,7 +179,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto terrainData = terrain::Terrain::create(map.value(), sc.patchTexels, sc.patchLevels, info.maxTessLevel);
     if (!terrainData) return fail(terrainData.error());
     render::ProgramCache programs;
-    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budgetBytes(o.heightBudgetMb));
+    auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);
     if (!renderer) return fail(renderer.error());
     describeResidency(renderer.value());
     const bool reversed = desc.depth == math::DepthMode::ReversedZ;

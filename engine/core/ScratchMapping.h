@@ -30,7 +30,6 @@ public:
     const void* data() const { return mData; }
     /// Whether the folder is memory itself (tmpfs, ramfs), where the file saves nothing.
     bool inMemory() const { return mInMemory; }
-    std::size_t size() const { return mBytes; }
     /// Hands the pages read so far back to the kernel (they stay in its cache, clean); later reads
     /// fault them in again.
     void release() const;

@@ -66,12 +66,11 @@ bool realType(GDALDataType t) {
     }
 }
 
-// Rows per RasterIO call: whole blocks, about request.bandSamples samples, so a large map is
-// never staged whole.
-int rowsPerRead(GDALRasterBand& band, int width, int height, std::int64_t bandSamples) {
+// Rows per RasterIO call: whole blocks, about 4 M samples, so a large map is never staged whole.
+int rowsPerRead(GDALRasterBand& band, int width, int height) {
     int blockX = 0, blockY = 0;
     band.GetBlockSize(&blockX, &blockY);
-    const int rows = int(std::clamp<std::int64_t>(bandSamples / width, 1, std::numeric_limits<int>::max()));
+    const int rows = std::max(1, (1 << 22) / width);
     return std::min(height, std::max(blockY, rows - rows % std::max(blockY, 1)));
 }
 
@@ -137,7 +136,7 @@ CPLErr readRows(GDALDataset& ds, const ReadRequest& request, int row, int rows, 
 core::Status readBands(GDALDataset& ds, const ReadRequest& request, const GeoGrid& grid, const Conversion& conversion,
                        Raster& r, RowSink& sink, ErrorCapture& errors, const std::string& name) {
     const std::size_t w = static_cast<std::size_t>(r.width);
-    const int step = rowsPerRead(*ds.GetRasterBand(1), r.width, r.height, request.bandSamples);
+    const int step = rowsPerRead(*ds.GetRasterBand(1), r.width, r.height);
     std::vector<float> band(w * std::size_t(step));
     std::vector<std::uint8_t> rgb;
     for (int row = 0; row < r.height; row += step) {

@@ -40,7 +40,6 @@ struct Raster {
 struct ReadRequest {
     int maxSize = 16384;
     Encoding encoding = Encoding::None;
-    std::int64_t bandSamples = std::int64_t(1) << 22;  // samples per read, rounded to whole blocks of rows
 };
 
 /// Where a streamed read puts its samples: told what the file is before any pixel is read, then

@@ -126,16 +126,15 @@ public:
         return spacing;
     }
 
+    /// `spacing` as spacing() gave it.
     static core::Result<Heightmap> build(raster::Raster& r, const HeightmapOptions& options, const std::string& name,
-                                         std::uint64_t filled, const SampleScan& scan, std::shared_ptr<const void> store,
-                                         const float* data, bool outOfCore) {
+                                         glm::dvec2 spacing, std::uint64_t filled, const SampleScan& scan,
+                                         std::shared_ptr<const void> store, const float* data, bool outOfCore) {
         if (auto s = scan.verdict(r, options, name); !s) return s.error();
-        const auto spacing = HeightmapBuilder::spacing(r, options, name);
-        if (!spacing) return spacing.error();
         Heightmap map;
         map.mWidth = r.width;
         map.mHeight = r.height;
-        map.mSpacing = glm::vec2(spacing.value());
+        map.mSpacing = glm::vec2(spacing);
         map.mSpacingSource = spacingSource(r, options);
         map.mGeo = r.geo;
         if (!r.sampleType.empty()) map.mSampleType = r.sampleType;
@@ -175,7 +174,9 @@ public:
     core::Status begin(const raster::Raster& header) override {
         mWidth = std::size_t(header.width);
         if (!pastBudget(header.width, header.height, mOptions)) return mWhole.begin(header);
-        if (auto s = HeightmapBuilder::spacing(header, mOptions, mName); !s) return s.error();  // before any pixel
+        auto spacing = HeightmapBuilder::spacing(header, mOptions, mName);  // before any pixel
+        if (!spacing) return spacing.error();
+        mSpacing = spacing.value();
         const std::string past = "past the memory budget of " + bytesText(mOptions.memoryBudget) + ": ";
         std::error_code ec;
         const std::filesystem::path folder =
@@ -212,13 +213,14 @@ public:
             read.value().warnings.push_back("heightmap '" + mName + "': its scratch file lies in memory (tmpfs), which "
                                             "it was to spare; set TMPDIR to a folder on disk");
         const auto* data = static_cast<const float*>(mMapping->data());
-        return HeightmapBuilder::build(read.value(), mOptions, mName, 0, mScan, std::move(mMapping), data, true);
+        return HeightmapBuilder::build(read.value(), mOptions, mName, mSpacing, 0, mScan, std::move(mMapping), data, true);
     }
 
 private:
     const HeightmapOptions& mOptions;
     const std::string& mName;
     std::size_t mWidth = 0;
+    glm::dvec2 mSpacing{1.0};
     SampleScan mScan;
     raster::WholeRaster mWhole;
     std::shared_ptr<core::ScratchMapping> mMapping;
@@ -282,7 +284,8 @@ core::Result<Heightmap> Heightmap::fromRaster(raster::Raster r, const HeightmapO
     if (auto size = raster::checkSize(r.width, r.height, options.maxSize, name); !size) return size.error();
     if (r.samples.size() != static_cast<std::size_t>(r.width) * r.height)
         return rasterError(ErrorCode::InvalidValue, name, "sample count does not match the size");
-    if (auto s = HeightmapBuilder::spacing(r, options, name); !s) return s.error();
+    const auto spacing = HeightmapBuilder::spacing(r, options, name);
+    if (!spacing) return spacing.error();
     std::uint64_t filled = 0;
     if (options.fillVoids) {
         auto count = raster::fillVoids(r.samples, r.width, r.height, name);
@@ -293,7 +296,7 @@ core::Result<Heightmap> Heightmap::fromRaster(raster::Raster r, const HeightmapO
     scan.scale(r.samples, 0);
     auto store = std::make_shared<std::vector<float>>(std::move(r.samples));
     const float* data = store->data();
-    return HeightmapBuilder::build(r, options, name, filled, scan, std::move(store), data, false);
+    return HeightmapBuilder::build(r, options, name, spacing.value(), filled, scan, std::move(store), data, false);
 }
 
 glm::dvec3 Heightmap::placement() const {

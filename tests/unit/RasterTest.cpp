@@ -77,6 +77,17 @@ protected:
     fs::path mDir;
 };
 
+// 4 x 3 Int16 with three declared no-data samples, the first at column 1, row 1.
+Spec voids() {
+    Spec s;
+    s.width = 4;
+    s.height = 3;
+    s.type = GDT_Int16;
+    s.bands = {{5, 5, 5, 5, 5, -32768, -32768, 5, 5, 5, 5, -32768}};
+    s.noData = -32768;
+    return s;
+}
+
 HeightmapOptions fill() {
     HeightmapOptions o;
     o.fillVoids = true;
@@ -235,13 +246,7 @@ TEST_F(RasterTest, RotatedGridsAreRefusedAndACrsLessGeotransformIsIgnoredWithAWa
 }
 
 TEST_F(RasterTest, NoDataIsRefusedNamingTheCountAndTheFirstPosition) {
-    Spec s;
-    s.width = 4;
-    s.height = 3;
-    s.type = GDT_Int16;
-    s.bands = {{5, 5, 5, 5, 5, -32768, -32768, 5, 5, 5, 5, -32768}};
-    s.noData = -32768;
-    const fs::path p = write("voids.tif", s);
+    const fs::path p = write("voids.tif", voids());
     expectError(Heightmap::load(p, {}), ErrorCode::NoDataSample,
                 "3 no-data samples (value -32768), the first at column 1, row 1; --fill-voids");
     // With filling: a flat rim fills flat (inverse-distance weights sum to one; 1e-4 m is float
@@ -443,13 +448,7 @@ TEST_F(RasterTest, PastTheMemoryBudgetTheMapIsMappedBitForBitAsInMemory) {
 }
 
 TEST_F(RasterTest, PastTheMemoryBudgetVoidsAreRefusedAndTheScratchFolderIsNamed) {
-    Spec s;
-    s.width = 4;
-    s.height = 3;
-    s.type = GDT_Int16;
-    s.bands = {{5, 5, 5, 5, 5, -32768, -32768, 5, 5, 5, 5, -32768}};
-    s.noData = -32768;
-    const fs::path p = write("voids.tif", s);
+    const fs::path p = write("voids.tif", voids());
     HeightmapOptions o;
     o.memoryBudget = 1;
     o.scratchFolder = mDir;
