@@ -68,7 +68,7 @@ tessera_module(terrain
           engine/terrain/PatchGrid.cpp engine/terrain/PatchTree.cpp engine/terrain/PatchSelection.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
           engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
           engine/terrain/PatchBatch.cpp engine/terrain/RingStencils.cpp engine/terrain/Terrain.cpp
-          engine/terrain/HeightPyramid.cpp
+          engine/terrain/HeightPyramid.cpp engine/terrain/ErrorReference.cpp engine/terrain/DataMesh.cpp
   DEPS tessera_core tessera_math tessera_raster)
 # The measures' loops over a batch of patches vectorise only where GCC does not unroll and jam the
 # loop over rows around them (GCC 12: 4x slower scalar code). The grid measure's lane loops are

@@ -33,6 +33,7 @@ struct BenchOptions {
     int warmup = 3;
     std::string size = "320x240";
     std::string spacing = "equal";
+    std::string errorReference = "data";
     int patchTexels = 0;
     int patchLevels = 0;
     std::vector<std::string> policies{"uniform", "distance", "edge-pixels", "error-bounded"};
@@ -66,6 +67,7 @@ int run(BenchOptions& o) {
     config.spacing = *spacing;
     config.patchTexels = o.patchTexels;
     config.patchLevels = o.patchLevels;
+    config.errorReference = errorReferenceOf(o.errorReference);
     config.targetPx = o.targetPx;
     config.search = o.search;
     if (!(o.targetPx > 0.0) || !std::isfinite(o.targetPx))
@@ -109,6 +111,7 @@ int run(BenchOptions& o) {
         config.params = sc->params;
         config.patchTexels = sc->patchTexels;
         config.patchLevels = sc->patchLevels;
+        config.errorReference = sc->errorReference;
     } else if (files.empty()) {
         return report({core::ErrorCode::Usage, "bench: --heightmap or --scene is required"});
     }
@@ -182,6 +185,7 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     cmd->add_option("--size", o.size, "frame size WxH")->capture_default_str();
     addTextureLimitOption(*cmd, o.textureLimit);
     cmd->add_option("--spacing", o.spacing, terrain::spacingNames())->capture_default_str();
+    addErrorReferenceOption(*cmd, o.errorReference);
     cmd->add_option("--policies", o.policies, "comma-separated policies: " + terrain::lodPolicyNames())
         ->delimiter(',')
         ->capture_default_str();

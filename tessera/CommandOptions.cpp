@@ -38,7 +38,21 @@ void addTerrainOptions(CLI::App& app, TerrainOptions& o) {
                    "patch sizes from --patch-texels up, doubling, chosen per frame by the LOD policy (0: as many as fit)")
         ->check(CLI::Range(0, terrain::kMaxPatchLevels))
         ->capture_default_str();
+    addErrorReferenceOption(app, o.errorReference);
 }
+
+void addErrorReferenceOption(CLI::App& app, std::string& reference) {
+    std::string help = "what error-bounded LOD's knob and the measured error count against:";
+    for (terrain::ErrorReference r : terrain::kErrorReferences)
+        help += std::string(" ") + std::string(terrain::errorReferenceName(r)) + " (" + std::string(terrain::errorReferenceMeaning(r)) + ")";
+    app.add_option("--error-reference", reference, help)
+        ->check([](const std::string& s) {
+            return terrain::parseErrorReference(s) ? std::string() : "'" + s + "' is not " + terrain::errorReferenceNames();
+        })
+        ->capture_default_str();
+}
+
+terrain::ErrorReference errorReferenceOf(const std::string& name) { return terrain::parseErrorReference(name).value_or(terrain::ErrorReference::Data); }
 
 void addHeightScaleOptions(CLI::App& app, TerrainOptions& o) {
     app.add_option("--height-scale", o.heightScale, "metres per stored unit")->capture_default_str();

@@ -25,6 +25,7 @@ struct TerrainOptions {
     bool fillVoids = false;
     int patchTexels = 64;
     int patchLevels = 1;
+    std::string errorReference = "data";
 };
 
 /// --heightmap, --patch-texels, --patch-levels and the heightmap options below.
@@ -33,6 +34,10 @@ void addTerrainOptions(CLI::App& app, TerrainOptions& options);
 /// that take several heightmaps).
 void addHeightScaleOptions(CLI::App& app, TerrainOptions& options);
 terrain::HeightmapOptions heightmapOptions(const TerrainOptions& options, int maxSide);
+/// --error-reference: what error-bounded LOD and the measured error count against.
+void addErrorReferenceOption(CLI::App& app, std::string& reference);
+/// The option's reference (it was checked when parsed).
+terrain::ErrorReference errorReferenceOf(const std::string& name);
 
 /// Loads a heightmap, printing its warnings and its description (size, spacing and where the
 /// spacing came from, voids filled) to standard error.

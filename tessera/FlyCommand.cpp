@@ -110,7 +110,8 @@ int run(const FlyOptions& o) {
     if (!map) return report(map.error());
     const terrain::Heightmap& m = map.value();
     auto terrainData = terrain::Terrain::create(m, sc ? sc->patchTexels : o.terrain.patchTexels,
-                                            sc ? sc->patchLevels : o.terrain.patchLevels, info.maxTessLevel);
+                                            sc ? sc->patchLevels : o.terrain.patchLevels, info.maxTessLevel,
+                                            sc ? sc->errorReference : errorReferenceOf(o.terrain.errorReference));
     if (!terrainData) return report(terrainData.error());
     render::ProgramCache programs;
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);

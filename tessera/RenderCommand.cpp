@@ -128,6 +128,7 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
     sc.heightmapOptions = heightmapOptions(o.terrain, 16384);
     sc.patchTexels = o.terrain.patchTexels;
     sc.patchLevels = o.terrain.patchLevels;
+    sc.errorReference = errorReferenceOf(o.terrain.errorReference);
     sc.camera.fovYDegrees = o.fov;
     if (o.reversedZ) sc.camera.depth = math::DepthMode::ReversedZ;
     // Each given vector option, parsed into its place; one not given leaves the default.
@@ -176,7 +177,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto camera = math::Camera::create(desc);
     if (!camera) return fail(camera.error());
 
-    auto terrainData = terrain::Terrain::create(map.value(), sc.patchTexels, sc.patchLevels, info.maxTessLevel);
+    auto terrainData = terrain::Terrain::create(map.value(), sc.patchTexels, sc.patchLevels, info.maxTessLevel, sc.errorReference);
     if (!terrainData) return fail(terrainData.error());
     render::ProgramCache programs;
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);
@@ -224,6 +225,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
                                                       render::lodView(camera.value(), settings));
         auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
         json["heightmap"] = heightmapJson(map.value(), worldOffset);
+        json["error_reference"] = terrain::errorReferenceName(sc.errorReference);
         json["preprocessing"] = preprocessingJson(terrainData.value());
         json["preprocessing"]["height_tiles"] = heightTilesJson(r.heightTiles());
         json["preprocessing"]["height_pyramid"] =

@@ -11,6 +11,7 @@
 #include "engine/bench/Report.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Perspective.h"
+#include "engine/render/RingCapture.h"
 #include "engine/render/Accuracy.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/terrain/OverviewCamera.h"
@@ -102,7 +103,7 @@ core::Result<TimedFrame> drawTimed(render::TerrainRenderer& r, const gl::Offscre
 
 core::Result<std::unique_ptr<MeasuringRig>> makeMeasuringRig(const terrain::Heightmap& map, const BenchConfig& c,
                                                              const gl::ContextInfo& info, int patchTexels) {
-    auto terrain = terrain::Terrain::create(map, patchTexels, c.patchLevels, info.maxTessLevel);
+    auto terrain = terrain::Terrain::create(map, patchTexels, c.patchLevels, info.maxTessLevel, c.errorReference);
     if (!terrain) return terrain.error();
     auto target = gl::OffscreenTarget::create(c.width, c.height, 0, true);
     if (!target) return target.error();
@@ -172,6 +173,10 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
                                    std::to_string(info.maxTessLevel) + ": full resolution would be out of reach");
     auto rig = makeMeasuringRig(map, c, info, patchTexels);
     if (!rig) return rig.error();
+    auto dataMesh = render::captureDataMesh(info, map, patchTexels);
+    if (!dataMesh) return dataMesh.error();
+    const terrain::ReferenceHeights data(dataMesh.value()), surface(map);
+    const terrain::ReferenceHeights& truth = c.errorReference == terrain::ErrorReference::Data ? data : surface;
     auto& r = rig.value()->renderer;
     auto& measured = rig.value()->target;
     // The timed frame draws into a target like a user's: colour and depth, no world positions.
@@ -223,7 +228,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         referenceTriangles += double(drawn.value().counts.primitivesGenerated) / c.frames;
         Reference ref{measured.readWorldPosition(), {c.width, c.height, measured.readRgba8()}, 0.0};
         ref.floorMaxPx = render::measureScreenError(ref.world, measured.readDepth(), c.width, c.height,
-                                                    render::lodView(cameras[frame], full), map).maxPx;
+                                                    render::lodView(cameras[frame], full), truth).maxPx;
         run.floorMaxPx = std::max(run.floorMaxPx, ref.floorMaxPx);
         references.push_back(std::move(ref));
         if (progress) progress(++done, total, name + " reference");
@@ -249,8 +254,10 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             auto instrumented = r.draw(camera, settings);
             if (!instrumented) return instrumented.error();
             const std::vector<float> world = measured.readWorldPosition();
-            const auto err = render::measureScreenError(world, measured.readDepth(), c.width, c.height,
-                                                        render::lodView(camera, settings), map);
+            const std::vector<float> depth = measured.readDepth();
+            const auto err = render::measureScreenError(world, depth, c.width, c.height, render::lodView(camera, settings), truth);
+            const auto other = render::measureScreenError(world, depth, c.width, c.height, render::lodView(camera, settings),
+                                                          &truth == &data ? surface : data);
             const auto coverage = render::compareCoverage(world, references[frame].world, c.width, c.height);
             const double quality = render::psnr({c.width, c.height, measured.readRgba8()}, references[frame].colour);
             const auto& st = timedFrame.value().stats;
@@ -268,6 +275,8 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             f.holes = coverage.holes;
             f.silhouettePx = coverage.silhouettePx;
             f.searched = searched;
+            f.errDataMaxPx = &truth == &data ? err.maxPx : other.maxPx;
+            f.errSurfaceMaxPx = &truth == &data ? other.maxPx : err.maxPx;
             records.push_back(f);
             if (progress)
                 progress(++done, total, name + " " + std::string(terrain::lodPolicyName(policy)) + " " + std::to_string(knob));

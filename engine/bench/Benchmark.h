@@ -40,6 +40,9 @@ struct BenchConfig {
     int height = 240;
     double fovYDegrees = 50.0;
     terrain::Spacing spacing = terrain::Spacing::FractionalOdd;
+    /// What error-bounded LOD's tables and the headline's error count against; both references'
+    /// maxima are measured and reported on every frame.
+    terrain::ErrorReference errorReference = terrain::ErrorReference::Data;
     render::Shading shading = render::Shading::Phong;
     /// 0: kDefaultPatchTexels (or the spacing's largest level, if smaller), so that levels up to
     /// the maximum give several segments per texel near the camera.
@@ -79,7 +82,7 @@ struct FrameRecord {
     std::int64_t triangles;
     int patchesCulled;
     double gpuMs, cpuMs, wallMs;  // the timed draw alone; wallMs until glFinish returns
-    double errMaxPx, errP99Px, errMeanPx;  // guarded pixels (render::ScreenError)
+    double errMaxPx, errP99Px, errMeanPx;  // guarded pixels (render::ScreenError), against BenchConfig::errorReference
     double psnrDb;
     double errP999Px = 0.0;
     int coveredPixels = 0, artefactPixels = 0, firstArtefact = -1;
@@ -87,6 +90,7 @@ struct FrameRecord {
     double floorMaxPx = 0.0;  // the max error of this frame's reference
     int coverageMissing = 0, coverageExtra = 0, holes = 0, silhouettePx = 0;
     bool searched = false;  // a knob the bisection tried, not one of the sweep's
+    double errDataMaxPx = 0.0, errSurfaceMaxPx = 0.0;  // the max against each reference
 };
 
 /// Frame-to-frame popping of one spacing mode (measurePopping() in Popping.h).

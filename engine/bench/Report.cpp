@@ -52,14 +52,16 @@ nlohmann::json summaryJson(const Summary& s) {
             {"err_p999_px", s.errP999Px}, {"err_above_floor_px", s.errAboveFloorPx},
             {"triangles_per_covered_pixel", s.trianglesPerCoveredPixel}, {"artefact_pixels", s.artefactPixels},
             {"holes", s.holes}, {"silhouette_px", s.silhouettePx}, {"coverage_diff_pixels", s.coverageDiffPixels},
-            {"searched", s.searched}, {"meets_target", s.meetsTarget}};
+            {"searched", s.searched}, {"meets_target", s.meetsTarget}, {"err_data_max_px", s.errDataMaxPx},
+            {"err_surface_max_px", s.errSurfaceMaxPx}};
 }
 
 // The first twelve columns are those of the first release; the rest were added after them.
 std::string csv(const std::vector<HeightmapRun>& runs) {
     std::string out = "heightmap,policy,knob,frame,triangles,patches_culled,gpu_ms,cpu_ms,err_max_px,err_p99_px,"
                       "err_mean_px,psnr_db,wall_ms,err_p999_px,covered_px,artefact_px,first_artefact,artefact_max_px,"
-                      "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched\n";
+                      "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched,err_data_max_px,"
+                      "err_surface_max_px\n";
     for (const auto& run : runs)
         for (const FrameRecord& f : run.frames)
             out += f.heightmap + "," + policyName(f.policy) + "," + num(f.knob, 4) + "," + std::to_string(f.frame) + "," +
@@ -69,7 +71,8 @@ std::string csv(const std::vector<HeightmapRun>& runs) {
                    std::to_string(f.coveredPixels) + "," + std::to_string(f.artefactPixels) + "," +
                    std::to_string(f.firstArtefact) + "," + num(f.artefactMaxPx, 4) + "," + num(f.floorMaxPx, 4) + "," +
                    std::to_string(f.coverageMissing) + "," + std::to_string(f.coverageExtra) + "," +
-                   std::to_string(f.holes) + "," + std::to_string(f.silhouettePx) + "," + (f.searched ? "1" : "0") + "\n";
+                   std::to_string(f.holes) + "," + std::to_string(f.silhouettePx) + "," + (f.searched ? "1" : "0") + "," +
+                   num(f.errDataMaxPx, 4) + "," + num(f.errSurfaceMaxPx, 4) + "\n";
     return out;
 }
 
@@ -169,6 +172,8 @@ std::vector<Summary> summarize(const HeightmapRun& run) {
             s.silhouettePx = std::max(s.silhouettePx, f->silhouettePx);
             s.coverageDiffPixels += f->coverageMissing + f->coverageExtra;
             s.searched = s.searched || f->searched;
+            s.errDataMaxPx = std::max(s.errDataMaxPx, f->errDataMaxPx);
+            s.errSurfaceMaxPx = std::max(s.errSurfaceMaxPx, f->errSurfaceMaxPx);
             frames.push_back(*f);
         }
         const double n = double(g.size());
@@ -200,12 +205,17 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
     json["frames"] = info.config.frames;
     json["size"] = std::to_string(info.config.width) + "x" + std::to_string(info.config.height);
     json["spacing"] = std::string(terrain::spacingName(info.config.spacing));
+    json["error_reference"] = std::string(terrain::errorReferenceName(info.config.errorReference));
     std::string md = "# Tessera LOD benchmark\n\nDevice: " + info.device + "  \nCommand: `" + info.command + "`  \n" +
                      std::to_string(info.config.frames) + " frames per configuration at " + json["size"].get<std::string>() +
                      ", spacing " + json["spacing"].get<std::string>() + ", " + std::to_string(info.config.warmup) +
                      " warm-up frames each.\n\n";
-    md += "Error: at every covered pixel, the pixel distance between the projections of the drawn point and the true "
-          "surface point at the same x, z (the bilinear full-resolution heightfield), through the drawing camera. A "
+    md += "Error: at every covered pixel, the pixel distance between the projections of the drawn point and the "
+          "reference point at the same x, z, through the drawing camera; the reference is " +
+          std::string(terrain::errorReferenceMeaning(info.config.errorReference)) + " (`" +
+          std::string(terrain::errorReferenceName(info.config.errorReference)) +
+          "`), and error-bounded LOD's knob counts against it too. The max against each reference is in results.csv "
+          "(err_data_max_px, err_surface_max_px). A "
           "pixel whose world point does not project back into its own pixel (beyond " +
           num(render::kReprojectionTolerancePx, 2) +
           " px) is an artefact: counted, reported apart, and left out of the statistics. Max over the flight; p99.9, "

@@ -28,6 +28,7 @@ struct Summary {
     double coverageDiffPixels = 0.0;          // mean over frames of missing + extra
     bool searched = false;                    // a knob the bisection tried
     bool meetsTarget = false;                 // meetsTarget() over the flight
+    double errDataMaxPx = 0.0, errSurfaceMaxPx = 0.0;  // max over frames against each reference
 };
 
 std::vector<Summary> summarize(const HeightmapRun& run);

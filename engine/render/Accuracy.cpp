@@ -26,7 +26,7 @@ double quantile(std::vector<double>& v, double q) {
 }  // namespace
 
 PixelErrors pixelErrors(const std::vector<float>& world, const std::vector<float>& depth, int width, int height,
-                        const terrain::LodView& view, const terrain::Heightmap& map) {
+                        const terrain::LodView& view, const terrain::ReferenceHeights& reference) {
     TESSERA_CHECK(world.size() == std::size_t(width) * height * 4 && (depth.empty() || depth.size() * 4 == world.size()),
                   "pixelErrors(): %zu values and %zu depths for %dx%d", world.size(), depth.size(), width, height);
     // Camera depth from window depth: clip z = a Z + b and clip w = c Z for a perspective matrix.
@@ -51,7 +51,7 @@ PixelErrors pixelErrors(const std::vector<float>& world, const std::vector<float
             if (!covered(world, i)) continue;
             const glm::dvec4 drawn(world[i * 4], world[i * 4 + 1], world[i * 4 + 2], 1.0);
             const glm::dvec3 local(worldToModel * drawn);
-            const double truth = map.heightAt(local.x, local.z);
+            const double truth = reference.at(local.x, local.z);
             const glm::dvec4 surface = modelToWorld * glm::dvec4(local.x, truth, local.z, 1.0);
             const glm::dvec2 p = toPixels(worldToClip * drawn), q = toPixels(worldToClip * surface);
             const double bottom = double(height - 1 - row), t = kReprojectionTolerancePx;
@@ -68,8 +68,8 @@ PixelErrors pixelErrors(const std::vector<float>& world, const std::vector<float
 }
 
 ScreenError measureScreenError(const std::vector<float>& world, const std::vector<float>& depth, int width, int height,
-                               const terrain::LodView& view, const terrain::Heightmap& map) {
-    return summarize(pixelErrors(world, depth, width, height, view, map));
+                               const terrain::LodView& view, const terrain::ReferenceHeights& reference) {
+    return summarize(pixelErrors(world, depth, width, height, view, reference));
 }
 
 ScreenError summarize(const PixelErrors& px) {

@@ -1,7 +1,8 @@
 // Accuracy of a rendered frame against the full-resolution truth:
 // - screen-space error of every covered pixel: the pixel distance between the projections of the
-//   drawn point and the true surface point below or above it (the bilinear heightfield at the same
-//   x, z), through the drawing camera itself, so off-axis magnification is counted;
+//   drawn point and the reference point below or above it (the data's mesh or the bilinear
+//   surface at the same x, z: terrain::ReferenceHeights), through the drawing camera itself, so
+//   off-axis magnification is counted;
 // - a reprojection guard: a pixel whose world point does not project back into its own pixel is
 //   an artefact (not a surface point of that pixel); artefacts are counted and reported apart;
 // - coverage against the reference frame: holes and the silhouette's displacement;
@@ -11,7 +12,7 @@
 #include <vector>
 
 #include "engine/render/ImageFile.h"
-#include "engine/terrain/Heightmap.h"
+#include "engine/terrain/DataMesh.h"
 #include "engine/terrain/LodPolicy.h"
 
 namespace tessera::render {
@@ -51,12 +52,12 @@ struct PixelErrors {
 /// away, which on llvmpipe slides the point along the ray, tens of kilometres off its triangle,
 /// with a depth to match; Puget Sound's overview has one such pixel in a frame).
 PixelErrors pixelErrors(const std::vector<float>& worldRgba, const std::vector<float>& depth, int width, int height,
-                        const terrain::LodView& view, const terrain::Heightmap& map);
+                        const terrain::LodView& view, const terrain::ReferenceHeights& truth);
 /// Max, nearest-rank p99.9 and p99, and mean over the pixels that are covered and not artefacts.
 ScreenError summarize(const PixelErrors& errors);
 /// summarize(pixelErrors(...)).
 ScreenError measureScreenError(const std::vector<float>& worldRgba, const std::vector<float>& depth, int width,
-                               int height, const terrain::LodView& view, const terrain::Heightmap& map);
+                               int height, const terrain::LodView& view, const terrain::ReferenceHeights& truth);
 
 /// Coverage of a frame against the full-resolution reference of the same camera.
 struct CoverageDiff {

@@ -179,7 +179,7 @@ core::Status readCamera(const Reader& r, const toml::table& t, Scene& s) {
 
 core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     TESSERA_TRY(r.keys(t, "[render]", {"width", "height", "msaa", "supersample", "shading", "spacing", "policy", "knob", "effects",
-                                        "wireframe", "time"}));
+                                        "wireframe", "time", "error_reference"}));
     TESSERA_TRY(r.number(t, "render", "time", s.time));
     if (!(s.time >= 0.0 && s.time <= 1e6)) return r.error("[render] time " + std::to_string(s.time) + " is outside 0..1000000 seconds");
     TESSERA_TRY(r.number(t, "render", "width", s.width));
@@ -197,6 +197,8 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     TESSERA_TRY(r.named(t, "render", "spacing", terrain::parseSpacing, terrain::spacingNames().c_str(), s.key.spacing));
     TESSERA_TRY(r.named(t, "render", "policy", terrain::parseLodPolicy, terrain::lodPolicyNames().c_str(), s.key.policy));
     TESSERA_TRY(r.number(t, "render", "knob", s.knob));
+    TESSERA_TRY(r.named(t, "render", "error_reference", terrain::parseErrorReference, terrain::errorReferenceNames().c_str(),
+                        s.errorReference));
     if (!(s.knob > 0.0f)) return r.error("[render] knob " + std::to_string(s.knob) + " must be positive");
     TESSERA_TRY(r.boolean(t, "render", "wireframe", s.wireframe));
     if (const toml::node* e = t.get("effects")) {

@@ -16,6 +16,7 @@
 #include "engine/render/EffectParams.h"
 #include "engine/render/RenderKey.h"
 #include "engine/scene/Objects.h"
+#include "engine/terrain/ErrorReference.h"
 #include "engine/terrain/Heightmap.h"
 
 namespace tessera::scene {
@@ -45,6 +46,8 @@ struct Scene {
     render::RenderKey key{render::Shading::Phong, terrain::Spacing::FractionalOdd, terrain::LodPolicy::Distance,
                           render::kEffectCulling};
     float knob = 256.0f;
+    /// What error-bounded LOD's knob counts against (`[render] error_reference`).
+    terrain::ErrorReference errorReference = terrain::ErrorReference::Data;
     bool wireframe = false;
     /// [contours], [fog], [edges] and [particles]: given only with the effect they belong to.
     render::EffectParams params;

@@ -346,6 +346,16 @@ TESSERA_WIDE_LOOPS float measureRing(const Heightmap& map, const PatchBox& b, co
                    StripMoments(map, b, false, b.x0, lowX), StripMoments(map, b, false, highX, b.x1));
 }
 
+// An entry measured at texels (`worst`) with the cells' twist floor (cellFloor(), a quarter of the
+// largest twist). Against the bilinear surface the twist is what it departs from any planar
+// triangle by between texels. Against the data (the full-resolution mesh) both meshes are linear
+// between their vertices, so their gap is largest on a texel or where an edge of one crosses an
+// edge of the other: at worst a cell's centre, where the gap is the texels' error plus half the
+// twist (the two diagonals of a cell differ by that there), which is twice the floor.
+float withFloor(ErrorReference reference, float worst, float floor) {
+    return reference == ErrorReference::Surface ? std::max(worst, floor) : worst + 2.0f * floor;
+}
+
 float cellFloor(const Heightmap& map, const PatchBox& b) {
     float worst = 0.0f;
     for (int z = b.z0; z < b.z1; ++z)
@@ -536,7 +546,8 @@ void inRounds(Batches& all, const Heightmap& map, unsigned threads, std::size_t 
 // the patch's size across a strip on it takes the sub-texel bound instead (no texel lies inside
 // the strip), and an inner level of one stands only beside outer levels of one.
 void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const RingPatterns& rings,
-                  int inner, unsigned threads, std::size_t roundFloats, const std::vector<float>& twists, float* ringError) {
+                  int inner, unsigned threads, std::size_t roundFloats, const std::vector<float>& twists, ErrorReference reference,
+                  float* ringError) {
     const auto sidePairs = static_cast<std::size_t>(inner * RingPatterns::pairsPerInner());
     Batches all = batchBySize(grid, drawable);
     std::vector<std::array<RingStencils, 4>> stencils(all.sizes.size());
@@ -561,7 +572,7 @@ void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, cons
                 for (std::size_t i = 0; i < patches.size(); ++i) {
                     const auto p = static_cast<std::size_t>(patches[i]);
                     ringError[(p * 4 + std::size_t(side)) * sidePairs + std::size_t(RingPatterns::pairRow(outer, in))] =
-                        std::max(worst[i], twists[p]);
+                        withFloor(reference, worst[i], twists[p]);
                 }
             };
             const int across = side % 2 == 0 ? batch.width : batch.depth;
@@ -628,8 +639,9 @@ LevelTables levelTables(ErrorBounds& e, const PatchTree& tree, int level) {
 // again, and its bounds merged from theirs (finerBounds).
 void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments, int measuredSegments,
                 unsigned threads, std::size_t roundFloats, const float* finer, const float* finerBounds, const PatchGrid* finerGrid,
-                const LevelPyramid& pyramid, const LevelTables& out) {
+                const LevelPyramid& pyramid, ErrorReference reference, const LevelTables& out) {
     const int step = 1 << pyramid.own;
+    const bool data = reference == ErrorReference::Data;
     const EdgeIds edges{grid.patchesX, grid.patchesZ};
     const int edgeCount = edges.count();
     // Each edge once, from its end points in texels.
@@ -644,14 +656,15 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
     }
     // Each edge length's polylines (a level has at most two lengths a side), null where a count is
     // not measured: finer than a segment per texel only multiples of the edge's texels are
-    // candidates (as for interiors), so that sub-texel edges and interiors can match.
+    // candidates (as for interiors), so that sub-texel edges and interiors can match; against the
+    // data none is (a segment per texel draws the data's own edge).
     std::map<int, std::vector<std::optional<Polyline>>> polylines;
     for (const auto& [xa, za, xb, zb] : edgeTexels) {
         const int texels = (xb - xa) + (zb - za);
         auto [at, fresh] = polylines.try_emplace(texels);
         if (!fresh) continue;
         for (int s = 1; s <= maxSegments; ++s)
-            at->second.push_back(s <= measuredSegments && (s <= texels || s % texels == 0) ? std::optional<Polyline>(Polyline(texels, s, step))
+            at->second.push_back(s <= measuredSegments && (s <= texels || (!data && s % texels == 0)) ? std::optional<Polyline>(Polyline(texels, s, step))
                                                                                           : std::nullopt);
     }
     std::vector<std::vector<float>> ends(threads), heights(threads);
@@ -706,8 +719,9 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
             std::array<float, 4> own;
             if (s > std::max(w, d)) {
                 // A vertex on every texel only at a multiple of both sides; the twist shrinks by
-                // the segments per texel along each.
-                const bool vertexOnEveryTexel = s % w == 0 && s % d == 0 && step == 1;
+                // the segments per texel along each. Against the data no count finer than a
+                // segment per texel is a candidate.
+                const bool vertexOnEveryTexel = !data && s % w == 0 && s % d == 0 && step == 1;
                 const float shrink = vertexOnEveryTexel ? 1.0f / (float(s / w) * float(s / d)) : 0.0f;
                 for (int q = 0; q < 4; ++q) own[q] = vertexOnEveryTexel ? partTwist[q] * shrink : std::numeric_limits<float>::infinity();
                 setInterior(p, s, own);  // the quarters' twists cover every cell: their largest is the patch's
@@ -717,6 +731,9 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
             for (int q = 0; q < 4; ++q) {
                 const int child = (pz * 2 + (q >> 1)) * finerGrid->patchesX + px * 2 + (q & 1);
                 own[q] = finer[static_cast<std::size_t>(child) * maxSegments + s / 2 - 1];
+                // A child's exact zero (the data's own base patch) is this patch's grid with
+                // other diagonals: the twist term, as for any other entry.
+                if (data) own[q] = std::max(own[q], 2.0f * partTwist[q]);
             }
             setInterior(p, s, own);
         }
@@ -733,10 +750,15 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
             const auto [batch, s] = jobs[std::size_t(job)];
             const auto worst = measureGrid(all.batches[batch], s);
             const std::vector<int>& patches = all.patches[batch];
+            // A base patch at a segment per texel draws the data itself: the reference (DataMesh)
+            // is that triangulation.
+            const PatchBatch& pb = all.batches[batch];
+            const bool itself = data && !finer && s == pb.width && s == pb.depth;
             for (std::size_t i = 0; i < patches.size(); ++i) {
                 const std::array<float, 4>& twist = partTwists[std::size_t(patches[i])];
-                setInterior(patches[i], s, {std::max(worst[0][i], twist[0]), std::max(worst[1][i], twist[1]),
-                                            std::max(worst[2][i], twist[2]), std::max(worst[3][i], twist[3])});
+                std::array<float, 4> parts{};
+                for (int q = 0; q < 4; ++q) parts[std::size_t(q)] = itself ? 0.0f : withFloor(reference, worst[q][i], twist[q]);
+                setInterior(patches[i], s, parts);
             }
         });
     });
@@ -774,6 +796,7 @@ void addSubTexel(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, co
     e.subTexelPairs.clear();
     e.subTexelSide.clear();
     if (e.subTexelLevels == 0) return;
+    const bool data = e.reference == ErrorReference::Data;
     std::size_t next = std::size_t(patchesBelow(tree, e.subTexelLevels)) * 8;
     for (int k = 0; k < e.subTexelLevels; ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
@@ -789,11 +812,14 @@ void addSubTexel(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, co
             for (int a = 1; a <= m; ++a)
                 for (int outer = 1; outer <= e.maxSegments; ++outer) {
                     const std::vector<RingTriangle>* strip = outer == a * n ? nullptr : rings.strip(side, outer, a * n);
-                    if (!strip) continue;
+                    // Against the data only a segment per texel is a candidate, its strip a
+                    // quarter of the row's twist further off (the data departs from the
+                    // bilinear surface by at most that in the row).
+                    if (!strip || (data && a > 1)) continue;
                     const StripCoefficients c = RingPatterns::coefficientsOf(*strip, side, a * n, n);
                     const std::size_t at = next + std::size_t(((side * m + a - 1) * e.maxSegments + outer - 1) * 2);
                     e.subTexel[at] = c.bend;
-                    e.subTexel[at + 1] = c.twist;
+                    e.subTexel[at + 1] = c.twist + (data ? 0.25f : 0.0f);
                 }
         next += std::size_t(4 * m * e.maxSegments * 2);
     }
@@ -858,11 +884,12 @@ int measuredSegments(const PatchTree& tree, int level, int maxSegments) {
 }
 
 ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads,
-                               const RingPatterns* rings, const BuildLimits& limits, bool pyramid) {
+                               const RingPatterns* rings, const BuildLimits& limits, bool pyramid, ErrorReference reference) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     ErrorBounds e;
     e.maxSegments = maxSegments;
+    e.reference = reference;
     e.pyramid = pyramid ? pyramidLevels(tree, maxSegments) : std::vector<int>(std::size_t(tree.levelCount()), 0);
     const int edges = numberEdges(e, tree);
     // Presized, each level measured in place: growing the tables level by level copied them and
@@ -881,7 +908,7 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
         const LevelTables finer = k > 0 ? levelTables(e, tree, k - 1) : LevelTables{};
         buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments), threads,
                    limits.roundFloats, finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr,
-                   levelPyramid(e.pyramid, k), out);
+                   levelPyramid(e.pyramid, k), reference, out);
     }
     parallelAssign(e.ringWindowError, e.interiorError.size(), kInf, threads);
     e.windowsFrom = rings ? exactRingLevels(tree) : 0;
@@ -940,7 +967,7 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
         std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
         parallelFor(grid.patchCount(), threads, [&](int p) { twists[std::size_t(p)] = cellFloor(map, box(grid, p)); });
         measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, limits.roundFloats, twists,
-                     &ringError[std::size_t(ringBase[std::size_t(k)])]);
+                     reference, &ringError[std::size_t(ringBase[std::size_t(k)])]);
     }
     addSubTexel(*this, tree, map, rings, threads);
     buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

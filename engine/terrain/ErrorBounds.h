@@ -15,6 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include "engine/core/HugePages.h"
+#include "engine/terrain/ErrorReference.h"
 #include "engine/terrain/Heightmap.h"
 #include "engine/terrain/PatchTree.h"
 #include "engine/terrain/RingPatterns.h"
@@ -86,6 +87,11 @@ struct ErrorBounds {
     /// Tens of megabytes on a large tree: on huge pages (core::HugeVector).
     using Table = core::HugeVector<float>;
     int maxSegments = 0;
+    /// What every entry is measured against. Against the data, counts finer than a segment per
+    /// texel are not candidates (+infinity), a base patch's interior at a segment per texel is 0
+    /// (it is the data's own mesh), and the twist floor is added twice rather than taken as a
+    /// least value (withFloor() in ErrorBounds.cpp says why).
+    ErrorReference reference = ErrorReference::Data;
     std::vector<EdgeIds> edges;  // per level
     std::vector<int> edgeBase;   // per level: the index of its first edge
     Table edgeError;      // [edge * maxSegments + s - 1], metres
@@ -154,9 +160,11 @@ struct ErrorBounds {
 
     /// Built on `threads` threads (0: hardware concurrency); rings: the driver's patterns, or null
     /// (then every window bound is measured); within `limits`; pyramid: the levels sample the
-    /// height pyramid (pyramidLevels()), as the renderer draws them, or else the map alone.
+    /// height pyramid (pyramidLevels()), as the renderer draws them, or else the map alone;
+    /// reference: what the entries measure against.
     static ErrorBounds build(const PatchTree& tree, const Heightmap& map, int maxSegments, unsigned threads = 0,
-                             const RingPatterns* rings = nullptr, const BuildLimits& limits = {}, bool pyramid = true);
+                             const RingPatterns* rings = nullptr, const BuildLimits& limits = {}, bool pyramid = true,
+                             ErrorReference reference = ErrorReference::Data);
     /// The patch bounds alone (culling and the world-position check read nothing else), with the
     /// edge numbering; the error tables stay empty.
     static ErrorBounds buildPatchBounds(const PatchTree& tree, const Heightmap& map, unsigned threads = 0);

@@ -9,7 +9,7 @@
 
 namespace tessera::terrain {
 
-core::Result<Terrain> Terrain::create(const Heightmap& map, int patchTexels, int levels, int maxSegments) {
+core::Result<Terrain> Terrain::create(const Heightmap& map, int patchTexels, int levels, int maxSegments, ErrorReference reference) {
     if (patchTexels < 1)
         return core::makeError(core::ErrorCode::InvalidValue,
                                "patch size " + std::to_string(patchTexels) + " texels must be at least 1");
@@ -20,6 +20,7 @@ core::Result<Terrain> Terrain::create(const Heightmap& map, int patchTexels, int
     t.mMap = &map;
     t.mTree = PatchTree::build(map.width(), map.height(), patchTexels, levels);
     t.mMaxSegments = maxSegments;
+    t.mReference = reference;
     return t;
 }
 
@@ -39,7 +40,7 @@ const ErrorBounds& Terrain::patchBounds() {
 
 const ErrorBounds& Terrain::errorTables() {
     if (!mBounds || !mBounds->hasTables())
-        preprocess([&] { mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments); });
+        preprocess([&] { mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, nullptr, {}, true, mReference); });
     else if (mBounds->windowsFrom > 0)
         preprocess([&] { mBounds->addWindows(mTree, *mMap); });
     return *mBounds;
@@ -52,7 +53,7 @@ const ErrorBounds& Terrain::errorTables(const LodParams& lod) {
 
 void Terrain::addRings(const RingPatterns& rings) {
     if (!mBounds || !mBounds->hasTables())
-        preprocess([&] { mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, &rings); });
+        preprocess([&] { mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, &rings, {}, true, mReference); });
     else
         preprocess([&] { mBounds->addRings(mTree, *mMap, rings); });
 }

@@ -18,13 +18,15 @@ namespace tessera::terrain {
 class Terrain {
 public:
     /// A tree of `levels` patch sizes from patchTexels up (1: the fixed grid; 0: as many as fit),
-    /// its error tables sized for `maxSegments` per edge (GL_MAX_TESS_GEN_LEVEL). The map must
-    /// outlive the terrain.
-    static core::Result<Terrain> create(const Heightmap& map, int patchTexels, int levels, int maxSegments);
+    /// its error tables sized for `maxSegments` per edge (GL_MAX_TESS_GEN_LEVEL) and measured
+    /// against `reference`. The map must outlive the terrain.
+    static core::Result<Terrain> create(const Heightmap& map, int patchTexels, int levels, int maxSegments,
+                                        ErrorReference reference = ErrorReference::Data);
 
     const Heightmap& heightmap() const { return *mMap; }
     const PatchTree& tree() const { return mTree; }
     int maxSegments() const { return mMaxSegments; }
+    ErrorReference reference() const { return mReference; }
 
     /// The patch bounds (culling, the world-position check), unless the tables exist already.
     const ErrorBounds& patchBounds();
@@ -55,6 +57,7 @@ private:
     const Heightmap* mMap = nullptr;
     PatchTree mTree;
     int mMaxSegments = 0;
+    ErrorReference mReference = ErrorReference::Data;
     std::optional<ErrorBounds> mBounds;
     int mBoundsVersion = 0;
 };

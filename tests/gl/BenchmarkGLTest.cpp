@@ -61,7 +61,8 @@ TEST_F(BenchmarkGLTest, SameKnobsAndFlightGiveTheSameTrianglesAndAFullReport) {
     // The first release's columns first, in their order; the added ones after them.
     EXPECT_EQ(header, "heightmap,policy,knob,frame,triangles,patches_culled,gpu_ms,cpu_ms,err_max_px,err_p99_px,"
                       "err_mean_px,psnr_db,wall_ms,err_p999_px,covered_px,artefact_px,first_artefact,artefact_max_px,"
-                      "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched");
+                      "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched,err_data_max_px,"
+              "err_surface_max_px");
     int rows = 0;
     for (std::string line; std::getline(csv, line);) ++rows;
     EXPECT_EQ(rows, 4);
@@ -110,7 +111,8 @@ TEST_F(BenchmarkGLTest, AReferencePastItsLimitIsErrorBoundedWithinItsTarget) {
     EXPECT_FALSE(b.perTexel);
     EXPECT_EQ(b.policy, terrain::LodPolicy::ErrorBounded);
     EXPECT_EQ(b.knob, bench::kReferencePx);
-    EXPECT_LT(b.meanTriangles, a.meanTriangles);
+    // Against the data no level is finer than the per-texel mesh, which at 0.1 px it nearly is here.
+    EXPECT_LE(b.meanTriangles, a.meanTriangles);
     EXPECT_LE(bounded.value().floorMaxPx, std::max<double>(bench::kReferencePx, perTexel.value().floorMaxPx));
     ASSERT_EQ(perTexel.value().frames.size(), bounded.value().frames.size());
     for (std::size_t i = 0; i < perTexel.value().frames.size(); ++i)

@@ -24,8 +24,9 @@ render::ProgramCache& programs() {
 }
 
 core::Result<std::unique_ptr<TerrainRig>> terrainRig(const terrain::Heightmap& map, int patchTexels, int levels,
-                                                     render::ProgramCache* cache, int textureLimit, std::int64_t heightBudget) {
-    auto terrain = terrain::Terrain::create(map, patchTexels, levels, contextInfo().maxTessLevel);
+                                                     render::ProgramCache* cache, int textureLimit, std::int64_t heightBudget,
+                                                     terrain::ErrorReference reference) {
+    auto terrain = terrain::Terrain::create(map, patchTexels, levels, contextInfo().maxTessLevel, reference);
     if (!terrain) return terrain.error();
     auto rig = std::make_unique<TerrainRig>(TerrainRig{std::move(terrain).value(), {}});
     auto renderer = render::TerrainRenderer::create(rig->terrain, contextInfo().withTextureLimit(textureLimit), cache ? *cache : programs(),

@@ -27,10 +27,11 @@ struct TerrainRig {
 /// A rig over `map` (which must outlive it) with `levels` patch sizes from patchTexels up, on
 /// `cache` (programs() unless given: a test that counts GL objects brings its own), its heights
 /// tiled past `textureLimit` texels a side (0: the context's limit), at most heightBudget bytes
-/// of them on the GPU (0: all; TerrainRenderer::create()).
+/// of them on the GPU (0: all; TerrainRenderer::create()), its error tables against `reference`.
 core::Result<std::unique_ptr<TerrainRig>> terrainRig(const terrain::Heightmap& map, int patchTexels, int levels = 1,
                                                      render::ProgramCache* cache = nullptr, int textureLimit = 0,
-                                                     std::int64_t heightBudget = 0);
+                                                     std::int64_t heightBudget = 0,
+                                                     terrain::ErrorReference reference = terrain::ErrorReference::Data);
 
 class GlTest : public ::testing::Test {
 protected:

@@ -10,6 +10,7 @@
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Perspective.h"
 #include "engine/render/Accuracy.h"
+#include "engine/render/RingCapture.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "engine/terrain/PrimitiveCount.h"
@@ -72,7 +73,8 @@ protected:
     /// Every frame of `poses` within target + the full-resolution floor under the guarded
     /// measure, at each patch tree (base size, levels) and every spacing, with no holes.
     void expectWithinTarget(const terrain::Heightmap& map, const std::string& name, const std::vector<math::Camera>& poses,
-                            std::initializer_list<std::pair<int, int>> trees, std::initializer_list<float> targets);
+                            std::initializer_list<std::pair<int, int>> trees, std::initializer_list<float> targets,
+                            terrain::ErrorReference reference);
 
     std::optional<test::TestTerrain> mTerrain;
     std::unique_ptr<test::TerrainRig> mRig;
@@ -85,10 +87,13 @@ TEST_F(PolicyGLTest, GpuLevelsEqualTheCpuTwinForEveryPolicy) {
     const std::pair<LodPolicy, float> policies[] = {
         {LodPolicy::Uniform, 7.5f}, {LodPolicy::Distance, 300.0f}, {LodPolicy::EdgePixels, 6.0f}, {LodPolicy::ErrorBounded, 1.0f}};
     int totalCulled = 0, totalJoins = 0, subTexelJoins = 0;
-    // The fixture's fixed grid, then a tree of sizes from 16 texels up with its 2:1 joins.
-    for (int levels : {1, 0}) {
+    // The fixture's fixed grid, then a tree of sizes from 16 texels up with its 2:1 joins, against
+    // the data and against the surface (whose tables reach finer than a segment per texel, where
+    // the sub-texel joins are).
+    using terrain::ErrorReference;
+    for (const auto& [levels, reference] : {std::pair{1, ErrorReference::Data}, {0, ErrorReference::Data}, {0, ErrorReference::Surface}}) {
     if (levels == 0) {
-        auto r = test::terrainRig(mTerrain->map, 16, 0);
+        auto r = test::terrainRig(mTerrain->map, 16, 0, nullptr, 0, 0, reference);
         ASSERT_TRUE(r) << r.error().message;
         mRig = std::move(r).value();
     }
@@ -164,16 +169,21 @@ TEST_F(PolicyGLTest, CulledPatchesGenerateNothing) {
 
 void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::string& name,
                                       const std::vector<math::Camera>& poses, std::initializer_list<std::pair<int, int>> trees,
-                                      std::initializer_list<float> targets) {
+                                      std::initializer_list<float> targets, terrain::ErrorReference reference) {
+    const bool data = reference == terrain::ErrorReference::Data;
     for (const auto& [patchTexels, levels] : trees) {
-        auto r = test::terrainRig(map, patchTexels, levels);
+        auto r = test::terrainRig(map, patchTexels, levels, nullptr, 0, 0, reference);
         ASSERT_TRUE(r);
+        auto mesh = render::captureDataMesh(test::contextInfo(), map, patchTexels);
+        ASSERT_TRUE(mesh) << mesh.error().message;
+        const terrain::ReferenceHeights truth = data ? terrain::ReferenceHeights(mesh.value()) : terrain::ReferenceHeights(map);
         for (Spacing spacing : {Spacing::Equal, Spacing::FractionalEven, Spacing::FractionalOdd})
             for (const math::Camera& c : poses) {
-                const std::string what = name + " " + std::to_string(patchTexels) + " texels, " + std::to_string(levels) + " levels, " +
+                const std::string what = std::string(terrain::errorReferenceName(reference)) + ": " + name + " " + std::to_string(patchTexels) + " texels, " + std::to_string(levels) + " levels, " +
                                          std::string(terrain::spacingName(spacing)) + ", eye " + std::to_string(c.desc().eye.y);
-                // The floor: the full-resolution triangulation's own departure from the bilinear
-                // surface; the tables are exact at texels, the floor covers between them. Equal
+                // Against the surface, the floor: the full-resolution triangulation's own departure
+                // from the bilinear surface; the tables are exact at texels, the floor covers
+                // between them. Against the data there is none: the bound holds as it is. Equal
                 // spacing at one segment per texel: every texel a vertex. A spacing that cannot
                 // reach that (fractional odd: 63 segments on 64 texels) has its floor at its finest.
                 const int finest = terrain::levelRange(spacing, test::contextInfo().maxTessLevel).last;
@@ -183,8 +193,22 @@ void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::
                 ASSERT_TRUE(r.value()->renderer.draw(c, full));
                 const auto reference = mTarget->readWorldPosition();
                 const auto floor = render::measureScreenError(reference, mTarget->readDepth(), kWidth, kHeight,
-                                                              render::lodView(c, full), map);
+                                                              render::lodView(c, full), truth);
                 ASSERT_GT(floor.coveredPixels, kWidth * kHeight / 10) << what;
+                // Against the data, a spacing whose levels cannot be the patch's texels (fractional
+                // odd on even patches) stops short of the data where the target asks for it: its
+                // floor is its finest level under a segment per texel, which it then draws.
+                const int reach = patchTexels - ((spacing == Spacing::FractionalOdd) == (patchTexels % 2 == 0) && spacing != Spacing::Equal);
+                double allowance = floor.maxPx;
+                if (data && reach == patchTexels) allowance = 0.0;
+                if (data && reach < patchTexels) {
+                    auto finestBelow = settings(LodPolicy::Uniform, float(reach), render::kEffectWorldPosition);
+                    finestBelow.key.spacing = spacing;
+                    mTarget->clear(0.6f, 0.7f, 0.8f);
+                    ASSERT_TRUE(r.value()->renderer.draw(c, finestBelow));
+                    allowance = render::measureScreenError(mTarget->readWorldPosition(), mTarget->readDepth(), kWidth, kHeight,
+                                                           render::lodView(c, finestBelow), truth).maxPx;
+                }
                 for (float target : targets) {
                     auto bounded = settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling);
                     bounded.key.spacing = spacing;
@@ -192,10 +216,10 @@ void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::
                     ASSERT_TRUE(r.value()->renderer.draw(c, bounded));
                     const auto world = mTarget->readWorldPosition();
                     const auto e = render::measureScreenError(world, mTarget->readDepth(), kWidth, kHeight,
-                                                              render::lodView(c, bounded), map);
+                                                              render::lodView(c, bounded), truth);
                     // The guarded maximum (artefacts apart); 0.05 px for float rounding of world
                     // positions (~1e-3 m at 100 km).
-                    EXPECT_LE(e.maxPx, target + floor.maxPx + 0.05)
+                    EXPECT_LE(e.maxPx, target + allowance + 0.05)
                         << what << ": target " << target << " floor " << floor.maxPx << " p99.9 " << e.p999Px;
                     EXPECT_GT(e.measuredPixels, kWidth * kHeight / 10) << what;
                     // Artefacts are the rasterizer's, a few pixels a frame: not a way around the bound.
@@ -220,7 +244,8 @@ TEST_F(PolicyGLTest, ErrorBoundedKeepsMeasuredErrorWithinItsTarget) {
         poses.push_back(math::Camera::create(d).value());
     }
     // And the tree of sizes from 16 up, with its 2:1 joins.
-    expectWithinTarget(mTerrain->map, mTerrain->name, poses, {{64, 1}, {16, 1}, {16, 0}}, {1.0f, 4.0f});
+    for (terrain::ErrorReference reference : terrain::kErrorReferences)
+        expectWithinTarget(mTerrain->map, mTerrain->name, poses, {{64, 1}, {16, 1}, {16, 0}}, {1.0f, 4.0f}, reference);
 }
 
 // Texels 30 m east by 45 m south: the error tables are in texels, the depths and the measure in
@@ -234,5 +259,5 @@ TEST_F(PolicyGLTest, ErrorBoundedKeepsItsTargetOnNonSquareTexels) {
     d.target = low.at(0.0).target;
     d.near = 1.0;
     poses.push_back(math::Camera::create(d).value());
-    expectWithinTarget(map, "hills at 30 x 45 m", poses, {{16, 1}, {16, 0}}, {1.0f});
+    expectWithinTarget(map, "hills at 30 x 45 m", poses, {{16, 1}, {16, 0}}, {1.0f}, terrain::ErrorReference::Data);
 }

@@ -120,7 +120,8 @@ TEST_F(RingCaptureGLTest, SubTexelStripBoundsCoverTheTessellatorsStrips) {
     const int maxLevel = test::contextInfo().maxTessLevel;
     const auto rings = render::captureRingPatterns(test::contextInfo(), kSide - 1, terrain::subTexelJoins(tree, maxLevel));
     ASSERT_TRUE(rings) << rings.error().message;
-    const auto b = terrain::ErrorBounds::build(tree, map, maxLevel, 1, &rings.value());
+    // Against the surface: against the data no strip is finer than a segment per texel.
+    const auto b = terrain::ErrorBounds::build(tree, map, maxLevel, 1, &rings.value(), {}, true, terrain::ErrorReference::Surface);
     ASSERT_EQ(b.subTexelLevels, 1);
     int compared = 0;
     for (int p = 0; p < kPatches * kPatches; ++p) {

@@ -24,7 +24,7 @@ TEST(ErrorBoundsTest, ASpikeIsMissedByOneSegmentAndCaughtByTwo) {
     // 3x3 texels with a 10 m spike in the middle of the top edge.
     const Heightmap map = fromRows(3, 3, {0, 10, 0, 0, 0, 0, 0, 0, 0});
     const PatchTree grid = PatchTree::build(3, 3, 2, 1);
-    const ErrorBounds e = ErrorBounds::build(grid, map, 4, 1);
+    const ErrorBounds e = ErrorBounds::build(grid, map, 4, 1, nullptr, {}, true, ErrorReference::Surface);
     const int top = e.edges[0].alongX(0, 0);
     EXPECT_FLOAT_EQ(e.edge(top, 1), 10.0f);
     EXPECT_FLOAT_EQ(e.edge(top, 2), 0.0f);
@@ -41,6 +41,25 @@ TEST(ErrorBoundsTest, ASpikeIsMissedByOneSegmentAndCaughtByTwo) {
     EXPECT_FLOAT_EQ(e.interior(0, 2), 2.5f);
     EXPECT_FLOAT_EQ(e.interior(0, 4), 2.5f / 4.0f);
     EXPECT_FLOAT_EQ(e.patchBounds[1], 10.0f);
+}
+
+// Against the data the same spike: one segment misses it by 10 m at its texel and by the twist
+// term (twice a quarter of the largest twist) between texels; two segments are the data's own
+// base patch, exactly 0; nothing finer is a candidate, edges included.
+TEST(ErrorBoundsTest, AgainstTheDataASegmentPerTexelIsExactAndNothingFinerIsACandidate) {
+    const Heightmap map = fromRows(3, 3, {0, 10, 0, 0, 0, 0, 0, 0, 0});
+    const PatchTree grid = PatchTree::build(3, 3, 2, 1);
+    const ErrorBounds e = ErrorBounds::build(grid, map, 4, 1);
+    ASSERT_EQ(e.reference, ErrorReference::Data);
+    const int top = e.edges[0].alongX(0, 0);
+    EXPECT_FLOAT_EQ(e.edge(top, 1), 10.0f);
+    EXPECT_EQ(e.edge(top, 2), 0.0f);
+    EXPECT_EQ(e.edge(top, 3), std::numeric_limits<float>::infinity());
+    EXPECT_EQ(e.edge(top, 4), std::numeric_limits<float>::infinity());
+    EXPECT_FLOAT_EQ(e.interior(0, 1), 10.0f + 2.0f * 2.5f);
+    EXPECT_EQ(e.interior(0, 2), 0.0f);
+    EXPECT_EQ(e.interior(0, 3), std::numeric_limits<float>::infinity());
+    EXPECT_EQ(e.interior(0, 4), std::numeric_limits<float>::infinity());
 }
 
 TEST(ErrorBoundsTest, OnlyTheRingBoundCatchesAValleyCrossedByTheTransitionRing) {
@@ -86,7 +105,7 @@ TEST(ErrorBoundsTest, FlatTerrainHasZeroErrorAndAFullResolutionPatchReachesZero)
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = float((i * 7919) % 13);
     const Heightmap noisy = fromRows(17, 17, v);
     const PatchTree grid = PatchTree::build(17, 17, 16, 1);
-    const ErrorBounds e = ErrorBounds::build(grid, noisy, 64, 2);
+    const ErrorBounds e = ErrorBounds::build(grid, noisy, 64, 2, nullptr, {}, true, ErrorReference::Surface);
     for (int id = 0; id < e.edges[0].count(); ++id) {
         EXPECT_GT(e.edge(id, 1), 0.0f);
         EXPECT_EQ(e.edge(id, 16), 0.0f);
@@ -102,7 +121,8 @@ TEST(ErrorBoundsTest, FlatTerrainHasZeroErrorAndAFullResolutionPatchReachesZero)
     EXPECT_EQ(e.interior(0, 32), twist / 4);
     EXPECT_EQ(e.interior(0, 64), twist / 16);
     EXPECT_GE(e.buildMs, 0.0);
-    const ErrorBounds flat = ErrorBounds::build(grid, fromRows(17, 17, std::vector<float>(17 * 17, 5.0f)), 64, 1);
+    const ErrorBounds flat =
+        ErrorBounds::build(grid, fromRows(17, 17, std::vector<float>(17 * 17, 5.0f)), 64, 1, nullptr, {}, true, ErrorReference::Surface);
     // Zero wherever measured; finer than a segment per texel, the counts that are not multiples
     // of the 16 texels are no candidates at all.
     for (std::size_t i = 0; i < flat.edgeError.size(); ++i) {
@@ -123,10 +143,12 @@ TEST(ErrorBoundsTest, CoarseLevelsEqualTheSameGridMeasuredAlone) {
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = float((i * 7919) % 23) + 0.3f * float(i % 97);
     const Heightmap map = fromRows(97, 81, v);
     const PatchTree tree = PatchTree::build(97, 81, 8, 3);
-    const ErrorBounds all = ErrorBounds::build(tree, map, 64, 2);
+    // Against the surface: against the data a base patch at a segment per texel is exact (0),
+    // which the same patch as a level above the base is not (its diagonals are its own).
+    const ErrorBounds all = ErrorBounds::build(tree, map, 64, 2, nullptr, {}, true, ErrorReference::Surface);
     for (int k = 1; k < 3; ++k) {
         const PatchTree alone = PatchTree::build(97, 81, 8 << k, 1);
-        const ErrorBounds own = ErrorBounds::build(alone, map, 64, 2);
+        const ErrorBounds own = ErrorBounds::build(alone, map, 64, 2, nullptr, {}, true, ErrorReference::Surface);
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         int compared = 0;
         for (int p = 0; p < grid.patchCount(); ++p) {
@@ -229,11 +251,18 @@ float twistOf(const Heightmap& map, int x0, int z0, int w, int d) {
 
 }  // namespace
 
-TEST(ErrorBoundsTest, RingTablesEqualADirectMeasureOfEachStrip) {
+// Against the surface an entry is the strip's error at texels, at least the patch's twist floor;
+// against the data, that error plus twice the floor.
+class ReferenceTablesTest : public ::testing::TestWithParam<ErrorReference> {};
+INSTANTIATE_TEST_SUITE_P(BothReferences, ReferenceTablesTest, ::testing::ValuesIn(kErrorReferences),
+                         [](const auto& info) { return std::string(errorReferenceName(info.param)); });
+
+TEST_P(ReferenceTablesTest, RingTablesEqualADirectMeasureOfEachStrip) {
     const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
     const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
     const RingPatterns rings = tessera::test::madeUpRings(5, 16);
-    const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2, &rings);
+    const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2, &rings, {}, true, GetParam());
+    const bool data = GetParam() == ErrorReference::Data;
     ASSERT_TRUE(e.exactRings());
     int compared = 0;
     forEachPatch(tree, [&](int k, int p, int x0, int z0, int pw, int pd) {
@@ -267,7 +296,7 @@ TEST(ErrorBoundsTest, RingTablesEqualADirectMeasureOfEachStrip) {
                                 worst = std::max(worst, std::fabs(map.at(x0 + x, z0 + z) - (l0 * at[0] + l1 * at[1] + l2 * at[2])));
                             }
                     }
-                    EXPECT_NEAR(table, std::max(worst, twist), 1e-3f)
+                    EXPECT_NEAR(table, data ? worst + 2.0f * twist : std::max(worst, twist), 1e-3f)
                         << "level " << k << " patch " << p << " side " << side << " outer " << outer << " inner " << inner;
                     ++compared;
                 }
@@ -279,10 +308,11 @@ TEST(ErrorBoundsTest, RingTablesEqualADirectMeasureOfEachStrip) {
 // children's) against a direct measure of each patch: at every texel of a quarter, the larger error
 // of the two triangulations of its grid cell, at least the quarter's twist. Three levels of a tree
 // whose last column and row are cut short, so batches of several sizes, full and partial.
-TEST(ErrorBoundsTest, GridTablesEqualADirectMeasureOfEachPatch) {
+TEST_P(ReferenceTablesTest, GridTablesEqualADirectMeasureOfEachPatch) {
     const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
     const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
-    const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2);
+    const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2, nullptr, {}, true, GetParam());
+    const bool data = GetParam() == ErrorReference::Data;
     // The top level's 48 texels sample every other texel (HeightPyramid.h): 24 lattice cells a side.
     ASSERT_EQ(e.pyramid, (std::vector<int>{0, 0, 1}));
     int compared = 0;
@@ -330,8 +360,20 @@ TEST(ErrorBoundsTest, GridTablesEqualADirectMeasureOfEachPatch) {
                 // Tolerance: the direct measure interpolates by barycentric weights, the tables
                 // by differences along the cell; against heights up to about 170 m (float
                 // spacing 1.5e-5 m) the two round apart by far less than 1e-3 m.
-                EXPECT_NEAR(e.quarterError[(g * 4 + std::size_t(q)) * 16 + std::size_t(s) - 1], std::max(worst[std::size_t(q)], twist), 1e-3f)
-                    << "level " << k << " patch " << p << " quarter " << q << " s " << s;
+                const float table = e.quarterError[(g * 4 + std::size_t(q)) * 16 + std::size_t(s) - 1];
+                const std::string what = "level " + std::to_string(k) + " patch " + std::to_string(p) + " quarter " +
+                                         std::to_string(q) + " s " + std::to_string(s);
+                if (data && k > 0) {
+                    // Above the base, even counts come from the children, each quarter of a child
+                    // with its own twist: at least the texels' error, at most the quarter's bound.
+                    EXPECT_GE(table, worst[std::size_t(q)] - 1e-3f) << what;
+                    EXPECT_LE(table, worst[std::size_t(q)] + 2.0f * twist + 1e-3f) << what;
+                } else {
+                    // Against the data a base patch at a segment per texel is the data itself.
+                    const bool itself = data && s == pw && s == pd;
+                    const float expected = itself ? 0.0f : data ? worst[std::size_t(q)] + 2.0f * twist : std::max(worst[std::size_t(q)], twist);
+                    EXPECT_NEAR(table, expected, 1e-3f) << what;
+                }
                 ++compared;
             }
         }

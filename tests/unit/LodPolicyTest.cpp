@@ -36,6 +36,7 @@ protected:
     PatchTree mTree = PatchTree::build(65, 65, 16, 1);
     const PatchGrid& mGrid = mTree.levels.front();
     ErrorBounds mBounds = ErrorBounds::build(mTree, mMap, 64, 2);
+    ErrorBounds mSurfaceBounds = ErrorBounds::build(mTree, mMap, 64, 2, nullptr, {}, true, ErrorReference::Surface);
 };
 
 }  // namespace
@@ -187,10 +188,15 @@ TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
 
 TEST_F(LodPolicyTest, ErrorBoundedAtAFineTargetReachesFullResolutionUpClose) {
     LodParams p{LodPolicy::ErrorBounded, 0.01f, 64.0f, 500.0f, Spacing::Equal, false};
-    const auto levels = computeLevels(mTree, basePatches(mTree), mMap, p, viewFrom({8, 40, 8}, {100, 0, 100}), &mBounds);
-    // The patch is 16 texels; at 16 segments only the twist between texels is left, and a target
-    // of 0.01 px asks for the finest level to shrink it.
-    EXPECT_EQ(levels[0].outer[1], 64.0f);
+    const auto surface = computeLevels(mTree, basePatches(mTree), mMap, p, viewFrom({8, 40, 8}, {100, 0, 100}), &mSurfaceBounds);
+    // The patch is 16 texels; against the surface at 16 segments the twist between texels is
+    // left, and a target of 0.01 px asks for the finest level to shrink it.
+    EXPECT_EQ(surface[0].outer[1], 64.0f);
+    EXPECT_EQ(surface[0].inner[0], 64.0f);
+    // Against the data 16 segments are the data: no level goes finer.
+    const auto data = computeLevels(mTree, basePatches(mTree), mMap, p, viewFrom({8, 40, 8}, {100, 0, 100}), &mBounds);
+    EXPECT_EQ(data[0].outer[1], 16.0f);
+    EXPECT_EQ(data[0].inner[0], 16.0f);
 }
 
 // Where the frustum decides a box's depth (a box below the frame's bottom edge, or beside it), no

@@ -1,0 +1,19 @@
+// The error references' names.
+#include "engine/terrain/ErrorReference.h"
+
+namespace tessera::terrain {
+namespace {
+constexpr std::string_view kNames[] = {TESSERA_ERROR_REFERENCES(TESSERA_REGISTRY_NAME)};
+constexpr std::string_view kMeanings[] = {
+#define TESSERA_ERROR_REFERENCE_MEANING(e, name, meaning) meaning,
+    TESSERA_ERROR_REFERENCES(TESSERA_ERROR_REFERENCE_MEANING)
+#undef TESSERA_ERROR_REFERENCE_MEANING
+};
+}  // namespace
+
+std::string_view errorReferenceName(ErrorReference r) { return kNames[static_cast<std::size_t>(r)]; }
+std::optional<ErrorReference> parseErrorReference(std::string_view name) { return core::parseNamed<ErrorReference>(kNames, name); }
+std::string errorReferenceNames() { return core::nameList(kNames); }
+std::string_view errorReferenceMeaning(ErrorReference r) { return kMeanings[static_cast<std::size_t>(r)]; }
+
+}  // namespace tessera::terrain
