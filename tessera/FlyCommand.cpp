@@ -9,8 +9,11 @@
 #include <memory>
 #include <optional>
 
+#include <glm/ext/matrix_transform.hpp>
+
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
+#include <nlohmann/json.hpp>
 
 #include "engine/fly/FlightRecorder.h"
 #include "engine/fly/FlyCamera.h"
@@ -30,7 +33,7 @@ namespace {
 struct FlyOptions {
     std::string scene;
     TerrainOptions terrain;
-    std::string play, record, screenshot, inject;
+    std::string play, record, screenshot, inject, stats;
     int frames = 0;
     double fixedStep = 0.0;
     std::string size = "1280x720";
@@ -137,9 +140,15 @@ int run(const FlyOptions& o) {
     math::CameraDesc start = terrain::overviewCamera(m, double(size.value().first) / size.value().second,
                                                      sc ? sc->camera.fovYDegrees : 50.0);
     fly::FlySettings settings;
+    // Where the terrain lies in the world, as render places it: the camera flies in model space
+    // and every frame is drawn camera-relative, so only the matrices see the offset.
+    const glm::dvec3 worldOffset = sc && sc->worldOffset ? *sc->worldOffset : m.placement();
     if (sc) {
         if (sc->eye) start.eye = *sc->eye;
         if (sc->target) start.target = *sc->target;
+        start.up = sc->camera.up;
+        start.depth = sc->camera.depth;
+        if (sc->nearFarSet) start.near = sc->camera.near, start.far = sc->camera.far;
         settings.shading = sc->key.shading;
         settings.spacing = sc->key.spacing;
         settings.policy = sc->key.policy;
@@ -162,6 +171,7 @@ int run(const FlyOptions& o) {
     glm::dvec2 lastCursor(0.0);
     glfwGetCursorPos(w, &lastCursor.x, &lastCursor.y);
     int screenshots = 0;
+    nlohmann::json statFrames = nlohmann::json::array();
     for (int frame = 0; !window.value().shouldClose(); ++frame) {
         const auto frameStart = std::chrono::steady_clock::now();
         glfwPollEvents();
@@ -197,13 +207,15 @@ int run(const FlyOptions& o) {
         window.value().framebufferSize(width, height);
         if (width < 1 || height < 1) continue;  // minimised
         math::CameraDesc desc = start;
-        desc.eye = camera.eye();
-        desc.target = camera.target();
+        desc.eye = camera.eye() + worldOffset;
+        desc.target = camera.target() + worldOffset;
         desc.aspect = double(width) / height;  // a resize keeps the aspect right
         auto cam = math::Camera::create(desc);
         if (!cam) return report(cam.error());
 
-        render::TerrainSettings frameSettings = settings.renderSettings(height, light);
+        render::TerrainSettings frameSettings = settings.renderSettings(height, glm::vec3(0.0f));
+        frameSettings.modelToWorld = glm::translate(glm::dmat4(1.0), worldOffset);
+        frameSettings.shading.lightPosition = glm::dvec3(light) + worldOffset;
         frameSettings.params.contourWidthPx *= float(factor);  // pixels of the window
         frameSettings.params.edgeWidthPx *= factor;
         frameSettings.particleDt = float(std::min(dt, 0.1));  // a stalled frame does not fling them
@@ -262,9 +274,31 @@ int run(const FlyOptions& o) {
         }
         recorder.add(flightTime, camera.eye(), camera.target());
         window.value().swapBuffers();
+        if (!o.stats.empty()) {
+            // The whole frame, input to swap, with the driver's work finished (llvmpipe draws on
+            // the CPU, partly after the calls return), so frames do not overlap in the count.
+            glFinish();
+            const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+            const bool bounded = settings.policy == terrain::LodPolicy::ErrorBounded;
+            statFrames.push_back({{"triangles", st.counts.primitivesGenerated},
+                                  {"patches", st.patches},
+                                  {"wall_ms", wallMs},
+                                  {"gpu_ms", st.counts.gpuMs},
+                                  {"error_bound_px", bounded ? nlohmann::json(settings.knob()) : nlohmann::json()},
+                                  {"binding", bounded ? nlohmann::json("knob") : nlohmann::json()}});
+        }
         if (last) break;
     }
 
+    if (!o.stats.empty()) {
+        const nlohmann::json json{{"size", {size.value().first, size.value().second}},
+                                  {"error_reference", terrain::errorReferenceName(terrainData.value().reference())},
+                                  {"frames", statFrames}};
+        std::ofstream out(o.stats);
+        out << json.dump(2) << "\n";
+        if (!out) return report({core::ErrorCode::OutputFailed, "cannot write '" + o.stats + "'"});
+        std::printf("wrote %s (%zu frames)\n", o.stats.c_str(), statFrames.size());
+    }
     if (!o.record.empty()) {
         auto recorded = recorder.path(o.record);
         if (!recorded) return report(recorded.error());
@@ -290,6 +324,9 @@ std::function<int()> addFlyCommand(CLI::App& app) {
     cmd->add_option("--record", o.record, "record the flight to this file (the format the benchmark reads)");
     cmd->add_option("--frames", o.frames, "exit after N frames (flying the played path, or the default path)");
     cmd->add_option("--screenshot", o.screenshot, "save the last frame of the window to this PNG");
+    cmd->add_option("--stats", o.stats,
+                    "write JSON here at exit: per frame its triangles, patches, wall ms (input to swap, glFinish'd), GPU ms, "
+                    "and error-bounded LOD's bound in pixels and what set it");
     cmd->add_option("--inject", o.inject, "scripted key presses KEY@FRAME,... (e.g. F4@10,F2@20), as if typed");
     cmd->add_option("--fixed-step", o.fixedStep, "seconds of flight per frame instead of real time (reproducible runs)");
     cmd->add_option("--size", o.size, "window size WxH")->capture_default_str();

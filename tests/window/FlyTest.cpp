@@ -9,6 +9,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "engine/bench/FlightPath.h"
 #include "engine/render/ImageFile.h"
@@ -74,6 +75,64 @@ TEST_F(FlyTest, ShowsTerrainAndAToggledSettingChangesTheFrame) {
     for (std::size_t i = 0; i < plain.pixels.size(); i += 4)
         differing += std::abs(int(plain.pixels[i]) - int(toggled.pixels[i])) + std::abs(int(plain.pixels[i + 1]) - int(toggled.pixels[i + 1])) > 24;
     EXPECT_GT(differing, half / 20);
+}
+
+// --stats: one entry a frame, with the counts the renderer saw and the bound error-bounded LOD
+// (fly's default policy, 1 px) holds; uniform LOD (F6, the next policy) has no bound to report.
+TEST_F(FlyTest, StatsHaveOneEntryPerFrameWithItsCountsAndBound) {
+    const fs::path stats = mDir / "stats.json";
+    ASSERT_EQ(fly("--frames 6 --fixed-step 0.5 --inject F6@3 --stats " + stats.string()), 0);
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("error_reference"), "data");
+    EXPECT_EQ(j.at("size"), nlohmann::json({640, 400}));
+    const auto& frames = j.at("frames");
+    ASSERT_EQ(frames.size(), 6u);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const auto& f = frames[i];
+        EXPECT_GT(f.at("triangles").get<long long>(), 0) << i;
+        EXPECT_GT(f.at("patches").get<int>(), 0) << i;
+        EXPECT_GT(f.at("wall_ms").get<double>(), 0.0) << i;
+        EXPECT_GE(f.at("gpu_ms").get<double>(), 0.0) << i;
+        if (i < 3) {
+            EXPECT_EQ(f.at("error_bound_px"), 1.0) << i;
+            EXPECT_EQ(f.at("binding"), "knob") << i;
+        } else {
+            EXPECT_TRUE(f.at("error_bound_px").is_null()) << i;
+            EXPECT_TRUE(f.at("binding").is_null()) << i;
+        }
+    }
+}
+
+// A scene's camera fields reach fly as they reach render: the terrain 10,000 km from the origin
+// with reversed-Z depth and the scene's near and far draws the frame of the terrain at the origin
+// (every frame is camera-relative); a near plane past the terrain draws only sky.
+TEST_F(FlyTest, HonoursTheScenesWorldOffsetDepthModeAndNearFar) {
+    const auto scene = [&](const std::string& name, const std::string& terrain, const std::string& camera) {
+        const fs::path file = mDir / name;
+        std::ofstream(file) << "tessera_scene = 1\n[terrain]\nheightmap = \"" TESSERA_HEIGHTMAPS "/hills_257.png\"\n"
+                            << "height_scale = 0.02\ntexel_size = 30\n" << terrain << "[camera]\neye = [-500, 2400, 9000]\n"
+                            << "target = [3800, 300, 3800]\n" << camera << "[render]\nwidth = 640\nheight = 400\nmsaa = 0\n";
+        return file.string();
+    };
+    const std::string plain = scene("plain.toml", "", "near = 10.0\nfar = 40000.0\n");
+    const std::string moved = scene("moved.toml", "world_offset = [1e7, 0, 1e7]\n", "near = 10.0\nfar = 40000.0\ndepth = \"reversed-z\"\n");
+    const std::string clipped = scene("clipped.toml", "", "near = 30000.0\nfar = 40000.0\n");
+    for (const auto& [file, shot] : {std::pair{plain, "plain.png"}, {moved, "moved.png"}, {clipped, "clipped.png"}})
+        ASSERT_EQ(std::system((std::string(TESSERA_BINARY) + " fly --scene " + file + " --frames 2 --fixed-step 0.5 --screenshot " + (mDir / shot).string() +
+                               " > " + (mDir / "fly.log").string() + " 2>&1").c_str()),
+                  0)
+            << file;
+    const Rgba8Image a = load(mDir / "plain.png"), b = load(mDir / "moved.png"), c = load(mDir / "clipped.png");
+    const int half = a.width / 2 * a.height;
+    ASSERT_GT(terrainPixels(a), half / 5);
+    // Depth precision differs between the modes (24-bit fixed against 32-bit float reversed), so
+    // a few pixels along silhouettes may resolve apart: at most 1 %.
+    int differing = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4)
+        differing += std::abs(int(a.pixels[i]) - int(b.pixels[i])) + std::abs(int(a.pixels[i + 1]) - int(b.pixels[i + 1])) > 24;
+    EXPECT_LE(differing, a.width * a.height / 100);
+    EXPECT_LT(terrainPixels(c), terrainPixels(a) / 4) << "the scene's near plane is ignored (the HUD reaches into the half counted)";
 }
 
 // With edges (F11) the frame is drawn offscreen and presented: the same frame as drawn into the
