@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <vector>
 
 #include "engine/terrain/PatchTree.h"
@@ -50,6 +51,14 @@ void addErrorReferenceOption(CLI::App& app, std::string& reference) {
             return terrain::parseErrorReference(s) ? std::string() : "'" + s + "' is not " + terrain::errorReferenceNames();
         })
         ->capture_default_str();
+}
+
+core::Status writeJson(const std::string& path, const nlohmann::json& json) {
+    std::ofstream file(path);
+    file << json.dump(2) << "\n";
+    if (!file) return core::makeError(core::ErrorCode::OutputFailed, "cannot write '" + path + "'");
+    std::printf("wrote %s\n", path.c_str());
+    return core::Ok{};
 }
 
 terrain::ErrorReference errorReferenceOf(const std::string& name) { return terrain::parseErrorReference(name).value_or(terrain::ErrorReference::Data); }

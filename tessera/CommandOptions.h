@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 
 #include "engine/core/Result.h"
 #include "engine/render/TerrainRenderer.h"
@@ -63,6 +64,9 @@ void addTextureLimitOption(CLI::App& app, int& limit);
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text);
 /// "WxH" with positive integers.
 core::Result<std::pair<int, int>> parseSize(const std::string& option, const std::string& text);
+
+/// Writes `json` to `path`, indented, and says so on standard output (OutputFailed naming the file).
+core::Status writeJson(const std::string& path, const nlohmann::json& json);
 
 /// The command line as typed, for reports.
 void setCommandLine(int argc, char** argv);

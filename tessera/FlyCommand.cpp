@@ -213,9 +213,9 @@ int run(const FlyOptions& o) {
         auto cam = math::Camera::create(desc);
         if (!cam) return report(cam.error());
 
-        render::TerrainSettings frameSettings = settings.renderSettings(height, glm::vec3(0.0f));
+        render::TerrainSettings frameSettings = settings.renderSettings(height, light);
         frameSettings.modelToWorld = glm::translate(glm::dmat4(1.0), worldOffset);
-        frameSettings.shading.lightPosition = glm::dvec3(light) + worldOffset;
+        frameSettings.shading.lightPosition += worldOffset;
         frameSettings.params.contourWidthPx *= float(factor);  // pixels of the window
         frameSettings.params.edgeWidthPx *= factor;
         frameSettings.particleDt = float(std::min(dt, 0.1));  // a stalled frame does not fling them
@@ -294,10 +294,7 @@ int run(const FlyOptions& o) {
         const nlohmann::json json{{"size", {size.value().first, size.value().second}},
                                   {"error_reference", terrain::errorReferenceName(terrainData.value().reference())},
                                   {"frames", statFrames}};
-        std::ofstream out(o.stats);
-        out << json.dump(2) << "\n";
-        if (!out) return report({core::ErrorCode::OutputFailed, "cannot write '" + o.stats + "'"});
-        std::printf("wrote %s (%zu frames)\n", o.stats.c_str(), statFrames.size());
+        if (auto s = writeJson(o.stats, json); !s) return report(s.error());
     }
     if (!o.record.empty()) {
         auto recorded = recorder.path(o.record);

@@ -2,7 +2,6 @@
 #include "tessera/RenderCommand.h"
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <tuple>
 
@@ -237,10 +236,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
                                       {"slots", resident->slots()}, {"bytes", resident->bytes()}, {"resident", resident->resident()},
                                       {"uploads", resident->uploads()}}
                      : nlohmann::json(nullptr);
-        std::ofstream file(o.stats);
-        file << json.dump(2) << "\n";
-        if (!file) return report({core::ErrorCode::OutputFailed, "cannot write '" + o.stats + "'"});
-        std::printf("wrote %s\n", o.stats.c_str());
+        if (auto s = writeJson(o.stats, json); !s) return report(s.error());
     }
     return 0;
 }

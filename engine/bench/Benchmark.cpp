@@ -11,8 +11,8 @@
 #include "engine/bench/Report.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Perspective.h"
-#include "engine/render/RingCapture.h"
 #include "engine/render/Accuracy.h"
+#include "engine/render/RingCapture.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "engine/terrain/Rtin.h"
@@ -255,9 +255,10 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             if (!instrumented) return instrumented.error();
             const std::vector<float> world = measured.readWorldPosition();
             const std::vector<float> depth = measured.readDepth();
-            const auto err = render::measureScreenError(world, depth, c.width, c.height, render::lodView(camera, settings), truth);
-            const auto other = render::measureScreenError(world, depth, c.width, c.height, render::lodView(camera, settings),
-                                                          &truth == &data ? surface : data);
+            const auto errData = render::measureScreenError(world, depth, c.width, c.height, render::lodView(camera, settings), data);
+            const auto errSurface =
+                render::measureScreenError(world, depth, c.width, c.height, render::lodView(camera, settings), surface);
+            const auto& err = c.errorReference == terrain::ErrorReference::Data ? errData : errSurface;
             const auto coverage = render::compareCoverage(world, references[frame].world, c.width, c.height);
             const double quality = render::psnr({c.width, c.height, measured.readRgba8()}, references[frame].colour);
             const auto& st = timedFrame.value().stats;
@@ -275,8 +276,8 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             f.holes = coverage.holes;
             f.silhouettePx = coverage.silhouettePx;
             f.searched = searched;
-            f.errDataMaxPx = &truth == &data ? err.maxPx : other.maxPx;
-            f.errSurfaceMaxPx = &truth == &data ? other.maxPx : err.maxPx;
+            f.errDataMaxPx = errData.maxPx;
+            f.errSurfaceMaxPx = errSurface.maxPx;
             records.push_back(f);
             if (progress)
                 progress(++done, total, name + " " + std::string(terrain::lodPolicyName(policy)) + " " + std::to_string(knob));

@@ -11,9 +11,11 @@
 #include <string_view>
 
 // Expansions of a registry's rows: the enumerator (for the enum), the name (for its names array),
-// and one count per row (for the number of entries).
+// the column after the name (for a registry's one other array), and one count per row (for the
+// number of entries).
 #define TESSERA_REGISTRY_ENUMERATOR(e, ...) e,
 #define TESSERA_REGISTRY_NAME(e, name, ...) name,
+#define TESSERA_REGISTRY_THIRD(e, name, third, ...) third,
 #define TESSERA_REGISTRY_COUNT(...) +1
 
 namespace tessera::core {

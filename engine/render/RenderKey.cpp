@@ -8,11 +8,7 @@ namespace tessera::render {
 namespace {
 
 constexpr std::string_view kShadingNames[] = {TESSERA_SHADINGS(TESSERA_REGISTRY_NAME)};
-constexpr unsigned kShadingStages[] = {
-#define TESSERA_SHADING_STAGES(e, name, stages) stages,
-    TESSERA_SHADINGS(TESSERA_SHADING_STAGES)
-#undef TESSERA_SHADING_STAGES
-};
+constexpr unsigned kShadingStages[] = {TESSERA_SHADINGS(TESSERA_REGISTRY_THIRD)};
 // The tessellator's spacing is a layout qualifier of the evaluation stage; the policy is the
 // control stage's.
 constexpr unsigned kSpacingStages = kTessEvaluation, kPolicyStages = kTessControl;

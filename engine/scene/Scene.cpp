@@ -197,9 +197,9 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     TESSERA_TRY(r.named(t, "render", "spacing", terrain::parseSpacing, terrain::spacingNames().c_str(), s.key.spacing));
     TESSERA_TRY(r.named(t, "render", "policy", terrain::parseLodPolicy, terrain::lodPolicyNames().c_str(), s.key.policy));
     TESSERA_TRY(r.number(t, "render", "knob", s.knob));
+    if (!(s.knob > 0.0f)) return r.error("[render] knob " + std::to_string(s.knob) + " must be positive");
     TESSERA_TRY(r.named(t, "render", "error_reference", terrain::parseErrorReference, terrain::errorReferenceNames().c_str(),
                         s.errorReference));
-    if (!(s.knob > 0.0f)) return r.error("[render] knob " + std::to_string(s.knob) + " must be positive");
     TESSERA_TRY(r.boolean(t, "render", "wireframe", s.wireframe));
     if (const toml::node* e = t.get("effects")) {
         const toml::array* a = e->as_array();

@@ -24,7 +24,7 @@ core::Result<DataMesh> DataMesh::create(const Heightmap& map, int patchTexels,
         const auto [w, d] = size;
         // 1: main diagonal, 0: the other, -1: not yet seen; each cell's two triangles must agree.
         std::vector<char> cells(std::size_t(w) * d, char(-1));
-        const auto refuse = [&, w = w, d = d](const std::string& why) {
+        const auto refuse = [w = w, d = d](const std::string& why) {
             return core::makeError(core::ErrorCode::ContextUnavailable, "the driver's triangulation of a " + std::to_string(w) + "x" +
                                                                       std::to_string(d) + " patch at a segment per texel " + why);
         };

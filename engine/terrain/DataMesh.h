@@ -24,11 +24,12 @@ public:
                                          const std::map<std::pair<int, int>, std::vector<RingTriangle>>& triangles);
     /// The mesh's height at a model-space position in metres (x east, z south), clamped to the map.
     double heightAt(double x, double z) const;
-    /// Whether cell (i, j) of a w x d patch is split from its (0, 0) corner to its (1, 1) corner.
-    bool mainDiagonal(int w, int d, int i, int j) const { return mDiagonals.at({w, d})[std::size_t(j) * w + i] != 0; }
     const Heightmap& heightmap() const { return *mMap; }
 
 private:
+    /// Whether cell (i, j) of a w x d patch is split from its (0, 0) corner to its (1, 1) corner.
+    bool mainDiagonal(int w, int d, int i, int j) const { return mDiagonals.at({w, d})[std::size_t(j) * w + i] != 0; }
+
     const Heightmap* mMap = nullptr;
     int mPatchTexels = 0;
     std::map<std::pair<int, int>, std::vector<char>> mDiagonals;  // per size, row-major cells

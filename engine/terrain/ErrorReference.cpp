@@ -4,11 +4,7 @@
 namespace tessera::terrain {
 namespace {
 constexpr std::string_view kNames[] = {TESSERA_ERROR_REFERENCES(TESSERA_REGISTRY_NAME)};
-constexpr std::string_view kMeanings[] = {
-#define TESSERA_ERROR_REFERENCE_MEANING(e, name, meaning) meaning,
-    TESSERA_ERROR_REFERENCES(TESSERA_ERROR_REFERENCE_MEANING)
-#undef TESSERA_ERROR_REFERENCE_MEANING
-};
+constexpr std::string_view kMeanings[] = {TESSERA_ERROR_REFERENCES(TESSERA_REGISTRY_THIRD)};
 }  // namespace
 
 std::string_view errorReferenceName(ErrorReference r) { return kNames[static_cast<std::size_t>(r)]; }

@@ -47,11 +47,7 @@ float boxDepth(const glm::vec3& lo, const glm::vec3& hi, const LodView& v, const
 namespace {
 
 constexpr std::string_view kPolicyNames[] = {TESSERA_LOD_POLICIES(TESSERA_REGISTRY_NAME)};
-constexpr std::string_view kKnobNames[] = {
-#define TESSERA_LOD_POLICY_KNOB(e, name, knob) knob,
-    TESSERA_LOD_POLICIES(TESSERA_LOD_POLICY_KNOB)
-#undef TESSERA_LOD_POLICY_KNOB
-};
+constexpr std::string_view kKnobNames[] = {TESSERA_LOD_POLICIES(TESSERA_REGISTRY_THIRD)};
 
 float clampLevel(float level, float maxLevel) { return std::clamp(level, 1.0f, maxLevel); }
 
