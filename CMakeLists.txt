@@ -69,6 +69,7 @@ tessera_module(terrain
           engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
           engine/terrain/PatchBatch.cpp engine/terrain/RingStencils.cpp engine/terrain/Terrain.cpp
           engine/terrain/HeightPyramid.cpp engine/terrain/ErrorReference.cpp engine/terrain/DataMesh.cpp
+          engine/terrain/KnobSearch.cpp engine/terrain/TriangleBudget.cpp
   DEPS tessera_core tessera_math tessera_raster)
 # The measures' loops over a batch of patches vectorise only where GCC does not unroll and jam the
 # loop over rows around them (GCC 12: 4x slower scalar code). The grid measure's lane loops are
@@ -95,7 +96,6 @@ tessera_module(render
 
 tessera_module(bench
   SOURCES engine/bench/EffectCost.cpp engine/bench/FlightPath.cpp engine/bench/Benchmark.cpp engine/bench/Popping.cpp engine/bench/Report.cpp
-          engine/bench/KnobSearch.cpp
   DEPS tessera_render nlohmann_json::nlohmann_json)
 
 tessera_module(scene SOURCES engine/scene/Scene.cpp engine/scene/Objects.cpp DEPS tessera_render PkgConfig::TOMLPP)

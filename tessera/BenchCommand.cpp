@@ -39,6 +39,7 @@ struct BenchOptions {
     std::vector<std::string> policies{"uniform", "distance", "edge-pixels", "error-bounded"};
     std::vector<float> uniformLevels, distanceScales, edgePixels, errorTargets;
     int poppingSteps = 12;
+    std::int64_t triangleBudget = 0;
     std::string out = "out/bench";
 };
 
@@ -70,6 +71,7 @@ int run(BenchOptions& o) {
     config.errorReference = errorReferenceOf(o.errorReference);
     config.targetPx = o.targetPx;
     config.search = o.search;
+    config.triangleBudget = o.triangleBudget;
     if (!(o.targetPx > 0.0) || !std::isfinite(o.targetPx))
         return report({core::ErrorCode::InvalidValue, "--target-px " + std::to_string(o.targetPx) + " must be positive"});
     for (const std::string& f : o.flights)
@@ -112,6 +114,7 @@ int run(BenchOptions& o) {
         config.patchTexels = sc->patchTexels;
         config.patchLevels = sc->patchLevels;
         config.errorReference = sc->errorReference;
+        if (sc->triangleBudget > 0) config.triangleBudget = sc->triangleBudget;
     } else if (files.empty()) {
         return report({core::ErrorCode::Usage, "bench: --heightmap or --scene is required"});
     }
@@ -186,6 +189,9 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     addTextureLimitOption(*cmd, o.textureLimit);
     cmd->add_option("--spacing", o.spacing, terrain::spacingNames())->capture_default_str();
     addErrorReferenceOption(*cmd, o.errorReference);
+    cmd->add_option("--triangle-budget", o.triangleBudget,
+                    "every timed frame at most N triangles, exactly: each knob is coarsened until its frame fits (0: none)")
+        ->check(CLI::Range(std::int64_t(0), std::int64_t(1) << 40));
     cmd->add_option("--policies", o.policies, "comma-separated policies: " + terrain::lodPolicyNames())
         ->delimiter(',')
         ->capture_default_str();

@@ -53,6 +53,42 @@ void addErrorReferenceOption(CLI::App& app, std::string& reference) {
         ->capture_default_str();
 }
 
+void addKnobOptions(CLI::App& app, std::optional<float>& knob, std::int64_t& triangleBudget) {
+    std::string help = "the policy's knob (default):";
+    for (terrain::LodPolicy p : terrain::kLodPolicies) {
+        char text[96];
+        std::snprintf(text, sizeof text, " %s: %s (%g)", std::string(terrain::lodPolicyName(p)).c_str(),
+                      std::string(terrain::lodKnobName(p)).c_str(), double(terrain::knobRange(p).byDefault));
+        help += text;
+    }
+    app.add_option("--knob", knob, help);
+    app.add_option("--triangle-budget", triangleBudget,
+                   "draw at most N triangles a frame, exactly: the knob is coarsened until the frame fits (0: no budget)")
+        ->check(CLI::Range(std::int64_t(0), std::int64_t(1) << 40))
+        ->capture_default_str();
+}
+
+nlohmann::json lodOutcomeJson(const render::FrameStats& s, const render::TerrainSettings& settings) {
+    const bool bounded = settings.key.policy == terrain::LodPolicy::ErrorBounded;
+    nlohmann::json j{{"knob", s.knob},
+                     {"error_bound_px", bounded ? nlohmann::json(s.knob) : nlohmann::json()},
+                     {"binding", terrain::bindingName(s.binding)}};
+    if (settings.triangleBudget > 0) {
+        j["triangle_budget"] = settings.triangleBudget;
+        j["budget_probes"] = s.budgetProbes;
+        j["budget_search_ms"] = s.budgetMs;
+    }
+    return j;
+}
+
+std::optional<core::Error> budgetUnmet(const render::FrameStats& s, const render::TerrainSettings& settings) {
+    if (s.binding != terrain::Binding::Floor) return std::nullopt;
+    return core::Error{core::ErrorCode::InvalidValue,
+                       "triangle budget " + std::to_string(settings.triangleBudget) + " is below this frame's least: " +
+                           std::to_string(s.predictedGiven.value_or(0)) + " triangles at the coarsest " +
+                           std::string(terrain::lodPolicyName(settings.key.policy)) + " knob"};
+}
+
 core::Status writeJson(const std::string& path, const nlohmann::json& json) {
     std::ofstream file(path);
     file << json.dump(2) << "\n";

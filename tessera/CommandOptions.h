@@ -60,6 +60,16 @@ void describeResidency(const render::TerrainRenderer& renderer);
 /// (gl::ContextInfo::withTextureLimit()).
 void addTextureLimitOption(CLI::App& app, int& limit);
 
+/// --knob (unset: the policy's default, terrain::knobRange()) and --triangle-budget.
+void addKnobOptions(CLI::App& app, std::optional<float>& knob, std::int64_t& triangleBudget);
+/// What set the frame's LOD, for --stats: the knob drawn, error_bound_px (error-bounded LOD's
+/// bound: that knob; null under the other policies, which bound nothing), binding, and under a
+/// triangle budget the budget, the frames its search predicted and the search's CPU ms.
+nlohmann::json lodOutcomeJson(const render::FrameStats& stats, const render::TerrainSettings& settings);
+/// Under a triangle budget the coarsest frame could not meet: the error naming the budget and the
+/// frame's least triangles (render and bench refuse such a frame; fly warns).
+std::optional<core::Error> budgetUnmet(const render::FrameStats& stats, const render::TerrainSettings& settings);
+
 /// "X,Y,Z" with finite numbers; InvalidValue names the option.
 core::Result<glm::dvec3> parseVec3(const std::string& option, const std::string& text);
 /// "WxH" with positive integers.

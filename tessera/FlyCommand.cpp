@@ -38,6 +38,9 @@ struct FlyOptions {
     double fixedStep = 0.0;
     std::string size = "1280x720";
     int msaa = 4;
+    std::string policy = std::string(terrain::lodPolicyName(fly::FlySettings{}.policy));
+    std::optional<float> knob;  // unset: the policy's default
+    std::int64_t triangleBudget = 0;
     double heightBudgetMb = 0.0;  // 0: the whole map on the GPU
     bool glDebug = false;
 };
@@ -156,7 +159,14 @@ int run(const FlyOptions& o) {
         settings.effects = sc->key.effects;
         settings.wireframe = sc->wireframe;
         settings.params = sc->params;
+        settings.triangleBudget = sc->triangleBudget;
+    } else {
+        settings.policy = terrain::parseLodPolicy(o.policy).value_or(settings.policy);
+        if (o.knob) settings.knob() = *o.knob;
+        settings.triangleBudget = o.triangleBudget;
     }
+    if (const std::string problem = terrain::knobProblem(settings.policy, settings.knob()); !problem.empty())
+        return report({core::ErrorCode::InvalidValue, "--" + problem});
     fly::FlyCamera camera(start.eye, start.target, std::max(terrain::worldExtent(m).x, terrain::worldExtent(m).z) * 0.05);
     fly::FlightRecorder recorder;
     const glm::vec3 light = terrain::northWestLight(m);
@@ -171,6 +181,7 @@ int run(const FlyOptions& o) {
     glm::dvec2 lastCursor(0.0);
     glfwGetCursorPos(w, &lastCursor.x, &lastCursor.y);
     int screenshots = 0;
+    bool warnedUnmet = false;  // a budget below the coarsest frame is said once
     nlohmann::json statFrames = nlohmann::json::array();
     for (int frame = 0; !window.value().shouldClose(); ++frame) {
         const auto frameStart = std::chrono::steady_clock::now();
@@ -243,6 +254,10 @@ int run(const FlyOptions& o) {
         }
         auto stats = renderer.value().draw(cam.value(), frameSettings);
         if (!stats) return report(stats.error());
+        if (auto unmet = budgetUnmet(stats.value(), frameSettings); unmet && !warnedUnmet) {
+            std::fprintf(stderr, "tessera: warning: %s; drawing that frame\n", unmet->message.c_str());
+            warnedUnmet = true;
+        }
         if (edges || factor > 1) {
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             glViewport(0, 0, width, height);
@@ -254,6 +269,10 @@ int run(const FlyOptions& o) {
         hs.triangles = st.counts.primitivesGenerated;
         hs.patches = st.patches;
         hs.culled = st.patchesCulled.value_or(0);
+        hs.knob = st.knob;
+        hs.binding = st.binding;
+        hs.budgetProbes = st.budgetProbes;
+        hs.budgetMs = st.budgetMs;
         hs.position = camera.eye();
         hs.altitude = camera.altitude(m);
         hs.speed = camera.speed();
@@ -279,13 +298,12 @@ int run(const FlyOptions& o) {
             // the CPU, partly after the calls return), so frames do not overlap in the count.
             glFinish();
             const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
-            const bool bounded = settings.policy == terrain::LodPolicy::ErrorBounded;
-            statFrames.push_back({{"triangles", st.counts.primitivesGenerated},
-                                  {"patches", st.patches},
-                                  {"wall_ms", wallMs},
-                                  {"gpu_ms", st.counts.gpuMs},
-                                  {"error_bound_px", bounded ? nlohmann::json(settings.knob()) : nlohmann::json()},
-                                  {"binding", bounded ? nlohmann::json("knob") : nlohmann::json()}});
+            nlohmann::json entry{{"triangles", st.counts.primitivesGenerated},
+                                 {"patches", st.patches},
+                                 {"wall_ms", wallMs},
+                                 {"gpu_ms", st.counts.gpuMs}};
+            entry.update(lodOutcomeJson(st, frameSettings));
+            statFrames.push_back(std::move(entry));
         }
         if (last) break;
     }
@@ -323,10 +341,14 @@ std::function<int()> addFlyCommand(CLI::App& app) {
     cmd->add_option("--screenshot", o.screenshot, "save the last frame of the window to this PNG");
     cmd->add_option("--stats", o.stats,
                     "write JSON here at exit: per frame its triangles, patches, wall ms (input to swap, glFinish'd), GPU ms, "
-                    "and error-bounded LOD's bound in pixels and what set it");
+                    "the knob drawn, error-bounded LOD's bound in pixels, what set it (knob or budget), and the budget's search");
     cmd->add_option("--inject", o.inject, "scripted key presses KEY@FRAME,... (e.g. F4@10,F2@20), as if typed");
     cmd->add_option("--fixed-step", o.fixedStep, "seconds of flight per frame instead of real time (reproducible runs)");
     cmd->add_option("--size", o.size, "window size WxH")->capture_default_str();
+    cmd->add_option("--policy", o.policy, "LOD policy: " + terrain::lodPolicyNames())
+        ->check([](const std::string& s) { return terrain::parseLodPolicy(s) ? std::string() : "'" + s + "' is not " + terrain::lodPolicyNames(); })
+        ->capture_default_str();
+    addKnobOptions(*cmd, o.knob, o.triangleBudget);
     cmd->add_option("--msaa", o.msaa, "MSAA samples of the window")->capture_default_str();
     addHeightBudgetOption(*cmd, o.heightBudgetMb);
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");

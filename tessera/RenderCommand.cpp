@@ -33,7 +33,8 @@ struct RenderOptions {
     std::string shading = "phong";
     std::string spacing = "fractional_odd";
     std::string policy = "distance";
-    float knob = scene::Scene{}.knob;
+    std::optional<float> knob;  // unset: the policy's default
+    std::int64_t triangleBudget = 0;
     int msaa = scene::Scene{}.msaa;
     int supersample = scene::Scene{}.supersample;
     std::string out = "out/render.png";
@@ -116,10 +117,11 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
     const auto policy = terrain::parseLodPolicy(o.policy);
     if (!policy)
         return core::Error{core::ErrorCode::Usage, "--policy '" + o.policy + "' is not " + terrain::lodPolicyNames()};
-    if (!(o.knob > 0.0f) || !std::isfinite(o.knob))
-        return core::makeError(core::ErrorCode::InvalidValue, "--knob " + std::to_string(o.knob) + " must be positive and finite");
+    sc.knob = o.knob.value_or(terrain::knobRange(*policy).byDefault);
+    if (const std::string problem = terrain::knobProblem(*policy, sc.knob); !problem.empty())
+        return core::makeError(core::ErrorCode::InvalidValue, "--" + problem);
     sc.key = {*shading, *spacing, *policy, sc.key.effects};  // the scene's default effects
-    sc.knob = o.knob;
+    sc.triangleBudget = o.triangleBudget;
     sc.msaa = o.msaa;
     sc.supersample = o.supersample;
     sc.wireframe = o.wireframe;
@@ -192,6 +194,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     settings.key = sc.key;
     if (!o.stats.empty()) settings.key.effects |= render::kEffectLevelCapture;
     settings.knob = sc.knob;
+    settings.triangleBudget = sc.triangleBudget;
     settings.viewportHeight = sc.height;
     settings.wireframeOverlay = sc.wireframe;
     settings.params = sc.params;
@@ -205,6 +208,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     target.value().clear(0.62f, 0.74f, 0.86f, math::farDepth(desc.depth));
     auto stats = renderer.value().draw(camera.value(), settings);
     if (!stats) return report(stats.error());
+    if (auto unmet = budgetUnmet(stats.value(), settings)) return fail(*unmet);
 
     // Supersampled: the box-filtered resolve; else the target's own 8-bit read-back.
     const std::vector<float> resolved = n > 1 ? render::boxDownsample(target.value().readRgbaFloat(), sc.width, sc.height, n)
@@ -220,9 +224,12 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     }
     if (!o.stats.empty()) {
         const auto& r = renderer.value();
-        const auto cpuLevels = terrainData.value().levels(r.drawnPatches(), render::lodParams(camera.value(), settings, r.maxLevel()),
-                                                      render::lodView(camera.value(), settings));
+        render::TerrainSettings drawn = settings;
+        drawn.knob = stats.value().knob;  // what the triangle budget left of it
+        const auto cpuLevels = terrainData.value().levels(r.drawnPatches(), render::lodParams(camera.value(), drawn, r.maxLevel()),
+                                                      render::lodView(camera.value(), drawn));
         auto json = statsJson(stats.value(), terrain::predictTriangles(cpuLevels, sc.key.spacing, r.maxLevel()), info);
+        json.update(lodOutcomeJson(stats.value(), settings));
         json["heightmap"] = heightmapJson(map.value(), worldOffset);
         json["error_reference"] = terrain::errorReferenceName(sc.errorReference);
         json["preprocessing"] = preprocessingJson(terrainData.value());
@@ -264,9 +271,7 @@ std::function<int()> addRenderCommand(CLI::App& app) {
     cmd->add_option("--shading", o.shading, render::shadingNames())->capture_default_str();
     cmd->add_option("--spacing", o.spacing, terrain::spacingNames())->capture_default_str();
     cmd->add_option("--policy", o.policy, "LOD policy: " + terrain::lodPolicyNames())->capture_default_str();
-    cmd->add_option("--knob", o.knob,
-                    "the policy's knob: uniform level, distance scale, pixels per segment, or max error in pixels")
-        ->capture_default_str();
+    addKnobOptions(*cmd, o.knob, o.triangleBudget);
     cmd->add_flag("--wireframe", o.wireframe, "draw the triangle wireframe over the shaded frame");
     cmd->add_option("--world-offset", o.worldOffset,
                     "place the terrain at X,Y,Z in the world (eye and target move with it); drawn camera-relative");

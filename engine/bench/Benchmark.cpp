@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/bench/KnobSearch.h"
+#include "engine/terrain/KnobSearch.h"
 #include "engine/bench/Report.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Perspective.h"
@@ -84,6 +84,7 @@ render::TerrainSettings settingsFor(const BenchConfig& c, const terrain::Heightm
     render::TerrainSettings s;
     s.key = {c.shading, c.spacing, policy, effects};
     s.knob = knob;
+    s.triangleBudget = c.triangleBudget;
     s.viewportHeight = c.height;
     s.shading.lightPosition = terrain::northWestLight(map);
     s.params = c.params;
@@ -250,7 +251,13 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
 
             measured.bind();
             measured.clear(kSky[0], kSky[1], kSky[2]);
-            const auto settings = settingsFor(c, map, policy, knob, measuringEffects);
+            auto settings = settingsFor(c, map, policy, knob, measuringEffects);
+            const auto& st = timedFrame.value().stats;
+            if (c.triangleBudget > 0) {
+                // The timed frame's knob, which its own triangles fit: the same frame, not a new search.
+                settings.knob = st.knob;
+                settings.triangleBudget = st.counts.primitivesGenerated;
+            }
             auto instrumented = r.draw(camera, settings);
             if (!instrumented) return instrumented.error();
             const std::vector<float> world = measured.readWorldPosition();
@@ -261,7 +268,6 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             const auto& err = c.errorReference == terrain::ErrorReference::Data ? errData : errSurface;
             const auto coverage = render::compareCoverage(world, references[frame].world, c.width, c.height);
             const double quality = render::psnr({c.width, c.height, measured.readRgba8()}, references[frame].colour);
-            const auto& st = timedFrame.value().stats;
             FrameRecord f{name, policy, knob, frame, st.counts.primitivesGenerated,
                           instrumented.value().patchesCulled.value_or(0), st.counts.gpuMs, st.cpuMs, wallMs, err.maxPx,
                           err.p99Px, err.meanPx, quality};
@@ -278,6 +284,8 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             f.searched = searched;
             f.errDataMaxPx = errData.maxPx;
             f.errSurfaceMaxPx = errSurface.maxPx;
+            f.drawnKnob = st.knob;
+            f.binding = st.binding;
             records.push_back(f);
             if (progress)
                 progress(++done, total, name + " " + std::string(terrain::lodPolicyName(policy)) + " " + std::to_string(knob));
@@ -287,7 +295,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     };
 
     for (const auto& sweep : c.sweeps) {
-        std::vector<Probe> probes;
+        std::vector<terrain::Probe> probes;
         for (float knob : sweep.knobs) {
             auto frames = evaluate(sweep.policy, knob, false);
             if (!frames) return frames.error();
@@ -295,15 +303,15 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         }
         if (!c.search) continue;
         // The bracket: the sweep's cheapest knob that meets the target and the dearest cheaper one that misses.
-        std::optional<Probe> meets, misses;
-        for (const Probe& p : probes)
+        std::optional<terrain::Probe> meets, misses;
+        for (const terrain::Probe& p : probes)
             if (p.meets && (!meets || p.triangles < meets->triangles)) meets = p;
-        for (const Probe& p : probes)
+        for (const terrain::Probe& p : probes)
             if (meets && !p.meets && p.triangles < meets->triangles && (!misses || p.triangles > misses->triangles)) misses = p;
         if (!meets || !misses) continue;
         std::optional<core::Error> failure;
         total += c.frames * 10;  // at most this many more (searchCheapestKnob's default)
-        const auto probe = [&](float knob) -> Probe {
+        const auto probe = [&](float knob) -> terrain::Probe {
             if (failure) return {knob, 0.0, false};
             auto frames = evaluate(sweep.policy, knob, true);
             if (!frames) {
@@ -313,7 +321,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             return {knob, meanTriangles(frames.value()), meetsTarget(frames.value(), c.targetPx, aboveFloor)};
         };
         const bool integer = sweep.policy == terrain::LodPolicy::Uniform && c.spacing == terrain::Spacing::Equal;
-        const SearchResult found = searchCheapestKnob(probe, *meets, *misses, integer);
+        const terrain::SearchResult found = terrain::searchCheapestKnob(probe, *meets, *misses, integer);
         if (failure) return *failure;
         total -= c.frames * (10 - found.evaluations);
     }

@@ -50,6 +50,9 @@ struct BenchConfig {
     /// Patch sizes from patchTexels up (PatchTree); 0: as many as fit the map.
     int patchLevels = 0;
     double targetPx = 1.0;  // the headline's error target
+    /// Every frame at most this many triangles (render::TerrainSettings::triangleBudget); 0: none.
+    /// The measuring draw takes the timed frame's knob, so it measures the same frame.
+    std::int64_t triangleBudget = 0;
     /// Past this many triangles for the whole map at one segment per texel, the reference is
     /// error-bounded at kReferencePx (ReferenceMesh). 2^25: a 4,097^2 map still draws every texel,
     /// about 4 s a frame on llvmpipe; the overview of 16,801^2 would be 564 million triangles.
@@ -91,6 +94,9 @@ struct FrameRecord {
     int coverageMissing = 0, coverageExtra = 0, holes = 0, silhouettePx = 0;
     bool searched = false;  // a knob the bisection tried, not one of the sweep's
     double errDataMaxPx = 0.0, errSurfaceMaxPx = 0.0;  // the max against each reference
+    /// The knob drawn (under a triangle budget, what the budget left of `knob`) and what set it.
+    float drawnKnob = 0.0f;
+    terrain::Binding binding = terrain::Binding::Knob;
 };
 
 /// Frame-to-frame popping of one spacing mode (measurePopping() in Popping.h).

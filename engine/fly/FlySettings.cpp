@@ -21,6 +21,7 @@ render::TerrainSettings FlySettings::renderSettings(int viewportHeight, const gl
     s.key = {shading, spacing, policy, effects | render::kEffectLevelCapture};
     s.params = params;
     s.knob = knobs[static_cast<std::size_t>(policy)];
+    s.triangleBudget = triangleBudget;
     s.viewportHeight = viewportHeight;
     s.wireframeOverlay = wireframe;
     s.shading.lightPosition = light;
@@ -44,6 +45,7 @@ std::string_view keyHelp() {
            "F11          illustration edges (silhouettes and creases)\n"
            "P            particles (the scene's [particles], else snow)\n"
            "+ / -        raise / lower the policy's knob\n"
+           "] / [        triangle budget: on at a million, doubled / halved, off below a thousand\n"
            "F12          save a screenshot PNG\n"
            "Esc          quit\n";
 }
@@ -63,9 +65,12 @@ bool applyKey(FlySettings& s, int key) {
         case GLFW_KEY_P: s.effects ^= render::kEffectParticles; return true;
         case GLFW_KEY_F6: s.policy = next(s.policy, terrain::kLodPolicyCount); return true;
         case GLFW_KEY_EQUAL:
-        case GLFW_KEY_KP_ADD: s.knob() *= 1.25f; return true;
+        case GLFW_KEY_KP_ADD: s.knob() = terrain::knobRange(s.policy).clamp(s.knob() * 1.25f); return true;
         case GLFW_KEY_MINUS:
-        case GLFW_KEY_KP_SUBTRACT: s.knob() /= 1.25f; return true;
+        case GLFW_KEY_KP_SUBTRACT: s.knob() = terrain::knobRange(s.policy).clamp(s.knob() / 1.25f); return true;
+        // A budget of a million triangles to start from; then halved or doubled, and off below 1000.
+        case GLFW_KEY_RIGHT_BRACKET: s.triangleBudget = s.triangleBudget > 0 ? s.triangleBudget * 2 : 1000000; return true;
+        case GLFW_KEY_LEFT_BRACKET: s.triangleBudget = s.triangleBudget / 2 >= 1000 ? s.triangleBudget / 2 : 0; return true;
         case GLFW_KEY_F12: s.screenshot = true; return true;
         default: return false;
     }
@@ -79,6 +84,8 @@ std::optional<int> keyCode(std::string_view name) {
     if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return GLFW_KEY_A + (name[0] - 'A');
     if (name == "EQUAL" || name == "PLUS") return GLFW_KEY_EQUAL;
     if (name == "MINUS") return GLFW_KEY_MINUS;
+    if (name == "LEFT_BRACKET") return GLFW_KEY_LEFT_BRACKET;
+    if (name == "RIGHT_BRACKET") return GLFW_KEY_RIGHT_BRACKET;
     return std::nullopt;
 }
 

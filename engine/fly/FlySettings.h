@@ -10,9 +10,18 @@
 
 namespace tessera::fly {
 
+/// Each policy's default knob (terrain::knobRange()).
+constexpr std::array<float, terrain::kLodPolicyCount> defaultKnobs() {
+    std::array<float, terrain::kLodPolicyCount> k{};
+    for (terrain::LodPolicy p : terrain::kLodPolicies) k[std::size_t(p)] = terrain::knobRange(p).byDefault;
+    return k;
+}
+
 struct FlySettings {
     terrain::LodPolicy policy = terrain::LodPolicy::ErrorBounded;
-    std::array<float, 4> knobs{16.0f, 256.0f, 4.0f, 1.0f};  // per policy, in LodPolicy order
+    std::array<float, terrain::kLodPolicyCount> knobs = defaultKnobs();  // per policy, in LodPolicy order
+    /// At most this many triangles a frame (render::TerrainSettings::triangleBudget); 0: none.
+    std::int64_t triangleBudget = 0;
     terrain::Spacing spacing = terrain::Spacing::FractionalOdd;
     render::Shading shading = render::Shading::Phong;
     bool wireframe = false;

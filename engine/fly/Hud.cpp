@@ -1,7 +1,9 @@
 // HUD drawing with Dear ImGui and its GLFW / OpenGL 3 backends (from Debian's libimgui-dev).
 #include "engine/fly/Hud.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <imgui.h>
@@ -55,8 +57,15 @@ void Hud::draw(const HudStats& s, FlySettings& settings) {
     ImGui::Separator();
     combo("LOD policy", settings.policy, terrain::kLodPolicyCount, terrain::lodPolicyName);
     const std::string knob(terrain::lodKnobName(settings.policy));
-    float& k = settings.knob();
-    ImGui::SliderFloat(knob.c_str(), &k, 0.05f, 4096.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
+    const terrain::KnobRange& range = terrain::knobRange(settings.policy);
+    ImGui::SliderFloat(knob.c_str(), &settings.knob(), range.least, range.most, "%.3g", ImGuiSliderFlags_Logarithmic);
+    // The budget, in thousands of triangles (0: none), and what held the frame.
+    int thousands = int(std::min<std::int64_t>(settings.triangleBudget / 1000, 1 << 30));
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);  // as narrow as the HUD was without it
+    if (ImGui::InputInt("budget (k tris)", &thousands, 100, 1000)) settings.triangleBudget = std::int64_t(std::max(thousands, 0)) * 1000;
+    if (settings.policy == terrain::LodPolicy::ErrorBounded) ImGui::Text("error bound %.3g px, set by the %s", s.knob, std::string(terrain::bindingName(s.binding)).c_str());
+    else ImGui::Text("%s %.3g, set by the %s", knob.c_str(), s.knob, std::string(terrain::bindingName(s.binding)).c_str());
+    if (settings.triangleBudget > 0) ImGui::Text("budget search %d frames predicted, %.2f ms", s.budgetProbes, s.budgetMs);
     combo("spacing", settings.spacing, terrain::kSpacingCount, terrain::spacingName);
     combo("shading", settings.shading, render::kShadingCount, render::shadingName);
     // Every effect a scene can name; the frame's plan follows the next draw.

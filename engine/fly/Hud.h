@@ -11,6 +11,10 @@ struct HudStats {
     double cpuMs = 0.0, gpuMs = 0.0;
     long long triangles = 0;
     int patches = 0, culled = 0;
+    float knob = 0.0f;  // the knob drawn (under a budget, what it left of the settings')
+    terrain::Binding binding = terrain::Binding::Knob;
+    int budgetProbes = 0;
+    double budgetMs = 0.0;
     glm::dvec3 position{0.0};
     double altitude = 0.0;
     double speed = 0.0;

@@ -13,11 +13,15 @@ namespace {
 constexpr std::string_view kBufferNames[] = {TESSERA_FRAME_BUFFERS(TESSERA_REGISTRY_NAME)};
 
 // What the frame's effects need, from the registry, and what error-bounded LOD needs itself.
+// Under given levels the GPU reads no LOD input: neither the culling's bounds nor the error
+// tables (the CPU twin reads the terrain's own).
+bool lodOnGpu(const FrameRequest& r) { return !(r.key.effects & kEffectGivenLevels); }
+
 unsigned needsOf(const FrameRequest& r) {
     unsigned needs = r.wireframeOverlay ? kNeedOverlayPass : 0u;
     for (const EffectInfo& e : kEffects)
-        if (r.key.effects & e.bit) needs |= e.needs;
-    if (r.key.policy == terrain::LodPolicy::ErrorBounded) needs |= kNeedPatchBounds;
+        if ((r.key.effects & e.bit) && (e.bit != kEffectCulling || lodOnGpu(r))) needs |= e.needs;
+    if (r.key.policy == terrain::LodPolicy::ErrorBounded && lodOnGpu(r)) needs |= kNeedPatchBounds;
     return needs;
 }
 
@@ -113,6 +117,7 @@ FrameRequest frameRequest(const TerrainSettings& settings, const terrain::Terrai
     r.maxTessLevel = maxTessLevel;
     r.particleCount = settings.params.particles.count;
     r.objectMeshes = meshesOf(settings.objects);
+    if (settings.triangleBudget > 0) r.key.effects |= kEffectGivenLevels;
     return r;
 }
 
@@ -183,8 +188,9 @@ FramePlan planFrame(const FrameRequest& r) {
         plan.buffers.push_back({FrameBuffer::DrawnPatches, kNodeHeaderBytes + base * kNodeBytes});
         plan.buffers.push_back({FrameBuffer::DrawnPatchCorners, base * 4 * 4});
         if (needs & kNeedPatchBounds) plan.buffers.push_back(table(FrameBuffer::PatchBounds, patches * 8));
-        if (r.key.policy == terrain::LodPolicy::ErrorBounded) planErrorTables(r, plan.buffers);
+        if (r.key.policy == terrain::LodPolicy::ErrorBounded && lodOnGpu(r)) planErrorTables(r, plan.buffers);
         if (needs & kNeedLevelBuffer) plan.buffers.push_back({FrameBuffer::LevelCapture, base * 6 * 4});
+        if (needs & kNeedGivenLevels) plan.buffers.push_back({FrameBuffer::GivenLevels, base * 6 * 4});
         if (needs & kNeedVertexBuffer) {
             // Every patch at the maximum level: 2 L^2 triangles of 3 vertices.
             const std::int64_t l = r.maxTessLevel;

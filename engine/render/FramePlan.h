@@ -35,6 +35,7 @@ namespace tessera::render {
     X(Quarters, "patch quarter errors and heights")        \
     X(RingErrors, "exact ring errors")                     \
     X(LevelCapture, "tessellation level capture")          \
+    X(GivenLevels, "tessellation levels given by the CPU") \
     X(VertexCapture, "tessellated vertex capture")         \
     X(ParticleState, "particles state")                   \
     X(ObjectMeshes, "object meshes")

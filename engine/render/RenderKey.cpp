@@ -65,9 +65,11 @@ std::vector<std::string> RenderKey::definesIn(unsigned stages) const {
     if (!(effects & kEffectWireframe) && (kShadingStages[static_cast<std::size_t>(shading)] & stages))
         d.push_back("SHADING_" + upper(shadingName(shading)));
     if (kSpacingStages & stages) d.push_back("SPACING " + std::string(terrain::spacingName(spacing)) + "_spacing");
-    if (kPolicyStages & stages) d.push_back("LOD_" + upper(terrain::lodPolicyName(policy)));
+    // Given levels take the place of the policy's and the culling's in the control stage.
+    const unsigned lodStages = effects & kEffectGivenLevels ? 0u : kTessControl;
+    if (kPolicyStages & lodStages & stages) d.push_back("LOD_" + upper(terrain::lodPolicyName(policy)));
     for (const EffectInfo& e : kEffects)
-        if ((effects & e.bit) && (e.stages & stages)) d.emplace_back(e.define);
+        if ((effects & e.bit) && (e.stages & stages) && (e.bit != kEffectCulling || (lodStages & stages))) d.emplace_back(e.define);
     return d;
 }
 
@@ -79,7 +81,7 @@ std::vector<std::string> RenderKey::shadedDefines(std::uint32_t reached) const {
 }
 
 RenderKey RenderKey::wireframeOverlay() const {
-    return {Shading::Phong, spacing, policy, kEffectWireframe | (effects & (kEffectCulling | kEffectHeightTiles | kEffectHeightPyramid | kEffectHeightResident))};
+    return {Shading::Phong, spacing, policy, kEffectWireframe | (effects & (kEffectCulling | kEffectHeightTiles | kEffectHeightPyramid | kEffectHeightResident | kEffectGivenLevels))};
 }
 
 std::vector<RenderKey> RenderKey::all() {
@@ -93,6 +95,9 @@ std::vector<RenderKey> RenderKey::all() {
             keys.push_back({Shading::Phong, sp, p, kEffectHeightTiles | kEffectCulling});
             keys.push_back({Shading::Phong, sp, p, kEffectWireframe | kEffectHeightTiles});
             keys.push_back({Shading::Phong, sp, p, kEffectVertexCapture | kEffectLevelCapture});
+            keys.push_back({Shading::Phong, sp, p, kEffectGivenLevels | kEffectCulling | kEffectLevelCapture});
+            keys.push_back({Shading::Phong, sp, p, kEffectGivenLevels | kEffectLodColour});
+            keys.push_back({Shading::Phong, sp, p, kEffectWireframe | kEffectGivenLevels | kEffectCulling});
             for (std::uint32_t cull : {0u, std::uint32_t(kEffectCulling)})
                 keys.push_back({Shading::Phong, sp, p, kEffectEdgeNudge | cull});
             if (sp != terrain::Spacing::FractionalOdd) continue;

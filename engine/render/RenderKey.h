@@ -49,13 +49,16 @@ enum Need : unsigned {
     kNeedEdgeData = 1u << 5,      // a colour target of normals and depths for an image-space pass
     kNeedEdgePass = 1u << 6,      // the edge-detection pass (shaders/render/edges.glsl) over it
     kNeedParticles = 1u << 7,     // the particle state, its simulation step and its draw pass
+    kNeedGivenLevels = 1u << 8,   // a buffer of the CPU's levels the control shader reads
 };
 
 // X(enumerator, name, define, stages, needs, public): public effects are the ones a scene names in
 // `[render] effects`; the others are the tests' and the benchmark's instruments, and height tiles,
 // which the renderer adds for a map past the texture limit (HeightTiles.h), and the height pyramid,
 // for a tree whose coarse levels sample it (terrain/HeightPyramid.h), and resident tiles, past a
-// height budget (HeightResidency.h). Materials reach
+// height budget (HeightResidency.h), and given levels, which hand the control shader the CPU twin's
+// levels under a triangle budget (terrain/TriangleBudget.h) in place of the policy's and the
+// culling's own (neither define reaches it then). Materials reach
 // the evaluation stage for Gouraud, which lights the tessellated vertices there.
 #define TESSERA_EFFECTS(X)                                                                                          \
     X(LevelCapture, "level-capture", "EFFECT_LEVEL_CAPTURE", kTessControl, kNeedLevelBuffer, false)                 \
@@ -73,7 +76,8 @@ enum Need : unsigned {
     X(Particles, "particles", "EFFECT_PARTICLES", 0u, kNeedParticles, true)                                       \
     X(HeightTiles, "height-tiles", "HEIGHT_TILES", kTessControl | kTessEvaluation, 0u, false)                      \
     X(HeightPyramid, "height-pyramid", "HEIGHT_PYRAMID", kTessControl | kTessEvaluation, 0u, false)                \
-    X(HeightResident, "height-resident", "HEIGHT_RESIDENT", kTessControl | kTessEvaluation, 0u, false)
+    X(HeightResident, "height-resident", "HEIGHT_RESIDENT", kTessControl | kTessEvaluation, 0u, false)               \
+    X(GivenLevels, "given-levels", "EFFECT_GIVEN_LEVELS", kTessControl, kNeedGivenLevels, false)
 
 enum class EffectIndex { TESSERA_EFFECTS(TESSERA_REGISTRY_ENUMERATOR) };
 
@@ -128,7 +132,8 @@ struct RenderKey {
     /// the effects that reach the tessellation stages for every shading, spacing and policy; the
     /// overlay pass (no shading and no other effect but culling); height tiles with culling, and
     /// under the overlay; vertex capture with level capture
-    /// and Phong, and the edge nudge with Phong and optionally culling (the shared-edge tests); and
+    /// and Phong; given levels with culling and level capture, with LOD colouring, and under the
+    /// overlay; and the edge nudge with Phong and optionally culling (the shared-edge tests); and
     /// the surface effects, which reach no control stage, alone and together under one spacing.
     static std::vector<RenderKey> all();
 

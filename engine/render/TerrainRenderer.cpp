@@ -112,7 +112,10 @@ FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int 
 }
 
 void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodParams& lod) {
-    if (plan.has(FrameBuffer::EdgeErrors)) {
+    // What the GPU reads (the plan's tables) or, under given levels, the CPU twin.
+    const bool given = plan.has(FrameBuffer::GivenLevels);
+    const bool tables = plan.has(FrameBuffer::EdgeErrors) || (given && lod.policy == terrain::LodPolicy::ErrorBounded);
+    if (tables) {
         const terrain::ErrorBounds* b = mTerrain->bounds();
         if (!readsExactRings(lod)) {
             mTerrain->errorTables();
@@ -124,17 +127,20 @@ void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodPar
             TESSERA_CHECK(rings, "ring capture: %s", rings ? "" : rings.error().message.c_str());
             mTerrain->addRings(rings.value());
         }
-    } else if (plan.has(FrameBuffer::PatchBounds)) {
+    } else if (plan.has(FrameBuffer::PatchBounds) || (given && lod.cull)) {
         mTerrain->patchBounds();
     }
     const terrain::ErrorBounds* b = mTerrain->bounds();
-    if (!b || mBoundsVersion == mTerrain->boundsVersion()) return;
-    mBoundsVersion = mTerrain->boundsVersion();
+    if (!b) return;
+    if (mBoundsVersion != mTerrain->boundsVersion()) {
+        mBoundsVersion = mTerrain->boundsVersion();
+        mTables = {};  // stale: each goes up again when a plan has it
+    }
     const auto upload = [&](FrameBuffer id, std::initializer_list<std::span<const float>> parts) {
-        mTables[tableIndex(id)] = makeTable(id, parts);
+        if (!mTables[tableIndex(id)].texture) mTables[tableIndex(id)] = makeTable(id, parts);
     };
-    upload(FrameBuffer::PatchBounds, {b->patchBounds});
-    if (!b->hasTables()) return;
+    if (plan.has(FrameBuffer::PatchBounds)) upload(FrameBuffer::PatchBounds, {b->patchBounds});
+    if (!plan.has(FrameBuffer::EdgeErrors) || !b->hasTables()) return;
     upload(FrameBuffer::EdgeErrors, {b->edgeError});
     upload(FrameBuffer::EdgeRanges, {b->edgeMinMax, b->edgeShift});
     upload(FrameBuffer::InteriorErrors, {b->interiorError});
@@ -159,6 +165,10 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     if (plan.has(FrameBuffer::LevelCapture) && !mLevelCapture) {
         mLevelCapture = gl::Buffer::create(frameBufferName(FrameBuffer::LevelCapture));
         glNamedBufferStorage(mLevelCapture.id(), plan.bytes(FrameBuffer::LevelCapture), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    }
+    if (plan.has(FrameBuffer::GivenLevels) && !mGivenLevels) {
+        mGivenLevels = gl::Buffer::create(frameBufferName(FrameBuffer::GivenLevels));
+        glNamedBufferStorage(mGivenLevels.id(), plan.bytes(FrameBuffer::GivenLevels), nullptr, GL_DYNAMIC_STORAGE_BIT);
     }
     if (plan.has(FrameBuffer::VertexCapture) && !mVertexCapture) {
         mVertexCapture = gl::Buffer::create(frameBufferName(FrameBuffer::VertexCapture));
@@ -193,17 +203,8 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     if (!plan.simulation.empty())
         if (auto st = simulateParticles(settings, particleInputs); !st) return st.error();
     // After the bounds, whose edge numbering it passes on.
-    std::vector<terrain::PatchNode> drawn = mTerrain->select(lod, view);
-    if (mResidency) {
-        // Each round keeps out the farthest tiles the last selection's base patches read past the
-        // pool; a handful settle any frame (the rounds only add).
-        std::vector<char> coarse(std::size_t(mTerrain->tree().levels.front().patchCount()), 0);
-        const glm::vec2 eye(view.cameraModel.x / mTerrain->heightmap().spacing().x, view.cameraModel.z / mTerrain->heightmap().spacing().y);
-        for (int round = 0; round < 8 && mResidency->keepOut(drawn, eye, coarse); ++round) drawn = mTerrain->select(lod, view, &coarse);
-        if (auto st = mResidency->makeResident(drawn, mTerrain->heightmap()); !st) return st.error();
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, mResidency->slotTable());
-    }
-    uploadPatches(std::move(drawn));
+    FrameStats stats;
+    if (auto st = choosePatches(plan, settings, lod, view, stats); !st) return st.error();
     if (plan.has(FrameBuffer::PatchBounds))
         for (GLuint i = 0; i < mTables.size(); ++i) glBindTextureUnit(kFirstTableUnit + i, mTables[i].texture.id());
     if (plan.has(FrameBuffer::LevelCapture)) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mLevelCapture.id());
@@ -264,7 +265,6 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     glBindVertexArray(0);
     glUseProgram(0);
 
-    FrameStats stats;
     stats.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats.patches = static_cast<int>(mDrawn.size());
     stats.counts = mQueries.read();
@@ -282,8 +282,10 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
                                   const TerrainSettings& settings, const terrain::LodParams& lod,
                                   const terrain::LodView& view) const {
     using terrain::LodPolicy;
-    const bool errorBounded = key.policy == LodPolicy::ErrorBounded;
-    const bool culling = key.effects & kEffectCulling, nudge = key.effects & kEffectEdgeNudge;
+    // Given levels: no policy or culling reaches the control stage (RenderKey::defines()).
+    const bool given = key.effects & kEffectGivenLevels;
+    const bool errorBounded = key.policy == LodPolicy::ErrorBounded && !given;
+    const bool culling = (key.effects & kEffectCulling) && !given, nudge = key.effects & kEffectEdgeNudge;
     const terrain::Heightmap& map = mTerrain->heightmap();
     const terrain::ErrorBounds* bounds = mTerrain->bounds();
     setHeightUniforms(p, mTiles);
@@ -293,12 +295,13 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     p.set("u_modelToWorld", view.modelToWorld);
     p.set("u_worldToCamera", view.worldToCamera);
     p.set("u_cameraToScreen", camera.cameraToScreen());
-    p.set("u_lodKnob", lod.knob);
+    if (!given) p.set("u_lodKnob", lod.knob);
     p.set("u_firstPatch", 0);  // drawPatches() moves it on per split draw
     // Error-bounded levels are table entries, not clamped products.
-    p.set("u_maxLevel", lod.maxLevel);
-    if (key.policy == LodPolicy::Distance || key.policy == LodPolicy::EdgePixels) p.set("u_lodEye", view.cameraWorld);
-    if (key.policy == LodPolicy::EdgePixels || errorBounded) p.set("u_focalPx", lod.focalPx);
+    if (!given || (key.effects & kEffectLodColour)) p.set("u_maxLevel", lod.maxLevel);
+    const bool projected = key.policy == LodPolicy::Distance || key.policy == LodPolicy::EdgePixels;
+    if (projected && !given) p.set("u_lodEye", view.cameraWorld);
+    if ((key.policy == LodPolicy::EdgePixels && !given) || errorBounded) p.set("u_focalPx", lod.focalPx);
     if (errorBounded || culling) p.set("u_cameraModel", view.cameraModel);
     if (culling) p.set("u_worldToClip", view.worldToClip);
     if (errorBounded || culling || (key.effects & kEffectWorldPosition)) setTableSamplers(p, errorBounded);
@@ -408,6 +411,69 @@ core::Status TerrainRenderer::simulateParticles(const TerrainSettings& settings,
         return core::Ok{};
     }
     if (settings.particleDt > 0.0f) return mParticles->advance(*mPrograms, frame, 1, settings.particleDt);
+    return core::Ok{};
+}
+
+core::Status TerrainRenderer::choosePatches(const FramePlan& plan, const TerrainSettings& settings, terrain::LodParams lod,
+                                           const terrain::LodView& view, FrameStats& stats) {
+    stats.knob = lod.knob;
+    const float own = lod.knob;
+    std::vector<char> coarse;
+    if (mResidency) coarse.assign(std::size_t(mTerrain->tree().levels.front().patchCount()), 0);
+    const std::vector<char>* keptOut = mResidency ? &coarse : nullptr;
+    terrain::Terrain::Frame frame;
+    // Under the budget: the finest knob whose frame fits, searched from the last frame's; the
+    // frame of the last probe that fitted is the one drawn (fitTriangleBudget() returns it).
+    const auto fit = [&] {
+        const auto start = std::chrono::steady_clock::now();
+        const std::optional<float> warm = mBudgetPolicy == lod.policy ? mBudgetKnob : std::nullopt;
+        const bool integer = lod.policy == terrain::LodPolicy::Uniform && lod.spacing == terrain::Spacing::Equal;
+        const terrain::BudgetFit f = terrain::fitTriangleBudget(lod.policy, own, warm, settings.triangleBudget, integer, [&](float k) {
+            lod.knob = k;
+            terrain::Terrain::Frame probe = mTerrain->frame(lod, view, keptOut);
+            const std::int64_t t = probe.triangles;
+            if (t <= settings.triangleBudget || frame.drawn.empty()) frame = std::move(probe);
+            return t;
+        });
+        if (f.binding == terrain::Binding::Floor || frame.triangles != f.triangles) {
+            lod.knob = f.knob;
+            frame = mTerrain->frame(lod, view, keptOut);
+        }
+        lod.knob = f.knob;
+        mBudgetKnob = f.knob;
+        mBudgetPolicy = lod.policy;
+        stats.knob = f.knob;
+        stats.binding = f.binding;
+        stats.budgetProbes += f.probes;
+        stats.budgetMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    };
+    const bool budget = plan.has(FrameBuffer::GivenLevels);
+    if (budget) fit();
+    else frame.drawn = mTerrain->select(lod, view);
+    if (mResidency) {
+        // Each round keeps out the farthest tiles the last selection's base patches read past the
+        // pool; a handful settle any frame (the rounds only add).
+        const glm::vec2 eye(view.cameraModel.x / mTerrain->heightmap().spacing().x, view.cameraModel.z / mTerrain->heightmap().spacing().y);
+        for (int round = 0; round < 8 && mResidency->keepOut(frame.drawn, eye, coarse); ++round) {
+            if (!budget) {
+                frame.drawn = mTerrain->select(lod, view, &coarse);
+                continue;
+            }
+            frame = mTerrain->frame(lod, view, &coarse);
+            if (frame.triangles > settings.triangleBudget) fit();  // coarser base patches may take higher levels
+        }
+        if (auto st = mResidency->makeResident(frame.drawn, mTerrain->heightmap()); !st) return st.error();
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, mResidency->slotTable());
+    }
+    if (budget) {
+        std::vector<float> raw;
+        raw.reserve(frame.levels.size() * 6);
+        for (const terrain::QuadLevels& l : frame.levels) raw.insert(raw.end(), {l.outer[0], l.outer[1], l.outer[2], l.outer[3], l.inner[0], l.inner[1]});
+        glNamedBufferSubData(mGivenLevels.id(), 0, static_cast<GLsizeiptr>(raw.size() * sizeof(float)), raw.data());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mGivenLevels.id());
+        stats.predictedGiven = frame.triangles;
+    }
+    uploadPatches(std::move(frame.drawn));
     return core::Ok{};
 }
 

@@ -26,6 +26,7 @@
 #include "engine/terrain/PatchSelection.h"
 #include "engine/terrain/PatchTree.h"
 #include "engine/terrain/Terrain.h"
+#include "engine/terrain/TriangleBudget.h"
 
 namespace tessera::render {
 
@@ -45,6 +46,14 @@ struct FrameStats {
     std::optional<int> patchesCulled;
     /// CPU time of the frame's API work: uniforms, bindings and the draw calls, not the waiting.
     double cpuMs = 0.0;
+    /// The knob the frame was drawn at: the settings' own, or what the triangle budget left of it.
+    float knob = 0.0f;
+    terrain::Binding binding = terrain::Binding::Knob;
+    /// Under a triangle budget: the triangles of the levels handed to the control shader, the
+    /// frames the search predicted, and its CPU time (selection and levels of each, within cpuMs).
+    std::optional<std::int64_t> predictedGiven;
+    int budgetProbes = 0;
+    double budgetMs = 0.0;
 };
 
 /// The terrain pass: draws a terrain::Terrain through the programs of its context's cache. It
@@ -114,6 +123,11 @@ private:
     core::Status drawEdges(const gl::Program& program, const EffectParams& params) const;
     /// Makes `drawn` the frame's patches, uploading them where they changed.
     void uploadPatches(std::vector<terrain::PatchNode> drawn);
+    /// The frame's patches: the policy's selection at the settings' knob, or under a triangle
+    /// budget the CPU twin's frame at the knob that fits it, its levels uploaded for the control
+    /// shader; past the height budget, made resident.
+    core::Status choosePatches(const FramePlan& plan, const TerrainSettings& settings, terrain::LodParams lod,
+                               const terrain::LodView& view, FrameStats& stats);
 
     terrain::Terrain* mTerrain = nullptr;
     gl::ContextInfo mInfo;
@@ -132,7 +146,9 @@ private:
     std::vector<terrain::PatchNode> mDrawn;
     int mDrawnVersion = -1;  // the bounds version mNodes went up with (their edge numbering)
     // Created by the first frame whose plan has them (planFrame()).
-    gl::Buffer mLevelCapture, mVertexCapture;
+    gl::Buffer mLevelCapture, mVertexCapture, mGivenLevels;
+    std::optional<float> mBudgetKnob;  // the last frame's knob under a triangle budget, where the next search starts
+    terrain::LodPolicy mBudgetPolicy = terrain::LodPolicy::Distance;  // whose knob that is
     std::optional<ParticleSystem> mParticles;
     std::optional<HeightResidency> mResidency;
     std::optional<ObjectPass> mObjects;  // made by the first frame with objects, again for new meshes

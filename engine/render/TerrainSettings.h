@@ -2,6 +2,7 @@
 // lies, the camera LOD is chosen for, and the shading and effect parameters.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct ShadingParams {
 struct TerrainSettings {
     RenderKey key;
     float knob = 256.0f;  // the policy's knob (terrain::LodParams::knob)
+    /// At most this many triangles a frame (0: no limit): the knob is coarsened until the CPU
+    /// twin's frame fits (terrain::fitTriangleBudget()), and its levels are handed to the control
+    /// shader (kEffectGivenLevels), so the GPU generates exactly the triangles predicted.
+    std::int64_t triangleBudget = 0;
     int viewportHeight = 480;  // pixels, for the projected-size policies
     bool wireframeOverlay = false;
     /// Where the terrain lies in the world, in double: it may be millions of metres out.

@@ -179,7 +179,7 @@ core::Status readCamera(const Reader& r, const toml::table& t, Scene& s) {
 
 core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     TESSERA_TRY(r.keys(t, "[render]", {"width", "height", "msaa", "supersample", "shading", "spacing", "policy", "knob", "effects",
-                                        "wireframe", "time", "error_reference"}));
+                                        "wireframe", "time", "error_reference", "triangle_budget"}));
     TESSERA_TRY(r.number(t, "render", "time", s.time));
     if (!(s.time >= 0.0 && s.time <= 1e6)) return r.error("[render] time " + std::to_string(s.time) + " is outside 0..1000000 seconds");
     TESSERA_TRY(r.number(t, "render", "width", s.width));
@@ -196,8 +196,11 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     TESSERA_TRY(r.named(t, "render", "shading", render::parseShading, render::shadingNames().c_str(), s.key.shading));
     TESSERA_TRY(r.named(t, "render", "spacing", terrain::parseSpacing, terrain::spacingNames().c_str(), s.key.spacing));
     TESSERA_TRY(r.named(t, "render", "policy", terrain::parseLodPolicy, terrain::lodPolicyNames().c_str(), s.key.policy));
+    s.knob = terrain::knobRange(s.key.policy).byDefault;
     TESSERA_TRY(r.number(t, "render", "knob", s.knob));
-    if (!(s.knob > 0.0f)) return r.error("[render] knob " + std::to_string(s.knob) + " must be positive");
+    if (const std::string problem = terrain::knobProblem(s.key.policy, s.knob); !problem.empty()) return r.error("[render] " + problem);
+    TESSERA_TRY(r.number(t, "render", "triangle_budget", s.triangleBudget));
+    if (s.triangleBudget < 0) return r.error("[render] triangle_budget " + std::to_string(s.triangleBudget) + " must be at least 0 (0: none)");
     TESSERA_TRY(r.named(t, "render", "error_reference", terrain::parseErrorReference, terrain::errorReferenceNames().c_str(),
                         s.errorReference));
     TESSERA_TRY(r.boolean(t, "render", "wireframe", s.wireframe));

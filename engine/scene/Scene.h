@@ -45,7 +45,11 @@ struct Scene {
     /// whichever way it was described.
     render::RenderKey key{render::Shading::Phong, terrain::Spacing::FractionalOdd, terrain::LodPolicy::Distance,
                           render::kEffectCulling};
-    float knob = 256.0f;
+    /// Unset in the file: the policy's default (terrain::knobRange()).
+    float knob = terrain::knobRange(terrain::LodPolicy::Distance).byDefault;
+    /// At most this many triangles a frame, the knob coarsened to fit (`[render] triangle_budget`;
+    /// render::TerrainSettings::triangleBudget); 0: none.
+    std::int64_t triangleBudget = 0;
     /// What error-bounded LOD's knob counts against (`[render] error_reference`).
     terrain::ErrorReference errorReference = terrain::ErrorReference::Data;
     bool wireframe = false;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -67,13 +68,20 @@ float edgePixelsLevel(glm::vec3 a, glm::vec3 b, const glm::vec3& camera, const L
 float errorScale(float depth, const LodParams& p) { return p.focalPx * p.cornerSecant / std::max(depth, kMinLodDistance); }
 
 // The smallest candidate level whose error (the larger of the two rows, when a second is given),
-// plus `shift`, meets the target at this distance.
-float chooseErrorLevel(const float* errors, const float* more, float distance, const LodParams& p, float shift = 0.0f) {
+// plus `shift`, meets the target at this distance. Where none does, the last, which above the
+// base tells the selection to split the patch; a base patch, which cannot split, takes the finest
+// with a finite error instead (against the data, none finer than a segment per texel is a
+// candidate: ErrorBounds), not a count its table does not describe.
+float chooseErrorLevel(const float* errors, const float* more, float distance, const LodParams& p, bool base, float shift = 0.0f) {
     const LevelRange r = levelRange(p.spacing, static_cast<int>(p.maxLevel));
     const float scale = errorScale(distance, p);
-    for (int s = r.first; s <= r.last; s += r.step)
-        if (((more ? std::max(errors[s - 1], more[s - 1]) : errors[s - 1]) + shift) * scale <= p.knob) return float(s);
-    return float(r.last);
+    int finest = r.first;
+    for (int s = r.first; s <= r.last; s += r.step) {
+        const float e = more ? std::max(errors[s - 1], more[s - 1]) : errors[s - 1];
+        if ((e + shift) * scale <= p.knob) return float(s);
+        if (e < std::numeric_limits<float>::infinity()) finest = s;
+    }
+    return float(base ? finest : r.last);
 }
 
 // The least camera depth of each quarter of patch q of grid, tabulated as g (ErrorBounds::quarterError), boxDepth().
@@ -226,6 +234,15 @@ std::optional<LodPolicy> parseLodPolicy(std::string_view name) { return core::pa
 std::string lodPolicyNames() { return core::nameList(kPolicyNames); }
 std::string_view lodKnobName(LodPolicy policy) { return kKnobNames[static_cast<std::size_t>(policy)]; }
 
+std::string knobProblem(LodPolicy policy, float knob) {
+    const KnobRange& r = knobRange(policy);
+    if (knob >= r.least && knob <= r.most) return {};
+    char text[160];
+    std::snprintf(text, sizeof text, "knob %g is outside %s's %s range %g..%g", double(knob), std::string(lodPolicyName(policy)).c_str(),
+                  std::string(lodKnobName(policy)).c_str(), double(r.least), double(r.most));
+    return text;
+}
+
 LevelRange levelRange(Spacing spacing, int maxLevel) {
     switch (spacing) {
         case Spacing::Equal: return {1, maxLevel, 1};
@@ -285,7 +302,7 @@ float LevelPicker::interiorLevel(int level, int qx, int qz) const {
     const float* qb = &mBounds->patchBounds[static_cast<std::size_t>(g) * 8];
     const float depth = boxDepth({lo.x * mTexel.x, qb[0], lo.y * mTexel.y}, {hi.x * mTexel.x, qb[1], hi.y * mTexel.y}, mView, mParams);
     const std::size_t row = static_cast<std::size_t>(g) * mBounds->maxSegments;
-    return known = chooseErrorLevel(&mBounds->interiorError[row], &mBounds->ringWindowError[row], depth, mParams);
+    return known = chooseErrorLevel(&mBounds->interiorError[row], &mBounds->ringWindowError[row], depth, mParams, level == 0);
 }
 
 namespace {
@@ -312,7 +329,8 @@ float LevelPicker::edgeLevel(int level, int px, int pz, int side, bool fineJoin)
         canonical(a, b);
         const float* range = &mBounds->edgeMinMax[static_cast<std::size_t>(id) * 2];
         const float d = boxDepth({a.x, range[0], a.z}, {b.x, range[1], b.z}, mView, mParams);
-        const float chosen = chooseErrorLevel(&mBounds->edgeError[static_cast<std::size_t>(id) * mBounds->maxSegments], nullptr, d, mParams, shift);
+        const float chosen = chooseErrorLevel(&mBounds->edgeError[static_cast<std::size_t>(id) * mBounds->maxSegments], nullptr, d, mParams,
+                                              level == 0, shift);
         return shift == 0.0f ? (known = chosen) : chosen;
     }
     const glm::vec3 wa(mView.modelToWorld * glm::vec4(a, 1.0f)), wb(mView.modelToWorld * glm::vec4(b, 1.0f));

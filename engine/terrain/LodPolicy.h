@@ -21,17 +21,40 @@
 
 namespace tessera::terrain {
 
-// X(enumerator, name, what the knob means): the registry that parsing, help texts, reports and the
-// shaders' LOD_* define (the name in capitals) come from.
-#define TESSERA_LOD_POLICIES(X)                           \
-    X(Uniform, "uniform", "level")                        \
-    X(Distance, "distance", "lod scale")                  \
-    X(EdgePixels, "edge-pixels", "pixels per segment")    \
-    X(ErrorBounded, "error-bounded", "max error (px)")
+// X(enumerator, name, what the knob means, its default, least, most, whether a larger knob is
+// finer): the registry that parsing, help texts, reports, the knob's defaults and checks, the
+// triangle budget's search and the shaders' LOD_* define (the name in capitals) come from. The range is where the knob still changes a frame: past it every level is
+// 1 or the maximum.
+#define TESSERA_LOD_POLICIES(X)                                                   \
+    X(Uniform, "uniform", "level", 16.0f, 1.0f, 64.0f, true)                     \
+    X(Distance, "distance", "lod scale", 256.0f, 1e-3f, 1e6f, true)              \
+    X(EdgePixels, "edge-pixels", "pixels per segment", 4.0f, 1e-3f, 1e6f, false) \
+    X(ErrorBounded, "error-bounded", "max error (px)", 1.0f, 1e-3f, 1e6f, false)
 
 enum class LodPolicy { TESSERA_LOD_POLICIES(TESSERA_REGISTRY_ENUMERATOR) };
 inline constexpr int kLodPolicyCount = 0 TESSERA_LOD_POLICIES(TESSERA_REGISTRY_COUNT);
 inline constexpr auto kLodPolicies = core::enumerators<LodPolicy, kLodPolicyCount>();
+
+/// A policy's knob: its default, the range past which nothing changes, and which way is finer.
+struct KnobRange {
+    float byDefault, least, most;
+    bool largerIsFiner;
+    /// The finer of two knobs.
+    float finer(float a, float b) const { return (a > b) == largerIsFiner ? a : b; }
+    /// The knob clamped into the range.
+    float clamp(float k) const { return k < least ? least : k > most ? most : k; }
+    /// The coarsest knob of the range.
+    float coarsest() const { return largerIsFiner ? least : most; }
+};
+inline constexpr KnobRange kKnobRanges[] = {
+#define TESSERA_KNOB_RANGE(e, name, meaning, byDefault, least, most, larger) {byDefault, least, most, larger},
+    TESSERA_LOD_POLICIES(TESSERA_KNOB_RANGE)
+#undef TESSERA_KNOB_RANGE
+};
+constexpr const KnobRange& knobRange(LodPolicy policy) { return kKnobRanges[static_cast<int>(policy)]; }
+/// Empty when `knob` lies in the policy's range, else why not: "knob 0.0005 is outside
+/// error-bounded's max error (px) range 0.001..1e+06".
+std::string knobProblem(LodPolicy policy, float knob);
 
 std::string_view lodPolicyName(LodPolicy policy);
 std::optional<LodPolicy> parseLodPolicy(std::string_view name);

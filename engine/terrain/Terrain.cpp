@@ -6,6 +6,7 @@
 
 #include "engine/core/ResidentMemory.h"
 #include "engine/terrain/PatchSelection.h"
+#include "engine/terrain/PrimitiveCount.h"
 
 namespace tessera::terrain {
 
@@ -58,10 +59,23 @@ void Terrain::addRings(const RingPatterns& rings) {
         preprocess([&] { mBounds->addRings(mTree, *mMap, rings); });
 }
 
+const ErrorBounds* Terrain::boundsFor(const LodParams& lod) {
+    return lod.policy == LodPolicy::ErrorBounded ? &errorTables(lod) : lod.cull ? &patchBounds() : nullptr;
+}
+
 std::vector<PatchNode> Terrain::select(const LodParams& lod, const LodView& view, const std::vector<char>* coarse) {
     if (mTree.levelCount() == 1 || lod.policy == LodPolicy::Uniform) return basePatches(mTree);
-    const ErrorBounds* b = lod.policy == LodPolicy::ErrorBounded ? &errorTables(lod) : lod.cull ? &patchBounds() : nullptr;
-    return selectPatches(mTree, LevelPicker(mTree, *mMap, lod, view, b), coarse);
+    return selectPatches(mTree, LevelPicker(mTree, *mMap, lod, view, boundsFor(lod)), coarse);
+}
+
+Terrain::Frame Terrain::frame(const LodParams& lod, const LodView& view, const std::vector<char>* coarse) {
+    const LevelPicker picker(mTree, *mMap, lod, view, boundsFor(lod));
+    Frame f;
+    f.drawn = mTree.levelCount() == 1 || lod.policy == LodPolicy::Uniform ? basePatches(mTree) : selectPatches(mTree, picker, coarse);
+    f.levels.reserve(f.drawn.size());
+    for (const PatchNode& node : f.drawn) f.levels.push_back(picker.levels(node));
+    f.triangles = predictTriangles(f.levels, lod.spacing, static_cast<int>(lod.maxLevel));
+    return f;
 }
 
 std::vector<QuadLevels> Terrain::levels(const std::vector<PatchNode>& drawn, const LodParams& lod, const LodView& view) const {

@@ -3,6 +3,7 @@
 // both select and level the same patches from the same data.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -50,7 +51,19 @@ public:
     /// The control shader's levels for each of `drawn`, from the bounds built so far.
     std::vector<QuadLevels> levels(const std::vector<PatchNode>& drawn, const LodParams& lod, const LodView& view) const;
 
+    /// A frame as the CPU twin sees it: the patches select() draws, their levels, and the
+    /// triangles the tessellator makes of them (PrimitiveCount.h).
+    struct Frame {
+        std::vector<PatchNode> drawn;
+        std::vector<QuadLevels> levels;
+        std::int64_t triangles = 0;
+    };
+    /// select() and levels() through one LevelPicker, which finds each edge's level once for both.
+    Frame frame(const LodParams& lod, const LodView& view, const std::vector<char>* coarse = nullptr);
+
 private:
+    /// What a frame of `lod` selects and levels by: the error tables, the patch bounds (culling) or nothing.
+    const ErrorBounds* boundsFor(const LodParams& lod);
     /// Runs a step that builds or extends mBounds and keeps its peak memory (ErrorBounds::peakBytes).
     void preprocess(const std::function<void()>& step);
 

@@ -5,7 +5,7 @@
 #endif
 
 uniform float u_lodKnob;   // see LodParams::knob
-uniform float u_maxLevel;  // GL_MAX_TESS_GEN_LEVEL
+// u_maxLevel (GL_MAX_TESS_GEN_LEVEL) is terrain.glsl's.
 uniform float u_focalPx;   // viewport height / (2 tan(fovY / 2))
 #ifdef LOD_ERROR_BOUNDED
 uniform float u_cornerSecant;  // LodParams::cornerSecant
@@ -126,9 +126,12 @@ float boxDepth(vec3 lo, vec3 hi) {
 }
 
 // The smallest level whose tabulated error, projected at the nearest distance, meets the target:
-// an interior's (with the ring window bound too, without exact rings) or an edge's.
+// an interior's (with the ring window bound too, without exact rings) or an edge's; where none
+// does, the last above the base (the selection splits such a patch), the finest with a finite
+// error at the base.
 float chooseErrorLevel(bool interior, int row, float dist) {
     float scale = errorScale(dist);
+    int finest = u_levelFirst;
     for (int s = u_levelFirst; s <= u_levelLast; s += u_levelStep) {
         float e = tableAt(u_edgeErrors, row + s - 1);
         if (interior) {
@@ -136,8 +139,9 @@ float chooseErrorLevel(bool interior, int row, float dist) {
             if (!g_exact) e = max(e, tableAt(u_ringWindow, row + s - 1));
         }
         if (e * scale <= u_lodKnob) return float(s);
+        if (e < kInfinity) finest = s;
     }
-    return float(u_levelLast);
+    return float(g_level == 0 ? finest : u_levelLast);
 }
 
 // The corners of engine/terrain/PatchGrid.cpp: border patches end at the map's last texel.

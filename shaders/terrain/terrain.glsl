@@ -36,8 +36,6 @@ void main() { o_vertex.texel = i_texel; }
 #endif
 
 #ifdef STAGE_TESS_CONTROL
-#include "terrain/lod.glsl"
-#include "terrain/culling.glsl"
 layout(vertices = 4) out;
 in VertexData { vec2 texel; } i_vertex[];
 out VertexData { vec2 texel; } o_vertex[];
@@ -48,6 +46,39 @@ layout(std430, binding = 0) writeonly buffer LevelCapture { float levels[]; } u_
 patch out float o_patchLevel;  // the patch's highest level over the maximum, for tinting
 #endif
 patch out ivec4 o_join;  // PatchNode::join
+uniform float u_maxLevel;  // GL_MAX_TESS_GEN_LEVEL
+
+// The patch's levels, written where the stages after it and the instruments read them.
+void emitLevels(int drawIndex, ivec4 join, float outer[4], float inner[2]) {
+    o_join = join;
+    for (int i = 0; i < 4; ++i) gl_TessLevelOuter[i] = outer[i];
+    gl_TessLevelInner[0] = inner[0];
+    gl_TessLevelInner[1] = inner[1];
+#ifdef EFFECT_LOD_COLOUR
+    o_patchLevel = max(max(max(outer[0], outer[1]), max(outer[2], outer[3])), max(inner[0], inner[1])) / u_maxLevel;
+#endif
+#ifdef EFFECT_LEVEL_CAPTURE
+    int base = drawIndex * 6;
+    for (int i = 0; i < 4; ++i) u_capture.levels[base + i] = outer[i];
+    u_capture.levels[base + 4] = inner[0];
+    u_capture.levels[base + 5] = inner[1];
+#endif
+}
+
+#ifdef EFFECT_GIVEN_LEVELS
+// The CPU twin's levels, six a drawn patch (outer 0-3, inner 0-1): the triangle budget searched
+// them, so the tessellator makes exactly the triangles it predicted (terrain/TriangleBudget.h).
+layout(std430, binding = 1) readonly buffer GivenLevels { float levels[]; } u_given;
+void main() {
+    o_vertex[gl_InvocationID].texel = i_vertex[gl_InvocationID].texel;
+    if (gl_InvocationID != 0) return;
+    int drawIndex = u_firstPatch + gl_PrimitiveID, base = drawIndex * 6;
+    float outer[4] = float[4](u_given.levels[base], u_given.levels[base + 1], u_given.levels[base + 2], u_given.levels[base + 3]);
+    emitLevels(drawIndex, u_nodes.nodes[drawIndex].join, outer, float[2](u_given.levels[base + 4], u_given.levels[base + 5]));
+}
+#else
+#include "terrain/lod.glsl"
+#include "terrain/culling.glsl"
 
 // A corner's height is the map's texel; under HEIGHT_PYRAMID fetched from the level the patch
 // samples (the same value), so that patches above the base read no tile of the map itself.
@@ -153,20 +184,9 @@ void main() {
         outer = joined(outer, node.join);
 #endif
     }
-    o_join = node.join;
-    for (int i = 0; i < 4; ++i) gl_TessLevelOuter[i] = outer[i];
-    gl_TessLevelInner[0] = inner[0];
-    gl_TessLevelInner[1] = inner[1];
-#ifdef EFFECT_LOD_COLOUR
-    o_patchLevel = max(max(max(outer[0], outer[1]), max(outer[2], outer[3])), max(inner[0], inner[1])) / u_maxLevel;
-#endif
-#ifdef EFFECT_LEVEL_CAPTURE
-    int base = drawIndex * 6;
-    for (int i = 0; i < 4; ++i) u_capture.levels[base + i] = outer[i];
-    u_capture.levels[base + 4] = inner[0];
-    u_capture.levels[base + 5] = inner[1];
-#endif
+    emitLevels(drawIndex, node.join, outer, inner);
 }
+#endif  // EFFECT_GIVEN_LEVELS
 #endif
 
 #ifdef STAGE_TESS_EVALUATION

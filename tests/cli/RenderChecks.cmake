@@ -105,6 +105,35 @@ if(NOT mapBytes EQUAL 264196 OR (NOT peakType STREQUAL "NULL" AND peakBytes LESS
   fail("error-bounded preprocessing: map ${mapBytes} bytes, peak ${peakBytes} bytes for tables of ${boundsBytes}")
 endif()
 
+# The same frame under a triangle budget of a third of its own: the knob gives way, the bound it
+# reports is the knob drawn, and the generated triangles are the predicted ones, within the budget.
+string(JSON own GET "${stats}" primitives_generated)
+string(JSON ownBinding GET "${stats}" binding)
+string(JSON ownBound GET "${stats}" error_bound_px)
+if(NOT ownBinding STREQUAL "knob" OR NOT ownBound EQUAL 2)
+  fail("an unbudgeted frame is bound by '${ownBinding}' at ${ownBound} px")
+endif()
+math(EXPR third "${own} / 3")
+expect_run(0 "wrote ${WORK}/held.json" render --heightmap ${HILLS} --size 160x120 --msaa 0 --policy error-bounded
+           --knob 2 --spacing equal --patch-texels 16 --patch-levels 0 --triangle-budget ${third} --out ${WORK}/held.png
+           --stats ${WORK}/held.json)
+file(READ ${WORK}/held.json held)
+string(JSON heldGenerated GET "${held}" primitives_generated)
+string(JSON heldPredicted GET "${held}" primitives_predicted)
+string(JSON heldBinding GET "${held}" binding)
+string(JSON heldBound GET "${held}" error_bound_px)
+string(JSON heldKnob GET "${held}" knob)
+string(COMPARE EQUAL "${heldBinding}" budget byBudget)  # if() would read "budget" as the variable above
+if(NOT byBudget OR heldGenerated GREATER third OR NOT heldGenerated EQUAL heldPredicted
+   OR NOT heldBound GREATER 2 OR NOT heldBound EQUAL heldKnob)
+  fail("under a budget of ${third}: ${heldGenerated} generated, ${heldPredicted} predicted, '${heldBinding}' at ${heldBound} px")
+endif()
+# A budget below the coarsest frame is refused, naming the budget and the least the frame draws.
+expect_run(2 "triangle budget 3 is below this frame's least" render --heightmap ${HILLS} --size 160x120 --msaa 0
+           --policy error-bounded --triangle-budget 3 --out ${WORK}/no.png)
+expect_run(2 "--knob 0.0001 is outside error-bounded's max error (px) range 0.001..1e+06" render --heightmap ${HILLS}
+           --policy error-bounded --knob 0.0001 --out ${WORK}/no.png)
+
 # Supersampling draws at 2x and resolves to the output size, with the same triangles: LOD is the
 # output's (edge-pixels, whose levels follow the viewport, would double them if it saw the 2x).
 foreach(n 1 2)

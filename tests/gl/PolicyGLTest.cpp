@@ -195,19 +195,21 @@ void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::
                 const auto floor = render::measureScreenError(reference, mTarget->readDepth(), kWidth, kHeight,
                                                               render::lodView(c, full), truth);
                 ASSERT_GT(floor.coveredPixels, kWidth * kHeight / 10) << what;
-                // Against the data, a spacing whose levels cannot be the patch's texels (fractional
-                // odd on even patches) stops short of the data where the target asks for it: its
-                // floor is its finest level under a segment per texel, which it then draws.
+                // A spacing whose levels cannot be the patch's texels (fractional odd on even
+                // patches) stops short of a segment per texel where the target asks for more: a
+                // base patch takes the finest level its table measures (finer counts put no vertex
+                // on every texel), so its floor is that level's error, which it then draws.
                 const int reach = patchTexels - ((spacing == Spacing::FractionalOdd) == (patchTexels % 2 == 0) && spacing != Spacing::Equal);
                 double allowance = floor.maxPx;
                 if (data && reach == patchTexels) allowance = 0.0;
-                if (data && reach < patchTexels) {
+                if (reach < patchTexels) {
                     auto finestBelow = settings(LodPolicy::Uniform, float(reach), render::kEffectWorldPosition);
                     finestBelow.key.spacing = spacing;
                     mTarget->clear(0.6f, 0.7f, 0.8f);
                     ASSERT_TRUE(r.value()->renderer.draw(c, finestBelow));
-                    allowance = render::measureScreenError(mTarget->readWorldPosition(), mTarget->readDepth(), kWidth, kHeight,
-                                                           render::lodView(c, finestBelow), truth).maxPx;
+                    const double below = render::measureScreenError(mTarget->readWorldPosition(), mTarget->readDepth(), kWidth,
+                                                                    kHeight, render::lodView(c, finestBelow), truth).maxPx;
+                    allowance = data ? below : std::max(allowance, below);
                 }
                 for (float target : targets) {
                     auto bounded = settings(LodPolicy::ErrorBounded, target, render::kEffectWorldPosition | render::kEffectCulling);

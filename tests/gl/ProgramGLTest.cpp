@@ -25,7 +25,8 @@ TEST_F(ProgramGLTest, EveryRenderKeyCompilesAndLinks) {
         const auto program = cache.get(key);
         ASSERT_TRUE(program) << key.name() << ": " << program.error().message;
         EXPECT_NE(program.value()->uniform("u_modelToWorld"), -1) << key.name();
-        EXPECT_NE(program.value()->uniform("u_lodKnob"), -1) << key.name();
+        // Given levels take the place of the policy's (and its knob) in the control stage.
+        EXPECT_EQ(program.value()->uniform("u_lodKnob") != -1, !(key.effects & render::kEffectGivenLevels)) << key.name();
     }
     EXPECT_EQ(cache.size(), render::RenderKey::all().size());
     // A second request is served from the cache.

@@ -117,6 +117,30 @@ TEST(FramePlanTest, EachEffectPlansExactlyItsDefinesBuffersTargetsAndNothingElse
     EXPECT_EQ(plan.bytes(FrameBuffer::VertexCapture), std::int64_t(64) * 2 * 64 * 64 * 3 * 24);
 }
 
+// Under a triangle budget the CPU's levels replace the policy's and the culling's in the control
+// stage: the plan holds their buffer, and none of the LOD inputs only the GPU's policy read (the
+// error tables, the culling's patch bounds).
+TEST(FramePlanTest, GivenLevelsPlanTheirBufferInPlaceOfTheGpusLodInputs) {
+    const auto t = tree();
+    auto r = request(t);
+    r.key.policy = terrain::LodPolicy::ErrorBounded;
+    r.key.effects = render::kEffectCulling;
+    const auto own = render::planFrame(r);
+    EXPECT_TRUE(own.has(FrameBuffer::EdgeErrors));
+    EXPECT_TRUE(own.has(FrameBuffer::PatchBounds));
+    EXPECT_FALSE(own.has(FrameBuffer::GivenLevels));
+    r.key.effects |= render::kEffectGivenLevels;
+    const auto given = render::planFrame(r);
+    EXPECT_EQ(minus(buffers(given), buffers(own)), std::set<FrameBuffer>{FrameBuffer::GivenLevels});
+    EXPECT_EQ(buffers(given), (std::set<FrameBuffer>{FrameBuffer::Heightmap, FrameBuffer::PatchCorners, FrameBuffer::DrawnPatches,
+                                                     FrameBuffer::DrawnPatchCorners, FrameBuffer::GivenLevels}));
+    EXPECT_EQ(given.bytes(FrameBuffer::GivenLevels), 64 * 6 * 4);  // six levels per base patch
+    EXPECT_EQ(given.programs[0].defines[1], std::vector<std::string>{"EFFECT_GIVEN_LEVELS"});
+    // The world-position check still reads the patch bounds on the GPU.
+    r.key.effects |= render::kEffectWorldPosition;
+    EXPECT_TRUE(render::planFrame(r).has(FrameBuffer::PatchBounds));
+}
+
 // A map in tiles: the heights' bytes are the tiles', and the terrain and overlay programs sample
 // them (HEIGHT_TILES in the control and evaluation stages only); one texture plans neither.
 TEST(FramePlanTest, HeightTilesPlanTheirBytesAndTheirPermutation) {

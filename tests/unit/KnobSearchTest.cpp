@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/bench/KnobSearch.h"
+#include "engine/terrain/KnobSearch.h"
 
-using tessera::bench::Probe;
-using tessera::bench::searchCheapestKnob;
+using tessera::terrain::Probe;
+using tessera::terrain::searchCheapestKnob;
 
 namespace {
 

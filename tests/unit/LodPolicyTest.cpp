@@ -110,8 +110,11 @@ void expectCheapestMeetingTarget(const float* errors, double distance, const Lod
     ASSERT_EQ(float(s), chosen) << what << ": not an integer level";
     ASSERT_EQ((s - r.first) % r.step, 0) << what << ": level " << s << " lacks the spacing's parity";
     ASSERT_TRUE(s >= r.first && s <= r.last) << what << ": level " << s;
-    if (s < r.last) {
-        EXPECT_LE(projected(s), p.knob * (1.0 + 1e-5)) << what << ": level " << s << " misses the target";
+    // Where no level meets it: the last, or on a base patch the finest with a finite error.
+    if (s < r.last && !(projected(s) <= p.knob * (1.0 + 1e-5))) {
+        EXPECT_TRUE(std::isfinite(errors[s - 1])) << what << ": level " << s << " misses the target";
+        for (int finer = s + r.step; finer <= r.last; finer += r.step)
+            EXPECT_FALSE(std::isfinite(errors[finer - 1])) << what << ": level " << s << " misses the target, " << finer << " is a candidate";
     }
     for (int cheaper = r.first; cheaper < s; cheaper += r.step)
         EXPECT_GT(projected(cheaper), p.knob * (1.0 - 1e-5))
@@ -176,8 +179,15 @@ TEST_F(LodPolicyTest, ErrorBoundedPicksTheSmallestLevelMeetingTheTarget) {
                         // The interiors decided: the edge's own cheapest level is no finer.
                         const LevelRange r = levelRange(spacing, 64);
                         const double scale = p.focalPx / std::max(d, double(kMinLodDistance));
-                        bool met = outer >= float(r.last);
-                        for (int l = r.first; l <= int(outer); l += r.step) met = met || double(row[l - 1]) * scale <= p.knob;
+                        bool met = outer >= float(r.last), noneMeets = true, noneFinerMeasured = true;
+                        for (int l = r.first; l <= r.last; l += r.step) {
+                            const bool meets = double(row[l - 1]) * scale <= p.knob;
+                            if (l <= int(outer)) met = met || meets;
+                            else noneFinerMeasured = noneFinerMeasured && !std::isfinite(row[l - 1]);
+                            noneMeets = noneMeets && !meets;
+                        }
+                        // Or no level meets it and the edge's finest measured one is no finer (a base edge's fall-back).
+                        met = met || (noneMeets && noneFinerMeasured);
                         EXPECT_TRUE(met) << what << ": the edge needs more than the interiors' level " << outer;
                     }
                 }

@@ -13,9 +13,9 @@ using tessera::terrain::Spacing;
 TEST(RenderKeyTest, AllKeysHaveDistinctBitsAndNames) {
     const auto keys = RenderKey::all();
     // 3 spacings x 4 policies x (3 shadings x 16 effect sets + 2 wireframe overlays + 2 with height
-    // tiles + vertex capture + 2 edge nudges), and for one spacing 4 policies x 3 shadings x 5
-    // surface-effect sets.
-    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 7u) + 4u * 3u * 5u);
+    // tiles + vertex capture + 3 with given levels + 2 edge nudges), and for one spacing 4 policies
+    // x 3 shadings x 5 surface-effect sets.
+    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 10u) + 4u * 3u * 5u);
     std::set<std::uint32_t> bits;
     std::set<std::string> names;
     for (const auto& k : keys) {
@@ -35,6 +35,15 @@ TEST(RenderKeyTest, DefinesNameOnlyWhatTheKeyAsksFor) {
     EXPECT_EQ(capture.defines(), (std::vector<std::string>{"SHADING_GOURAUD", "SPACING equal_spacing",
                                                            "LOD_ERROR_BOUNDED", "EFFECT_LEVEL_CAPTURE", "EFFECT_CULLING"}));
     EXPECT_EQ(capture.name(), "gouraud/equal/error-bounded+level-capture+culling");
+}
+
+// Under a triangle budget the control stage reads the CPU's levels: neither the policy nor the
+// culling reaches it (the CPU twin applied both), and the overlay pass reads the same levels.
+TEST(RenderKeyTest, GivenLevelsTakeThePlaceOfThePolicyAndTheCulling) {
+    const RenderKey k{Shading::Phong, Spacing::Equal, LodPolicy::ErrorBounded, kEffectGivenLevels | kEffectCulling | kEffectLodColour};
+    EXPECT_EQ(k.defines(tessera::gl::Stage::TessControl), (std::vector<std::string>{"EFFECT_LOD_COLOUR", "EFFECT_GIVEN_LEVELS"}));
+    EXPECT_EQ(k.defines(tessera::gl::Stage::TessEvaluation), (std::vector<std::string>{"SPACING equal_spacing", "EFFECT_LOD_COLOUR"}));
+    EXPECT_EQ(k.wireframeOverlay().defines(tessera::gl::Stage::TessControl), (std::vector<std::string>{"EFFECT_GIVEN_LEVELS"}));
 }
 
 TEST(RenderKeyTest, WireframeOverlayKeepsTessellationAndDropsShading) {

@@ -58,6 +58,8 @@ TEST(Scene, RefusesValuesOfTheWrongKindNamingTheKey) {
         {"[camera]\nnear = 1\n", "near and far go together"},
         {"[camera]\neye = [1, 'x', 3]\n", "eye must be an array of 3 numbers"},
         {"tessera_scene = 1\n[terrain]\nheightmap = 'a.png'\npatch_texels = 0\n", "patch_texels 0 is outside 1..4096"},
+        {"[render]\ntriangle_budget = -5\n", "[render] triangle_budget -5 must be at least 0 (0: none)"},
+        {"[render]\npolicy = 'uniform'\nknob = 100\n", "[render] knob 100 is outside uniform's level range 1..64"},
     };
     for (const auto& c : cases) {
         const std::string text = std::string(c.text).rfind("tessera_scene", 0) == 0 ? c.text : base + std::string(c.text);
@@ -81,6 +83,20 @@ TEST(Scene, CullsByDefaultAsTheCommandLineDoesAndAnEffectsListReplacesIt) {
     const auto colour = parseScene(base + "[render]\neffects = ['lod-colour']\n", "t.toml", "/");
     ASSERT_TRUE(colour) << colour.error().message;
     EXPECT_EQ(colour.value().key.effects, tessera::render::kEffectLodColour);
+}
+
+// A knob the file leaves out is the policy's own default (terrain::knobRange()), not another
+// policy's; a triangle budget is read as given.
+TEST(Scene, TheKnobDefaultsByPolicyAndTheTriangleBudgetIsRead) {
+    const std::string base = "tessera_scene = 1\n[terrain]\nheightmap = 'a.png'\n";
+    const auto bounded = parseScene(base + "[render]\npolicy = 'error-bounded'\ntriangle_budget = 500000\n", "t.toml", "/");
+    ASSERT_TRUE(bounded) << bounded.error().message;
+    EXPECT_EQ(bounded.value().knob, 1.0f);
+    EXPECT_EQ(bounded.value().triangleBudget, 500000);
+    const auto plain = parseScene(base, "t.toml", "/");
+    ASSERT_TRUE(plain) << plain.error().message;
+    EXPECT_EQ(plain.value().knob, 256.0f);  // distance
+    EXPECT_EQ(plain.value().triangleBudget, 0);
 }
 
 TEST(Scene, ParticlesReadEveryKey) {

@@ -78,7 +78,8 @@ TEST_F(FlyTest, ShowsTerrainAndAToggledSettingChangesTheFrame) {
 }
 
 // --stats: one entry a frame, with the counts the renderer saw and the bound error-bounded LOD
-// (fly's default policy, 1 px) holds; uniform LOD (F6, the next policy) has no bound to report.
+// (fly's default policy, 1 px) holds; uniform LOD (F6, the next policy) has no bound to report, but
+// what set its knob.
 TEST_F(FlyTest, StatsHaveOneEntryPerFrameWithItsCountsAndBound) {
     const fs::path stats = mDir / "stats.json";
     ASSERT_EQ(fly("--frames 6 --fixed-step 0.5 --inject F6@3 --stats " + stats.string()), 0);
@@ -99,8 +100,29 @@ TEST_F(FlyTest, StatsHaveOneEntryPerFrameWithItsCountsAndBound) {
             EXPECT_EQ(f.at("binding"), "knob") << i;
         } else {
             EXPECT_TRUE(f.at("error_bound_px").is_null()) << i;
-            EXPECT_TRUE(f.at("binding").is_null()) << i;
+            EXPECT_EQ(f.at("binding"), "knob") << i;
+            EXPECT_EQ(f.at("knob"), 16.0) << i;  // uniform's default level
         }
+    }
+}
+
+// --triangle-budget: every frame of the flight within it, generated triangles being the predicted
+// ones, and the bound the budget left reported as such (coarser than the 1 px knob).
+TEST_F(FlyTest, ATriangleBudgetHoldsEveryFrameAndSaysItBinds) {
+    const fs::path stats = mDir / "budget.json";
+    ASSERT_EQ(fly("--frames 5 --fixed-step 0.5 --triangle-budget 3000 --stats " + stats.string()), 0);
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const auto& frames = j.at("frames");
+    ASSERT_EQ(frames.size(), 5u);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const auto& f = frames[i];
+        EXPECT_GT(f.at("triangles").get<long long>(), 1000) << i;
+        EXPECT_LE(f.at("triangles").get<long long>(), 3000) << i;
+        EXPECT_EQ(f.at("binding"), "budget") << i;
+        EXPECT_GT(f.at("error_bound_px").get<double>(), 1.0) << i;
+        EXPECT_EQ(f.at("triangle_budget"), 3000) << i;
+        EXPECT_GE(f.at("budget_probes").get<int>(), 2) << i;
     }
 }
 

@@ -8,7 +8,7 @@
 #include <functional>
 #include <optional>
 
-namespace tessera::bench {
+namespace tessera::terrain {
 
 struct Probe {
     float knob = 0.0f;
@@ -28,4 +28,4 @@ struct SearchResult {
 SearchResult searchCheapestKnob(const std::function<Probe(float)>& evaluate, Probe meets, Probe misses, bool integer,
                                 double tolerance = 0.02, int maxEvaluations = 10);
 
-}  // namespace tessera::bench
+}  // namespace tessera::terrain

@@ -1,9 +1,9 @@
 // Bisection for the headline knob.
-#include "engine/bench/KnobSearch.h"
+#include "engine/terrain/KnobSearch.h"
 
 #include <cmath>
 
-namespace tessera::bench {
+namespace tessera::terrain {
 
 SearchResult searchCheapestKnob(const std::function<Probe(float)>& evaluate, Probe meets, Probe misses, bool integer,
                                 double tolerance, int maxEvaluations) {
@@ -34,4 +34,4 @@ SearchResult searchCheapestKnob(const std::function<Probe(float)>& evaluate, Pro
     return r;
 }
 
-}  // namespace tessera::bench
+}  // namespace tessera::terrain
