@@ -98,7 +98,7 @@ tessera_module(bench
   SOURCES engine/bench/EffectCost.cpp engine/bench/FlightPath.cpp engine/bench/Benchmark.cpp engine/bench/Popping.cpp engine/bench/Report.cpp
   DEPS tessera_render nlohmann_json::nlohmann_json)
 
-tessera_module(scene SOURCES engine/scene/Scene.cpp engine/scene/Objects.cpp DEPS tessera_render PkgConfig::TOMLPP)
+tessera_module(scene SOURCES engine/scene/Scene.cpp engine/scene/Objects.cpp engine/scene/FrameSetup.cpp DEPS tessera_render PkgConfig::TOMLPP)
 
 # Dear ImGui from Debian's libimgui-dev: the library, plus the GLFW and OpenGL 3 backends it ships as source.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <tuple>
 
 #include <glm/ext/matrix_transform.hpp>
 
@@ -23,6 +24,7 @@
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/render/ImageFile.h"
 #include "engine/render/Present.h"
+#include "engine/scene/FrameSetup.h"
 #include "engine/scene/Scene.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "tessera/CommandOptions.h"
@@ -89,35 +91,46 @@ render::Rgba8Image readWindow(int width, int height) {
     return image;
 }
 
+// The command line as a scene (as render makes one), so both paths fly through scene::frameCamera().
+core::Result<scene::Scene> sceneFromOptions(const FlyOptions& o) {
+    if (o.terrain.heightmap.empty()) return core::Error{core::ErrorCode::Usage, "fly: --heightmap or --scene is required"};
+    auto size = parseSize("--size", o.size);
+    if (!size) return size.error();
+    scene::Scene sc;
+    std::tie(sc.width, sc.height) = size.value();
+    sc.msaa = o.msaa;
+    sc.heightmap = o.terrain.heightmap;
+    sc.heightmapOptions = heightmapOptions(o.terrain, 16384);
+    sc.patchTexels = o.terrain.patchTexels;
+    sc.patchLevels = o.terrain.patchLevels;
+    sc.errorReference = errorReferenceOf(o.terrain.errorReference);
+    sc.key.policy = terrain::parseLodPolicy(o.policy).value_or(fly::FlySettings{}.policy);
+    sc.key.spacing = fly::FlySettings{}.spacing;
+    sc.knob = o.knob.value_or(terrain::knobRange(sc.key.policy).byDefault);
+    sc.triangleBudget = o.triangleBudget;
+    return sc;
+}
+
 int run(const FlyOptions& o) {
     // A scene gives the terrain, the window's size and samples, the first view and the settings.
-    std::optional<scene::Scene> sc;
-    if (!o.scene.empty()) {
-        auto loaded = scene::loadScene(o.scene);
-        if (!loaded) return report(loaded.error());
-        sc = std::move(loaded).value();
-    } else if (o.terrain.heightmap.empty()) {
-        return report({core::ErrorCode::Usage, "fly: --heightmap or --scene is required"});
-    }
-    auto size = sc ? core::Result<std::pair<int, int>>(std::pair{sc->width, sc->height}) : parseSize("--size", o.size);
-    if (!size) return report(size.error());
+    auto loaded = o.scene.empty() ? sceneFromOptions(o) : scene::loadScene(o.scene);
+    if (!loaded) return report(loaded.error());
+    const scene::Scene& sc = loaded.value();
     auto injected = parseInjected(o.inject);
     if (!injected) return report(injected.error());
     if (o.frames < 0 || o.fixedStep < 0.0 || !std::isfinite(o.fixedStep))
         return report({core::ErrorCode::InvalidValue, "--frames and --fixed-step must not be negative"});
+    if (const std::string problem = terrain::knobProblem(sc.key.policy, sc.knob); !problem.empty())
+        return report({core::ErrorCode::InvalidValue, "--" + problem});
 
-    auto window = gl::Window::create({size.value().first, size.value().second, "Tessera: fly", o.glDebug, sc ? sc->msaa : o.msaa});
+    auto window = gl::Window::create({sc.width, sc.height, "Tessera: fly", o.glDebug, sc.msaa});
     if (!window) return report(window.error());
     const gl::ContextInfo& info = window.value().info();
     const std::int64_t budget = budgetBytes(o.heightBudgetMb);
-    terrain::HeightmapOptions options = heightmapOptions(o.terrain, render::loadableSide(info));
-    options.memoryBudget = budget;
-    auto map = sc ? loadSceneHeightmap(*sc, render::loadableSide(info), budget) : loadHeightmap(o.terrain.heightmap, options);
+    auto map = loadSceneHeightmap(sc, render::loadableSide(info), budget);
     if (!map) return report(map.error());
     const terrain::Heightmap& m = map.value();
-    auto terrainData = terrain::Terrain::create(m, sc ? sc->patchTexels : o.terrain.patchTexels,
-                                            sc ? sc->patchLevels : o.terrain.patchLevels, info.maxTessLevel,
-                                            sc ? sc->errorReference : errorReferenceOf(o.terrain.errorReference));
+    auto terrainData = terrain::Terrain::create(m, sc.patchTexels, sc.patchLevels, info.maxTessLevel, sc.errorReference);
     if (!terrainData) return report(terrainData.error());
     render::ProgramCache programs;
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);
@@ -140,41 +153,28 @@ int run(const FlyOptions& o) {
     glfwSetScrollCallback(w, onScroll);
     fly::Hud hud(w);  // after our callbacks, so ImGui chains to them
 
-    math::CameraDesc start = terrain::overviewCamera(m, double(size.value().first) / size.value().second,
-                                                     sc ? sc->camera.fovYDegrees : 50.0);
+    const math::CameraDesc overview = terrain::overviewCamera(m, double(sc.width) / sc.height, sc.camera.fovYDegrees);
     fly::FlySettings settings;
     // Where the terrain lies in the world, as render places it: the camera flies in model space
     // and every frame is drawn camera-relative, so only the matrices see the offset.
-    const glm::dvec3 worldOffset = sc && sc->worldOffset ? *sc->worldOffset : m.placement();
-    if (sc) {
-        if (sc->eye) start.eye = *sc->eye;
-        if (sc->target) start.target = *sc->target;
-        start.up = sc->camera.up;
-        start.depth = sc->camera.depth;
-        if (sc->nearFarSet) start.near = sc->camera.near, start.far = sc->camera.far;
-        settings.shading = sc->key.shading;
-        settings.spacing = sc->key.spacing;
-        settings.policy = sc->key.policy;
-        settings.knob() = sc->knob;
-        settings.effects = sc->key.effects;
-        settings.wireframe = sc->wireframe;
-        settings.params = sc->params;
-        settings.triangleBudget = sc->triangleBudget;
-    } else {
-        settings.policy = terrain::parseLodPolicy(o.policy).value_or(settings.policy);
-        if (o.knob) settings.knob() = *o.knob;
-        settings.triangleBudget = o.triangleBudget;
-    }
-    if (const std::string problem = terrain::knobProblem(settings.policy, settings.knob()); !problem.empty())
-        return report({core::ErrorCode::InvalidValue, "--" + problem});
-    fly::FlyCamera camera(start.eye, start.target, std::max(terrain::worldExtent(m).x, terrain::worldExtent(m).z) * 0.05);
+    const glm::dvec3 worldOffset = scene::worldOffsetOf(sc, m);
+    settings.shading = sc.key.shading;
+    settings.spacing = sc.key.spacing;
+    settings.policy = sc.key.policy;
+    settings.knob() = sc.knob;
+    settings.effects = sc.key.effects;
+    settings.wireframe = sc.wireframe;
+    settings.params = sc.params;
+    settings.triangleBudget = sc.triangleBudget;
+    fly::FlyCamera camera(sc.eye.value_or(overview.eye), sc.target.value_or(overview.target),
+                          std::max(terrain::worldExtent(m).x, terrain::worldExtent(m).z) * 0.05);
     fly::FlightRecorder recorder;
     const glm::vec3 light = terrain::northWestLight(m);
 
-    const int factor = sc ? sc->supersample : 1, windowSamples = sc ? sc->msaa : o.msaa;
+    const int factor = sc.supersample, windowSamples = sc.msaa;
     const render::PresentPass present = render::PresentPass::create();
     std::optional<gl::OffscreenTarget> offscreen;  // only while the frame needs it
-    bool offscreenEdges = false;
+    bool offscreenEdges = false, offscreenReversed = false;
 
     const auto began = std::chrono::steady_clock::now();
     double flightTime = 0.0, lastReal = 0.0;
@@ -217,10 +217,10 @@ int run(const FlyOptions& o) {
         int width = 0, height = 0;
         window.value().framebufferSize(width, height);
         if (width < 1 || height < 1) continue;  // minimised
-        math::CameraDesc desc = start;
-        desc.eye = camera.eye() + worldOffset;
-        desc.target = camera.target() + worldOffset;
-        desc.aspect = double(width) / height;  // a resize keeps the aspect right
+        // The scene's camera at this eye: its near plane follows the eye's clearance, frame by frame,
+        // unless the scene gives near and far; the aspect follows a resize.
+        const math::CameraDesc desc =
+            scene::frameCamera(sc, m, double(width) / height, camera.eye(), camera.target(), worldOffset, settings.effects);
         auto cam = math::Camera::create(desc);
         if (!cam) return report(cam.error());
 
@@ -230,18 +230,20 @@ int run(const FlyOptions& o) {
         frameSettings.params.contourWidthPx *= float(factor);  // pixels of the window
         frameSettings.params.edgeWidthPx *= factor;
         frameSettings.particleDt = float(std::min(dt, 0.1));  // a stalled frame does not fling them
-        if (sc) frameSettings.objects = scene::placeObjects(sc->objects, sc->time + flightTime, m);
+        frameSettings.objects = scene::placeObjects(sc.objects, sc.time + flightTime, m);
         // The edges pass reads the frame's edge data and supersampling draws larger than the
         // window: both draw offscreen, then present into the window.
+        // Reversed-Z too: its precision needs the float depth buffer the window has not.
         const bool edges = frameSettings.key.effects & render::kEffectEdges;
-        if (edges || factor > 1) {
+        const bool reversed = desc.depth == math::DepthMode::ReversedZ;
+        if (edges || factor > 1 || reversed) {
             if (!offscreen || offscreen->width() != width * factor || offscreen->height() != height * factor ||
-                offscreenEdges != edges) {
-                auto t = gl::OffscreenTarget::create(width * factor, height * factor, edges ? 0 : windowSamples, false,
-                                                     desc.depth == math::DepthMode::ReversedZ, edges);
+                offscreenEdges != edges || offscreenReversed != reversed) {
+                auto t = gl::OffscreenTarget::create(width * factor, height * factor, windowSamples, false, reversed, edges);
                 if (!t) return report(t.error());
                 offscreen = std::move(t).value();
                 offscreenEdges = edges;
+                offscreenReversed = reversed;
             }
             offscreen->bind();
             offscreen->clear(0.62f, 0.74f, 0.86f, math::farDepth(desc.depth));
@@ -258,7 +260,7 @@ int run(const FlyOptions& o) {
             std::fprintf(stderr, "tessera: warning: %s; drawing that frame\n", unmet->message.c_str());
             warnedUnmet = true;
         }
-        if (edges || factor > 1) {
+        if (edges || factor > 1 || reversed) {
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             glViewport(0, 0, width, height);
             if (auto s = present.draw(programs, *offscreen, factor); !s) return report(s.error());
@@ -309,7 +311,7 @@ int run(const FlyOptions& o) {
     }
 
     if (!o.stats.empty()) {
-        const nlohmann::json json{{"size", {size.value().first, size.value().second}},
+        const nlohmann::json json{{"size", {sc.width, sc.height}},
                                   {"error_reference", terrain::errorReferenceName(terrainData.value().reference())},
                                   {"frames", statFrames}};
         if (auto s = writeJson(o.stats, json); !s) return report(s.error());

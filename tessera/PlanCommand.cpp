@@ -9,8 +9,9 @@
 
 #include "engine/gl/HeadlessContext.h"
 #include "engine/render/FramePlan.h"
-#include "engine/terrain/Terrain.h"
+#include "engine/scene/FrameSetup.h"
 #include "engine/scene/Scene.h"
+#include "engine/terrain/Terrain.h"
 #include "tessera/CommandOptions.h"
 
 namespace tessera::cli {
@@ -52,20 +53,18 @@ int run(const std::string& scenePath, const std::string& out) {
     auto map = loadSceneHeightmap(sc.value(), render::loadableSide(info));
     if (!map) return report(map.error());
     const scene::Scene& s = sc.value();
-    const auto terrainData = terrain::Terrain::create(map.value(), s.patchTexels, s.patchLevels, info.maxTessLevel);
+    const auto terrainData = terrain::Terrain::create(map.value(), s.patchTexels, s.patchLevels, info.maxTessLevel, s.errorReference);
     if (!terrainData) return report(terrainData.error());
-    render::TerrainSettings settings;
-    settings.key = s.key;
-    settings.wireframeOverlay = s.wireframe;
-    settings.params = s.params;
-    settings.objects = scene::placeObjects(s.objects, s.time, map.value());
+    const glm::dvec3 worldOffset = scene::worldOffsetOf(s, map.value());
+    const render::TerrainSettings settings = scene::frameSettings(s, map.value(), worldOffset, s.height, s.time);
+    const math::CameraDesc camera = scene::frameCamera(s, map.value(), double(s.width) / s.height, worldOffset);
     const auto tiles = render::planHeightTiles(map.value().width(), map.value().height(), info.maxTextureSize, info.maxArrayTextureLayers);
     if (!tiles) return report(tiles.error());
     render::FrameRequest r = render::withHeightTiles(
         render::frameRequest(settings, terrainData.value(), info.maxTessLevel, s.width, s.height), tiles.value());
     r.msaa = s.msaa;
     r.supersample = s.supersample;
-    r.floatDepth = s.camera.depth == math::DepthMode::ReversedZ;
+    r.floatDepth = camera.depth == math::DepthMode::ReversedZ;
     const std::string json = planJson(render::planFrame(r)).dump(2) + "\n";
     if (out.empty()) {
         std::fputs(json.c_str(), stdout);

@@ -14,6 +14,7 @@
 #include "engine/render/ImageFile.h"
 #include "engine/render/Supersample.h"
 #include "engine/render/TerrainRenderer.h"
+#include "engine/scene/FrameSetup.h"
 #include "engine/scene/Scene.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "engine/terrain/PrimitiveCount.h"
@@ -131,7 +132,7 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
     sc.patchLevels = o.terrain.patchLevels;
     sc.errorReference = errorReferenceOf(o.terrain.errorReference);
     sc.camera.fovYDegrees = o.fov;
-    if (o.reversedZ) sc.camera.depth = math::DepthMode::ReversedZ;
+    if (o.reversedZ) sc.camera.depth = math::DepthMode::ReversedZ, sc.depthSet = true;
     // Each given vector option, parsed into its place; one not given leaves the default.
     const auto vec3 = [](const char* option, const std::string& text, auto& out) -> core::Status {
         if (text.empty()) return core::Ok{};
@@ -159,22 +160,8 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     const std::int64_t budget = budgetBytes(o.heightBudgetMb);
     auto map = loadSceneHeightmap(sc, render::loadableSide(info), budget);
     if (!map) return report(map.error());
-    const glm::dvec3 worldOffset = sc.worldOffset ? *sc.worldOffset : map.value().placement();
-
-    // The overview camera in model space, then everything moved by the world offset.
-    math::CameraDesc desc = terrain::overviewCamera(map.value(), double(sc.width) / sc.height, sc.camera.fovYDegrees);
-    if (sc.eye) desc.eye = *sc.eye;
-    if (sc.target) desc.target = *sc.target;
-    desc.up = sc.camera.up;
-    desc.depth = sc.camera.depth;
-    if (sc.nearFarSet) {
-        desc.near = sc.camera.near;
-        desc.far = sc.camera.far;
-    } else {
-        terrain::reachWholeTerrain(desc, map.value());
-    }
-    desc.eye += worldOffset;
-    desc.target += worldOffset;
+    const glm::dvec3 worldOffset = scene::worldOffsetOf(sc, map.value());
+    const math::CameraDesc desc = scene::frameCamera(sc, map.value(), double(sc.width) / sc.height, worldOffset);
     auto camera = math::Camera::create(desc);
     if (!camera) return fail(camera.error());
 
@@ -190,19 +177,10 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
                                               sc.key.effects & render::kEffectEdges);
     if (!target) return report(target.error());
 
-    render::TerrainSettings settings;
-    settings.key = sc.key;
+    render::TerrainSettings settings = scene::frameSettings(sc, map.value(), worldOffset, sc.height, sc.time);
     if (!o.stats.empty()) settings.key.effects |= render::kEffectLevelCapture;
-    settings.knob = sc.knob;
-    settings.triangleBudget = sc.triangleBudget;
-    settings.viewportHeight = sc.height;
-    settings.wireframeOverlay = sc.wireframe;
-    settings.params = sc.params;
-    settings.objects = scene::placeObjects(sc.objects, sc.time, map.value());
     settings.params.contourWidthPx *= float(n);  // pixels of the output
     settings.params.edgeWidthPx *= n;
-    settings.modelToWorld = glm::translate(glm::dmat4(1.0), worldOffset);
-    settings.shading.lightPosition = glm::dvec3(terrain::northWestLight(map.value())) + worldOffset;
 
     target.value().bind();
     target.value().clear(0.62f, 0.74f, 0.86f, math::farDepth(desc.depth));

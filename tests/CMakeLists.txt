@@ -19,7 +19,7 @@ add_executable(tessera_unit_tests
   unit/PrimitiveCountTest.cpp unit/HeightmapTest.cpp unit/PatchGridTest.cpp unit/LodPolicyTest.cpp
   unit/ErrorBoundsTest.cpp unit/FlightPathTest.cpp unit/FlyCameraTest.cpp unit/ShaderSourceTest.cpp
   unit/RenderKeyTest.cpp unit/SceneTest.cpp unit/AccuracyTest.cpp unit/ImageFileTest.cpp unit/ReportTest.cpp
-  unit/KnobSearchTest.cpp unit/TriangleBudgetTest.cpp unit/RtinTest.cpp unit/RasterTest.cpp unit/PatchTreeTest.cpp unit/FramePlanTest.cpp unit/HeightTilesTest.cpp unit/DataMeshTest.cpp
+  unit/KnobSearchTest.cpp unit/TriangleBudgetTest.cpp unit/ClearanceTest.cpp unit/RtinTest.cpp unit/RasterTest.cpp unit/PatchTreeTest.cpp unit/FramePlanTest.cpp unit/HeightTilesTest.cpp unit/DataMeshTest.cpp
   unit/HeightPyramidTest.cpp
   unit/SupersampleTest.cpp unit/ObjectsTest.cpp)
 target_link_libraries(tessera_unit_tests PRIVATE tessera_fly tessera_scene tessera_test_main tessera_warnings)
@@ -32,7 +32,7 @@ add_executable(tessera_gl_tests
   gl/GlTestEnvironment.cpp gl/ContextGLTest.cpp gl/ProgramGLTest.cpp gl/PrimitiveCountGLTest.cpp
   gl/TerrainFrameGLTest.cpp gl/GoldenGLTest.cpp gl/ImageCompare.cpp gl/PolicyGLTest.cpp gl/BenchmarkGLTest.cpp
   gl/TestTerrain.cpp gl/RingCaptureGLTest.cpp gl/PlanGLTest.cpp gl/ContourAntialiasingGLTest.cpp
-  gl/ParticlesGLTest.cpp gl/ObjectsGLTest.cpp gl/TriangleBudgetGLTest.cpp)
+  gl/ParticlesGLTest.cpp gl/ObjectsGLTest.cpp gl/TriangleBudgetGLTest.cpp gl/EdgesGLTest.cpp gl/NearPlaneGLTest.cpp)
 target_link_libraries(tessera_gl_tests PRIVATE tessera_bench tessera_scene tessera_test_support tessera_warnings)
 target_compile_definitions(tessera_gl_tests PRIVATE
   TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps" TESSERA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

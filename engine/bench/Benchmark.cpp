@@ -73,10 +73,7 @@ double nearestApproach(const std::vector<math::Camera>& cameras, terrain::Terrai
 core::Result<math::Camera> flightCamera(const FlightPath& flight, double t, const BenchConfig& c,
                                         const terrain::Heightmap& map) {
     const Keyframe k = flight.at(t);
-    math::CameraDesc d = terrain::overviewCamera(map, double(c.width) / c.height, c.fovYDegrees);
-    d.eye = k.eye;
-    d.target = k.target;
-    return math::Camera::create(d);
+    return math::Camera::create(terrain::viewCamera(map, double(c.width) / c.height, c.fovYDegrees, k.eye, k.target));
 }
 
 render::TerrainSettings settingsFor(const BenchConfig& c, const terrain::Heightmap& map, terrain::LodPolicy policy,

@@ -23,8 +23,6 @@ core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int
                                                                   " is outside 0.." + std::to_string(maxSamples));
     if (worldPosition && samples > 0)
         return core::makeError(core::ErrorCode::InvalidValue, "a world-position target must be single-sampled");
-    if (edgeData && samples > 0)
-        return core::makeError(core::ErrorCode::InvalidValue, "an edge-data target must be single-sampled (the edges pass reads it)");
     OffscreenTarget t;
     t.mWidth = width;
     t.mHeight = height;
@@ -54,8 +52,11 @@ core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int
         glNamedFramebufferTexture(t.mDraw.id(), GL_COLOR_ATTACHMENT1, t.mWorld.id(), 0);
     }
     if (edgeData) {
-        t.mEdgeData = Texture::create("offscreen edge data", GL_TEXTURE_2D);
-        glTextureStorage2D(t.mEdgeData.id(), 1, GL_RGBA32F, width, height);
+        // With the colour's samples (a framebuffer's attachments share them); the edges pass reads
+        // one sample of each pixel, so normals and depths are never averaged across a silhouette.
+        t.mEdgeData = Texture::create("offscreen edge data", samples > 0 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D);
+        if (samples > 0) glTextureStorage2DMultisample(t.mEdgeData.id(), samples, GL_RGBA32F, width, height, GL_TRUE);
+        else glTextureStorage2D(t.mEdgeData.id(), 1, GL_RGBA32F, width, height);
         glNamedFramebufferTexture(t.mDraw.id(), GL_COLOR_ATTACHMENT2, t.mEdgeData.id(), 0);
     }
     if (worldPosition || edgeData) {

@@ -16,7 +16,8 @@ public:
     /// worldPosition adds a RGBA32F target at colour attachment 1 (single-sampled only: resolving
     /// would average positions).
     /// floatDepth: a 32-bit float depth buffer (reversed-Z) instead of 24-bit fixed point.
-    /// edgeData adds a RGBA32F target at colour attachment 2 for the edges pass (single-sampled only).
+    /// edgeData adds a RGBA32F target at colour attachment 2 for the edges pass, multisampled with
+    /// the colour (the pass reads one sample a pixel: shaders/render/edges.glsl).
     static core::Result<OffscreenTarget> create(int width, int height, int samples, bool worldPosition = false,
                                                 bool floatDepth = false, bool edgeData = false);
 

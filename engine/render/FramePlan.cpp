@@ -147,7 +147,10 @@ FramePlan planFrame(const FrameRequest& r) {
         plan.passes.push_back({FramePass::Objects, "objects"});
     }
     if (needs & kNeedEdgePass) {
-        plan.programs.push_back({"edges", std::string(kEdgesProgram), {}, {}});
+        // Over a multisampled target the edge data is too, read at one sample (shaders/render/edges.glsl).
+        PlannedProgram edges{"edges", std::string(kEdgesProgram), {}, {}};
+        if (r.msaa > 0) edges.defines[3] = {"EDGE_DATA_MULTISAMPLE"};
+        plan.programs.push_back(edges);
         plan.passes.push_back({FramePass::Edges, "edges"});
     }
     if (needs & kNeedOverlayPass) {
@@ -171,7 +174,7 @@ FramePlan planFrame(const FrameRequest& r) {
         if (r.msaa > 0) plan.targets.push_back({"colour (multisampled)", "RGBA16F", w, h, r.msaa});
         plan.targets.push_back({"depth", depth, w, h, r.msaa});
         if (needs & kNeedWorldTarget) plan.targets.push_back({"world position", "RGBA32F", w, h, 0});
-        if (needs & kNeedEdgeData) plan.targets.push_back({"edge data", "RGBA32F", w, h, 0});
+        if (needs & kNeedEdgeData) plan.targets.push_back({"edge data", "RGBA32F", w, h, r.msaa});  // the frame's samples
         plan.outputWidth = r.width;
         plan.outputHeight = r.height;
         plan.supersample = r.supersample;

@@ -177,7 +177,12 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     std::vector<const gl::Program*> programs;
     for (const PlannedProgram& planned : plan.programs) {
         if (planned.family == kEdgesProgram) {
-            auto edges = mPrograms->fixed({std::string(kEdgesProgram), "render/edges.glsl", {}, {gl::Stage::Vertex, gl::Stage::Fragment}, {}});
+            // The edge data's samples are the caller's target's (draw() plans no targets): read from
+            // the framebuffer drawn into, as a plan with that target names them.
+            const std::vector<std::string> defines =
+                edgeDataSamples() > 0 ? std::vector<std::string>{"EDGE_DATA_MULTISAMPLE"} : std::vector<std::string>{};
+            auto edges = mPrograms->fixed({std::string(kEdgesProgram) + (defines.empty() ? "" : " " + defines[0]), "render/edges.glsl",
+                                           defines, {gl::Stage::Vertex, gl::Stage::Fragment}, {}});
             if (!edges) return edges.error();
             programs.push_back(edges.value());
             continue;
@@ -505,16 +510,30 @@ void TerrainRenderer::uploadPatches(std::vector<terrain::PatchNode> drawn) {
     glNamedBufferSubData(mIndices.id(), 0, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data());
 }
 
-core::Status TerrainRenderer::drawEdges(const gl::Program& p, const EffectParams& params) const {
-    // The edge data is the bound framebuffer's colour attachment 2 (gl::OffscreenTarget's edgeData).
+namespace {
+
+// The bound framebuffer's edge data: its colour attachment 2 (gl::OffscreenTarget's edgeData), 0 for none.
+GLuint boundEdgeData() {
     GLint fbo = 0, edgeData = 0, type = GL_NONE;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
-    if (fbo != 0) {
-        glGetNamedFramebufferAttachmentParameteriv(GLuint(fbo), GL_COLOR_ATTACHMENT2, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
-        if (type == GL_TEXTURE)
-            glGetNamedFramebufferAttachmentParameteriv(GLuint(fbo), GL_COLOR_ATTACHMENT2, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
-                                                       &edgeData);
-    }
+    if (fbo == 0) return 0;
+    glGetNamedFramebufferAttachmentParameteriv(GLuint(fbo), GL_COLOR_ATTACHMENT2, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (type == GL_TEXTURE)
+        glGetNamedFramebufferAttachmentParameteriv(GLuint(fbo), GL_COLOR_ATTACHMENT2, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &edgeData);
+    return GLuint(edgeData);
+}
+
+}  // namespace
+
+int TerrainRenderer::edgeDataSamples() const {
+    const GLuint edgeData = boundEdgeData();
+    GLint samples = 0;
+    if (edgeData != 0) glGetTextureLevelParameteriv(edgeData, 0, GL_TEXTURE_SAMPLES, &samples);
+    return samples;
+}
+
+core::Status TerrainRenderer::drawEdges(const gl::Program& p, const EffectParams& params) const {
+    const GLuint edgeData = boundEdgeData();
     if (edgeData == 0)
         return core::makeError(core::ErrorCode::InvalidValue,
                                "the edges effect draws into an offscreen target with edge data (colour attachment 2); "
@@ -526,7 +545,7 @@ core::Status TerrainRenderer::drawEdges(const gl::Program& p, const EffectParams
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glBindTextureUnit(1, GLuint(edgeData));
+    glBindTextureUnit(1, edgeData);
     p.set("u_edgeData", 1);
     p.set("u_edgeWidthPx", params.edgeWidthPx);
     p.set("u_creaseCos", std::cos(params.edgeCreaseDegrees * 3.14159265f / 180.0f));

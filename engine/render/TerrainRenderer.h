@@ -119,6 +119,8 @@ private:
     /// and uploads what changed.
     void prepareBounds(const FramePlan& plan, const terrain::LodParams& lod);
     void drawPatches(const gl::Program& program) const;
+    /// The samples of the bound framebuffer's edge data (0: single-sampled, or none).
+    int edgeDataSamples() const;
     /// The edges pass over the bound framebuffer's edge data (shaders/render/edges.glsl).
     core::Status drawEdges(const gl::Program& program, const EffectParams& params) const;
     /// Makes `drawn` the frame's patches, uploading them where they changed.

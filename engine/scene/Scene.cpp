@@ -174,6 +174,7 @@ core::Status readCamera(const Reader& r, const toml::table& t, Scene& s) {
         if (name == "reversed-z") return math::DepthMode::ReversedZ;
         return std::nullopt;
     };
+    s.depthSet = t.contains("depth");
     return r.named(t, "camera", "depth", parseDepth, "classic or reversed-z", s.camera.depth);
 }
 
@@ -387,9 +388,6 @@ core::Result<Scene> parseScene(std::string_view text, const std::string& source,
                                 {"kind", "count", "seed", "wind", "steps", "volume"}, readParticles));
     int objects = 0;
     TESSERA_TRY(readObjects(r, root, "objects", "objects", 0, objects, s.objects));
-    if ((s.key.effects & render::kEffectEdges) && s.msaa > 0)
-        return r.error("[render] effects name 'edges': the edges pass reads single-sampled targets: set [render] msaa = 0 "
-                       "(supersample smooths instead)");
     return s;
 }
 

@@ -35,7 +35,8 @@ struct Scene {
     /// Fov, near, far, up and depth mode; aspect comes from the size. The command line's defaults
     /// are these (RenderCommand reads them from here).
     math::CameraDesc camera{.fovYDegrees = 50.0};
-    bool nearFarSet = false;  // near/far given in the file, else taken from the overview camera
+    bool nearFarSet = false;  // near/far given in the file, else from the eye's clearance (frameCamera())
+    bool depthSet = false;    // the depth mode given in the file, else reversed-Z without near/far
     int width = 640, height = 480, msaa = 4;
     /// Drawn at this many times the size in each direction and box-filtered down; LOD is chosen for
     /// the output size, so the triangles do not change with it.

@@ -194,6 +194,14 @@ TEST(FramePlanTest, EdgesAreAPassOverTheirOwnTargetAfterTheTerrain) {
     EXPECT_EQ(plan.programs[0].defines[2], std::vector<std::string>{"SPACING fractional_odd_spacing"});
     EXPECT_EQ(minus(targets(plan), targets(render::planFrame(request(t)))), std::set<std::string>{"edge data"});
     EXPECT_EQ(buffers(plan), buffers(render::planFrame(request(t))));
+    EXPECT_TRUE(plan.programs[1].defines[3].empty());
+    // Under msaa the edge data takes the frame's samples and the pass reads one of them.
+    r.msaa = 4;
+    const auto multi = render::planFrame(r);
+    EXPECT_EQ(multi.programs[1].defines[3], std::vector<std::string>{"EDGE_DATA_MULTISAMPLE"});
+    const auto edgeData = std::find_if(multi.targets.begin(), multi.targets.end(), [](const auto& x) { return x.name == "edge data"; });
+    ASSERT_NE(edgeData, multi.targets.end());
+    EXPECT_EQ(edgeData->samples, 4);
 }
 
 TEST(FramePlanTest, ErrorBoundedLodPlansItsTablesAndEqualSpacingItsExactRings) {

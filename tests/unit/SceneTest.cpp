@@ -45,7 +45,6 @@ TEST(Scene, RefusesValuesOfTheWrongKindNamingTheKey) {
         {"[render]\neffects = ['contours']\n[contours]\nwidth = 100\n", "[contours] width 100.000000 is outside (0, 64]"},
         {"[render]\neffects = ['edges']\nmsaa = 0\n[edges]\ncrease_angle = 200\n", "[edges] crease_angle 200.000000 is outside (0, 180)"},
         {"[render]\neffects = ['edges']\nmsaa = 0\n[edges]\nwidth = 0\n", "[edges] width 0 is outside 1..8"},
-        {"[render]\neffects = ['edges']\n", "the edges pass reads single-sampled targets: set [render] msaa = 0"},
         {"[particles]\ncount = 10\n", "[particles] is given but [render] effects does not name 'particles'"},
         {"[render]\neffects = ['particles']\n[particles]\nkind = 'hail'\n", "[particles] kind 'hail' is not snow or rain"},
         {"[render]\neffects = ['particles']\n[particles]\ncount = 0\n", "[particles] count 0 is outside 1..4194304"},
