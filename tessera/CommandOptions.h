@@ -24,8 +24,8 @@ struct TerrainOptions {
     std::vector<double> texelSize;  // one (east = south) or two (east, south); none: from the file
     std::string encoding = "none";
     bool fillVoids = false;
-    int patchTexels = 64;
-    int patchLevels = 1;
+    int patchTexels = scene::Scene{}.patchTexels;
+    int patchLevels = scene::Scene{}.patchLevels;
     std::string errorReference = "data";
 };
 

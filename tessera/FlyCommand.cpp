@@ -40,7 +40,7 @@ struct FlyOptions {
     double fixedStep = 0.0;
     std::string size = "1280x720";
     int msaa = 4;
-    std::string policy = std::string(terrain::lodPolicyName(fly::FlySettings{}.policy));
+    std::string policy = std::string(terrain::lodPolicyName(scene::Scene{}.key.policy));
     std::optional<float> knob;  // unset: the policy's default
     std::int64_t triangleBudget = 0;
     double heightBudgetMb = 0.0;  // 0: the whole map on the GPU
@@ -104,8 +104,7 @@ core::Result<scene::Scene> sceneFromOptions(const FlyOptions& o) {
     sc.patchTexels = o.terrain.patchTexels;
     sc.patchLevels = o.terrain.patchLevels;
     sc.errorReference = errorReferenceOf(o.terrain.errorReference);
-    sc.key.policy = terrain::parseLodPolicy(o.policy).value_or(fly::FlySettings{}.policy);
-    sc.key.spacing = fly::FlySettings{}.spacing;
+    sc.key.policy = terrain::parseLodPolicy(o.policy).value_or(sc.key.policy);
     sc.knob = o.knob.value_or(terrain::knobRange(sc.key.policy).byDefault);
     sc.triangleBudget = o.triangleBudget;
     return sc;

@@ -32,8 +32,8 @@ struct RenderOptions {
     double fov = scene::Scene{}.camera.fovYDegrees;
     std::string size = "640x480";
     std::string shading = "phong";
-    std::string spacing = "fractional_odd";
-    std::string policy = "distance";
+    std::string spacing = std::string(terrain::spacingName(scene::Scene{}.key.spacing));
+    std::string policy = std::string(terrain::lodPolicyName(scene::Scene{}.key.policy));
     std::optional<float> knob;  // unset: the policy's default
     std::int64_t triangleBudget = 0;
     int msaa = scene::Scene{}.msaa;

@@ -115,7 +115,7 @@ core::Result<std::unique_ptr<MeasuringRig>> makeMeasuringRig(const terrain::Heig
 
 int patchTexelsFor(const BenchConfig& c, const gl::ContextInfo& info) {
     return c.patchTexels > 0 ? c.patchTexels
-                             : std::min(kDefaultPatchTexels, terrain::levelRange(c.spacing, info.maxTessLevel).last);
+                             : std::min(terrain::kDefaultPatchTexels, terrain::levelRange(c.spacing, info.maxTessLevel).last);
 }
 
 std::vector<PolicySweep> BenchConfig::defaultSweeps() {

@@ -44,7 +44,7 @@ struct BenchConfig {
     /// maxima are measured and reported on every frame.
     terrain::ErrorReference errorReference = terrain::ErrorReference::Data;
     render::Shading shading = render::Shading::Phong;
-    /// 0: kDefaultPatchTexels (or the spacing's largest level, if smaller), so that levels up to
+    /// 0: terrain::kDefaultPatchTexels (or the spacing's largest level, if smaller), so that levels up to
     /// the maximum give several segments per texel near the camera.
     int patchTexels = 0;
     /// Patch sizes from patchTexels up (PatchTree); 0: as many as fit the map.
@@ -69,11 +69,6 @@ struct BenchConfig {
     static std::vector<PolicySweep> defaultSweeps();
 };
 
-/// 12 texels: up to 5.3 segments per texel at level 64. Against 16, error-bounded LOD draws 9-49%
-/// fewer triangles at the headline's 1 px on four of the six real-map runs (St Helens low: 9,761
-/// -> 5,023) and the same on the other two; 8 texels saves triangles too but loses more time to
-/// the extra patches than it gains (Everest's low flight: 15.4 ms against distance LOD's 12.1).
-inline constexpr int kDefaultPatchTexels = 12;
 /// The clear colour of every frame the benchmark draws.
 inline constexpr float kSky[3] = {0.62f, 0.74f, 0.86f};
 

@@ -22,7 +22,7 @@ struct FlySettings {
     std::array<float, terrain::kLodPolicyCount> knobs = defaultKnobs();  // per policy, in LodPolicy order
     /// At most this many triangles a frame (render::TerrainSettings::triangleBudget); 0: none.
     std::int64_t triangleBudget = 0;
-    terrain::Spacing spacing = terrain::Spacing::FractionalOdd;
+    terrain::Spacing spacing = terrain::Spacing::Equal;  // the scene's default (error-bounded reaches the data)
     render::Shading shading = render::Shading::Phong;
     bool wireframe = false;
     /// The public effects but the wireframe (its own pass, above): render::kEffect* bits.

@@ -18,6 +18,7 @@
 #include "engine/scene/Objects.h"
 #include "engine/terrain/ErrorReference.h"
 #include "engine/terrain/Heightmap.h"
+#include "engine/terrain/PatchTree.h"
 
 namespace tessera::scene {
 
@@ -25,8 +26,10 @@ struct Scene {
     std::string source;  // the file it came from, for errors found later (heightmap, camera)
     std::filesystem::path heightmap;  // resolved against the scene file's folder
     terrain::HeightmapOptions heightmapOptions;
-    int patchTexels = 64;
-    int patchLevels = 1;  // PatchTree levels; 0: as many as fit
+    /// The defaults of every command (a command line is made a scene): the tree that makes
+    /// error-bounded LOD cheap, error-bounded at 1 px against the data under equal spacing.
+    int patchTexels = terrain::kDefaultPatchTexels;
+    int patchLevels = 0;  // PatchTree levels; 0: as many as fit
     // Where the terrain's model origin lies in the world; unset: where a projected map's
     // georeferencing puts it (x east, z south, so z = -northing), else the origin.
     std::optional<glm::dvec3> worldOffset;
@@ -44,10 +47,10 @@ struct Scene {
     /// Shading, spacing, policy, effects (culling, lod-colour). Culling is on unless the file's
     /// `effects` list leaves it out: the same default as the command line, so a frame is the same
     /// whichever way it was described.
-    render::RenderKey key{render::Shading::Phong, terrain::Spacing::FractionalOdd, terrain::LodPolicy::Distance,
+    render::RenderKey key{render::Shading::Phong, terrain::Spacing::Equal, terrain::LodPolicy::ErrorBounded,
                           render::kEffectCulling};
     /// Unset in the file: the policy's default (terrain::knobRange()).
-    float knob = terrain::knobRange(terrain::LodPolicy::Distance).byDefault;
+    float knob = terrain::knobRange(terrain::LodPolicy::ErrorBounded).byDefault;
     /// At most this many triangles a frame, the knob coarsened to fit (`[render] triangle_budget`;
     /// render::TerrainSettings::triangleBudget); 0: none.
     std::int64_t triangleBudget = 0;

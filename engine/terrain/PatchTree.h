@@ -14,6 +14,13 @@ namespace tessera::terrain {
 /// At most this many levels (the control shader's level table has this many rows).
 inline constexpr int kMaxPatchLevels = 8;
 
+/// The base patch side every command defaults to, with as many levels as fit the map: 12 texels,
+/// up to 5.3 segments per texel at level 64. Against 16, error-bounded LOD draws 9-49% fewer
+/// triangles at the benchmark's 1 px on four of the six real-map runs (St Helens low: 9,761 ->
+/// 5,023) and the same on the other two; 8 texels saves triangles too but loses more time to the
+/// extra patches than it gains (Everest's low flight: 15.4 ms against distance LOD's 12.1).
+inline constexpr int kDefaultPatchTexels = 12;
+
 /// A patch above the base is split while its highest level exceeds this (PatchSelection), so
 /// coarse patches keep room for the levels their finer neighbours ask of the joins.
 inline constexpr int kSplitLevel = 16;

@@ -7,6 +7,9 @@ string(RANDOM LENGTH 6 salt)
 set(WORK ${SCRATCH}/cli.render_checks-${stamp}-${salt})
 file(MAKE_DIRECTORY ${WORK})
 set(HILLS ${HEIGHTMAPS}/hills_257.png --height-scale 0.02 --texel-size 30)
+# The LOD these checks were written against, before every command defaulted to error-bounded LOD
+# over the 12-texel tree: culled distance LOD on one level of 64-texel patches.
+set(DISTANCE64 --policy distance --spacing fractional_odd --patch-texels 64 --patch-levels 1)
 set(ENV{TMPDIR} ${WORK})  # where a map past its memory budget is mapped from
 
 macro(fail text)
@@ -26,7 +29,7 @@ function(expect_run status message)
 endfunction()
 
 # A frame, its statistics with every documented key, and the measured count equal to the prediction.
-expect_run(0 "wrote ${WORK}/frame.png" render --heightmap ${HILLS} --size 160x120 --msaa 0
+expect_run(0 "wrote ${WORK}/frame.png" render --heightmap ${HILLS} --size 160x120 --msaa 0 ${DISTANCE64}
            --out ${WORK}/frame.png --exr ${WORK}/frame.exr --stats ${WORK}/frame.json)
 file(READ ${WORK}/frame.json stats)
 foreach(key patches primitives_generated primitives_predicted primitives_predicted_cpu tes_invocations tcs_patches gpu_ms)
@@ -55,7 +58,7 @@ if(NOT tiles STREQUAL "NULL")
   fail("one texture reported as tiles (${tiles})")
 endif()
 expect_run(0 "wrote ${WORK}/tiled.json" render --heightmap ${HILLS} --size 160x120 --msaa 0 --texture-limit 64
-           --out ${WORK}/tiled.png --stats ${WORK}/tiled.json)
+           ${DISTANCE64} --out ${WORK}/tiled.png --stats ${WORK}/tiled.json)
 file(READ ${WORK}/tiled.json tiled)
 string(JSON tiledGenerated GET "${tiled}" primitives_generated)
 string(JSON tiledPredicted GET "${tiled}" primitives_predicted)

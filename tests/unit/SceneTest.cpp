@@ -85,16 +85,21 @@ TEST(Scene, CullsByDefaultAsTheCommandLineDoesAndAnEffectsListReplacesIt) {
 }
 
 // A knob the file leaves out is the policy's own default (terrain::knobRange()), not another
-// policy's; a triangle budget is read as given.
+// policy's; a triangle budget is read as given; a file that says nothing takes every command's defaults.
 TEST(Scene, TheKnobDefaultsByPolicyAndTheTriangleBudgetIsRead) {
     const std::string base = "tessera_scene = 1\n[terrain]\nheightmap = 'a.png'\n";
-    const auto bounded = parseScene(base + "[render]\npolicy = 'error-bounded'\ntriangle_budget = 500000\n", "t.toml", "/");
-    ASSERT_TRUE(bounded) << bounded.error().message;
-    EXPECT_EQ(bounded.value().knob, 1.0f);
-    EXPECT_EQ(bounded.value().triangleBudget, 500000);
+    const auto distance = parseScene(base + "[render]\npolicy = 'distance'\ntriangle_budget = 500000\n", "t.toml", "/");
+    ASSERT_TRUE(distance) << distance.error().message;
+    EXPECT_EQ(distance.value().knob, 256.0f);
+    EXPECT_EQ(distance.value().triangleBudget, 500000);
+    // Every command's defaults: error-bounded at 1 px under equal spacing over the 12-texel tree.
     const auto plain = parseScene(base, "t.toml", "/");
     ASSERT_TRUE(plain) << plain.error().message;
-    EXPECT_EQ(plain.value().knob, 256.0f);  // distance
+    EXPECT_EQ(plain.value().key.policy, tessera::terrain::LodPolicy::ErrorBounded);
+    EXPECT_EQ(plain.value().key.spacing, tessera::terrain::Spacing::Equal);
+    EXPECT_EQ(plain.value().knob, 1.0f);
+    EXPECT_EQ(plain.value().patchTexels, 12);
+    EXPECT_EQ(plain.value().patchLevels, 0);
     EXPECT_EQ(plain.value().triangleBudget, 0);
 }
 
