@@ -92,6 +92,7 @@ tessera_module(render
           engine/render/ImageFile.cpp engine/render/Accuracy.cpp engine/render/RingCapture.cpp engine/render/FramePlan.cpp
           engine/render/Supersample.cpp engine/render/LodInputs.cpp engine/render/Present.cpp engine/render/TableTexture.cpp
           engine/render/EffectParams.cpp engine/render/Particles.cpp engine/render/Meshes.cpp engine/render/ObjectPass.cpp
+          engine/render/FrameTimeBudget.cpp
   DEPS tessera_gl tessera_terrain tessera_math PkgConfig::OIIO)
 
 tessera_module(bench

@@ -40,6 +40,7 @@ struct BenchOptions {
     std::vector<float> uniformLevels, distanceScales, edgePixels, errorTargets;
     int poppingSteps = 12;
     std::int64_t triangleBudget = 0;
+    double frameBudgetMs = 0.0;
     std::string out = "out/bench";
 };
 
@@ -72,6 +73,7 @@ int run(BenchOptions& o) {
     config.targetPx = o.targetPx;
     config.search = o.search;
     config.triangleBudget = o.triangleBudget;
+    config.frameBudgetMs = o.frameBudgetMs;
     if (!(o.targetPx > 0.0) || !std::isfinite(o.targetPx))
         return report({core::ErrorCode::InvalidValue, "--target-px " + std::to_string(o.targetPx) + " must be positive"});
     for (const std::string& f : o.flights)
@@ -115,6 +117,7 @@ int run(BenchOptions& o) {
         config.patchLevels = sc->patchLevels;
         config.errorReference = sc->errorReference;
         if (sc->triangleBudget > 0) config.triangleBudget = sc->triangleBudget;
+        if (sc->frameBudgetMs > 0.0) config.frameBudgetMs = sc->frameBudgetMs;
     } else if (files.empty()) {
         return report({core::ErrorCode::Usage, "bench: --heightmap or --scene is required"});
     }
@@ -192,6 +195,9 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     cmd->add_option("--triangle-budget", o.triangleBudget,
                     "every timed frame at most N triangles, exactly: each knob is coarsened until its frame fits (0: none)")
         ->check(CLI::Range(std::int64_t(0), std::int64_t(1) << 40));
+    cmd->add_option("--frame-budget-ms", o.frameBudgetMs,
+                    "hold each timed frame to T ms (wall, glFinish'd) by a triangle budget from the last frames' times (0: none)")
+        ->check(CLI::Range(0.0, 1e5));
     cmd->add_option("--policies", o.policies, "comma-separated policies: " + terrain::lodPolicyNames())
         ->delimiter(',')
         ->capture_default_str();

@@ -22,6 +22,7 @@
 #include "engine/gl/TopDownRows.h"
 #include "engine/gl/Window.h"
 #include "engine/gl/OffscreenTarget.h"
+#include "engine/render/FrameTimeBudget.h"
 #include "engine/render/ImageFile.h"
 #include "engine/render/Present.h"
 #include "engine/scene/FrameSetup.h"
@@ -43,6 +44,7 @@ struct FlyOptions {
     std::string policy = std::string(terrain::lodPolicyName(scene::Scene{}.key.policy));
     std::optional<float> knob;  // unset: the policy's default
     std::int64_t triangleBudget = 0;
+    double frameBudgetMs = 0.0;
     double heightBudgetMb = 0.0;  // 0: the whole map on the GPU
     bool glDebug = false;
 };
@@ -107,6 +109,7 @@ core::Result<scene::Scene> sceneFromOptions(const FlyOptions& o) {
     sc.key.policy = terrain::parseLodPolicy(o.policy).value_or(sc.key.policy);
     sc.knob = o.knob.value_or(terrain::knobRange(sc.key.policy).byDefault);
     sc.triangleBudget = o.triangleBudget;
+    sc.frameBudgetMs = o.frameBudgetMs;
     return sc;
 }
 
@@ -165,6 +168,7 @@ int run(const FlyOptions& o) {
     settings.wireframe = sc.wireframe;
     settings.params = sc.params;
     settings.triangleBudget = sc.triangleBudget;
+    settings.frameBudgetMs = sc.frameBudgetMs;
     fly::FlyCamera camera(sc.eye.value_or(overview.eye), sc.target.value_or(overview.target),
                           std::max(terrain::worldExtent(m).x, terrain::worldExtent(m).z) * 0.05);
     fly::FlightRecorder recorder;
@@ -181,6 +185,8 @@ int run(const FlyOptions& o) {
     glfwGetCursorPos(w, &lastCursor.x, &lastCursor.y);
     int screenshots = 0;
     bool warnedUnmet = false;  // a budget below the coarsest frame is said once
+    std::optional<render::FrameTimeBudget> timer;  // under a frame-time budget
+    double lastFrameMs = 0.0;
     nlohmann::json statFrames = nlohmann::json::array();
     for (int frame = 0; !window.value().shouldClose(); ++frame) {
         const auto frameStart = std::chrono::steady_clock::now();
@@ -230,6 +236,15 @@ int run(const FlyOptions& o) {
         frameSettings.params.edgeWidthPx *= factor;
         frameSettings.particleDt = float(std::min(dt, 0.1));  // a stalled frame does not fling them
         frameSettings.objects = scene::placeObjects(sc.objects, sc.time + flightTime, m);
+        // A frame-time budget sets the triangle budget, within the one given (if any).
+        if (settings.frameBudgetMs > 0.0) {
+            if (!timer || timer->targetMs() != settings.frameBudgetMs)
+                timer.emplace(settings.frameBudgetMs, settings.triangleBudget > 0 ? settings.triangleBudget : render::FrameTimeBudget::kFirst);
+            frameSettings.triangleBudget =
+                settings.triangleBudget > 0 ? std::min(timer->budget(), settings.triangleBudget) : timer->budget();
+        } else {
+            timer.reset();
+        }
         // The edges pass reads the frame's edge data and supersampling draws larger than the
         // window: both draw offscreen, then present into the window.
         // Reversed-Z too: its precision needs the float depth buffer the window has not.
@@ -278,6 +293,8 @@ int run(const FlyOptions& o) {
         hs.altitude = camera.altitude(m);
         hs.speed = camera.speed();
         hs.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+        hs.frameMs = lastFrameMs;
+        hs.triangleBudget = frameSettings.triangleBudget;
         hud.draw(hs, settings);
 
         const bool last = (o.frames > 0 && frame + 1 >= o.frames) ||
@@ -294,16 +311,21 @@ int run(const FlyOptions& o) {
         }
         recorder.add(flightTime, camera.eye(), camera.target());
         window.value().swapBuffers();
-        if (!o.stats.empty()) {
+        if (!o.stats.empty() || timer) {
             // The whole frame, input to swap, with the driver's work finished (llvmpipe draws on
-            // the CPU, partly after the calls return), so frames do not overlap in the count.
+            // the CPU, partly after the calls return), so frames do not overlap in the count:
+            // what --stats reports and the frame-time budget holds.
             glFinish();
-            const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+            lastFrameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+            if (timer) timer->update(lastFrameMs, st.counts.primitivesGenerated);
+        }
+        if (!o.stats.empty()) {
             nlohmann::json entry{{"triangles", st.counts.primitivesGenerated},
                                  {"patches", st.patches},
-                                 {"wall_ms", wallMs},
+                                 {"wall_ms", lastFrameMs},
                                  {"gpu_ms", st.counts.gpuMs}};
             entry.update(lodOutcomeJson(st, frameSettings));
+            if (timer) entry["frame_budget_ms"] = timer->targetMs();
             statFrames.push_back(std::move(entry));
         }
         if (last) break;
@@ -350,6 +372,9 @@ std::function<int()> addFlyCommand(CLI::App& app) {
         ->check([](const std::string& s) { return terrain::parseLodPolicy(s) ? std::string() : "'" + s + "' is not " + terrain::lodPolicyNames(); })
         ->capture_default_str();
     addKnobOptions(*cmd, o.knob, o.triangleBudget);
+    cmd->add_option("--frame-budget-ms", o.frameBudgetMs,
+                    "hold each frame to T ms (wall, glFinish'd): a triangle budget set each frame from the last frames' times (0: none)")
+        ->check(CLI::Range(0.0, 1e5));
     cmd->add_option("--msaa", o.msaa, "MSAA samples of the window")->capture_default_str();
     addHeightBudgetOption(*cmd, o.heightBudgetMb);
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");

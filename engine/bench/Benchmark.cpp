@@ -7,13 +7,14 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/terrain/KnobSearch.h"
 #include "engine/bench/Report.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Perspective.h"
 #include "engine/render/Accuracy.h"
+#include "engine/render/FrameTimeBudget.h"
 #include "engine/render/RingCapture.h"
 #include "engine/render/TerrainRenderer.h"
+#include "engine/terrain/KnobSearch.h"
 #include "engine/terrain/OverviewCamera.h"
 #include "engine/terrain/Rtin.h"
 
@@ -240,17 +241,23 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     // Every frame of one configuration: the timed draw, then the measuring draw of the same frame.
     const auto evaluate = [&](terrain::LodPolicy policy, float knob, bool searched) -> core::Result<std::vector<FrameRecord>> {
         std::vector<FrameRecord> records;
+        // Under a frame-time budget, one controller over the configuration's flight.
+        std::optional<render::FrameTimeBudget> timer;
+        if (c.frameBudgetMs > 0.0) timer.emplace(c.frameBudgetMs, c.triangleBudget > 0 ? c.triangleBudget : render::FrameTimeBudget::kFirst);
         for (int frame = 0; frame < c.frames; ++frame) {
             const math::Camera& camera = cameras[frame];
-            auto timedFrame = drawTimed(r, timed, camera, settingsFor(c, map, policy, knob, userEffects));
+            auto timedSettings = settingsFor(c, map, policy, knob, userEffects);
+            if (timer) timedSettings.triangleBudget = c.triangleBudget > 0 ? std::min(timer->budget(), c.triangleBudget) : timer->budget();
+            auto timedFrame = drawTimed(r, timed, camera, timedSettings);
             if (!timedFrame) return timedFrame.error();
             const double wallMs = timedFrame.value().wallMs;
+            if (timer) timer->update(wallMs, timedFrame.value().stats.counts.primitivesGenerated);
 
             measured.bind();
             measured.clear(kSky[0], kSky[1], kSky[2]);
             auto settings = settingsFor(c, map, policy, knob, measuringEffects);
             const auto& st = timedFrame.value().stats;
-            if (c.triangleBudget > 0) {
+            if (timedSettings.triangleBudget > 0) {
                 // The timed frame's knob, which its own triangles fit: the same frame, not a new search.
                 settings.knob = st.knob;
                 settings.triangleBudget = st.counts.primitivesGenerated;

@@ -53,6 +53,9 @@ struct BenchConfig {
     /// Every frame at most this many triangles (render::TerrainSettings::triangleBudget); 0: none.
     /// The measuring draw takes the timed frame's knob, so it measures the same frame.
     std::int64_t triangleBudget = 0;
+    /// Timed frames held to this many ms by a triangle budget from the last frames' times
+    /// (render::FrameTimeBudget, one per configuration's flight, within triangleBudget); 0: none.
+    double frameBudgetMs = 0.0;
     /// Past this many triangles for the whole map at one segment per texel, the reference is
     /// error-bounded at kReferencePx (ReferenceMesh). 2^25: a 4,097^2 map still draws every texel,
     /// about 4 s a frame on llvmpipe; the overview of 16,801^2 would be 564 million triangles.

@@ -22,6 +22,8 @@ struct FlySettings {
     std::array<float, terrain::kLodPolicyCount> knobs = defaultKnobs();  // per policy, in LodPolicy order
     /// At most this many triangles a frame (render::TerrainSettings::triangleBudget); 0: none.
     std::int64_t triangleBudget = 0;
+    /// Hold each frame to this many ms (render::FrameTimeBudget); 0: none.
+    double frameBudgetMs = 0.0;
     terrain::Spacing spacing = terrain::Spacing::Equal;  // the scene's default (error-bounded reaches the data)
     render::Shading shading = render::Shading::Phong;
     bool wireframe = false;

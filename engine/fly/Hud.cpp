@@ -65,7 +65,11 @@ void Hud::draw(const HudStats& s, FlySettings& settings) {
     if (ImGui::InputInt("budget (k tris)", &thousands, 100, 1000)) settings.triangleBudget = std::int64_t(std::max(thousands, 0)) * 1000;
     if (settings.policy == terrain::LodPolicy::ErrorBounded) ImGui::Text("error bound %.3g px, set by the %s", s.knob, std::string(terrain::bindingName(s.binding)).c_str());
     else ImGui::Text("%s %.3g, set by the %s", knob.c_str(), s.knob, std::string(terrain::bindingName(s.binding)).c_str());
-    if (settings.triangleBudget > 0) ImGui::Text("budget search %d frames predicted, %.2f ms", s.budgetProbes, s.budgetMs);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    float frameBudget = float(settings.frameBudgetMs);
+    if (ImGui::InputFloat("frame budget (ms)", &frameBudget, 5.0f, 50.0f, "%.0f")) settings.frameBudgetMs = std::max(0.0f, frameBudget);
+    if (settings.frameBudgetMs > 0.0) ImGui::Text("frame %.1f ms of %.0f: %lld triangles allowed", s.frameMs, settings.frameBudgetMs, s.triangleBudget);
+    if (s.triangleBudget > 0) ImGui::Text("budget search %d frames predicted, %.2f ms", s.budgetProbes, s.budgetMs);
     combo("spacing", settings.spacing, terrain::kSpacingCount, terrain::spacingName);
     combo("shading", settings.shading, render::kShadingCount, render::shadingName);
     // Every effect a scene can name; the frame's plan follows the next draw.

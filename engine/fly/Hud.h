@@ -15,6 +15,8 @@ struct HudStats {
     terrain::Binding binding = terrain::Binding::Knob;
     int budgetProbes = 0;
     double budgetMs = 0.0;
+    double frameMs = 0.0;             // the last frame, input to swap (measured under a budget or --stats)
+    long long triangleBudget = 0;     // the frame's, set by the frame-time budget where there is one
     glm::dvec3 position{0.0};
     double altitude = 0.0;
     double speed = 0.0;

@@ -180,7 +180,7 @@ core::Status readCamera(const Reader& r, const toml::table& t, Scene& s) {
 
 core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     TESSERA_TRY(r.keys(t, "[render]", {"width", "height", "msaa", "supersample", "shading", "spacing", "policy", "knob", "effects",
-                                        "wireframe", "time", "error_reference", "triangle_budget"}));
+                                        "wireframe", "time", "error_reference", "triangle_budget", "frame_budget_ms"}));
     TESSERA_TRY(r.number(t, "render", "time", s.time));
     if (!(s.time >= 0.0 && s.time <= 1e6)) return r.error("[render] time " + std::to_string(s.time) + " is outside 0..1000000 seconds");
     TESSERA_TRY(r.number(t, "render", "width", s.width));
@@ -202,6 +202,9 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     if (const std::string problem = terrain::knobProblem(s.key.policy, s.knob); !problem.empty()) return r.error("[render] " + problem);
     TESSERA_TRY(r.number(t, "render", "triangle_budget", s.triangleBudget));
     if (s.triangleBudget < 0) return r.error("[render] triangle_budget " + std::to_string(s.triangleBudget) + " must be at least 0 (0: none)");
+    TESSERA_TRY(r.number(t, "render", "frame_budget_ms", s.frameBudgetMs));
+    if (!(s.frameBudgetMs >= 0.0 && s.frameBudgetMs <= 1e5))
+        return r.error("[render] frame_budget_ms " + std::to_string(s.frameBudgetMs) + " is outside 0..100000 (0: none)");
     TESSERA_TRY(r.named(t, "render", "error_reference", terrain::parseErrorReference, terrain::errorReferenceNames().c_str(),
                         s.errorReference));
     TESSERA_TRY(r.boolean(t, "render", "wireframe", s.wireframe));

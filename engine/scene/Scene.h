@@ -54,6 +54,9 @@ struct Scene {
     /// At most this many triangles a frame, the knob coarsened to fit (`[render] triangle_budget`;
     /// render::TerrainSettings::triangleBudget); 0: none.
     std::int64_t triangleBudget = 0;
+    /// fly and the benchmark's timed frames: a triangle budget each frame from the last frames'
+    /// times, to hold this many milliseconds (`[render] frame_budget_ms`; render::FrameTimeBudget); 0: none.
+    double frameBudgetMs = 0.0;
     /// What error-bounded LOD's knob counts against (`[render] error_reference`).
     terrain::ErrorReference errorReference = terrain::ErrorReference::Data;
     bool wireframe = false;

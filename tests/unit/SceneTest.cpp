@@ -58,6 +58,7 @@ TEST(Scene, RefusesValuesOfTheWrongKindNamingTheKey) {
         {"[camera]\neye = [1, 'x', 3]\n", "eye must be an array of 3 numbers"},
         {"tessera_scene = 1\n[terrain]\nheightmap = 'a.png'\npatch_texels = 0\n", "patch_texels 0 is outside 1..4096"},
         {"[render]\ntriangle_budget = -5\n", "[render] triangle_budget -5 must be at least 0 (0: none)"},
+        {"[render]\nframe_budget_ms = -1\n", "[render] frame_budget_ms -1.000000 is outside 0..100000 (0: none)"},
         {"[render]\npolicy = 'uniform'\nknob = 100\n", "[render] knob 100 is outside uniform's level range 1..64"},
     };
     for (const auto& c : cases) {

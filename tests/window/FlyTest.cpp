@@ -126,6 +126,29 @@ TEST_F(FlyTest, ATriangleBudgetHoldsEveryFrameAndSaysItBinds) {
     }
 }
 
+// --frame-budget-ms: the triangle budget follows the measured frame times. A target no frame can
+// meet (10 us) halves the budget every frame, each frame within its budget; one every frame meets
+// (100 s) leaves the knob to bind. Whether a flight holds a reachable target is the benchmark's
+// and the note's measure, not a timed test's.
+TEST_F(FlyTest, AFrameTimeBudgetSetsEachFramesTriangleBudgetFromTheLastFramesTime) {
+    const fs::path tight = mDir / "tight.json", loose = mDir / "loose.json";
+    ASSERT_EQ(fly("--frames 6 --fixed-step 0.5 --frame-budget-ms 0.01 --stats " + tight.string()), 0);
+    ASSERT_EQ(fly("--frames 3 --fixed-step 0.5 --frame-budget-ms 100000 --stats " + loose.string()), 0);
+    const nlohmann::json t = nlohmann::json::parse(std::ifstream(tight)), l = nlohmann::json::parse(std::ifstream(loose));
+    long long previous = 0;  // what the last frame drew (at most its budget)
+    for (std::size_t i = 0; i < t.at("frames").size(); ++i) {
+        const auto& f = t.at("frames")[i];
+        const long long budget = f.at("triangle_budget").get<long long>();
+        EXPECT_EQ(f.at("frame_budget_ms"), 0.01) << i;
+        EXPECT_LE(f.at("triangles").get<long long>(), budget) << i;
+        if (i > 0) {
+            EXPECT_EQ(budget, std::max(previous / 2, 1000LL)) << i << ": not half the last frame's " << previous;
+        }
+        previous = f.at("triangles").get<long long>();
+    }
+    for (const auto& f : l.at("frames")) EXPECT_EQ(f.at("binding"), "knob");
+}
+
 // A scene's camera fields reach fly as they reach render: the terrain 10,000 km from the origin
 // with reversed-Z depth and the scene's near and far draws the frame of the terrain at the origin
 // (every frame is camera-relative); a near plane past the terrain draws only sky.
