@@ -144,8 +144,8 @@ int run(const FlyOptions& o) {
         auto p = bench::FlightPath::load(o.play);
         if (!p) return report(p.error());
         path = std::move(p).value();
-    } else if (o.frames > 0) {
-        path = bench::FlightPath::overview(m, 0.0);
+    } else if (o.frames > 0 && !sc.eye) {
+        path = bench::FlightPath::overview(m, 0.0);  // a scene's own eye is held instead
     }
 
     KeyQueue queue;

@@ -247,6 +247,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         for (int frame = 0; frame < c.frames; ++frame) {
             const math::Camera& camera = cameras[frame];
             auto timedSettings = settingsFor(c, map, policy, knob, userEffects);
+            timedSettings.timePhases = true;
             if (timer) timedSettings.triangleBudget = c.triangleBudget > 0 ? std::min(timer->budget(), c.triangleBudget) : timer->budget();
             auto timedFrame = drawTimed(r, timed, camera, timedSettings);
             if (!timedFrame) return timedFrame.error();
@@ -289,6 +290,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             f.errDataMaxPx = errData.maxPx;
             f.errSurfaceMaxPx = errSurface.maxPx;
             f.drawnKnob = st.knob;
+            f.phases = st.phases;
             f.binding = st.binding;
             records.push_back(f);
             if (progress)

@@ -95,6 +95,8 @@ struct FrameRecord {
     /// The knob drawn (under a triangle budget, what the budget left of `knob`) and what set it.
     float drawnKnob = 0.0f;
     terrain::Binding binding = terrain::Binding::Knob;
+    /// Where the timed frame's time went (render::FrameStats::Phases; their sum is about wallMs).
+    render::FrameStats::Phases phases{};
 };
 
 /// Frame-to-frame popping of one spacing mode (measurePopping() in Popping.h).

@@ -61,7 +61,7 @@ std::string csv(const std::vector<HeightmapRun>& runs) {
     std::string out = "heightmap,policy,knob,frame,triangles,patches_culled,gpu_ms,cpu_ms,err_max_px,err_p99_px,"
                       "err_mean_px,psnr_db,wall_ms,err_p999_px,covered_px,artefact_px,first_artefact,artefact_max_px,"
                       "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched,err_data_max_px,"
-                      "err_surface_max_px,drawn_knob,error_bound_px,binding\n";
+                      "err_surface_max_px,drawn_knob,error_bound_px,binding,select_ms,upload_ms,terrain_ms,other_ms,readback_ms\n";
     for (const auto& run : runs)
         for (const FrameRecord& f : run.frames)
             out += f.heightmap + "," + policyName(f.policy) + "," + num(f.knob, 4) + "," + std::to_string(f.frame) + "," +
@@ -74,7 +74,8 @@ std::string csv(const std::vector<HeightmapRun>& runs) {
                    std::to_string(f.holes) + "," + std::to_string(f.silhouettePx) + "," + (f.searched ? "1" : "0") + "," +
                    num(f.errDataMaxPx, 4) + "," + num(f.errSurfaceMaxPx, 4) + "," + num(f.drawnKnob, 4) + "," +
                    (f.policy == terrain::LodPolicy::ErrorBounded ? num(f.drawnKnob, 4) : std::string()) + "," +
-                   std::string(terrain::bindingName(f.binding)) + "\n";
+                   std::string(terrain::bindingName(f.binding)) + "," + num(f.phases.selectMs, 4) + "," + num(f.phases.uploadMs, 4) +
+                   "," + num(f.phases.terrainMs, 4) + "," + num(f.phases.otherMs, 4) + "," + num(f.phases.readbackMs, 4) + "\n";
     return out;
 }
 

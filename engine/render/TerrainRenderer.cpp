@@ -154,8 +154,32 @@ void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodPar
         upload(FrameBuffer::RingErrors, {std::span<const float>(&kUnused, 1)});
 }
 
+namespace {
+
+// Under TerrainSettings::timePhases, the wall time between laps, each taken after glFinish, so
+// that the driver's deferred work lands in the phase that asked for it; else nothing at all.
+class PhaseClock {
+public:
+    explicit PhaseClock(bool on) : mOn(on), mLast(std::chrono::steady_clock::now()) {}
+    void lap(double& into) {
+        if (!mOn) return;
+        glFinish();
+        const auto now = std::chrono::steady_clock::now();
+        into += std::chrono::duration<double, std::milli>(now - mLast).count();
+        mLast = now;
+    }
+
+private:
+    bool mOn;
+    std::chrono::steady_clock::time_point mLast;
+};
+
+}  // namespace
+
 core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const TerrainSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
+    PhaseClock clock(settings.timePhases);
+    double setupMs = 0.0;  // the bounds, the buffers, the programs and their uniforms: uploads
     const FramePlan plan = this->plan(settings);
     if (auto fits = tablesFit(plan, mInfo); !fits) return fits.error();
     const terrain::LodParams lod = lodParams(camera, settings, mInfo.maxTessLevel);
@@ -205,16 +229,24 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         return core::makeError(core::ErrorCode::InvalidValue,
                                "particles read the map's heights anywhere, so they need all of them on the GPU: drop the height budget");
     const ParticleFrame particleInputs = plan.simulation.empty() ? ParticleFrame{} : particleFrame(camera, view);
+    clock.lap(setupMs);
+    double otherMs = 0.0;
     if (!plan.simulation.empty())
         if (auto st = simulateParticles(settings, particleInputs); !st) return st.error();
+    clock.lap(otherMs);
     // After the bounds, whose edge numbering it passes on.
     FrameStats stats;
-    if (auto st = choosePatches(plan, settings, lod, view, stats); !st) return st.error();
+    terrain::Terrain::Frame frame = choosePatches(plan, settings, lod, view, stats);
+    clock.lap(stats.phases.selectMs);
+    if (auto st = uploadFrame(std::move(frame), plan.has(FrameBuffer::GivenLevels), stats); !st) return st.error();
     if (plan.has(FrameBuffer::PatchBounds))
         for (GLuint i = 0; i < mTables.size(); ++i) glBindTextureUnit(kFirstTableUnit + i, mTables[i].texture.id());
     if (plan.has(FrameBuffer::LevelCapture)) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mLevelCapture.id());
     const bool vertices = plan.has(FrameBuffer::VertexCapture);
     if (vertices) glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, mVertexCapture.id());
+    clock.lap(stats.phases.uploadMs);
+    stats.phases.uploadMs += setupMs;
+    stats.phases.otherMs = otherMs;
 
     const bool reversed = camera.desc().depth == math::DepthMode::ReversedZ;
     glEnable(GL_DEPTH_TEST);
@@ -233,6 +265,8 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
             drawPatches(p);
             if (vertices) glEndTransformFeedback();
             mQueries.end();
+            clock.lap(stats.phases.terrainMs);
+            continue;
         } else if (plan.passes[i].id == FramePass::Objects) {
             if (!mObjects || !mObjects->holds(settings.objects)) mObjects = ObjectPass::create(meshesOf(settings.objects));
             const ColourOnly colourOnly(settings.key.effects & kEffectEdges);
@@ -264,6 +298,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
             glDisable(GL_POLYGON_OFFSET_LINE);
             glDepthFunc(reversed ? GL_GREATER : GL_LESS);
         }
+        clock.lap(stats.phases.otherMs);
     }
     glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
     glDepthFunc(GL_LESS);
@@ -280,6 +315,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         stats.patchesCulled = static_cast<int>(
             std::count_if(levels.begin(), levels.end(), [](const terrain::QuadLevels& l) { return !(l.outer[0] > 0.0f); }));
     }
+    clock.lap(stats.phases.readbackMs);
     return stats;
 }
 
@@ -419,8 +455,8 @@ core::Status TerrainRenderer::simulateParticles(const TerrainSettings& settings,
     return core::Ok{};
 }
 
-core::Status TerrainRenderer::choosePatches(const FramePlan& plan, const TerrainSettings& settings, terrain::LodParams lod,
-                                           const terrain::LodView& view, FrameStats& stats) {
+terrain::Terrain::Frame TerrainRenderer::choosePatches(const FramePlan& plan, const TerrainSettings& settings, terrain::LodParams lod,
+                                                      const terrain::LodView& view, FrameStats& stats) {
     stats.knob = lod.knob;
     const float own = lod.knob;
     std::vector<char> coarse;
@@ -467,10 +503,16 @@ core::Status TerrainRenderer::choosePatches(const FramePlan& plan, const Terrain
             frame = mTerrain->frame(lod, view, &coarse);
             if (frame.triangles > settings.triangleBudget) fit();  // coarser base patches may take higher levels
         }
+    }
+    return frame;
+}
+
+core::Status TerrainRenderer::uploadFrame(terrain::Terrain::Frame frame, bool givenLevels, FrameStats& stats) {
+    if (mResidency) {
         if (auto st = mResidency->makeResident(frame.drawn, mTerrain->heightmap()); !st) return st.error();
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, mResidency->slotTable());
     }
-    if (budget) {
+    if (givenLevels) {
         std::vector<float> raw;
         raw.reserve(frame.levels.size() * 6);
         for (const terrain::QuadLevels& l : frame.levels) raw.insert(raw.end(), {l.outer[0], l.outer[1], l.outer[2], l.outer[3], l.inner[0], l.inner[1]});

@@ -54,6 +54,13 @@ struct FrameStats {
     std::optional<std::int64_t> predictedGiven;
     int budgetProbes = 0;
     double budgetMs = 0.0;
+    /// Under TerrainSettings::timePhases, wall ms with the driver's work finished after each:
+    /// selection (and the budget's search), uploads (bounds, patches, levels, tiles, uniforms and
+    /// bindings), the terrain pass, the other passes (particles' step, objects, edges, the
+    /// overlay) and the read-back of the counters and levels. 0 otherwise.
+    struct Phases {
+        double selectMs = 0.0, uploadMs = 0.0, terrainMs = 0.0, otherMs = 0.0, readbackMs = 0.0;
+    } phases;
 };
 
 /// The terrain pass: draws a terrain::Terrain through the programs of its context's cache. It
@@ -126,10 +133,12 @@ private:
     /// Makes `drawn` the frame's patches, uploading them where they changed.
     void uploadPatches(std::vector<terrain::PatchNode> drawn);
     /// The frame's patches: the policy's selection at the settings' knob, or under a triangle
-    /// budget the CPU twin's frame at the knob that fits it, its levels uploaded for the control
-    /// shader; past the height budget, made resident.
-    core::Status choosePatches(const FramePlan& plan, const TerrainSettings& settings, terrain::LodParams lod,
-                               const terrain::LodView& view, FrameStats& stats);
+    /// budget the CPU twin's frame (with its levels) at the knob that fits it.
+    terrain::Terrain::Frame choosePatches(const FramePlan& plan, const TerrainSettings& settings, terrain::LodParams lod,
+                                          const terrain::LodView& view, FrameStats& stats);
+    /// Makes the frame's patches the drawn ones: resident past the height budget, their levels
+    /// handed to the control shader where given, uploaded where they changed.
+    core::Status uploadFrame(terrain::Terrain::Frame frame, bool givenLevels, FrameStats& stats);
 
     terrain::Terrain* mTerrain = nullptr;
     gl::ContextInfo mInfo;

@@ -35,6 +35,9 @@ struct TerrainSettings {
     /// twin's frame fits (terrain::fitTriangleBudget()), and its levels are handed to the control
     /// shader (kEffectGivenLevels), so the GPU generates exactly the triangles predicted.
     std::int64_t triangleBudget = 0;
+    /// Time each phase of the frame with glFinish after it (FrameStats::phases): the benchmark's
+    /// timed frames; it serialises what a driver could overlap.
+    bool timePhases = false;
     int viewportHeight = 480;  // pixels, for the projected-size policies
     bool wireframeOverlay = false;
     /// Where the terrain lies in the world, in double: it may be millions of metres out.

@@ -62,7 +62,7 @@ TEST_F(BenchmarkGLTest, SameKnobsAndFlightGiveTheSameTrianglesAndAFullReport) {
     EXPECT_EQ(header, "heightmap,policy,knob,frame,triangles,patches_culled,gpu_ms,cpu_ms,err_max_px,err_p99_px,"
                       "err_mean_px,psnr_db,wall_ms,err_p999_px,covered_px,artefact_px,first_artefact,artefact_max_px,"
                       "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched,err_data_max_px,"
-              "err_surface_max_px,drawn_knob,error_bound_px,binding");
+              "err_surface_max_px,drawn_knob,error_bound_px,binding,select_ms,upload_ms,terrain_ms,other_ms,readback_ms");
     int rows = 0;
     for (std::string line; std::getline(csv, line);) ++rows;
     EXPECT_EQ(rows, 4);

@@ -79,10 +79,10 @@ TEST(ReportTest, WritesEveryFileAndPlotsWhereNamesHoldQuotes) {
     EXPECT_EQ(header, "heightmap,policy,knob,frame,triangles,patches_culled,gpu_ms,cpu_ms,err_max_px,err_p99_px,"
                       "err_mean_px,psnr_db,wall_ms,err_p999_px,covered_px,artefact_px,first_artefact,artefact_max_px,"
                       "floor_max_px,coverage_missing_px,coverage_extra_px,holes_px,silhouette_px,searched,err_data_max_px,"
-              "err_surface_max_px,drawn_knob,error_bound_px,binding");
+              "err_surface_max_px,drawn_knob,error_bound_px,binding,select_ms,upload_ms,terrain_ms,other_ms,readback_ms");
     std::getline(csv, line);
     EXPECT_EQ(line, "o'brien,distance,64.0000,0,1000,2,1.0000,0.5000,0.9000,0.4500,0.2250,40.000,3.0000,0.0000,0,0,-1,"
-                    "0.0000,0.0000,0,0,0,0,0,0.0000,0.0000,0.0000,,knob");
+                    "0.0000,0.0000,0,0,0,0,0,0.0000,0.0000,0.0000,,knob,0.0000,0.0000,0.0000,0.0000,0.0000");
     const auto json = nlohmann::json::parse(std::ifstream(dir / "results.json"));
     EXPECT_EQ(json["headline"]["o'brien"]["distance"]["knob"], 128.0);
     EXPECT_TRUE(json["headline"]["o'brien"]["uniform"].is_null());

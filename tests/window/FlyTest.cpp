@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -41,11 +42,14 @@ Rgba8Image load(const fs::path& p) {
     return image ? image.value() : Rgba8Image{};
 }
 
-// The HUD covers the top-left corner: look at the right half only.
+// The HUD covers the top-left corner, 365 px wide: look at the frame right of it, the last three
+// eighths of a 640 px window (counted(): their pixels).
+int firstCounted(const Rgba8Image& im) { return im.width * 5 / 8; }
+int counted(const Rgba8Image& im) { return (im.width - firstCounted(im)) * im.height; }
 int terrainPixels(const Rgba8Image& im) {
     int n = 0;
     for (int y = 0; y < im.height; ++y)
-        for (int x = im.width / 2; x < im.width; ++x) {
+        for (int x = firstCounted(im); x < im.width; ++x) {
             const auto* p = &im.pixels[(static_cast<std::size_t>(y) * im.width + x) * 4];
             const bool sky = p[0] == 158 && p[1] == 189 && p[2] == 219;
             n += !sky;
@@ -68,8 +72,8 @@ TEST_F(FlyTest, ShowsTerrainAndAToggledSettingChangesTheFrame) {
     ASSERT_EQ(plain.width, 640);
     ASSERT_EQ(plain.height, 400);
     const int half = plain.width / 2 * plain.height;
-    EXPECT_GT(terrainPixels(plain), half / 5) << "the window shows too little terrain";
-    EXPECT_LT(terrainPixels(plain), half) << "no sky at all: the camera is not where the path says";
+    EXPECT_GT(terrainPixels(plain), counted(plain) / 5) << "the window shows too little terrain";
+    EXPECT_LT(terrainPixels(plain), counted(plain)) << "no sky at all: the camera is not where the path says";
     // The same camera (fixed step), so every difference comes from wireframe and LOD colouring.
     int differing = 0;
     for (std::size_t i = 0; i < plain.pixels.size(); i += 4)
@@ -149,6 +153,39 @@ TEST_F(FlyTest, AFrameTimeBudgetSetsEachFramesTriangleBudgetFromTheLastFramesTim
     for (const auto& f : l.at("frames")) EXPECT_EQ(f.at("binding"), "knob");
 }
 
+// One scene, one frame setup: render, fly --frames 1 and the benchmark (a flight held at the
+// scene's camera, the scene's knob) draw the same triangles. The 12-texel tree under error-bounded
+// LOD with culling: the defaults, where every command once built its frame its own way.
+TEST_F(FlyTest, OneSceneGivesTheSameTrianglesInRenderFlyAndTheBenchmark) {
+    const fs::path scene = mDir / "same.toml", flight = mDir / "held.path", renderStats = mDir / "render.json",
+                   flyStats = mDir / "fly.json", bench = mDir / "bench";
+    std::ofstream(scene) << "tessera_scene = 1\n[terrain]\nheightmap = \"" TESSERA_HEIGHTMAPS "/hills_257.png\"\n"
+                         << "height_scale = 0.02\ntexel_size = 30\n[camera]\neye = [-500, 2400, 9000]\ntarget = [3800, 300, 3800]\n"
+                         << "[render]\nwidth = 320\nheight = 200\nmsaa = 0\nknob = 2\n";
+    std::ofstream(flight) << "tessera-flight 1\n0 -500 2400 9000 3800 300 3800\n1 -500 2400 9000 3800 300 3800\n";
+    const auto run = [&](const std::string& args) {
+        return std::system((std::string(TESSERA_BINARY) + " " + args + " > " + (mDir / "out.log").string() + " 2>&1").c_str());
+    };
+    ASSERT_EQ(run("render --scene " + scene.string() + " --out " + (mDir / "r.png").string() + " --stats " + renderStats.string()), 0);
+    ASSERT_EQ(run("fly --scene " + scene.string() + " --frames 1 --stats " + flyStats.string()), 0);
+    ASSERT_EQ(run("bench --scene " + scene.string() + " --flight " + flight.string() +
+                  " --policies error-bounded --error-targets 2 --no-search --frames 1 --warmup 0 --popping-frames 0 --out " + bench.string()),
+              0);
+    const long long rendered = nlohmann::json::parse(std::ifstream(renderStats)).at("primitives_generated").get<long long>();
+    const long long flown = nlohmann::json::parse(std::ifstream(flyStats)).at("frames")[0].at("triangles").get<long long>();
+    std::ifstream csv(bench / "results.csv");
+    std::string header, row, cell;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    std::vector<std::string> cells;
+    for (std::stringstream in(row); std::getline(in, cell, ',');) cells.push_back(cell);
+    ASSERT_GT(cells.size(), 4u) << row;
+    const long long benched = std::stoll(cells[4]);  // heightmap,policy,knob,frame,triangles
+    EXPECT_GT(rendered, 1000);
+    EXPECT_EQ(flown, rendered);
+    EXPECT_EQ(benched, rendered);
+}
+
 // A scene's camera fields reach fly as they reach render: the terrain 10,000 km from the origin
 // with reversed-Z depth and the scene's near and far draws the frame of the terrain at the origin
 // (every frame is camera-relative); a near plane past the terrain draws only sky.
@@ -169,15 +206,14 @@ TEST_F(FlyTest, HonoursTheScenesWorldOffsetDepthModeAndNearFar) {
                   0)
             << file;
     const Rgba8Image a = load(mDir / "plain.png"), b = load(mDir / "moved.png"), c = load(mDir / "clipped.png");
-    const int half = a.width / 2 * a.height;
-    ASSERT_GT(terrainPixels(a), half / 5);
+    ASSERT_GT(terrainPixels(a), counted(a) / 5);
     // Depth precision differs between the modes (24-bit fixed against 32-bit float reversed), so
     // a few pixels along silhouettes may resolve apart: at most 1 %.
     int differing = 0;
     for (std::size_t i = 0; i < a.pixels.size(); i += 4)
         differing += std::abs(int(a.pixels[i]) - int(b.pixels[i])) + std::abs(int(a.pixels[i + 1]) - int(b.pixels[i + 1])) > 24;
     EXPECT_LE(differing, a.width * a.height / 100);
-    EXPECT_LT(terrainPixels(c), terrainPixels(a) / 4) << "the scene's near plane is ignored (the HUD reaches into the half counted)";
+    EXPECT_LT(terrainPixels(c), terrainPixels(a) / 4) << "the scene's near plane is ignored (or the HUD reaches into the part counted)";
 }
 
 // With edges (F11) the frame is drawn offscreen and presented: the same frame as drawn into the
