@@ -129,6 +129,14 @@ terrain::HeightmapOptions heightmapOptions(const TerrainOptions& o, int maxSide)
     return h;
 }
 
+void setSceneTerrain(const TerrainOptions& o, scene::Scene& sc) {
+    sc.heightmap = o.heightmap;
+    sc.heightmapOptions = heightmapOptions(o, 16384);
+    sc.patchTexels = o.patchTexels;
+    sc.patchLevels = o.patchLevels;
+    sc.errorReference = errorReferenceOf(o.errorReference);
+}
+
 core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path, const terrain::HeightmapOptions& options) {
     auto map = terrain::Heightmap::load(path, options);
     if (!map) return map;

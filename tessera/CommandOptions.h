@@ -35,6 +35,9 @@ void addTerrainOptions(CLI::App& app, TerrainOptions& options);
 /// that take several heightmaps).
 void addHeightScaleOptions(CLI::App& app, TerrainOptions& options);
 terrain::HeightmapOptions heightmapOptions(const TerrainOptions& options, int maxSide);
+/// The options' terrain into a scene made from the command line: the heightmap and how it is
+/// read, the patch tree and the error reference.
+void setSceneTerrain(const TerrainOptions& options, scene::Scene& sc);
 /// --error-reference: what error-bounded LOD and the measured error count against.
 void addErrorReferenceOption(CLI::App& app, std::string& reference);
 /// The option's reference (it was checked when parsed).

@@ -101,11 +101,7 @@ core::Result<scene::Scene> sceneFromOptions(const FlyOptions& o) {
     scene::Scene sc;
     std::tie(sc.width, sc.height) = size.value();
     sc.msaa = o.msaa;
-    sc.heightmap = o.terrain.heightmap;
-    sc.heightmapOptions = heightmapOptions(o.terrain, 16384);
-    sc.patchTexels = o.terrain.patchTexels;
-    sc.patchLevels = o.terrain.patchLevels;
-    sc.errorReference = errorReferenceOf(o.terrain.errorReference);
+    setSceneTerrain(o.terrain, sc);
     sc.key.policy = terrain::parseLodPolicy(o.policy).value_or(sc.key.policy);
     sc.knob = o.knob.value_or(terrain::knobRange(sc.key.policy).byDefault);
     sc.triangleBudget = o.triangleBudget;

@@ -126,11 +126,7 @@ core::Result<scene::Scene> sceneFromOptions(const RenderOptions& o) {
     sc.msaa = o.msaa;
     sc.supersample = o.supersample;
     sc.wireframe = o.wireframe;
-    sc.heightmap = o.terrain.heightmap;
-    sc.heightmapOptions = heightmapOptions(o.terrain, 16384);
-    sc.patchTexels = o.terrain.patchTexels;
-    sc.patchLevels = o.terrain.patchLevels;
-    sc.errorReference = errorReferenceOf(o.terrain.errorReference);
+    setSceneTerrain(o.terrain, sc);
     sc.camera.fovYDegrees = o.fov;
     if (o.reversedZ) sc.camera.depth = math::DepthMode::ReversedZ, sc.depthSet = true;
     // Each given vector option, parsed into its place; one not given leaves the default.
