@@ -356,7 +356,7 @@ std::function<int()> addFlyCommand(CLI::App& app) {
     cmd->get_option("--heightmap")->required(false);  // unless --scene: checked in run()
     cmd->add_option("--play", o.play, "fly this flight path and exit at its end");
     cmd->add_option("--record", o.record, "record the flight to this file (the format the benchmark reads)");
-    cmd->add_option("--frames", o.frames, "exit after N frames (flying the played path, or the default path)");
+    cmd->add_option("--frames", o.frames, "exit after N frames (flying the played path, else held at the scene's eye, else the overview path)");
     cmd->add_option("--screenshot", o.screenshot, "save the last frame of the window to this PNG");
     cmd->add_option("--stats", o.stats,
                     "write JSON here at exit: per frame its triangles, patches, wall ms (input to swap, glFinish'd), GPU ms, "
