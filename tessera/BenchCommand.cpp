@@ -192,12 +192,8 @@ std::function<int()> addBenchCommand(CLI::App& app) {
     addTextureLimitOption(*cmd, o.textureLimit);
     cmd->add_option("--spacing", o.spacing, terrain::spacingNames())->capture_default_str();
     addErrorReferenceOption(*cmd, o.errorReference);
-    cmd->add_option("--triangle-budget", o.triangleBudget,
-                    "every timed frame at most N triangles, exactly: each knob is coarsened until its frame fits (0: none)")
-        ->check(CLI::Range(std::int64_t(0), std::int64_t(1) << 40));
-    cmd->add_option("--frame-budget-ms", o.frameBudgetMs,
-                    "hold each timed frame to T ms (wall, glFinish'd) by a triangle budget from the last frames' times (0: none)")
-        ->check(CLI::Range(0.0, 1e5));
+    addTriangleBudgetOption(*cmd, o.triangleBudget, "timed frame");
+    addFrameBudgetOption(*cmd, o.frameBudgetMs, "timed frame");
     cmd->add_option("--policies", o.policies, "comma-separated policies: " + terrain::lodPolicyNames())
         ->delimiter(',')
         ->capture_default_str();

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <vector>
 
+#include "engine/render/FrameTimeBudget.h"
 #include "engine/terrain/PatchTree.h"
 
 namespace tessera::cli {
@@ -62,10 +63,20 @@ void addKnobOptions(CLI::App& app, std::optional<float>& knob, std::int64_t& tri
         help += text;
     }
     app.add_option("--knob", knob, help);
+    addTriangleBudgetOption(app, triangleBudget, "frame");
+}
+
+void addTriangleBudgetOption(CLI::App& app, std::int64_t& triangleBudget, const std::string& frames) {
     app.add_option("--triangle-budget", triangleBudget,
-                   "draw at most N triangles a frame, exactly: the knob is coarsened until the frame fits (0: no budget)")
+                   "every " + frames + " at most N triangles, exactly: the knob is coarsened until the frame fits (0: none)")
         ->check(CLI::Range(std::int64_t(0), std::int64_t(1) << 40))
         ->capture_default_str();
+}
+
+void addFrameBudgetOption(CLI::App& app, double& frameBudgetMs, const std::string& frames) {
+    app.add_option("--frame-budget-ms", frameBudgetMs,
+                   "hold each " + frames + " to T ms (wall, glFinish'd) by a triangle budget from the last frames' times (0: none)")
+        ->check(CLI::Range(0.0, render::FrameTimeBudget::kMostTargetMs));
 }
 
 nlohmann::json lodOutcomeJson(const render::FrameStats& s, const render::TerrainSettings& settings) {

@@ -65,6 +65,10 @@ void addTextureLimitOption(CLI::App& app, int& limit);
 
 /// --knob (unset: the policy's default, terrain::knobRange()) and --triangle-budget.
 void addKnobOptions(CLI::App& app, std::optional<float>& knob, std::int64_t& triangleBudget);
+/// --triangle-budget alone: at most N triangles each of the command's `frames` ("frame", "timed frame").
+void addTriangleBudgetOption(CLI::App& app, std::int64_t& triangleBudget, const std::string& frames);
+/// --frame-budget-ms: each of the command's `frames` held near T ms (render::FrameTimeBudget).
+void addFrameBudgetOption(CLI::App& app, double& frameBudgetMs, const std::string& frames);
 /// What set the frame's LOD, for --stats: the knob drawn, error_bound_px (error-bounded LOD's
 /// bound: that knob; null under the other policies, which bound nothing), binding, and under a
 /// triangle budget the budget, the frames its search predicted and the search's CPU ms.

@@ -10,7 +10,6 @@
 #include <optional>
 #include <tuple>
 
-#include <glm/ext/matrix_transform.hpp>
 
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
@@ -168,7 +167,6 @@ int run(const FlyOptions& o) {
     fly::FlyCamera camera(sc.eye.value_or(overview.eye), sc.target.value_or(overview.target),
                           std::max(terrain::worldExtent(m).x, terrain::worldExtent(m).z) * 0.05);
     fly::FlightRecorder recorder;
-    const glm::vec3 light = terrain::northWestLight(m);
 
     const int factor = sc.supersample, windowSamples = sc.msaa;
     const render::PresentPass present = render::PresentPass::create();
@@ -225,19 +223,14 @@ int run(const FlyOptions& o) {
         auto cam = math::Camera::create(desc);
         if (!cam) return report(cam.error());
 
-        render::TerrainSettings frameSettings = settings.renderSettings(height, light);
-        frameSettings.modelToWorld = glm::translate(glm::dmat4(1.0), worldOffset);
-        frameSettings.shading.lightPosition += worldOffset;
+        render::TerrainSettings frameSettings = settings.applyTo(scene::frameSettings(sc, m, worldOffset, height, sc.time + flightTime));
         frameSettings.params.contourWidthPx *= float(factor);  // pixels of the window
         frameSettings.params.edgeWidthPx *= factor;
         frameSettings.particleDt = float(std::min(dt, 0.1));  // a stalled frame does not fling them
-        frameSettings.objects = scene::placeObjects(sc.objects, sc.time + flightTime, m);
         // A frame-time budget sets the triangle budget, within the one given (if any).
         if (settings.frameBudgetMs > 0.0) {
-            if (!timer || timer->targetMs() != settings.frameBudgetMs)
-                timer.emplace(settings.frameBudgetMs, settings.triangleBudget > 0 ? settings.triangleBudget : render::FrameTimeBudget::kFirst);
-            frameSettings.triangleBudget =
-                settings.triangleBudget > 0 ? std::min(timer->budget(), settings.triangleBudget) : timer->budget();
+            if (!timer || timer->targetMs() != settings.frameBudgetMs) timer.emplace(settings.frameBudgetMs, settings.triangleBudget);
+            frameSettings.triangleBudget = timer->budget(settings.triangleBudget);
         } else {
             timer.reset();
         }
@@ -368,9 +361,7 @@ std::function<int()> addFlyCommand(CLI::App& app) {
         ->check([](const std::string& s) { return terrain::parseLodPolicy(s) ? std::string() : "'" + s + "' is not " + terrain::lodPolicyNames(); })
         ->capture_default_str();
     addKnobOptions(*cmd, o.knob, o.triangleBudget);
-    cmd->add_option("--frame-budget-ms", o.frameBudgetMs,
-                    "hold each frame to T ms (wall, glFinish'd): a triangle budget set each frame from the last frames' times (0: none)")
-        ->check(CLI::Range(0.0, 1e5));
+    addFrameBudgetOption(*cmd, o.frameBudgetMs, "frame");
     cmd->add_option("--msaa", o.msaa, "MSAA samples of the window")->capture_default_str();
     addHeightBudgetOption(*cmd, o.heightBudgetMb);
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");

@@ -243,12 +243,12 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
         std::vector<FrameRecord> records;
         // Under a frame-time budget, one controller over the configuration's flight.
         std::optional<render::FrameTimeBudget> timer;
-        if (c.frameBudgetMs > 0.0) timer.emplace(c.frameBudgetMs, c.triangleBudget > 0 ? c.triangleBudget : render::FrameTimeBudget::kFirst);
+        if (c.frameBudgetMs > 0.0) timer.emplace(c.frameBudgetMs, c.triangleBudget);
         for (int frame = 0; frame < c.frames; ++frame) {
             const math::Camera& camera = cameras[frame];
             auto timedSettings = settingsFor(c, map, policy, knob, userEffects);
             timedSettings.timePhases = true;
-            if (timer) timedSettings.triangleBudget = c.triangleBudget > 0 ? std::min(timer->budget(), c.triangleBudget) : timer->budget();
+            if (timer) timedSettings.triangleBudget = timer->budget(c.triangleBudget);
             auto timedFrame = drawTimed(r, timed, camera, timedSettings);
             if (!timedFrame) return timedFrame.error();
             const double wallMs = timedFrame.value().wallMs;
@@ -326,8 +326,8 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
             }
             return {knob, meanTriangles(frames.value()), meetsTarget(frames.value(), c.targetPx, aboveFloor)};
         };
-        const bool integer = sweep.policy == terrain::LodPolicy::Uniform && c.spacing == terrain::Spacing::Equal;
-        const terrain::SearchResult found = terrain::searchCheapestKnob(probe, *meets, *misses, integer);
+        const terrain::SearchResult found =
+            terrain::searchCheapestKnob(probe, *meets, *misses, terrain::wholeKnobs(sweep.policy, c.spacing));
         if (failure) return *failure;
         total -= c.frames * (10 - found.evaluations);
     }

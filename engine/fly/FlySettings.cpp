@@ -16,15 +16,12 @@ E next(E value, int count) {
 
 }  // namespace
 
-render::TerrainSettings FlySettings::renderSettings(int viewportHeight, const glm::vec3& light) const {
-    render::TerrainSettings s;
+render::TerrainSettings FlySettings::applyTo(render::TerrainSettings s) const {
     s.key = {shading, spacing, policy, effects | render::kEffectLevelCapture};
     s.params = params;
     s.knob = knobs[static_cast<std::size_t>(policy)];
     s.triangleBudget = triangleBudget;
-    s.viewportHeight = viewportHeight;
     s.wireframeOverlay = wireframe;
-    s.shading.lightPosition = light;
     return s;
 }
 

@@ -34,8 +34,9 @@ struct FlySettings {
     bool screenshot = false;  // set by the key, cleared once saved
 
     float& knob() { return knobs[static_cast<std::size_t>(policy)]; }
-    /// The renderer's settings: the effects, and level capture for the HUD's counts.
-    render::TerrainSettings renderSettings(int viewportHeight, const glm::vec3& light) const;
+    /// A frame's settings (scene::frameSettings()) with what the person chose: the key, with level
+    /// capture for the HUD's counts, the effect parameters, the knob, the triangle budget, the overlay.
+    render::TerrainSettings applyTo(render::TerrainSettings frame) const;
 };
 
 /// The keys, one per line, for --help and the F1 overlay.

@@ -13,23 +13,27 @@
 // anything a frame can use.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 namespace tessera::render {
 
 class FrameTimeBudget {
 public:
-    /// targetMs > 0; start: the first frame's triangle budget.
-    FrameTimeBudget(double targetMs, std::int64_t start) : mTargetMs(targetMs), mBudget(start) {}
+    /// targetMs > 0; the first frame's triangle budget is `within` (the triangle budget given
+    /// beside it), else kFirst.
+    FrameTimeBudget(double targetMs, std::int64_t within) : mTargetMs(targetMs), mBudget(within > 0 ? within : kFirst) {}
 
     double targetMs() const { return mTargetMs; }
-    /// The next frame's triangle budget.
-    std::int64_t budget() const { return mBudget; }
+    /// The next frame's triangle budget, at most `within` where that is given (> 0).
+    std::int64_t budget(std::int64_t within = 0) const { return within > 0 ? std::min(mBudget, within) : mBudget; }
     /// After a frame of `triangles` (what it drew, at most the budget) that took `frameMs`.
     void update(double frameMs, std::int64_t triangles);
 
     /// The least budget it sets: a frame always has a few patches to draw.
     static constexpr std::int64_t kLeast = 1000;
+    /// The largest target a command or scene takes, in ms.
+    static constexpr double kMostTargetMs = 1e5;
     /// The first frame's budget where no triangle budget is given.
     static constexpr std::int64_t kFirst = 1000000;
 

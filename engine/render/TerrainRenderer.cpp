@@ -15,6 +15,7 @@
 #include "engine/math/Perspective.h"
 #include "engine/render/RingCapture.h"
 #include "engine/terrain/HeightPyramid.h"
+#include "engine/terrain/KnobSearch.h"
 #include "engine/terrain/PrimitiveCount.h"
 
 namespace tessera::render {
@@ -468,8 +469,8 @@ terrain::Terrain::Frame TerrainRenderer::choosePatches(const FramePlan& plan, co
     const auto fit = [&] {
         const auto start = std::chrono::steady_clock::now();
         const std::optional<float> warm = mBudgetPolicy == lod.policy ? mBudgetKnob : std::nullopt;
-        const bool integer = lod.policy == terrain::LodPolicy::Uniform && lod.spacing == terrain::Spacing::Equal;
-        const terrain::BudgetFit f = terrain::fitTriangleBudget(lod.policy, own, warm, settings.triangleBudget, integer, [&](float k) {
+        const terrain::BudgetFit f = terrain::fitTriangleBudget(lod.policy, own, warm, settings.triangleBudget,
+                                                                terrain::wholeKnobs(lod.policy, lod.spacing), [&](float k) {
             lod.knob = k;
             terrain::Terrain::Frame probe = mTerrain->frame(lod, view, keptOut);
             const std::int64_t t = probe.triangles;

@@ -9,6 +9,7 @@
 
 #include <toml++/toml.h>
 
+#include "engine/render/FrameTimeBudget.h"
 #include "engine/terrain/PatchTree.h"
 
 namespace tessera::scene {
@@ -203,7 +204,7 @@ core::Status readRender(const Reader& r, const toml::table& t, Scene& s) {
     TESSERA_TRY(r.number(t, "render", "triangle_budget", s.triangleBudget));
     if (s.triangleBudget < 0) return r.error("[render] triangle_budget " + std::to_string(s.triangleBudget) + " must be at least 0 (0: none)");
     TESSERA_TRY(r.number(t, "render", "frame_budget_ms", s.frameBudgetMs));
-    if (!(s.frameBudgetMs >= 0.0 && s.frameBudgetMs <= 1e5))
+    if (!(s.frameBudgetMs >= 0.0 && s.frameBudgetMs <= render::FrameTimeBudget::kMostTargetMs))
         return r.error("[render] frame_budget_ms " + std::to_string(s.frameBudgetMs) + " is outside 0..100000 (0: none)");
     TESSERA_TRY(r.named(t, "render", "error_reference", terrain::parseErrorReference, terrain::errorReferenceNames().c_str(),
                         s.errorReference));

@@ -8,6 +8,8 @@
 #include <functional>
 #include <optional>
 
+#include "engine/terrain/LodPolicy.h"
+
 namespace tessera::terrain {
 
 struct Probe {
@@ -27,5 +29,9 @@ struct SearchResult {
 /// equal spacing rounds up). Stops at `tolerance` (relative, in triangles) or `maxEvaluations`.
 SearchResult searchCheapestKnob(const std::function<Probe(float)>& evaluate, Probe meets, Probe misses, bool integer,
                                 double tolerance = 0.02, int maxEvaluations = 10);
+
+/// Whether a search of `policy`'s knob under `spacing` steps by whole knobs: uniform levels under
+/// equal spacing, which rounds them up, so nothing lies between two whole ones.
+inline bool wholeKnobs(LodPolicy policy, Spacing spacing) { return policy == LodPolicy::Uniform && spacing == Spacing::Equal; }
 
 }  // namespace tessera::terrain

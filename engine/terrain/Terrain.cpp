@@ -63,15 +63,17 @@ const ErrorBounds* Terrain::boundsFor(const LodParams& lod) {
     return lod.policy == LodPolicy::ErrorBounded ? &errorTables(lod) : lod.cull ? &patchBounds() : nullptr;
 }
 
+bool Terrain::drawsBaseGrid(const LodParams& lod) const { return mTree.levelCount() == 1 || lod.policy == LodPolicy::Uniform; }
+
 std::vector<PatchNode> Terrain::select(const LodParams& lod, const LodView& view, const std::vector<char>* coarse) {
-    if (mTree.levelCount() == 1 || lod.policy == LodPolicy::Uniform) return basePatches(mTree);
+    if (drawsBaseGrid(lod)) return basePatches(mTree);
     return selectPatches(mTree, LevelPicker(mTree, *mMap, lod, view, boundsFor(lod)), coarse);
 }
 
 Terrain::Frame Terrain::frame(const LodParams& lod, const LodView& view, const std::vector<char>* coarse) {
     const LevelPicker picker(mTree, *mMap, lod, view, boundsFor(lod));
     Frame f;
-    f.drawn = mTree.levelCount() == 1 || lod.policy == LodPolicy::Uniform ? basePatches(mTree) : selectPatches(mTree, picker, coarse);
+    f.drawn = drawsBaseGrid(lod) ? basePatches(mTree) : selectPatches(mTree, picker, coarse);
     f.levels.reserve(f.drawn.size());
     for (const PatchNode& node : f.drawn) f.levels.push_back(picker.levels(node));
     f.triangles = predictTriangles(f.levels, lod.spacing, static_cast<int>(lod.maxLevel));

@@ -62,6 +62,8 @@ public:
     Frame frame(const LodParams& lod, const LodView& view, const std::vector<char>* coarse = nullptr);
 
 private:
+    /// Whether a frame of `lod` draws the base grid (one patch size, or uniform LOD) without selecting.
+    bool drawsBaseGrid(const LodParams& lod) const;
     /// What a frame of `lod` selects and levels by: the error tables, the patch bounds (culling) or nothing.
     const ErrorBounds* boundsFor(const LodParams& lod);
     /// Runs a step that builds or extends mBounds and keeps its peak memory (ErrorBounds::peakBytes).

@@ -80,7 +80,7 @@ TEST(FlySettingsTest, KeysToggleAndCycleEverySetting) {
     fly::applyKey(s, GLFW_KEY_EQUAL);
     EXPECT_FLOAT_EQ(s.knob(), knob * 1.25f);
     EXPECT_FALSE(fly::applyKey(s, GLFW_KEY_W));
-    const auto r = s.renderSettings(480, {0, 0, 0});
+    const auto r = s.applyTo({});
     EXPECT_TRUE(r.wireframeOverlay);
     EXPECT_EQ(r.key.effects, s.effects | render::kEffectLevelCapture);
     EXPECT_EQ(fly::keyCode("F12"), GLFW_KEY_F12);
