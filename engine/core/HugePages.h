@@ -14,9 +14,9 @@ namespace tessera::core {
 inline constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
 /// At least `bytes` (a multiple of kHugePage), aligned to kHugePage and marked for huge pages;
-/// throws std::bad_alloc.
+/// throws std::bad_alloc. freeHuge() takes the same size back.
 void* allocateHuge(std::size_t bytes);
-void freeHuge(void* p) noexcept;
+void freeHuge(void* p, std::size_t bytes) noexcept;
 
 template <class T>
 struct HugePageAllocator {
@@ -31,8 +31,9 @@ struct HugePageAllocator {
         return static_cast<T*>(allocateHuge((bytes + kHugePage - 1) / kHugePage * kHugePage));
     }
     void deallocate(T* p, std::size_t n) noexcept {
-        if (n * sizeof(T) < kHugePage) return std::allocator<T>{}.deallocate(p, n);
-        freeHuge(p);
+        const std::size_t bytes = n * sizeof(T);
+        if (bytes < kHugePage) return std::allocator<T>{}.deallocate(p, n);
+        freeHuge(p, (bytes + kHugePage - 1) / kHugePage * kHugePage);
     }
     /// Default-initialises where no value is given: resize() leaves a fresh table's pages
     /// untouched, so that several threads can fill it (its first touch is most of its cost).
