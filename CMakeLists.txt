@@ -67,14 +67,14 @@ tessera_module(terrain
           engine/terrain/ContainerCheck.cpp
           engine/terrain/PatchGrid.cpp engine/terrain/PatchTree.cpp engine/terrain/PatchSelection.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
           engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
-          engine/terrain/PatchBatch.cpp engine/terrain/RingStencils.cpp engine/terrain/Terrain.cpp
+          engine/terrain/PatchBatch.cpp engine/terrain/TriangleStencils.cpp engine/terrain/Terrain.cpp
           engine/terrain/HeightPyramid.cpp engine/terrain/ErrorReference.cpp engine/terrain/DataMesh.cpp
           engine/terrain/KnobSearch.cpp engine/terrain/TriangleBudget.cpp
   DEPS tessera_core tessera_math tessera_raster)
 # The measures' loops over a batch of patches vectorise only where GCC does not unroll and jam the
 # loop over rows around them (GCC 12: 4x slower scalar code). The grid measure's lane loops are
 # OpenMP simd loops besides: GCC 12 unrolled them into scalar code (a 768-texel level 33 -> 18 ms).
-set_source_files_properties(engine/terrain/RingStencils.cpp PROPERTIES
+set_source_files_properties(engine/terrain/TriangleStencils.cpp PROPERTIES
   COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-fno-loop-unroll-and-jam>)
 set_source_files_properties(engine/terrain/PatchBatch.cpp PROPERTIES
   COMPILE_OPTIONS "-fopenmp-simd;$<$<CXX_COMPILER_ID:GNU>:-fno-loop-unroll-and-jam>;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")

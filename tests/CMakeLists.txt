@@ -19,7 +19,7 @@ add_executable(tessera_unit_tests
   unit/PrimitiveCountTest.cpp unit/HeightmapTest.cpp unit/PatchGridTest.cpp unit/LodPolicyTest.cpp
   unit/ErrorBoundsTest.cpp unit/FlightPathTest.cpp unit/FlyCameraTest.cpp unit/ShaderSourceTest.cpp
   unit/RenderKeyTest.cpp unit/SceneTest.cpp unit/AccuracyTest.cpp unit/ImageFileTest.cpp unit/ReportTest.cpp
-  unit/KnobSearchTest.cpp unit/TriangleBudgetTest.cpp unit/ClearanceTest.cpp unit/FrameTimeBudgetTest.cpp unit/RtinTest.cpp unit/RasterTest.cpp unit/PatchTreeTest.cpp unit/FramePlanTest.cpp unit/HeightTilesTest.cpp unit/DataMeshTest.cpp
+  unit/KnobSearchTest.cpp unit/TriangleBudgetTest.cpp unit/ClearanceTest.cpp unit/FrameTimeBudgetTest.cpp unit/RtinTest.cpp unit/RasterTest.cpp unit/PatchTreeTest.cpp unit/FramePlanTest.cpp unit/HeightTilesTest.cpp unit/DataMeshTest.cpp unit/TriangleStencilsTest.cpp
   unit/HeightPyramidTest.cpp
   unit/SupersampleTest.cpp unit/ObjectsTest.cpp)
 target_link_libraries(tessera_unit_tests PRIVATE tessera_fly tessera_scene tessera_test_main tessera_warnings)

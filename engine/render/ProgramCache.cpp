@@ -1,6 +1,8 @@
 // Program cache.
 #include "engine/render/ProgramCache.h"
 
+#include <vector>
+
 namespace tessera::render {
 
 core::Result<const gl::Program*> ProgramCache::get(const RenderKey& key) {
@@ -8,7 +10,10 @@ core::Result<const gl::Program*> ProgramCache::get(const RenderKey& key) {
     using gl::Stage;
     const std::string label = "terrain " + key.name();
     std::vector<const gl::Shader*> shaders;
-    for (Stage stage : {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Fragment}) {
+    // The world position's check that a point lies on its own triangle takes a geometry stage.
+    std::vector<Stage> stages{Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Fragment};
+    if (key.effects & kEffectWorldPosition) stages.insert(stages.begin() + 3, Stage::Geometry);
+    for (Stage stage : stages) {
         const std::vector<std::string> defines = key.defines(stage);
         std::string id = std::to_string(static_cast<int>(stage));
         for (const std::string& d : defines) id += "|" + d;

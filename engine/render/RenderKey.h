@@ -22,12 +22,15 @@ constexpr unsigned stageBit(gl::Stage s) { return 1u << static_cast<unsigned>(s)
 inline constexpr unsigned kTessControl = stageBit(gl::Stage::TessControl);
 inline constexpr unsigned kTessEvaluation = stageBit(gl::Stage::TessEvaluation);
 inline constexpr unsigned kFragment = stageBit(gl::Stage::Fragment);
+/// Only where the world position is measured (its geometry stage passes the evaluation stage's
+/// block on, so the defines that shape the block reach it too).
+inline constexpr unsigned kGeometry = stageBit(gl::Stage::Geometry);
 
 // X(enumerator, name, stages): the define is SHADING_ and the name in capitals. Gouraud lights
 // the tessellated vertices, so it reaches the evaluation stage too.
-#define TESSERA_SHADINGS(X)                                 \
-    X(Phong, "phong", kFragment)                            \
-    X(Gouraud, "gouraud", kTessEvaluation | kFragment)      \
+#define TESSERA_SHADINGS(X)                                        \
+    X(Phong, "phong", kFragment)                                   \
+    X(Gouraud, "gouraud", kTessEvaluation | kGeometry | kFragment) \
     X(Gooch, "gooch", kFragment)
 
 enum class Shading { TESSERA_SHADINGS(TESSERA_REGISTRY_ENUMERATOR) };
@@ -60,23 +63,23 @@ enum Need : unsigned {
 // levels under a triangle budget (terrain/TriangleBudget.h) in place of the policy's and the
 // culling's own (neither define reaches it then). Materials reach
 // the evaluation stage for Gouraud, which lights the tessellated vertices there.
-#define TESSERA_EFFECTS(X)                                                                                          \
-    X(LevelCapture, "level-capture", "EFFECT_LEVEL_CAPTURE", kTessControl, kNeedLevelBuffer, false)                 \
-    X(Culling, "culling", "EFFECT_CULLING", kTessControl, kNeedPatchBounds, true)                                   \
-    X(WorldPosition, "world-position", "EFFECT_WORLD_POSITION", kTessEvaluation | kFragment,                        \
-      kNeedWorldTarget | kNeedPatchBounds, false)                                                                   \
-    X(LodColour, "lod-colour", "EFFECT_LOD_COLOUR", kTessControl | kTessEvaluation | kFragment, 0u, true)           \
-    X(Wireframe, "wireframe", "EFFECT_WIREFRAME", kTessEvaluation | kFragment, kNeedOverlayPass, true)              \
-    X(VertexCapture, "vertex-capture", "EFFECT_VERTEX_CAPTURE", 0u, kNeedVertexBuffer, false)                       \
-    X(EdgeNudge, "edge-nudge", "EFFECT_EDGE_NUDGE", kTessEvaluation, 0u, false)                                    \
-    X(Materials, "materials", "EFFECT_MATERIALS", kTessEvaluation | kFragment, 0u, true)                            \
-    X(Contours, "contours", "EFFECT_CONTOURS", kFragment, 0u, true)                                                 \
-    X(Fog, "fog", "EFFECT_FOG", kFragment, 0u, true)                                                                \
-    X(Edges, "edges", "EFFECT_EDGES", kFragment, kNeedEdgeData | kNeedEdgePass, true)                               \
-    X(Particles, "particles", "EFFECT_PARTICLES", 0u, kNeedParticles, true)                                       \
-    X(HeightTiles, "height-tiles", "HEIGHT_TILES", kTessControl | kTessEvaluation, 0u, false)                      \
-    X(HeightPyramid, "height-pyramid", "HEIGHT_PYRAMID", kTessControl | kTessEvaluation, 0u, false)                \
-    X(HeightResident, "height-resident", "HEIGHT_RESIDENT", kTessControl | kTessEvaluation, 0u, false)               \
+#define TESSERA_EFFECTS(X)                                                                                            \
+    X(LevelCapture, "level-capture", "EFFECT_LEVEL_CAPTURE", kTessControl, kNeedLevelBuffer, false)                   \
+    X(Culling, "culling", "EFFECT_CULLING", kTessControl, kNeedPatchBounds, true)                                     \
+    X(WorldPosition, "world-position", "EFFECT_WORLD_POSITION", kTessEvaluation | kGeometry | kFragment,              \
+      kNeedWorldTarget | kNeedPatchBounds, false)                                                                     \
+    X(LodColour, "lod-colour", "EFFECT_LOD_COLOUR", kTessControl | kTessEvaluation | kGeometry | kFragment, 0u, true) \
+    X(Wireframe, "wireframe", "EFFECT_WIREFRAME", kTessEvaluation | kFragment, kNeedOverlayPass, true)                \
+    X(VertexCapture, "vertex-capture", "EFFECT_VERTEX_CAPTURE", 0u, kNeedVertexBuffer, false)                         \
+    X(EdgeNudge, "edge-nudge", "EFFECT_EDGE_NUDGE", kTessEvaluation, 0u, false)                                       \
+    X(Materials, "materials", "EFFECT_MATERIALS", kTessEvaluation | kFragment, 0u, true)                              \
+    X(Contours, "contours", "EFFECT_CONTOURS", kFragment, 0u, true)                                                   \
+    X(Fog, "fog", "EFFECT_FOG", kFragment, 0u, true)                                                                  \
+    X(Edges, "edges", "EFFECT_EDGES", kFragment, kNeedEdgeData | kNeedEdgePass, true)                                 \
+    X(Particles, "particles", "EFFECT_PARTICLES", 0u, kNeedParticles, true)                                           \
+    X(HeightTiles, "height-tiles", "HEIGHT_TILES", kTessControl | kTessEvaluation, 0u, false)                         \
+    X(HeightPyramid, "height-pyramid", "HEIGHT_PYRAMID", kTessControl | kTessEvaluation, 0u, false)                   \
+    X(HeightResident, "height-resident", "HEIGHT_RESIDENT", kTessControl | kTessEvaluation, 0u, false)                \
     X(GivenLevels, "given-levels", "EFFECT_GIVEN_LEVELS", kTessControl, kNeedGivenLevels, false)
 
 enum class EffectIndex { TESSERA_EFFECTS(TESSERA_REGISTRY_ENUMERATOR) };

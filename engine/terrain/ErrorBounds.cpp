@@ -2,14 +2,16 @@
 // between texels and vertices, so the largest gap lies on a texel: measuring at texels is exact.
 // Inside a patch the tessellator's diagonals are not known, so each texel takes the larger error
 // of the two triangulations of its grid cell, kept per quarter of the patch. The transition rings
-// next to the edges are measured exactly from the driver's own strips (RingStencils) where those
+// next to the edges are measured exactly from the driver's own strips (TriangleStencils) where those
 // were captured, and bounded by windows (measureRing) for the rule without them. Between texels
 // the bilinear surface departs from any planar triangle by its twist: at most
 // |h00 + h11 - h10 - h01| / 4 over a texel cell at one segment per texel (the full-resolution
 // floor), and 1/(m_u m_v) of that at m segments per texel along each side (the twist term scales
 // with the triangle's area); entries are at least that, so levels finer than one segment per texel
 // are chosen where the floor itself exceeds the target. Those are only the multiples of the patch's
-// sides, where a vertex lies on every texel and the term is exact.
+// sides, where a vertex lies on every texel and the term is exact. Against the data (the map's own
+// mesh, linear over each half of a texel cell) the interiors and strips are measured at every vertex
+// of the two meshes' overlay (TriangleStencils), which bounds the gap everywhere, with no floor.
 #include "engine/terrain/ErrorBounds.h"
 
 #include <algorithm>
@@ -29,7 +31,7 @@
 #include "engine/core/WideLoops.h"
 #include "engine/terrain/HeightPyramid.h"
 #include "engine/terrain/PatchBatch.h"
-#include "engine/terrain/RingStencils.h"
+#include "engine/terrain/TriangleStencils.h"
 
 namespace tessera::terrain {
 namespace {
@@ -346,14 +348,13 @@ TESSERA_WIDE_LOOPS float measureRing(const Heightmap& map, const PatchBox& b, co
                    StripMoments(map, b, false, b.x0, lowX), StripMoments(map, b, false, highX, b.x1));
 }
 
-// An entry measured at texels (`worst`) with the cells' twist floor (cellFloor(), a quarter of the
-// largest twist). Against the bilinear surface the twist is what it departs from any planar
-// triangle by between texels. Against the data (the full-resolution mesh) both meshes are linear
-// between their vertices, so their gap is largest on a texel or where an edge of one crosses an
-// edge of the other: at worst a cell's centre, where the gap is the texels' error plus half the
-// twist (the two diagonals of a cell differ by that there), which is twice the floor.
+// An entry measured (`worst`) with the cells' twist floor (cellFloor(), a quarter of the largest
+// twist). Against the bilinear surface, measured at texels, the twist is what the surface departs
+// from any planar triangle by between texels. Against the data (the full-resolution mesh) the
+// measure already bounds the gap between the two meshes everywhere (measureGrid(), TriangleStencils):
+// nothing to add.
 float withFloor(ErrorReference reference, float worst, float floor) {
-    return reference == ErrorReference::Surface ? std::max(worst, floor) : worst + 2.0f * floor;
+    return reference == ErrorReference::Surface ? std::max(worst, floor) : worst;
 }
 
 float cellFloor(const Heightmap& map, const PatchBox& b) {
@@ -547,16 +548,17 @@ void inRounds(Batches& all, const Heightmap& map, unsigned threads, std::size_t 
 // the strip), and an inner level of one stands only beside outer levels of one.
 void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, const RingPatterns& rings,
                   int inner, unsigned threads, std::size_t roundFloats, const std::vector<float>& twists, ErrorReference reference,
-                  float* ringError) {
+                  int pyramidLevel, float* ringError) {
     const auto sidePairs = static_cast<std::size_t>(inner * RingPatterns::pairsPerInner());
     Batches all = batchBySize(grid, drawable);
-    std::vector<std::array<RingStencils, 4>> stencils(all.sizes.size());
+    for (PatchBatch& b : all.batches) b.step = 1 << pyramidLevel;  // the strips' vertices sample the level's pyramid
+    std::vector<std::array<TriangleStencils, 4>> stencils(all.sizes.size());
     parallelFor(int(all.sizes.size() * 4), threads, [&](int job) {
         const auto [w, d] = all.sizes[std::size_t(job / 4)];
         // The strips of inner levels up to `inner` come first (RingPatterns::pairRow()).
         const auto& strips = rings.strips[std::size_t(job % 4)];
         stencils[std::size_t(job / 4)][std::size_t(job % 4)] =
-            RingStencils::build(std::span(strips).first(std::min(strips.size(), sidePairs)), w, d);
+            TriangleStencils::strips(std::span(strips).first(std::min(strips.size(), sidePairs)), w, d, reference);
     });
     inRounds(all, map, threads, roundFloats, [&](std::size_t first, std::size_t last) {
         parallelFor(int((last - first) * 4), threads, [&](int job) {
@@ -564,7 +566,7 @@ void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, cons
             const std::vector<int>& patches = all.patches[b];
             const PatchBatch& batch = all.batches[b];
             const int side = job % 4;
-            const RingStencils& own = stencils[std::size_t(all.size[b])][std::size_t(side)];
+            const TriangleStencils& own = stencils[std::size_t(all.size[b])][std::size_t(side)];
             const std::vector<float> heights = own.sampleVertices(batch);
             float worst[PatchBatch::kSize];
             const auto store = [&](int outer, int in) {
@@ -731,9 +733,9 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
             for (int q = 0; q < 4; ++q) {
                 const int child = (pz * 2 + (q >> 1)) * finerGrid->patchesX + px * 2 + (q & 1);
                 own[q] = finer[static_cast<std::size_t>(child) * maxSegments + s / 2 - 1];
-                // A child's exact zero (the data's own base patch) is this patch's grid with
-                // other diagonals: the twist term, as for any other entry.
-                if (data) own[q] = std::max(own[q], 2.0f * partTwist[q]);
+                // At a segment per texel a child's exact zero (the data's own base patch) is this
+                // patch's grid with other diagonals: at most half a cell's twist apart, at its centre.
+                if (data && s == w && s == d) own[q] = std::max(own[q], 2.0f * partTwist[q]);
             }
             setInterior(p, s, own);
         }
@@ -741,24 +743,35 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
     });
     Batches all = batchBySize(grid, drawable);
     for (PatchBatch& b : all.batches) b.step = step;
+    // A job measures one count on a run of batches of one size, which against the data share the
+    // grid's stencils (TriangleStencils::gridAgainstData()).
+    constexpr std::size_t kBatchesPerJob = 16;
     inRounds(all, map, threads, roundFloats, [&](std::size_t first, std::size_t last) {
-        std::vector<std::pair<std::size_t, int>> jobs;  // (batch, s)
-        for (std::size_t i = first; i < last; ++i)
+        std::vector<std::array<std::size_t, 3>> jobs;  // (first batch, last batch, s)
+        for (std::size_t i = first; i < last;) {
+            std::size_t end = i + 1;
+            while (end < last && end - i < kBatchesPerJob && all.size[end] == all.size[i]) ++end;
             for (int s = 1; s <= measuredSegments; ++s)
-                if (measured(s, all.batches[i].width, all.batches[i].depth)) jobs.emplace_back(i, s);
+                if (measured(s, all.batches[i].width, all.batches[i].depth)) jobs.push_back({i, end, std::size_t(s)});
+            i = end;
+        }
         parallelFor(int(jobs.size()), threads, [&](int job) {
-            const auto [batch, s] = jobs[std::size_t(job)];
-            const auto worst = measureGrid(all.batches[batch], s);
-            const std::vector<int>& patches = all.patches[batch];
+            const auto [from, to, count] = jobs[std::size_t(job)];
+            const int s = int(count), w = all.batches[from].width, d = all.batches[from].depth;
+            const std::optional<TriangleStencils> stencils =
+                data ? std::optional(TriangleStencils::gridAgainstData(w, d, s)) : std::nullopt;
             // A base patch at a segment per texel draws the data itself: the reference (DataMesh)
             // is that triangulation.
-            const PatchBatch& pb = all.batches[batch];
-            const bool itself = data && !finer && s == pb.width && s == pb.depth;
-            for (std::size_t i = 0; i < patches.size(); ++i) {
-                const std::array<float, 4>& twist = partTwists[std::size_t(patches[i])];
-                std::array<float, 4> parts{};
-                for (int q = 0; q < 4; ++q) parts[std::size_t(q)] = itself ? 0.0f : withFloor(reference, worst[q][i], twist[q]);
-                setInterior(patches[i], s, parts);
+            const bool itself = data && !finer && s == w && s == d;
+            for (std::size_t batch = from; batch < to; ++batch) {
+                const auto worst = measureGrid(all.batches[batch], s, stencils ? &*stencils : nullptr);
+                const std::vector<int>& patches = all.patches[batch];
+                for (std::size_t i = 0; i < patches.size(); ++i) {
+                    const std::array<float, 4>& twist = partTwists[std::size_t(patches[i])];
+                    std::array<float, 4> parts{};
+                    for (int q = 0; q < 4; ++q) parts[std::size_t(q)] = itself ? 0.0f : withFloor(reference, worst[q][i], twist[q]);
+                    setInterior(patches[i], s, parts);
+                }
             }
         });
     });
@@ -967,7 +980,7 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
         std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
         parallelFor(grid.patchCount(), threads, [&](int p) { twists[std::size_t(p)] = cellFloor(map, box(grid, p)); });
         measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, limits.roundFloats, twists,
-                     reference, &ringError[std::size_t(ringBase[std::size_t(k)])]);
+                     reference, levelPyramid(pyramid, k).own, &ringError[std::size_t(ringBase[std::size_t(k)])]);
     }
     addSubTexel(*this, tree, map, rings, threads);
     buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

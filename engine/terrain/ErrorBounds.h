@@ -89,8 +89,8 @@ struct ErrorBounds {
     int maxSegments = 0;
     /// What every entry is measured against. Against the data, counts finer than a segment per
     /// texel are not candidates (+infinity), a base patch's interior at a segment per texel is 0
-    /// (it is the data's own mesh), and the twist floor is added twice rather than taken as a
-    /// least value (withFloor() in ErrorBounds.cpp says why).
+    /// (it is the data's own mesh), and the grid and rings bound the gap between the two meshes
+    /// everywhere, not at texels only (measureGrid(), TriangleStencils), with no twist floor.
     ErrorReference reference = ErrorReference::Data;
     std::vector<EdgeIds> edges;  // per level
     std::vector<int> edgeBase;   // per level: the index of its first edge

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/core/WideLoops.h"
+#include "engine/terrain/TriangleStencils.h"
 
 namespace tessera::terrain {
 
@@ -40,7 +41,7 @@ struct Plane {
 };
 
 template <int n>
-[[gnu::always_inline]] inline std::array<PatchBatch::Lanes, 4> measureGridLanes(const PatchBatch& batch, int s) {
+[[gnu::always_inline]] inline std::array<PatchBatch::Lanes, 4> measureGridLanes(const PatchBatch& batch, int s, bool departures) {
     const int w = batch.width, d = batch.depth;
     const auto row = static_cast<std::size_t>(s + 1) * n;
     std::vector<float> grid(row * static_cast<std::size_t>(s + 1));
@@ -50,7 +51,7 @@ template <int n>
             const float x = float(w) * float(i) / float(s), z = float(d) * float(j) / float(s);
             float* at = &grid[std::size_t(j) * row + std::size_t(i) * n];
             batch.sample(x, z, at, batch.step);
-            if (batch.step == 1) continue;
+            if (batch.step == 1 || !departures) continue;
             batch.sample(x, z, own.data());
             for (int k = 0; k < n; ++k) departure[k] = std::max(departure[k], std::fabs(at[k] - own[k]));
         }
@@ -106,12 +107,24 @@ template <int n>
 
 // Multi-versioned here, behind the plain measureGrid (Clang's clones resolve only where every
 // declaration carries the attribute).
-TESSERA_WIDE_LOOPS std::array<PatchBatch::Lanes, 4> measureGridWide(const PatchBatch& batch, int s) {
-    return batch.lanes == PatchBatch::kSize ? measureGridLanes<PatchBatch::kSize>(batch, s) : measureGridLanes<PatchBatch::kFewLanes>(batch, s);
+TESSERA_WIDE_LOOPS std::array<PatchBatch::Lanes, 4> measureGridWide(const PatchBatch& batch, int s, bool departures) {
+    return batch.lanes == PatchBatch::kSize ? measureGridLanes<PatchBatch::kSize>(batch, s, departures)
+                                            : measureGridLanes<PatchBatch::kFewLanes>(batch, s, departures);
 }
 
 }  // namespace
 
-std::array<PatchBatch::Lanes, 4> measureGrid(const PatchBatch& batch, int s) { return measureGridWide(batch, s); }
+std::array<PatchBatch::Lanes, 4> measureGrid(const PatchBatch& batch, int s, const TriangleStencils* againstData) {
+    // Against the data the vertices are measured exactly, so no departure is added.
+    std::array<PatchBatch::Lanes, 4> worst = measureGridWide(batch, s, !againstData);
+    if (!againstData) return worst;
+    const std::vector<float> heights = againstData->sampleVertices(batch);
+    for (int q = 0; q < 4; ++q) {
+        PatchBatch::Lanes between{};
+        againstData->measure(q, batch, heights, between.data());
+        for (int i = 0; i < PatchBatch::kSize; ++i) worst[std::size_t(q)][std::size_t(i)] = std::max(worst[std::size_t(q)][std::size_t(i)], between[std::size_t(i)]);
+    }
+    return worst;
+}
 
 }  // namespace tessera::terrain

@@ -1,7 +1,7 @@
 // Up to PatchBatch::kSize patches of one size measured together: their texels held patch-minor,
 // so that every per-texel step of a measure (the same for every patch of a size, whole texels
 // apart) is one run over the batch that vectorises. The error tables measure the regular grid
-// (measureGrid) and the transition strips (RingStencils) this way.
+// (measureGrid) and the transition strips (TriangleStencils) this way.
 #pragma once
 
 #include <array>
@@ -13,6 +13,8 @@
 #include "engine/terrain/Heightmap.h"
 
 namespace tessera::terrain {
+
+struct TriangleStencils;
 
 struct PatchBatch {
     /// A batch has kSize lanes, or kFewLanes where a level has few patches of its size (large
@@ -38,12 +40,16 @@ struct PatchBatch {
     void sample(float x, float z, float* out, int step = 1) const;
 };
 
-/// The regular grid of s x s segments against the surface at each texel of each patch of the
-/// batch: the larger error of the cell's two triangulations (the tessellator's diagonals are not
-/// known), its maximum in each quarter of the patch ([0] low x low z, [1] high x, [2] high z,
-/// [3] both; the middle lines belong to both sides), lanes past the batch's zero. Grid vertices are
-/// sampled as the shader does; off the map's own lattice (batch.step) each quarter also takes the
-/// largest departure of any vertex from the map, which a triangle through it can reach.
-std::array<PatchBatch::Lanes, 4> measureGrid(const PatchBatch& batch, int s);
+/// The regular grid of s x s segments, its largest error in each quarter of each patch of the
+/// batch ([0] low x low z, [1] high x, [2] high z, [3] both; the middle lines belong to both
+/// sides), lanes past the batch's zero. Grid vertices are sampled as the shader does, and either
+/// triangulation of a cell is allowed (the tessellator's diagonals are not known). Against the
+/// surface (againstData null), at each texel, the larger error of its cell's two triangulations;
+/// off the map's own lattice (batch.step) each quarter also takes the largest departure of any
+/// vertex from the map, which a triangle through it can reach. Against the data, the same at
+/// texels (without the departure) and the grid's stencils between them (TriangleStencils::
+/// gridAgainstData() for the batch's size and s): the gap between the two meshes anywhere, no
+/// floor to add.
+std::array<PatchBatch::Lanes, 4> measureGrid(const PatchBatch& batch, int s, const TriangleStencils* againstData);
 
 }  // namespace tessera::terrain

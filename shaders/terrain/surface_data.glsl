@@ -12,4 +12,5 @@ flat float lodLevel;
 vec2 texel;              // the surface position in texels, interpolated like world
 flat vec4 patchTexels;   // the patch's texel box: lo.xy, hi.xy
 flat vec2 patchHeights;  // and its height range
+vec3 barycentric;        // its weights on its own triangle's corners (the geometry stage's)
 #endif

@@ -327,8 +327,42 @@ void main() {
     o_surface.patchTexels = vec4(min(i_vertex[0].texel, i_vertex[2].texel), max(i_vertex[0].texel, i_vertex[2].texel));
     int boundsBase = globalPatch(u_nodes.nodes[u_firstPatch + gl_PrimitiveID].cell) * 8;
     o_surface.patchHeights = vec2(tableAt(u_patchBounds, boundsBase), tableAt(u_patchBounds, boundsBase + 1));
+    o_surface.barycentric = vec3(0.0);  // set per triangle by the geometry stage
 #endif
     gl_Position = u_cameraToScreen * (u_worldToCamera * world);
+}
+#endif
+
+#ifdef STAGE_GEOMETRY
+// Under EFFECT_WORLD_POSITION only, passing the evaluation stage's block on: each corner of a
+// triangle takes its own weight, so that the fragment stage can tell a point on its triangle from
+// one the rasterizer extrapolated off it.
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in SurfaceData {
+#include "terrain/surface_data.glsl"
+} i_surface[];
+out SurfaceData {
+#include "terrain/surface_data.glsl"
+} o_surface;
+void main() {
+    for (int i = 0; i < 3; ++i) {
+        o_surface.world = i_surface[i].world;
+        o_surface.normal = i_surface[i].normal;
+        o_surface.height = i_surface[i].height;
+#ifdef SHADING_GOURAUD
+        o_surface.colour = i_surface[i].colour;
+#endif
+#ifdef EFFECT_LOD_COLOUR
+        o_surface.lodLevel = i_surface[i].lodLevel;
+#endif
+        o_surface.texel = i_surface[i].texel;
+        o_surface.patchTexels = i_surface[i].patchTexels;
+        o_surface.patchHeights = i_surface[i].patchHeights;
+        o_surface.barycentric = vec3(i == 0, i == 1, i == 2);
+        gl_Position = gl_in[i].gl_Position;
+        EmitVertex();
+    }
 }
 #endif
 
@@ -349,12 +383,15 @@ layout(location = 0) out vec4 o_colour;
 layout(location = 2) out vec4 o_edgeData;
 #endif
 #ifdef EFFECT_WORLD_POSITION
-// Alpha 1 marks covered pixels, 2 those whose interpolated position lies outside their own patch's
-// box: the rasterizer extrapolated a sliver triangle's attributes (render::pixelErrors() reports
-// them). The slack: float rounding of positions and heights.
+// Alpha 1 marks covered pixels, 2 those whose interpolated position lies off their own triangle
+// or outside their own patch's box: the rasterizer extrapolated a sliver triangle's attributes
+// (render::pixelErrors() reports them). Such a point slides along its pixel's ray, so neither the
+// reprojection nor the depth check sees it; its weights on the triangle's corners (interpolated
+// as the position is) leave [0, 1]. The slack: float rounding of the weights, positions and heights.
 layout(location = 1) out vec4 o_world;
 const float kPatchSlackTexels = 1e-3;
 const float kPatchSlackMetres = 1e-2;
+const float kTriangleSlack = 1e-3;
 #endif
 
 #ifdef EFFECT_LOD_COLOUR
@@ -430,7 +467,8 @@ void main() {
     vec4 box = i_surface.patchTexels;
     bool inside = all(greaterThanEqual(t, box.xy - kPatchSlackTexels)) && all(lessThanEqual(t, box.zw + kPatchSlackTexels)) &&
                   i_surface.height >= i_surface.patchHeights.x - kPatchSlackMetres &&
-                  i_surface.height <= i_surface.patchHeights.y + kPatchSlackMetres;
+                  i_surface.height <= i_surface.patchHeights.y + kPatchSlackMetres &&
+                  all(greaterThanEqual(i_surface.barycentric, vec3(-kTriangleSlack)));
     o_world = vec4(i_surface.world, inside ? 1.0 : 2.0);
 #endif
 }

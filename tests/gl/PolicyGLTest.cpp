@@ -201,7 +201,14 @@ void PolicyGLTest::expectWithinTarget(const terrain::Heightmap& map, const std::
                 // on every texel), so its floor is that level's error, which it then draws.
                 const int reach = patchTexels - ((spacing == Spacing::FractionalOdd) == (patchTexels % 2 == 0) && spacing != Spacing::Equal);
                 double allowance = floor.maxPx;
-                if (data && reach == patchTexels) allowance = 0.0;
+                if (data && reach == patchTexels) {
+                    // The data's own mesh against itself: no error but float rounding of world
+                    // positions, once a point the rasterizer slid along its ray off its triangle
+                    // is an artefact (shaders/terrain/terrain.glsl).
+                    EXPECT_LE(floor.maxPx, 0.05) << what << ": " << floor.artefactPixels << " artefacts, the largest at "
+                                                 << floor.artefactMaxPx << " px";
+                    allowance = 0.0;
+                }
                 if (reach < patchTexels) {
                     auto finestBelow = settings(LodPolicy::Uniform, float(reach), render::kEffectWorldPosition);
                     finestBelow.key.spacing = spacing;
@@ -262,4 +269,38 @@ TEST_F(PolicyGLTest, ErrorBoundedKeepsItsTargetOnNonSquareTexels) {
     d.near = 1.0;
     poses.push_back(math::Camera::create(d).value());
     expectWithinTarget(map, "hills at 30 x 45 m", poses, {{16, 1}, {16, 0}}, {1.0f}, terrain::ErrorReference::Data);
+}
+
+// A point the rasterizer slid along its pixel's ray, off its own triangle, is an artefact: the
+// projection and depth checks cannot see it, the geometry stage's corner weights can
+// (shaders/terrain/terrain.glsl). The shipped hills at a metre a texel and a metre a unit are
+// cliffs of up to a few hundred metres a texel; from the benchmark's low flight (its sixth of
+// eight frames at 640x480) llvmpipe draws one such point 80 px off in the map's own mesh. Without
+// the weights that point is the frame's largest error against that same mesh; with them what is
+// left is the cliffs' own ill-conditioning (a vertical measure on a near-vertical wall moves by
+// the slope times the float rounding of the point's position: up to 6.2 px on these frames).
+TEST_F(PolicyGLTest, APointSlidOffItsTriangleIsAnArtefact) {
+    const auto map = terrain::Heightmap::load(TESSERA_HEIGHTMAPS "/hills_257.png", terrain::squareTexels(1.0, 0.0, 1.0, 16384)).value();
+    auto r = test::terrainRig(map, 12, 1);
+    ASSERT_TRUE(r) << r.error().message;
+    auto mesh = render::captureDataMesh(test::contextInfo(), map, 12);
+    ASSERT_TRUE(mesh) << mesh.error().message;
+    constexpr int w = 640, h = 480;
+    auto target = gl::OffscreenTarget::create(w, h, 0, true);
+    ASSERT_TRUE(target) << target.error().message;
+    const bench::FlightPath low = bench::FlightPath::low(map);
+    const auto k = low.at(low.start() + low.duration() * 5 / 7);
+    const auto camera = math::Camera::create(terrain::viewCamera(map, double(w) / h, 50.0, k.eye, k.target)).value();
+    render::TerrainSettings s;
+    s.key = {render::Shading::Phong, Spacing::Equal, LodPolicy::Uniform, render::kEffectWorldPosition | render::kEffectCulling};
+    s.knob = 12.0f;
+    s.viewportHeight = h;
+    target.value().bind();
+    target.value().clear(0.6f, 0.7f, 0.8f);
+    ASSERT_TRUE(r.value()->renderer.draw(camera, s));
+    const auto e = render::measureScreenError(target.value().readWorldPosition(), target.value().readDepth(), w, h,
+                                              render::lodView(camera, s), terrain::ReferenceHeights(mesh.value()));
+    ASSERT_GT(e.measuredPixels, w * h / 10);
+    EXPECT_GE(e.artefactMaxPx, 50.0) << "the slid point is gone from this frame: find another to test the check on";
+    EXPECT_LE(e.maxPx, 10.0) << e.artefactPixels << " artefacts";
 }

@@ -53,7 +53,7 @@ TEST_F(ProgramGLTest, AVariantCompilesOnlyTheStagesItChanges) {
     key.shading = render::Shading::Gooch;
     add(key, 1);  // the fragment stage
     key.effects |= render::kEffectWorldPosition;
-    add(key, 2);  // evaluation and fragment
+    add(key, 3);  // evaluation, fragment and the geometry stage it adds
     key.spacing = terrain::Spacing::FractionalOdd;
     add(key, 1);  // evaluation
     EXPECT_EQ(cache.size(), 5u);

@@ -1,10 +1,14 @@
 // Error tables: exact on hand-made profiles, down to the twist between texels at full resolution
 // and a fraction of it finer, shared edges once.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
 #include "engine/terrain/ErrorBounds.h"
@@ -43,9 +47,9 @@ TEST(ErrorBoundsTest, ASpikeIsMissedByOneSegmentAndCaughtByTwo) {
     EXPECT_FLOAT_EQ(e.patchBounds[1], 10.0f);
 }
 
-// Against the data the same spike: one segment misses it by 10 m at its texel and by the twist
-// term (twice a quarter of the largest twist) between texels; two segments are the data's own
-// base patch, exactly 0; nothing finer is a candidate, edges included.
+// Against the data the same spike: one segment (a plane at 0) misses it by exactly its 10 m, at
+// its texel, and by less everywhere between (the data's mesh falls away from it linearly); two
+// segments are the data's own base patch, exactly 0; nothing finer is a candidate, edges included.
 TEST(ErrorBoundsTest, AgainstTheDataASegmentPerTexelIsExactAndNothingFinerIsACandidate) {
     const Heightmap map = fromRows(3, 3, {0, 10, 0, 0, 0, 0, 0, 0, 0});
     const PatchTree grid = PatchTree::build(3, 3, 2, 1);
@@ -56,7 +60,7 @@ TEST(ErrorBoundsTest, AgainstTheDataASegmentPerTexelIsExactAndNothingFinerIsACan
     EXPECT_EQ(e.edge(top, 2), 0.0f);
     EXPECT_EQ(e.edge(top, 3), std::numeric_limits<float>::infinity());
     EXPECT_EQ(e.edge(top, 4), std::numeric_limits<float>::infinity());
-    EXPECT_FLOAT_EQ(e.interior(0, 1), 10.0f + 2.0f * 2.5f);
+    EXPECT_FLOAT_EQ(e.interior(0, 1), 10.0f);
     EXPECT_EQ(e.interior(0, 2), 0.0f);
     EXPECT_EQ(e.interior(0, 3), std::numeric_limits<float>::infinity());
     EXPECT_EQ(e.interior(0, 4), std::numeric_limits<float>::infinity());
@@ -209,8 +213,8 @@ TEST(ErrorBoundsTest, LargePatchesAreMeasuredUpToTheSplitLevel) {
     }
 }
 
-// The ring tables against a direct measure of the same strips: every texel under each triangle of
-// a made-up pattern, on every drawable patch of a three-level tree with patches cut short along two
+// The ring tables against a direct measure of the same strips (against the surface every texel
+// under each triangle, against the data the clipped triangles of dataGaps()) of a made-up pattern, on every drawable patch of a three-level tree with patches cut short along two
 // borders, so batches of several sizes, full and partial, are all checked. The tables measure in a
 // different order (stencils, patches a batch at a time), so entries may differ by float rounding:
 // 1e-3 m, against heights of up to 300 m whose float spacing is 3e-5 m.
@@ -249,10 +253,59 @@ float twistOf(const Heightmap& map, int x0, int z0, int w, int d) {
     return twist;
 }
 
+// The gap between a triangle (corners q in texels from the patch's corner (x0, z0), heights at)
+// and the data's mesh under either diagonal of every texel cell, found apart from the tables'
+// stencils: the triangle clipped to each data triangle it meets (Sutherland-Hodgman), both planar
+// there, so the gap is largest at a corner of the clipped polygon. visit(point, gap) for each.
+template <class Visit>
+void dataGaps(const Heightmap& map, int x0, int z0, int pw, int pd, const std::array<glm::dvec2, 3>& q, const std::array<double, 3>& at,
+              Visit visit) {
+    const auto cross = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); };
+    const auto planeAt = [&](const std::array<glm::dvec2, 3>& t, const std::array<double, 3>& h, glm::dvec2 p) {
+        const double area = cross(t[0], t[1], t[2]);
+        return (cross(t[1], t[2], p) * h[0] + cross(t[2], t[0], p) * h[1] + cross(t[0], t[1], p) * h[2]) / area;
+    };
+    if (cross(q[0], q[1], q[2]) == 0.0) return;
+    const int xa = std::max(0, int(std::floor(std::min({q[0].x, q[1].x, q[2].x}))));
+    const int xb = std::min(pw - 1, int(std::ceil(std::max({q[0].x, q[1].x, q[2].x}))));
+    const int za = std::max(0, int(std::floor(std::min({q[0].y, q[1].y, q[2].y}))));
+    const int zb = std::min(pd - 1, int(std::ceil(std::max({q[0].y, q[1].y, q[2].y}))));
+    for (int z = za; z <= zb; ++z)
+        for (int x = xa; x <= xb; ++x) {
+            const auto h = [&](int dx, int dz) { return double(map.at(x0 + x + dx, z0 + z + dz)); };
+            const glm::dvec2 c00(x, z), c10(x + 1, z), c01(x, z + 1), c11(x + 1, z + 1);
+            const std::array<std::pair<std::array<glm::dvec2, 3>, std::array<double, 3>>, 4> cells{{
+                {{c00, c10, c11}, {h(0, 0), h(1, 0), h(1, 1)}},
+                {{c00, c11, c01}, {h(0, 0), h(1, 1), h(0, 1)}},
+                {{c00, c10, c01}, {h(0, 0), h(1, 0), h(0, 1)}},
+                {{c10, c11, c01}, {h(1, 0), h(1, 1), h(0, 1)}},
+            }};
+            for (const auto& [t, th] : cells) {
+                // A triangle clipped by three half-planes keeps at most six corners.
+                std::array<glm::dvec2, 8> poly{q[0], q[1], q[2]}, out;
+                std::size_t count = 3;
+                const double sign = cross(t[0], t[1], t[2]) > 0 ? 1.0 : -1.0;
+                for (std::size_t e = 0; e < 3 && count > 0; ++e) {
+                    const glm::dvec2 a = t[e], b = t[(e + 1) % 3];
+                    std::size_t kept = 0;
+                    for (std::size_t i = 0; i < count; ++i) {
+                        const glm::dvec2 p = poly[i], n = poly[(i + 1) % count];
+                        const double dp = sign * cross(a, b, p), dn = sign * cross(a, b, n);
+                        if (dp >= 0) out[kept++] = p;
+                        if ((dp >= 0) != (dn >= 0)) out[kept++] = p + (n - p) * (dp / (dp - dn));
+                    }
+                    poly = out;
+                    count = kept;
+                }
+                for (std::size_t i = 0; i < count; ++i) visit(poly[i], std::fabs(planeAt(q, at, poly[i]) - planeAt(t, th, poly[i])));
+            }
+        }
+}
+
 }  // namespace
 
 // Against the surface an entry is the strip's error at texels, at least the patch's twist floor;
-// against the data, that error plus twice the floor.
+// against the data, the gap between the strip and the data's mesh anywhere (dataGaps()).
 class ReferenceTablesTest : public ::testing::TestWithParam<ErrorReference> {};
 INSTANTIATE_TEST_SUITE_P(BothReferences, ReferenceTablesTest, ::testing::ValuesIn(kErrorReferences),
                          [](const auto& info) { return std::string(errorReferenceName(info.param)); });
@@ -264,6 +317,8 @@ TEST_P(ReferenceTablesTest, RingTablesEqualADirectMeasureOfEachStrip) {
     const ErrorBounds e = ErrorBounds::build(tree, map, 16, 2, &rings, {}, true, GetParam());
     const bool data = GetParam() == ErrorReference::Data;
     ASSERT_TRUE(e.exactRings());
+    // The top level's strips sample every other texel, as the evaluation shader does there.
+    ASSERT_EQ(e.pyramid, (std::vector<int>{0, 0, 1}));
     int compared = 0;
     forEachPatch(tree, [&](int k, int p, int x0, int z0, int pw, int pd) {
         const float twist = twistOf(map, x0, z0, pw, pd);
@@ -283,7 +338,12 @@ TEST_P(ReferenceTablesTest, RingTablesEqualADirectMeasureOfEachStrip) {
                         float at[3];
                         for (int i = 0; i < 3; ++i) {
                             q[i] = {t.uv[i].x * float(pw), t.uv[i].y * float(pd)};
-                            at[i] = map.sample(float(x0) + q[i].x, float(z0) + q[i].y);
+                            at[i] = pyramidHeight(map, e.pyramid[std::size_t(k)], float(x0) + q[i].x, float(z0) + q[i].y);
+                        }
+                        if (data) {
+                            dataGaps(map, x0, z0, pw, pd, {glm::dvec2(q[0]), glm::dvec2(q[1]), glm::dvec2(q[2])}, {at[0], at[1], at[2]},
+                                     [&](glm::dvec2, double gap) { worst = std::max(worst, float(gap)); });
+                            continue;
                         }
                         const float area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
                         for (int z = 0; z <= pd; ++z)
@@ -296,7 +356,7 @@ TEST_P(ReferenceTablesTest, RingTablesEqualADirectMeasureOfEachStrip) {
                                 worst = std::max(worst, std::fabs(map.at(x0 + x, z0 + z) - (l0 * at[0] + l1 * at[1] + l2 * at[2])));
                             }
                     }
-                    EXPECT_NEAR(table, data ? worst + 2.0f * twist : std::max(worst, twist), 1e-3f)
+                    EXPECT_NEAR(table, data ? worst : std::max(worst, twist), 1e-3f)
                         << "level " << k << " patch " << p << " side " << side << " outer " << outer << " inner " << inner;
                     ++compared;
                 }
@@ -305,8 +365,9 @@ TEST_P(ReferenceTablesTest, RingTablesEqualADirectMeasureOfEachStrip) {
 }
 
 // The regular grid's tables (measured a batch of patches of one size at a time, or taken from the
-// children's) against a direct measure of each patch: at every texel of a quarter, the larger error
-// of the two triangulations of its grid cell, at least the quarter's twist. Three levels of a tree
+// children's) against a direct measure of each patch: against the surface, at every texel of a
+// quarter, the larger error of the two triangulations of its grid cell, at least the quarter's
+// twist; against the data, both triangulations of every cell clipped to the data's (dataGaps()). Three levels of a tree
 // whose last column and row are cut short, so batches of several sizes, full and partial.
 TEST_P(ReferenceTablesTest, GridTablesEqualADirectMeasureOfEachPatch) {
     const Heightmap map = bumpyMap(kBumpyWidth, kBumpyHeight);
@@ -339,7 +400,26 @@ TEST_P(ReferenceTablesTest, GridTablesEqualADirectMeasureOfEachPatch) {
             for (int j = 0; j <= s; ++j)
                 for (int i = 0; i <= s; ++i) vertex(i, j);
             std::array<float, 4> worst{departure, departure, departure, departure};
-            for (int z = 0; z <= pd; ++z)
+            const auto inQuarter = [&](int q, double x, double z) {
+                return (q & 1 ? x >= pw / 2 : x <= pw / 2) && (q & 2 ? z >= pd / 2 : z <= pd / 2);
+            };
+            if (data) {
+                // Both triangulations of every grid cell against the data's mesh, no departure.
+                worst = {};
+                for (int j = 0; j < s; ++j)
+                    for (int i = 0; i < s; ++i) {
+                        const std::array<glm::vec3, 4> c{vertex(i, j), vertex(i + 1, j), vertex(i, j + 1), vertex(i + 1, j + 1)};
+                        for (const auto& [a, b, d] : {std::array{0, 1, 3}, std::array{0, 3, 2}, std::array{0, 1, 2}, std::array{1, 3, 2}}) {
+                            const auto at = [&](int n) { return glm::dvec2(c[std::size_t(n)].x, c[std::size_t(n)].z); };
+                            dataGaps(map, x0, z0, pw, pd, {at(a), at(b), at(d)},
+                                     {c[std::size_t(a)].y, c[std::size_t(b)].y, c[std::size_t(d)].y}, [&](glm::dvec2 p, double gap) {
+                                         for (int q = 0; q < 4; ++q)
+                                             if (inQuarter(q, p.x, p.y)) worst[std::size_t(q)] = std::max(worst[std::size_t(q)], float(gap));
+                                     });
+                        }
+                    }
+            }
+            for (int z = 0; z <= pd && !data; ++z)
                 for (int x = 0; x <= pw; ++x) {
                     const float u = float(x) / float(pw) * float(s), v = float(z) / float(pd) * float(s);
                     const int i = std::min(int(u), s - 1), j = std::min(int(v), s - 1);
@@ -348,10 +428,8 @@ TEST_P(ReferenceTablesTest, GridTablesEqualADirectMeasureOfEachPatch) {
                     const float a = fu >= fv ? onTriangle(v00, v10, v11, fx, fz) : onTriangle(v00, v11, v01, fx, fz);
                     const float c = fu + fv <= 1.0f ? onTriangle(v00, v10, v01, fx, fz) : onTriangle(v11, v01, v10, fx, fz);
                     const float h = map.at(x0 + x, z0 + z), err = std::max(std::fabs(h - a), std::fabs(h - c));
-                    for (int q = 0; q < 4; ++q) {
-                        const bool inX = q & 1 ? x >= pw / 2 : x <= pw / 2, inZ = q & 2 ? z >= pd / 2 : z <= pd / 2;
-                        if (inX && inZ) worst[std::size_t(q)] = std::max(worst[std::size_t(q)], err);
-                    }
+                    for (int q = 0; q < 4; ++q)
+                        if (inQuarter(q, x, z)) worst[std::size_t(q)] = std::max(worst[std::size_t(q)], err);
                 }
             for (int q = 0; q < 4; ++q) {
                 const int qx = q & 1 ? x0 + pw / 2 : x0, qz = q & 2 ? z0 + pd / 2 : z0;
@@ -363,17 +441,10 @@ TEST_P(ReferenceTablesTest, GridTablesEqualADirectMeasureOfEachPatch) {
                 const float table = e.quarterError[(g * 4 + std::size_t(q)) * 16 + std::size_t(s) - 1];
                 const std::string what = "level " + std::to_string(k) + " patch " + std::to_string(p) + " quarter " +
                                          std::to_string(q) + " s " + std::to_string(s);
-                if (data && k > 0) {
-                    // Above the base, even counts come from the children, each quarter of a child
-                    // with its own twist: at least the texels' error, at most the quarter's bound.
-                    EXPECT_GE(table, worst[std::size_t(q)] - 1e-3f) << what;
-                    EXPECT_LE(table, worst[std::size_t(q)] + 2.0f * twist + 1e-3f) << what;
-                } else {
-                    // Against the data a base patch at a segment per texel is the data itself.
-                    const bool itself = data && s == pw && s == pd;
-                    const float expected = itself ? 0.0f : data ? worst[std::size_t(q)] + 2.0f * twist : std::max(worst[std::size_t(q)], twist);
-                    EXPECT_NEAR(table, expected, 1e-3f) << what;
-                }
+                // Against the data a base patch at a segment per texel is the data itself.
+                const bool itself = data && k == 0 && s == pw && s == pd;
+                const float expected = itself ? 0.0f : data ? worst[std::size_t(q)] : std::max(worst[std::size_t(q)], twist);
+                EXPECT_NEAR(table, expected, 1e-3f) << what;
                 ++compared;
             }
         }
