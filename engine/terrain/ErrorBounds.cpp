@@ -540,7 +540,8 @@ void inRounds(Batches& all, const Heightmap& map, unsigned threads, std::size_t 
     }
 }
 
-// Every side's strip error for every tabulated (outer, inner) pair, at least the patch's twist, into
+// Every side's strip error for every tabulated (outer, inner) pair (against the surface at least
+// the patch's twist, `twists`; against the data the gap anywhere, `twists` unread), into
 // one level's block of the ring table (`inner` inner levels a side). Patches of one size share their
 // stencils and are measured a batch at a time, one job per batch and side (a level of large
 // patches has only a few batches to share out). Entries the policy never reads stay infinite: from
@@ -977,8 +978,10 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
     parallelAssign(ringError, size, std::numeric_limits<float>::infinity(), threads);
     for (int k = 0; k < ringLevels; ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
+        // Only the surface's entries take the twist floor (withFloor()).
         std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
-        parallelFor(grid.patchCount(), threads, [&](int p) { twists[std::size_t(p)] = cellFloor(map, box(grid, p)); });
+        if (reference == ErrorReference::Surface)
+            parallelFor(grid.patchCount(), threads, [&](int p) { twists[std::size_t(p)] = cellFloor(map, box(grid, p)); });
         measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, limits.roundFloats, twists,
                      reference, levelPyramid(pyramid, k).own, &ringError[std::size_t(ringBase[std::size_t(k)])]);
     }

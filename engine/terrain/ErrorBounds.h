@@ -123,7 +123,8 @@ struct ErrorBounds {
     /// With patterns, for the levels that have rings (ringLevels): level k's block from ringBase[k],
     /// ringInner[k] inner levels a side (pairs = ringInner[k] * RingPatterns::pairsPerInner()),
     /// [(patch in its level * 4 + side) * pairs + RingPatterns::pairRow(outer, inner)]: the exact
-    /// error of that side's strip, measured at texels (ring()); empty without.
+    /// error of that side's strip, measured at texels against the surface and everywhere against
+    /// the data (ring()); empty without.
     Table ringError;
     std::vector<std::int64_t> ringBase;
     std::vector<int> ringInner;
