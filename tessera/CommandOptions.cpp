@@ -30,8 +30,21 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 }  // namespace
 
+void addAccessOptions(CLI::App& app, raster::AccessPolicy& policy) {
+    app.add_flag("--allow-network", policy.network,
+                 "let maps be read from servers: http(s) URLs (a COG by range requests), GDAL connection strings and "
+                 "service descriptions (GDAL_WMS XML), and VRT sources on servers");
+    app.add_flag("--allow-outside-files", policy.outsideFiles,
+                 "let a map read files outside its own folder: a VRT's raw bands (any file's bytes as heights) and sources");
+    app.add_option("--network-timeout", policy.timeoutSeconds, "seconds one network request may take, connecting included")
+        ->check(CLI::Range(0.1, 3600.0))
+        ->capture_default_str();
+}
+
 void addTerrainOptions(CLI::App& app, TerrainOptions& o) {
-    app.add_option("--heightmap", o.heightmap, "heightmap: any raster GDAL reads (GeoTIFF, SRTM .hgt, PNG, ...) or OpenEXR")
+    app.add_option("--heightmap", o.heightmap,
+                   "heightmap: any raster GDAL reads (GeoTIFF, SRTM .hgt, PNG, VRT, ...) or OpenEXR; with --allow-network "
+                   "also an http(s) URL, a GDAL connection string or a GDAL_WMS service description")
         ->required();
     addHeightScaleOptions(app, o);
     app.add_option("--patch-texels", o.patchTexels, "patch side in texels (up to 64 segments each)")

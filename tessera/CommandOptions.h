@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/Result.h"
+#include "engine/raster/SourceAccess.h"
 #include "engine/render/TerrainRenderer.h"
 #include "engine/scene/Scene.h"
 #include "engine/terrain/Heightmap.h"
@@ -29,6 +30,9 @@ struct TerrainOptions {
     std::string errorReference = "data";
 };
 
+/// --allow-network, --allow-outside-files and --network-timeout: what reading maps may touch
+/// (raster/SourceAccess.h), for every command; a scene file has no say in them.
+void addAccessOptions(CLI::App& app, raster::AccessPolicy& policy);
 /// --heightmap, --patch-texels, --patch-levels and the heightmap options below.
 void addTerrainOptions(CLI::App& app, TerrainOptions& options);
 /// --height-scale, --height-offset, --texel-size, --encoding, --fill-voids alone (for commands

@@ -95,6 +95,8 @@ nlohmann::json heightmapJson(const terrain::Heightmap& m, const glm::dvec3& worl
     j["texel_size_source"] = m.spacingSource();
     j["voids_filled"] = m.filledVoids();
     j["world_offset"] = {worldOffset.x, worldOffset.y, worldOffset.z};
+    if (const auto& f = m.fetched())
+        j["network"] = {{"requests", f->requests}, {"bytes_fetched", f->bytes}, {"wait_ms", f->waitMs}};
     if (const auto& g = m.geo()) {
         j["crs"] = g->crs;
         j["geographic"] = g->geographic;

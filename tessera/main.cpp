@@ -9,6 +9,7 @@
 #include "tessera/FlyCommand.h"
 #include "tessera/PlanCommand.h"
 #include "tessera/RenderCommand.h"
+#include "engine/raster/SourceAccess.h"
 
 int main(int argc, char** argv) {
     tessera::cli::setCommandLine(argc, argv);
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
     const auto bench = tessera::cli::addBenchCommand(app);
     const auto fly = tessera::cli::addFlyCommand(app);
     const auto plan = tessera::cli::addPlanCommand(app);
+    tessera::raster::AccessPolicy access;
+    for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) tessera::cli::addAccessOptions(*command, access);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -27,6 +30,8 @@ int main(int argc, char** argv) {
         if (e.get_exit_code() == 0) return app.exit(e);
         return tessera::cli::report({tessera::core::ErrorCode::Usage, std::string(e.what()) + " (see --help)"});
     }
+    // Before any map or scene is read: GDAL's configuration for what reading may touch is set once.
+    tessera::raster::configureAccess(access);
     for (const auto& command : {render, bench, fly, plan})
         if (const int status = command(); status >= 0) return status;
     return 2;

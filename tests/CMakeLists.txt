@@ -21,10 +21,11 @@ add_executable(tessera_unit_tests
   unit/RenderKeyTest.cpp unit/SceneTest.cpp unit/AccuracyTest.cpp unit/ImageFileTest.cpp unit/ReportTest.cpp
   unit/KnobSearchTest.cpp unit/TriangleBudgetTest.cpp unit/ClearanceTest.cpp unit/FrameTimeBudgetTest.cpp unit/RtinTest.cpp unit/RasterTest.cpp unit/PatchTreeTest.cpp unit/FramePlanTest.cpp unit/HeightTilesTest.cpp unit/DataMeshTest.cpp unit/TriangleStencilsTest.cpp
   unit/HeightPyramidTest.cpp
-  unit/SupersampleTest.cpp unit/ObjectsTest.cpp)
+  unit/SupersampleTest.cpp unit/ObjectsTest.cpp unit/SourceAccessTest.cpp)
 target_link_libraries(tessera_unit_tests PRIVATE tessera_fly tessera_scene tessera_test_main tessera_warnings)
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps"
-  TESSERA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds" TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps")
+  TESSERA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds" TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps"
+  TESSERA_BAD_INPUT="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 gtest_discover_tests(tessera_unit_tests PROPERTIES LABELS unit)
 
 # GL tests: a headless EGL context with KHR_debug; each test fails on any GL error.
@@ -55,6 +56,14 @@ target_compile_definitions(tessera_bad_input_tests PRIVATE TESSERA_BINARY="$<TAR
   TESSERA_BAD_INPUT="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 add_dependencies(tessera_bad_input_tests tessera)
 gtest_discover_tests(tessera_bad_input_tests PROPERTIES LABELS stability)
+
+# Heightmaps from a local server that each test starts (tests/support/http_server.py).
+add_executable(tessera_network_tests network/NetworkTest.cpp)
+target_link_libraries(tessera_network_tests PRIVATE tessera_raster tessera_test_main GDAL::GDAL nlohmann_json::nlohmann_json tessera_warnings)
+target_compile_definitions(tessera_network_tests PRIVATE TESSERA_BINARY="$<TARGET_FILE:tessera>"
+  TESSERA_HTTP_SERVER="${CMAKE_CURRENT_SOURCE_DIR}/support/http_server.py")
+add_dependencies(tessera_network_tests tessera)
+gtest_discover_tests(tessera_network_tests PROPERTIES LABELS network)
 
 # The GLFW window: a real X display from Xvfb.
 add_executable(tessera_window_tests window/WindowTest.cpp)

@@ -19,6 +19,8 @@ namespace tessera::core {
     X(InvalidCamera, 2)           \
     X(InvalidValue, 2)            \
     X(OutputFailed, 2)            \
+    X(AccessRefused, 2)           \
+    X(SourceUnreachable, 2)       \
     X(ShaderFailed, 3)            \
     X(ContextUnavailable, 3)
 

@@ -16,35 +16,13 @@
 #include <cpl_vsi.h>
 #include <gdal_priv.h>
 
+#include "engine/raster/GdalErrors.h"
 #include "engine/raster/GeoReference.h"
 
 namespace tessera::raster {
 namespace {
 
 using core::ErrorCode;
-
-// GDAL's messages during one read, kept instead of printed (the handler stack is per thread).
-class ErrorCapture {
-public:
-    ErrorCapture() {
-        CPLErrorReset();
-        CPLPushErrorHandlerEx(&handle, this);
-    }
-    ~ErrorCapture() { CPLPopErrorHandler(); }
-    ErrorCapture(const ErrorCapture&) = delete;
-    ErrorCapture& operator=(const ErrorCapture&) = delete;
-
-    std::string failure;  // the first failure's words
-    std::vector<std::string> warnings;
-
-private:
-    static void CPL_STDCALL handle(CPLErr level, CPLErrorNum, const char* message) {
-        auto* self = static_cast<ErrorCapture*>(CPLGetErrorHandlerUserData());
-        const std::string text = message ? message : "";
-        if ((level == CE_Failure || level == CE_Fatal) && self->failure.empty()) self->failure = text;
-        if (level == CE_Warning) self->warnings.push_back(text);
-    }
-};
 
 // Metres per unit of a band's declared unit type; empty means metres (most DEMs declare none).
 std::optional<double> unitMetres(std::string unit) {
@@ -134,7 +112,7 @@ CPLErr readRows(GDALDataset& ds, const ReadRequest& request, int row, int rows, 
 
 // Reads band after band, turned to the map's orientation (row 0 north, column 0 west).
 core::Status readBands(GDALDataset& ds, const ReadRequest& request, const GeoGrid& grid, const Conversion& conversion,
-                       Raster& r, RowSink& sink, ErrorCapture& errors, const std::string& name) {
+                       Raster& r, RowSink& sink, ErrorCapture& errors, const Source& source) {
     const std::size_t w = static_cast<std::size_t>(r.width);
     const int step = rowsPerRead(*ds.GetRasterBand(1), r.width, r.height);
     std::vector<float> band(w * std::size_t(step));
@@ -143,7 +121,10 @@ core::Status readBands(GDALDataset& ds, const ReadRequest& request, const GeoGri
         const int rows = std::min(step, r.height - row);
         const std::span<float> samples(band.data(), w * std::size_t(rows));
         if (readRows(ds, request, row, rows, r.width, samples.data(), rgb) != CE_None || !errors.failure.empty())
-            return rasterError(ErrorCode::FileCorrupt, name, "truncated or corrupt pixel data: " + errors.failure);
+            return source.network ? rasterError(ErrorCode::SourceUnreachable, source.name,
+                                                "rows " + std::to_string(row) + ".." + std::to_string(row + rows - 1) +
+                                                    " could not be read: " + errors.all())
+                                  : rasterError(ErrorCode::FileCorrupt, source.name, "truncated or corrupt pixel data: " + errors.failure);
         r.noData += conversion.apply(samples);
         if (grid.flipX)
             for (int z = 0; z < rows; ++z) std::reverse(samples.begin() + z * w, samples.begin() + (z + 1) * w);
@@ -155,13 +136,24 @@ core::Status readBands(GDALDataset& ds, const ReadRequest& request, const GeoGri
     return core::Ok{};
 }
 
-core::Result<Raster> stream(const std::string& path, const std::string& name, const ReadRequest& request, RowSink& sink) {
+core::Result<Raster> stream(const Source& source, const ReadRequest& request, RowSink& sink) {
     registerGdal();
+    const std::string& name = source.name;
     ErrorCapture errors;
-    GDALDatasetUniquePtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
+    GDALDatasetUniquePtr ds(GDALDataset::Open(source.gdalName.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
+    // A server that answered the probe but not this (an HTTP status in GDAL's words) is unreachable;
+    // bytes that no driver reads are corrupt, wherever they came from.
+    const bool unanswered = std::any_of(errors.warnings.begin(), errors.warnings.end(),
+                                        [](const std::string& w) { return w.find("HTTP") != std::string::npos; });
+    if (!ds && source.network && unanswered)
+        return rasterError(ErrorCode::SourceUnreachable, name, "cannot be read: " + errors.all());
     if (!ds)
         return rasterError(ErrorCode::FileCorrupt, name,
                            "not a readable image: " + (errors.failure.empty() ? "no GDAL raster driver recognises it" : errors.failure));
+    char** files = ds->GetFileList();
+    const core::Status access = checkFileList(files, source, accessPolicy());
+    CSLDestroy(files);
+    if (!access) return access.error();
     Raster r;
     r.width = ds->GetRasterXSize();
     r.height = ds->GetRasterYSize();
@@ -196,33 +188,20 @@ core::Result<Raster> stream(const std::string& path, const std::string& name, co
     if (!conversion) return conversion.error();
     r.noDataValue = conversion.value().noData();
     if (auto s = sink.begin(r); !s) return s.error();
-    if (auto s = readBands(*ds, request, grid.value(), conversion.value(), r, sink, errors, name); !s) return s.error();
+    if (auto s = readBands(*ds, request, grid.value(), conversion.value(), r, sink, errors, source); !s) return s.error();
     for (const std::string& w : errors.warnings) r.warnings.push_back("heightmap '" + name + "': " + w);
     return r;
 }
 
-core::Result<Raster> read(const std::string& path, const std::string& name, const ReadRequest& request) {
+core::Result<Raster> read(const Source& source, const ReadRequest& request) {
     WholeRaster whole;
-    return whole.take(stream(path, name, request, whole));
+    return whole.take(stream(source, request, whole));
 }
 
 }  // namespace
 
-void registerGdal() {
-    static std::once_flag once;
-    std::call_once(once, [] {
-        CPLSetConfigOption("GDAL_PAM_ENABLED", "NO");  // never write an .aux.xml beside a map
-        // Each block is read once, straight into the map: a cache would only add to the peak.
-        GDALSetCacheMax64(std::int64_t(64) << 20);
-        GDALAllRegister();
-        // GDAL keeps the calling thread's error context in thread-local storage until the thread
-        // ends; freed at exit, the process ends with nothing allocated that only TLS reaches.
-        std::atexit([] { CPLCleanupTLS(); });
-    });
-}
-
-core::Result<Raster> streamGdal(const std::string& path, const ReadRequest& request, RowSink& sink) {
-    return stream(path, path, request, sink);
+core::Result<Raster> streamGdal(const Source& source, const ReadRequest& request, RowSink& sink) {
+    return stream(source, request, sink);
 }
 
 core::Result<Raster> decodeGdal(std::string_view bytes, const std::string& name, const ReadRequest& request) {
@@ -235,7 +214,10 @@ core::Result<Raster> decodeGdal(std::string_view bytes, const std::string& name,
                                        static_cast<vsi_l_offset>(bytes.size()), FALSE);
     if (!f) return rasterError(ErrorCode::FileCorrupt, name, "cannot be staged in memory");
     VSIFCloseL(f);
-    auto result = read(path, name, request);
+    Source staged;  // bytes the caller holds: nothing past them to check
+    staged.name = name;
+    staged.gdalName = path;
+    auto result = read(staged, request);
     VSIUnlink(path.c_str());
     return result;
 }

@@ -9,6 +9,7 @@
 #include <gdal_priv.h>
 
 #include "engine/raster/GdalRaster.h"
+#include "engine/raster/SourceAccess.h"
 #include "engine/raster/Raster.h"
 
 namespace tessera::raster {

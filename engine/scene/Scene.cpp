@@ -9,6 +9,7 @@
 
 #include <toml++/toml.h>
 
+#include "engine/raster/SourceAccess.h"
 #include "engine/render/FrameTimeBudget.h"
 #include "engine/terrain/PatchTree.h"
 
@@ -138,7 +139,7 @@ core::Status readTerrain(const Reader& r, const toml::table& t, const std::files
     if (!path) return path.error();
     if (!path.value() || path.value()->empty()) return r.error("[terrain] heightmap is missing");
     s.heightmap = std::filesystem::path(*path.value());
-    if (s.heightmap.is_relative()) s.heightmap = baseDir / s.heightmap;
+    if (s.heightmap.is_relative() && !raster::isConnectionName(*path.value())) s.heightmap = baseDir / s.heightmap;
     TESSERA_TRY(r.number(t, "terrain", "height_scale", s.heightmapOptions.heightScale));
     TESSERA_TRY(r.number(t, "terrain", "height_offset", s.heightmapOptions.heightOffset));
     TESSERA_TRY(r.spacing(t, "terrain", "texel_size", s.heightmapOptions.texelSize));

@@ -2,6 +2,7 @@
 #include "engine/terrain/Heightmap.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -230,6 +231,21 @@ private:
 
 core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const HeightmapOptions& options) {
     const std::string name = path.string();
+    raster::registerGdal();
+    const auto start = std::chrono::steady_clock::now();
+    const raster::Traffic before = raster::networkTraffic();
+    auto source = raster::resolveSource(name, raster::accessPolicy());
+    if (!source) return source.error();
+    LoadSink sink(options, name);
+    if (!source.value().local || source.value().network) {
+        auto map = sink.finish(raster::streamGdal(source.value(), request(options), sink));
+        if (map && source.value().network) {
+            const raster::Traffic after = raster::networkTraffic();
+            map.value().mFetched = raster::Fetched{after.requests - before.requests, after.bytes - before.bytes,
+                                                   std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
+        }
+        return map;
+    }
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return rasterError(ErrorCode::FileUnreadable, name, "no such file");
     if (std::filesystem::is_directory(path, ec)) return rasterError(ErrorCode::FileUnreadable, name, "is a directory");
@@ -253,8 +269,7 @@ core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const
         if (!r) return r.error();
         return fromRaster(std::move(r).value(), options, name);
     }
-    LoadSink sink(options, name);
-    return sink.finish(raster::streamGdal(name, request(options), sink));
+    return sink.finish(raster::streamGdal(source.value(), request(options), sink));
 }
 
 core::Result<Heightmap> Heightmap::decode(std::string_view bytes, const std::string& name, const HeightmapOptions& options) {
@@ -322,6 +337,9 @@ std::string Heightmap::describe() const {
     if (mFilledVoids > 0)
         line += "; " + std::to_string(mFilledVoids) + " voids filled by inverse-distance interpolation from their rims";
     if (mOutOfCore) line += "; out of core: read by blocks into a mapped scratch file";
+    if (mFetched)
+        line += "; from a server: " + std::to_string(mFetched->requests) + " requests, " + bytesText(mFetched->bytes) +
+                ", " + number(std::round(mFetched->waitMs)) + " ms";
     return line;
 }
 

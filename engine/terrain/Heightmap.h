@@ -16,6 +16,7 @@
 
 #include "engine/core/Result.h"
 #include "engine/raster/Raster.h"
+#include "engine/raster/SourceAccess.h"
 
 namespace tessera::terrain {
 
@@ -77,6 +78,8 @@ public:
     glm::dvec3 placement() const;
     const std::string& sampleType() const { return mSampleType; }
     std::uint64_t filledVoids() const { return mFilledVoids; }
+    /// For a map read from a server: the requests, bytes and wait its read took.
+    const std::optional<raster::Fetched>& fetched() const { return mFetched; }
     /// One line for the log: size, sample type, height range, spacing and its source, voids filled.
     std::string describe() const;
     /// Metres at texel (x, z); row z = 0 is the north edge.
@@ -116,6 +119,7 @@ private:
     std::optional<raster::GeoReference> mGeo;
     std::string mSampleType = "Float32";
     std::uint64_t mFilledVoids = 0;
+    std::optional<raster::Fetched> mFetched;
     float mMin = 0.0f;
     float mMax = 0.0f;
     // Immutable once built, so copies share it: a vector or a mapping, which mData points into.
