@@ -96,7 +96,7 @@ nlohmann::json heightmapJson(const terrain::Heightmap& m, const glm::dvec3& worl
     j["voids_filled"] = m.filledVoids();
     j["world_offset"] = {worldOffset.x, worldOffset.y, worldOffset.z};
     if (const auto& f = m.fetched())
-        j["network"] = {{"requests", f->requests}, {"bytes_fetched", f->bytes}, {"wait_ms", f->waitMs}};
+        j["network"] = {{"requests", f->traffic.requests}, {"bytes_fetched", f->traffic.bytes}, {"wait_ms", f->waitMs}};
     if (const auto& g = m.geo()) {
         j["crs"] = g->crs;
         j["geographic"] = g->geographic;

@@ -4,12 +4,12 @@
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/imageio.h>
 
+#include "engine/raster/SourceAccess.h"
 #include "tessera/BenchCommand.h"
 #include "tessera/CommandOptions.h"
 #include "tessera/FlyCommand.h"
 #include "tessera/PlanCommand.h"
 #include "tessera/RenderCommand.h"
-#include "engine/raster/SourceAccess.h"
 
 int main(int argc, char** argv) {
     tessera::cli::setCommandLine(argc, argv);

@@ -127,6 +127,7 @@ const AccessPolicy& accessPolicy() { return gPolicy; }
 void registerGdal() { configureAccess(AccessPolicy{}); }
 
 Traffic networkTraffic() {
+    if (!gPolicy.network) return {};  // GDAL keeps no statistics then
     char* json = VSINetworkStatsGetAsSerializedJSON(nullptr);
     CPLJSONDocument doc;
     const bool parsed = json && doc.LoadMemory(std::string(json));

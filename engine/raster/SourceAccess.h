@@ -18,8 +18,8 @@ namespace tessera::raster {
 struct AccessPolicy {
     /// --allow-network: URLs, GDAL service descriptions and connection strings, network drivers.
     bool network = false;
-    /// --allow-outside-files: VRT raw bands (any file's bytes as samples) and VRT sources outside the
-    /// VRT's folder.
+    /// --allow-outside-files: what a dataset reads outside the named file's folder: a VRT's raw
+    /// bands' files (any file's bytes as samples) and sources, other formats' listed files.
     bool outsideFiles = false;
     /// --network-timeout: the longest one request may take, connecting included.
     double timeoutSeconds = 30.0;
@@ -54,17 +54,18 @@ core::Result<Source> resolveSource(const std::string& name, const AccessPolicy& 
 core::Status checkFileList(char** files, const Source& source, const AccessPolicy& policy);
 
 /// Requests made and bytes downloaded through GDAL's network handlers since the process began
-/// (VSINetworkStats, on under policy.network; zero otherwise).
+/// (VSINetworkStats, on under policy.network; zero, and nothing asked of GDAL, otherwise).
 struct Traffic {
     std::int64_t requests = 0, bytes = 0;
+    Traffic operator-(const Traffic& earlier) const { return {requests - earlier.requests, bytes - earlier.bytes}; }
 };
 Traffic networkTraffic();
 
-/// What reading a source on a server took: its requests and bytes (networkTraffic() over the
-/// load, the probe and the VRT's reading included), and the load's wall time from the probe to
-/// its last row, which the command waited for (fetching and decoding).
+/// What reading a source on a server took: its traffic (networkTraffic() over the load, the probe
+/// and the VRT's reading included), and the load's wall time from the probe to its last row, which
+/// the command waited for (fetching and decoding).
 struct Fetched {
-    std::int64_t requests = 0, bytes = 0;
+    Traffic traffic;
     double waitMs = 0.0;
 };
 

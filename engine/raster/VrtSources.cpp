@@ -56,31 +56,39 @@ private:
     core::Status element(const CPLXMLNode* n, const std::filesystem::path& folder, int depth) {
         const std::string tag = n->pszValue;
         if (tag == "VRTRasterBand" && attribute(n, "subClass") == "VRTRawRasterBand" && !mPolicy.outsideFiles) {
-            const std::string file = attribute(n, "SourceFilename");
-            const bool relative = CPLGetXMLValue(n, "SourceFilename.relativeToVRT", "0") == std::string("1");
-            if (!liesWithin(relative ? (folder / file).string() : file, folder))
-                return refuse("band " + attribute(n, "band") + " is a raw band (VRTRawRasterBand) reading '" + file +
-                              "', outside the VRT's folder '" + folder.string() + "', as samples" + kOutsideHint);
+            const CPLXMLNode* file = CPLGetXMLNode(n, "SourceFilename");
+            if (file && !liesWithin(resolved(file, folder), folder))
+                return refuse("band " + attribute(n, "band") + " is a raw band (VRTRawRasterBand) reading '" +
+                              attribute(file, nullptr) + "', outside the VRT's folder '" + folder.string() + "', as samples" +
+                              kOutsideHint);
         }
         if (tag == "PixelFunctionLanguage" && std::strcmp(CPLGetXMLValue(n, nullptr, ""), "Python") == 0)
             return refuse("a band runs a Python pixel function, which is never run");
         if (tag != "SourceFilename" && tag != "SourceDataset") return core::Ok{};
-        const std::string text = CPLGetXMLValue(n, nullptr, "");
+        const std::string text = attribute(n, nullptr);
         if (text.rfind("<VRTDataset", 0) == 0) {  // a VRT inline as its source's name
             Xml inner(CPLParseXMLString(text.c_str()));
             if (!inner) return rasterError(ErrorCode::FileCorrupt, mName, "a VRT source is an inline VRT that does not parse");
             return nodes(inner.get(), folder, depth + 1);
         }
-        const bool relative = attribute(n, "relativeToVRT") == "1";
-        const std::string source = relative ? (folder / text).string() : text;
-        if (reachesNetwork(source) && !mPolicy.network)
+        const std::string source = resolved(n, folder);
+        const bool network = reachesNetwork(source);
+        if (network && !mPolicy.network)
             return refuse("source '" + text + "' reaches the network, which is off; --allow-network allows it");
         if (!mPolicy.outsideFiles && !liesWithin(source, folder))
             return refuse("source '" + text + "' lies outside the VRT's folder '" + folder.string() + "'" + kOutsideHint);
-        if (!reachesNetwork(source) && describedBy(source) == Description::Service && !mPolicy.network)
+        const Description described = describedBy(source);
+        if (!network && described == Description::Service && !mPolicy.network)
             return refuse("source '" + text + "' is a GDAL service description, whose tiles come from a server; "
                           "--allow-network allows it");
-        return describedBy(source) == Description::Vrt ? file(source, depth + 1) : core::Ok{};
+        return described == Description::Vrt ? file(source, depth + 1) : core::Ok{};
+    }
+
+    // A SourceFilename or SourceDataset as GDAL opens it: in the VRT's folder where relativeToVRT
+    // says so (GDAL compares attribute names without case: raw bands write "relativetoVRT").
+    static std::string resolved(const CPLXMLNode* source, const std::filesystem::path& folder) {
+        const std::string text = attribute(source, nullptr);
+        return attribute(source, "relativeToVRT") == "1" ? (folder / text).string() : text;
     }
 
     core::Error refuse(const std::string& what) const {

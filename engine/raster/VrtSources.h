@@ -16,8 +16,9 @@ enum class Description { None, Vrt, Service };
 Description describedBy(const std::string& gdalName);
 
 /// AccessRefused naming the VRT `name` and the band or source: a raw band's file (any file's bytes
-/// as samples) or a source outside the VRT's folder, unless policy.outsideFiles; a source that reaches the network unless
-/// policy.network; a Python pixel function always. Nested VRTs (8 deep at most) are read alike.
+/// as samples) or a source outside the VRT's folder, unless policy.outsideFiles; a source that
+/// reaches the network unless policy.network; a Python pixel function always. Nested VRTs (8 deep
+/// at most) are read alike.
 core::Status checkVrt(const std::string& gdalName, const std::string& name, const AccessPolicy& policy);
 
 }  // namespace tessera::raster

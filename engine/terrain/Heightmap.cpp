@@ -111,6 +111,30 @@ bool pastBudget(std::int64_t width, std::int64_t height, const HeightmapOptions&
     return options.memoryBudget > 0 && width * height * std::int64_t(sizeof(float)) > options.memoryBudget;
 }
 
+struct LocalFile {
+    DeclaredSize declared;
+    bool exr = false;  // OpenEXR, which OpenImageIO reads whole
+};
+
+// A file on this machine before any decoder sees it: there, not a folder, not empty, and its
+// container's declared sizes within the file and the size limit.
+core::Result<LocalFile> checkLocalFile(const std::filesystem::path& path, const HeightmapOptions& options, const std::string& name) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return rasterError(ErrorCode::FileUnreadable, name, "no such file");
+    if (std::filesystem::is_directory(path, ec)) return rasterError(ErrorCode::FileUnreadable, name, "is a directory");
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    if (size == 0) return rasterError(ErrorCode::FileCorrupt, name, "file is empty");
+    std::ifstream file(path, std::ios::binary);
+    const ReadAt read = [&](std::uint64_t offset, void* out, std::size_t n) {
+        file.clear();
+        return bool(file.seekg(static_cast<std::streamoff>(offset)).read(static_cast<char*>(out), static_cast<std::streamsize>(n)));
+    };
+    const auto declared = checkDeclared(read, size, name, options);
+    if (!declared) return declared.error();
+    char magic[4] = {};
+    return LocalFile{declared.value(), read(0, magic, sizeof magic) && raster::isExr(std::string_view(magic, sizeof magic))};
+}
+
 }  // namespace
 
 // What every way of loading shares once the samples are in metres: the checks that need all of
@@ -236,40 +260,27 @@ core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const
     const raster::Traffic before = raster::networkTraffic();
     auto source = raster::resolveSource(name, raster::accessPolicy());
     if (!source) return source.error();
-    LoadSink sink(options, name);
-    if (!source.value().local || source.value().network) {
-        auto map = sink.finish(raster::streamGdal(source.value(), request(options), sink));
-        if (map && source.value().network) {
-            const raster::Traffic after = raster::networkTraffic();
-            map.value().mFetched = raster::Fetched{after.requests - before.requests, after.bytes - before.bytes,
-                                                   std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
+    if (source.value().local) {
+        auto file = checkLocalFile(path, options, name);
+        if (!file) return file.error();
+        if (file.value().exr) {
+            const DeclaredSize d = file.value().declared;
+            if (pastBudget(d.width, d.height, options))
+                return rasterError(ErrorCode::UnsupportedFormat, name,
+                                   "OpenEXR is read whole, and its " + std::to_string(d.width) + "x" + std::to_string(d.height) +
+                                       " heights are past the memory budget of " + bytesText(options.memoryBudget) +
+                                       "; convert it to GeoTIFF (gdal_translate) or raise the budget");
+            auto r = raster::readExr(name, request(options));
+            if (!r) return r.error();
+            return fromRaster(std::move(r).value(), options, name);
         }
-        return map;
     }
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) return rasterError(ErrorCode::FileUnreadable, name, "no such file");
-    if (std::filesystem::is_directory(path, ec)) return rasterError(ErrorCode::FileUnreadable, name, "is a directory");
-    const std::uint64_t size = std::filesystem::file_size(path, ec);
-    if (size == 0) return rasterError(ErrorCode::FileCorrupt, name, "file is empty");
-    std::ifstream file(path, std::ios::binary);
-    const ReadAt read = [&](std::uint64_t offset, void* out, std::size_t n) {
-        file.clear();
-        return bool(file.seekg(static_cast<std::streamoff>(offset)).read(static_cast<char*>(out), static_cast<std::streamsize>(n)));
-    };
-    const auto declared = checkDeclared(read, size, name, options);
-    if (!declared) return declared.error();
-    char magic[4] = {};
-    if (read(0, magic, sizeof magic) && raster::isExr(std::string_view(magic, sizeof magic))) {
-        if (pastBudget(declared.value().width, declared.value().height, options))
-            return rasterError(ErrorCode::UnsupportedFormat, name,
-                               "OpenEXR is read whole, and its " + std::to_string(declared.value().width) + "x" +
-                                   std::to_string(declared.value().height) + " heights are past the memory budget of " +
-                                   bytesText(options.memoryBudget) + "; convert it to GeoTIFF (gdal_translate) or raise the budget");
-        auto r = raster::readExr(name, request(options));
-        if (!r) return r.error();
-        return fromRaster(std::move(r).value(), options, name);
-    }
-    return sink.finish(raster::streamGdal(source.value(), request(options), sink));
+    LoadSink sink(options, name);
+    auto map = sink.finish(raster::streamGdal(source.value(), request(options), sink));
+    if (map && source.value().network)
+        map.value().mFetched = raster::Fetched{raster::networkTraffic() - before,
+                                               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
+    return map;
 }
 
 core::Result<Heightmap> Heightmap::decode(std::string_view bytes, const std::string& name, const HeightmapOptions& options) {
@@ -338,7 +349,7 @@ std::string Heightmap::describe() const {
         line += "; " + std::to_string(mFilledVoids) + " voids filled by inverse-distance interpolation from their rims";
     if (mOutOfCore) line += "; out of core: read by blocks into a mapped scratch file";
     if (mFetched)
-        line += "; from a server: " + std::to_string(mFetched->requests) + " requests, " + bytesText(mFetched->bytes) +
+        line += "; from a server: " + std::to_string(mFetched->traffic.requests) + " requests, " + bytesText(mFetched->traffic.bytes) +
                 ", " + number(std::round(mFetched->waitMs)) + " ms";
     return line;
 }
