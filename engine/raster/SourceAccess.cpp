@@ -174,6 +174,7 @@ bool liesWithin(const std::filesystem::path& path, const std::filesystem::path& 
 }
 
 core::Result<Source> resolveSource(const std::string& name, const AccessPolicy& policy) {
+    registerGdal();  // the probe and the VRT walk are GDAL reads, beneath its configuration
     Source s;
     s.name = name;
     s.gdalName = name;

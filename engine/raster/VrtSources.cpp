@@ -103,6 +103,7 @@ private:
 }  // namespace
 
 Description describedBy(const std::string& gdalName) {
+    registerGdal();
     ErrorCapture quiet;  // what cannot be opened here is the reader's to report
     VSILFILE* f = VSIFOpenL(gdalName.c_str(), "rb");
     if (!f) return Description::None;

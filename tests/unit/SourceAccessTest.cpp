@@ -61,11 +61,13 @@ TEST(SourceAccessTest, AUrlIsReadByRangeRequestsOnlyWhenTheNetworkIsAllowed) {
     const auto archive = raster::resolveSource("/vsizip/" + kBad + "/none.zip/a.tif", off);
     ASSERT_TRUE(archive) << archive.error().message;  // an archive of a local file is local
     EXPECT_FALSE(archive.value().network);
-    // With the network allowed the name is classified before anything is fetched: a URL whose
-    // probe fails is unreachable, not refused.
+    // A policy that allows the network passes Tessera's check, but GDAL, configured here with the
+    // default policy, still fetches nothing: the probe finds the URL unreachable, and says why.
     const auto unreachable = raster::resolveSource("http://127.0.0.1:1/dem.tif", on);
     ASSERT_FALSE(unreachable);
     EXPECT_EQ(unreachable.error().code, core::ErrorCode::SourceUnreachable);
+    EXPECT_NE(unreachable.error().message.find("network access is off"), std::string::npos)
+        << unreachable.error().message;
 }
 
 TEST(SourceAccessTest, AServiceDescriptionAndAVrtAreKnownByTheirFirstBytes) {
