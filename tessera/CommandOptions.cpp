@@ -39,6 +39,19 @@ void addAccessOptions(CLI::App& app, raster::AccessPolicy& policy) {
     app.add_option("--network-timeout", policy.timeoutSeconds, "seconds one network request may take, connecting included")
         ->check(CLI::Range(0.1, 3600.0))
         ->capture_default_str();
+    policy.cache.folder = raster::defaultCacheFolder();
+    app.add_option("--cache", policy.cache.folder, "folder where blocks read from servers are kept between runs")
+        ->capture_default_str();
+    app.add_option_function<std::int64_t>(
+           "--cache-size", [&policy](const std::int64_t& mib) { policy.cache.maxBytes = mib << 20; },
+           "MiB the cache folder may hold, least recently read entries going first (0: no cache)")
+        ->check(CLI::Range(std::int64_t(0), std::int64_t(1) << 24))
+        ->default_str(std::to_string(policy.cache.maxBytes >> 20));
+    app.add_option("--cache-max-age", policy.cache.maxAgeHours,
+                   "hours an entry lasts where its server cannot say whether it changed (the tiles behind a service "
+                   "description); entries of a server that validates them (ETag, Last-Modified) last until it changes")
+        ->check(CLI::Range(0.0, 1e6))
+        ->capture_default_str();
 }
 
 void addTerrainOptions(CLI::App& app, TerrainOptions& o) {

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/bench/Report.h"
 #include "engine/gl/HeadlessContext.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/render/ImageFile.h"
@@ -95,8 +96,7 @@ nlohmann::json heightmapJson(const terrain::Heightmap& m, const glm::dvec3& worl
     j["texel_size_source"] = m.spacingSource();
     j["voids_filled"] = m.filledVoids();
     j["world_offset"] = {worldOffset.x, worldOffset.y, worldOffset.z};
-    if (const auto& f = m.fetched())
-        j["network"] = {{"requests", f->traffic.requests}, {"bytes_fetched", f->traffic.bytes}, {"wait_ms", f->waitMs}};
+    if (const auto& f = m.fetched()) j["network"] = bench::fetchedJson(*f);
     if (const auto& g = m.geo()) {
         j["crs"] = g->crs;
         j["geographic"] = g->geographic;

@@ -345,6 +345,7 @@ core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std
     // rings only under equal spacing).
     run.heightTiles = r.heightTiles();
     run.mapBytes = map.bytes();
+    run.fetched = map.fetched();
     if (const terrain::ErrorBounds* b = r.terrain().bounds()) {
         run.boundsBuildMs = b->buildMs;
         run.boundsBytes = b->bytes();

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "engine/gl/ContextInfo.h"
 #include "engine/gl/OffscreenTarget.h"
 #include "engine/math/Camera.h"
+#include "engine/raster/SourceAccess.h"
 #include "engine/render/HeightTiles.h"
 #include "engine/render/ImageFile.h"
 #include "engine/render/RenderKey.h"
@@ -137,6 +139,7 @@ struct HeightmapRun {
     std::int64_t boundsBytes = 0;      // what they hold
     std::int64_t boundsPeakBytes = 0;  // the most building them held at once (ErrorBounds::peakBytes)
     std::int64_t mapBytes = 0;         // the heights in memory
+    std::optional<raster::Fetched> fetched;  // the map's reading from a server
     render::HeightTiles heightTiles;  // how the frames held the heights
     bool errorTables = false;    // the error tables were built (an error-bounded sweep ran)
     int patches = 0;  // base patches

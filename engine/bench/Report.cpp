@@ -143,6 +143,14 @@ std::string plotScript(const std::string& data, const std::string& png, const st
 
 }  // namespace
 
+nlohmann::json fetchedJson(const raster::Fetched& f) {
+    nlohmann::json cache;
+    if (f.cache)
+        cache = {{"hits", f.cache->hits}, {"misses", f.cache->misses}, {"discarded", f.cache->discarded},
+                 {"bytes_read", f.cache->bytesRead}, {"bytes_written", f.cache->bytesWritten}};
+    return {{"requests", f.traffic.requests}, {"bytes_fetched", f.traffic.bytes}, {"wait_ms", f.waitMs}, {"cache", cache}};
+}
+
 std::vector<Summary> summarize(const HeightmapRun& run) {
     std::map<std::pair<int, float>, std::vector<const FrameRecord*>> groups;
     std::vector<std::pair<int, float>> order;
@@ -238,6 +246,12 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
               " built in " + num(run.boundsBuildMs, 1) + " ms, holding " + megabytes(run.boundsBytes) +
               (run.boundsPeakBytes >= 0 ? ", at most " + megabytes(run.boundsPeakBytes) + " while built" : "") + " (the map: " +
               megabytes(run.mapBytes) + ")" +
+              (run.fetched ? "; read from a server in " + num(run.fetched->waitMs, 0) + " ms: " +
+                                 std::to_string(run.fetched->traffic.requests) + " requests, " + megabytes(run.fetched->traffic.bytes) +
+                                 (run.fetched->cache ? ", " + std::to_string(run.fetched->cache->hits) + " blocks from the cache, " +
+                                                           std::to_string(run.fetched->cache->misses) + " fetched"
+                                                     : "")
+                           : "") +
               (run.heightTiles.tiled() ? "; heights past the texture limit in " + std::to_string(run.heightTiles.count.x) + " x " +
                                              std::to_string(run.heightTiles.count.y) + " tiles of " + std::to_string(run.heightTiles.side.x) +
                                              " x " + std::to_string(run.heightTiles.side.y) + " texels"
@@ -261,6 +275,7 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
                                   {"bounds_bytes", run.boundsBytes},
                                   {"bounds_peak_bytes", run.boundsPeakBytes < 0 ? nlohmann::json() : nlohmann::json(run.boundsPeakBytes)},
                                   {"map_bytes", run.mapBytes},
+                                  {"network", run.fetched ? fetchedJson(*run.fetched) : nlohmann::json()},
                                   {"height_tiles", run.heightTiles.tiled() ? nlohmann::json{{"side", {run.heightTiles.side.x, run.heightTiles.side.y}},
                                                                                             {"count", {run.heightTiles.count.x, run.heightTiles.count.y}}}
                                                                            : nlohmann::json()},

@@ -7,8 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "engine/bench/Benchmark.h"
 #include "engine/core/Result.h"
+#include "engine/raster/SourceAccess.h"
 
 namespace tessera::bench {
 
@@ -32,6 +35,10 @@ struct Summary {
 };
 
 std::vector<Summary> summarize(const HeightmapRun& run);
+
+/// A map's reading from a server, as --stats and results.json give it: requests, bytes, the wait,
+/// and the block cache's hits, misses and discarded entries (null with the cache off).
+nlohmann::json fetchedJson(const raster::Fetched& fetched);
 
 /// The configuration meeting the run's target (meetsTarget()) with the fewest triangles, if any does.
 std::optional<Summary> headline(const std::vector<Summary>& summaries, terrain::LodPolicy policy);

@@ -12,6 +12,7 @@
 #include <glm/vec2.hpp>
 
 #include "engine/core/Result.h"
+#include "engine/raster/BlockCache.h"
 #include "engine/raster/ElevationEncoding.h"
 
 namespace tessera::raster {
@@ -34,6 +35,7 @@ struct Raster {
     double noDataValue = 0.0;
     std::optional<GeoReference> geo;
     std::vector<std::string> warnings;
+    std::optional<CacheCounts> cache;  // a server's source read through the block cache
 };
 
 /// What the caller wants read: limits to check before any pixel is, and how to decode colour.

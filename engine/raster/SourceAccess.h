@@ -8,10 +8,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "engine/core/Result.h"
+#include "engine/raster/BlockCache.h"
 
 namespace tessera::raster {
 
@@ -23,6 +25,8 @@ struct AccessPolicy {
     bool outsideFiles = false;
     /// --network-timeout: the longest one request may take, connecting included.
     double timeoutSeconds = 30.0;
+    /// --cache, --cache-size, --cache-max-age: where blocks read from a server are kept.
+    CachePolicy cache;
 };
 
 /// Sets GDAL's configuration for `policy` and registers its drivers. Only the first call in a
@@ -63,10 +67,12 @@ Traffic networkTraffic();
 
 /// What reading a source on a server took: its traffic (networkTraffic() over the load, the probe
 /// and the VRT's reading included), and the load's wall time from the probe to its last row, which
-/// the command waited for (fetching and decoding).
+/// the command waited for (fetching, decoding and the cache's reading), and what the block cache
+/// found, where it was on.
 struct Fetched {
     Traffic traffic;
     double waitMs = 0.0;
+    std::optional<CacheCounts> cache;
 };
 
 /// Whether `text` reaches the network: a scheme://, a network /vsi handler, anywhere in it.

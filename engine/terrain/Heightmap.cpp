@@ -276,10 +276,13 @@ core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const
         }
     }
     LoadSink sink(options, name);
-    auto map = sink.finish(raster::streamGdal(source.value(), request(options), sink));
+    auto read = raster::streamGdal(source.value(), request(options), sink);
+    const auto cache = read ? read.value().cache : std::nullopt;
+    auto map = sink.finish(std::move(read));
     if (map && source.value().network)
         map.value().mFetched = raster::Fetched{raster::networkTraffic() - before,
-                                               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()};
+                                               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
+                                               cache};
     return map;
 }
 
@@ -350,7 +353,11 @@ std::string Heightmap::describe() const {
     if (mOutOfCore) line += "; out of core: read by blocks into a mapped scratch file";
     if (mFetched)
         line += "; from a server: " + std::to_string(mFetched->traffic.requests) + " requests, " + bytesText(mFetched->traffic.bytes) +
-                ", " + number(std::round(mFetched->waitMs)) + " ms";
+                ", " + number(std::round(mFetched->waitMs)) + " ms" +
+                (mFetched->cache ? "; block cache: " + std::to_string(mFetched->cache->hits) + " hit, " +
+                                       std::to_string(mFetched->cache->misses) + " missed" +
+                                       (mFetched->cache->discarded ? ", " + std::to_string(mFetched->cache->discarded) + " discarded" : "")
+                                 : "");
     return line;
 }
 

@@ -28,6 +28,15 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// The block cache's entries in the test's cache folder.
+int cacheEntries() {
+    const fs::path folder = tessera::test::scratchDir() / "cache";
+    int n = 0;
+    if (fs::exists(folder))
+        for (const auto& e : fs::recursive_directory_iterator(folder)) n += e.path().extension() == ".blk";
+    return n;
+}
+
 std::string readAll(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), {}};
@@ -96,9 +105,11 @@ struct Command {
     double seconds = 0.0;
 };
 
+// The command in the test's scratch folder's own cache (--cache), never the user's.
 Command tessera(const std::string& args) {
     const auto start = Clock::now();
-    FILE* pipe = popen((TESSERA_BINARY " " + args + " 2>&1").c_str(), "r");
+    const std::string cache = (tessera::test::scratchDir() / "cache").string();
+    FILE* pipe = popen((TESSERA_BINARY " " + args + " --cache " + cache + " 2>&1").c_str(), "r");
     Command run;
     if (!pipe) return run;
     char buffer[4096];
@@ -182,6 +193,45 @@ TEST_F(NetworkTest, ACogByUrlGivesTheLocalFilesFrameByteForByte) {
     EXPECT_EQ(network["requests"].get<int>(), server.requests());
     EXPECT_GT(network["bytes_fetched"].get<std::int64_t>(), 100000);  // a 1025² DEFLATE float map
     EXPECT_GT(network["wait_ms"].get<double>(), 0.0);
+    EXPECT_EQ(network["cache"]["hits"], 0);
+    EXPECT_EQ(network["cache"]["misses"], cacheEntries());
+}
+
+// A second run reads its rows from the block cache: the server answers only the revalidation and
+// the header, and the frame is the same. An entry altered on disk is found, deleted and fetched
+// again, and the frame is still the same.
+TEST_F(NetworkTest, ASecondRunReadsTheCacheAndAnAlteredEntryIsFetchedAgain) {
+    Server server(mRoot, {});
+    ASSERT_TRUE(server.up());
+    const std::string remote = "render --allow-network --heightmap " + server.url("hills.tif") + kFrame;
+    const auto run = [&](const std::string& name) {
+        const Command c = tessera(remote + "--out " + out(name + ".png").string() + " --stats " + out(name + ".json").string());
+        EXPECT_EQ(c.status, 0) << c.output;
+        return nlohmann::json::parse(readAll(out(name + ".json")))["heightmap"]["network"];
+    };
+    const auto first = run("first");
+    const int fetched = first["cache"]["misses"].get<int>();
+    ASSERT_GT(fetched, 0);
+    ASSERT_EQ(cacheEntries(), fetched);
+    const int before = server.requests();
+    const auto second = run("second");
+    EXPECT_EQ(second["cache"]["hits"], fetched);
+    EXPECT_EQ(second["cache"]["misses"], 0);
+    EXPECT_EQ(second["requests"].get<int>(), server.requests() - before);
+    // The probe, the revalidation and the COG's header: a few kilobytes, not the map's rows.
+    EXPECT_LT(second["bytes_fetched"].get<std::int64_t>() * 20, first["bytes_fetched"].get<std::int64_t>()) << second.dump();
+    EXPECT_EQ(readAll(out("first.png")), readAll(out("second.png")));
+    for (const auto& e : fs::recursive_directory_iterator(tessera::test::scratchDir() / "cache"))
+        if (e.path().extension() == ".blk") {
+            std::fstream f(e.path(), std::ios::binary | std::ios::in | std::ios::out);
+            f.seekp(static_cast<std::streamoff>(fs::file_size(e.path()) / 2));
+            f.put('\x7f');
+            break;
+        }
+    const auto third = run("third");
+    EXPECT_EQ(third["cache"]["discarded"], 1);
+    EXPECT_EQ(third["cache"]["misses"], 1);
+    EXPECT_EQ(readAll(out("first.png")), readAll(out("third.png")));
 }
 
 TEST_F(NetworkTest, WithoutAllowNetworkNothingIsRequested) {
@@ -210,6 +260,7 @@ TEST_F(NetworkTest, CorruptBytesAreRefusedAsCorrupt) {
     EXPECT_EQ(run.status, 2) << run.output;
     EXPECT_NE(run.output.find("[FileCorrupt]: heightmap '" + server.url("hills.tif") + "': not a readable image"), std::string::npos)
         << run.output;
+    EXPECT_EQ(cacheEntries(), 0);
 }
 
 // A server that accepts and never answers: one request's timeout (1 s here), then exit 2. The
@@ -232,6 +283,7 @@ TEST_F(NetworkTest, AServerGoingAwayMidReadNamesTheUrl) {
     EXPECT_EQ(run.status, 2) << run.output;
     EXPECT_NE(run.output.find("[SourceUnreachable]: heightmap '" + server.url("hills.tif") + "'"), std::string::npos) << run.output;
     EXPECT_FALSE(fs::exists(out("x.png")));
+    EXPECT_EQ(cacheEntries(), 0);  // the one band of rows was never read whole
 }
 
 // Between two runs the served map changes: the second run draws the new map, as its local file does.
@@ -260,6 +312,20 @@ TEST_F(NetworkTest, XyzTilesThroughAServiceDescriptionGiveTheLocalFilesFrame) {
     ASSERT_EQ(tiles.status, 0) << tiles.output;
     EXPECT_EQ(readAll(out("local.png")), readAll(out("tiles.png"))) << "the frames differ";
     EXPECT_EQ(server.requests(), 16);  // each tile once
+    // Again, within the cache's age: every row from the cache, no tile fetched.
+    const Command again = tessera("render --allow-network --heightmap " + (mRoot / "tiles.xml").string() + terrarium + "--out " +
+                                  out("again.png").string() + " --stats " + out("again.json").string());
+    ASSERT_EQ(again.status, 0) << again.output;
+    EXPECT_EQ(server.requests(), 16);
+    EXPECT_EQ(readAll(out("local.png")), readAll(out("again.png")));
+    const auto cache = nlohmann::json::parse(readAll(out("again.json")))["heightmap"]["network"]["cache"];
+    EXPECT_EQ(cache["misses"], 0);
+    EXPECT_GT(cache["hits"].get<int>(), 0);
+    // With an age of 0 h the tiles are fetched again: nothing says they did not change.
+    const Command expired = tessera("render --allow-network --cache-max-age 0 --heightmap " + (mRoot / "tiles.xml").string() +
+                                    terrarium + "--out " + out("expired.png").string());
+    ASSERT_EQ(expired.status, 0) << expired.output;
+    EXPECT_EQ(server.requests(), 32);
 }
 
 // With the network off (the default policy, in this process), GDAL's /vsicurl/ itself refuses a

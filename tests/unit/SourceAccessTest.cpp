@@ -81,7 +81,7 @@ TEST(SourceAccessTest, AServiceDescriptionAndAVrtAreKnownByTheirFirstBytes) {
 // gate on raw VRT bands: there the VRT walk is the one check, which the bad-input corpus runs.)
 TEST(SourceAccessTest, GdalItselfRefusesWhatTheDefaultPolicyRefuses) {
     raster::registerGdal();
-    EXPECT_FALSE(raster::configureAccess(raster::AccessPolicy{true, true, 1.0}));
+    EXPECT_FALSE(raster::configureAccess(raster::AccessPolicy{true, true, 1.0, {}}));
     EXPECT_FALSE(raster::accessPolicy().network);
     EXPECT_EQ(GetGDALDriverManager()->GetDriverByName("WMS"), nullptr);
     EXPECT_EQ(GetGDALDriverManager()->GetDriverByName("HTTP"), nullptr);
