@@ -61,7 +61,7 @@ tessera_module(math
 tessera_module(raster
   SOURCES engine/raster/Raster.cpp engine/raster/ElevationEncoding.cpp engine/raster/GeoReference.cpp
           engine/raster/GdalRaster.cpp engine/raster/ExrRaster.cpp engine/raster/VoidFill.cpp
-          engine/raster/SourceAccess.cpp engine/raster/VrtSources.cpp engine/raster/BlockCache.cpp
+          engine/raster/SourceAccess.cpp engine/raster/VrtSources.cpp engine/raster/BlockCache.cpp engine/raster/Imagery.cpp
   DEPS tessera_core glm::glm GDAL::GDAL PkgConfig::OIIO)
 tessera_module(terrain
   SOURCES engine/terrain/TessLevels.cpp engine/terrain/PrimitiveCount.cpp engine/terrain/Heightmap.cpp
@@ -90,6 +90,7 @@ tessera_module(gl
 target_compile_definitions(tessera_gl PRIVATE TESSERA_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 tessera_module(render
   SOURCES engine/render/RenderKey.cpp engine/render/ProgramCache.cpp engine/render/TerrainRenderer.cpp engine/render/HeightTiles.cpp engine/render/HeightResidency.cpp
+          engine/render/ImageryTexture.cpp
           engine/render/ImageFile.cpp engine/render/Accuracy.cpp engine/render/RingCapture.cpp engine/render/FramePlan.cpp
           engine/render/Supersample.cpp engine/render/LodInputs.cpp engine/render/Present.cpp engine/render/TableTexture.cpp
           engine/render/EffectParams.cpp engine/render/Particles.cpp engine/render/Meshes.cpp engine/render/ObjectPass.cpp

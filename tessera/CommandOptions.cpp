@@ -59,6 +59,10 @@ void addTerrainOptions(CLI::App& app, TerrainOptions& o) {
                    "heightmap: any raster GDAL reads (GeoTIFF, SRTM .hgt, PNG, VRT, ...) or OpenEXR; with --allow-network "
                    "also an http(s) URL, a GDAL connection string or a GDAL_WMS service description")
         ->required();
+    app.add_option("--imagery", o.imagery,
+                   "an 8-bit RGB (or grey) image draped over the map as its colour: a file, or with --allow-network a URL or "
+                   "service description; placed by both georeferencings (reprojected where the CRSs differ), else stretched "
+                   "over the map");
     addHeightScaleOptions(app, o);
     app.add_option("--patch-texels", o.patchTexels, "patch side in texels (up to 64 segments each)")
         ->capture_default_str();
@@ -168,6 +172,7 @@ terrain::HeightmapOptions heightmapOptions(const TerrainOptions& o, int maxSide)
 
 void setSceneTerrain(const TerrainOptions& o, scene::Scene& sc) {
     sc.heightmap = o.heightmap;
+    sc.imagery = o.imagery;
     sc.heightmapOptions = heightmapOptions(o, 16384);
     sc.patchTexels = o.patchTexels;
     sc.patchLevels = o.patchLevels;
@@ -189,6 +194,18 @@ core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& sc, int 
     auto map = loadHeightmap(sc.heightmap, options);
     if (!map && !sc.source.empty()) return core::Error{map.error().code, "scene '" + sc.source + "': " + map.error().message};
     return map;
+}
+
+core::Result<std::optional<raster::Imagery>> loadSceneImagery(const scene::Scene& sc, const terrain::Heightmap& map,
+                                                              const gl::ContextInfo& info) {
+    if (sc.imagery.empty()) return std::optional<raster::Imagery>{};
+    auto imagery = raster::loadImagery(sc.imagery.string(), {map.width(), map.height(), map.geo(), std::min(info.maxTextureSize, 8192)});
+    if (!imagery)
+        return sc.source.empty() ? imagery.error() : core::Error{imagery.error().code, "scene '" + sc.source + "': " + imagery.error().message};
+    for (const auto& w : imagery.value().warnings) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
+    std::fprintf(stderr, "tessera: imagery '%s': %dx%d, %s\n", sc.imagery.c_str(), imagery.value().width, imagery.value().height,
+                 imagery.value().alignment.c_str());
+    return std::optional<raster::Imagery>(std::move(imagery).value());
 }
 
 void addTextureLimitOption(CLI::App& app, int& limit) {

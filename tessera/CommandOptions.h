@@ -20,6 +20,7 @@ namespace tessera::cli {
 
 struct TerrainOptions {
     std::string heightmap;
+    std::string imagery;  // --imagery: draped over the map (scene [terrain] imagery)
     double heightScale = 1.0;
     double heightOffset = 0.0;
     std::vector<double> texelSize;  // one (east = south) or two (east, south); none: from the file
@@ -54,6 +55,10 @@ core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path
 /// out of core past memoryBudget bytes (0: none); an error names the scene file it came from
 /// (none for a scene made from options).
 core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxSide, std::int64_t memoryBudget = 0);
+/// The scene's imagery on `map`, at most the context's texture side and 8192 (none where the
+/// scene names none), its warnings and placement printed.
+core::Result<std::optional<raster::Imagery>> loadSceneImagery(const scene::Scene& scene, const terrain::Heightmap& map,
+                                                              const gl::ContextInfo& info);
 
 /// --height-budget: at most N MB of the map's heights on the GPU (TerrainRenderer::create()) and
 /// in memory (HeightmapOptions::memoryBudget); 0 unset

@@ -133,6 +133,10 @@ int run(const FlyOptions& o) {
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);
     if (!renderer) return report(renderer.error());
     describeResidency(renderer.value());
+    auto imagery = loadSceneImagery(sc, m, info);
+    if (!imagery) return report(imagery.error());
+    if (imagery.value()) renderer.value().setImagery(*imagery.value());
+    imagery.value().reset();  // on the GPU now
 
     std::optional<bench::FlightPath> path;
     if (!o.play.empty()) {

@@ -62,6 +62,9 @@ int run(const std::string& scenePath, const std::string& out) {
     if (!tiles) return report(tiles.error());
     render::FrameRequest r = render::withHeightTiles(
         render::frameRequest(settings, terrainData.value(), info.maxTessLevel, s.width, s.height), tiles.value());
+    auto imagery = loadSceneImagery(s, map.value(), info);
+    if (!imagery) return report(imagery.error());
+    if (imagery.value()) r.imagery = {imagery.value()->width, imagery.value()->height};
     r.msaa = s.msaa;
     r.supersample = s.supersample;
     r.floatDepth = camera.depth == math::DepthMode::ReversedZ;

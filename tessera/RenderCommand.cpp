@@ -169,6 +169,10 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);
     if (!renderer) return fail(renderer.error());
     describeResidency(renderer.value());
+    auto imagery = loadSceneImagery(sc, map.value(), info);
+    if (!imagery) return fail(imagery.error());
+    if (imagery.value()) renderer.value().setImagery(*imagery.value());
+    imagery.value().reset();  // on the GPU now
     const bool reversed = desc.depth == math::DepthMode::ReversedZ;
     const int n = sc.supersample;
     auto target = gl::OffscreenTarget::create(sc.width * n, sc.height * n, sc.msaa, false, reversed,

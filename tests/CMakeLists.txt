@@ -32,7 +32,7 @@ gtest_discover_tests(tessera_unit_tests PROPERTIES LABELS unit)
 add_executable(tessera_gl_tests
   gl/GlTestEnvironment.cpp gl/ContextGLTest.cpp gl/ProgramGLTest.cpp gl/PrimitiveCountGLTest.cpp
   gl/TerrainFrameGLTest.cpp gl/GoldenGLTest.cpp gl/ImageCompare.cpp gl/PolicyGLTest.cpp gl/BenchmarkGLTest.cpp
-  gl/TestTerrain.cpp gl/RingCaptureGLTest.cpp gl/PlanGLTest.cpp gl/ContourAntialiasingGLTest.cpp
+  gl/TestTerrain.cpp gl/RingCaptureGLTest.cpp gl/PlanGLTest.cpp gl/ContourAntialiasingGLTest.cpp gl/ImageryGLTest.cpp
   gl/ParticlesGLTest.cpp gl/ObjectsGLTest.cpp gl/TriangleBudgetGLTest.cpp gl/EdgesGLTest.cpp gl/NearPlaneGLTest.cpp)
 target_link_libraries(tessera_gl_tests PRIVATE tessera_bench tessera_scene tessera_test_support tessera_warnings)
 target_compile_definitions(tessera_gl_tests PRIVATE

@@ -2,6 +2,7 @@
 // for the radii of curvature behind metres per degree.
 #include "engine/raster/GeoReference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -54,6 +55,11 @@ core::Result<GeoGrid> readGeoGrid(GDALDataset& dataset, const std::string& name,
     GeoGrid grid;
     GeoReference geo;
     geo.crs = crsName(*srs);
+    char* wkt = nullptr;
+    srs->exportToWkt(&wkt);
+    geo.wkt = wkt ? wkt : "";
+    CPLFree(wkt);
+    std::copy(gt, gt + 6, geo.transform.begin());
     grid.flipX = gt[1] < 0.0;
     grid.flipZ = gt[5] > 0.0;
     // The centre of the north-west texel, which is texel (0, 0) once the reader has flipped.

@@ -3,6 +3,7 @@
 // where the file is georeferenced, its spacing and placement.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -25,6 +26,8 @@ struct GeoReference {
     glm::dvec2 spacing{1.0};   // metres between texel centres, east and south
     double latitude = 0.0;     // geographic: the latitude (degrees) the spacing is taken at
     double metresPerUnit = 1.0;  // projected: the CRS's linear unit
+    std::string wkt;             // the CRS as WKT, and the file's geotransform in its units:
+    std::array<double, 6> transform{};  // what imagery is warped onto (Imagery.h)
 };
 
 struct Raster {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "engine/render/ImageryTexture.h"
 #include "engine/render/TableTexture.h"
 #include "engine/terrain/ErrorBounds.h"
 #include "engine/terrain/RingPatterns.h"
@@ -186,6 +187,7 @@ FramePlan planFrame(const FrameRequest& r) {
         plan.buffers.push_back({FrameBuffer::Heightmap, r.heightTiles.bytes(r.mapWidth, r.mapHeight)});
         if (r.heightTiles.resident()) plan.buffers.push_back({FrameBuffer::HeightSlots, std::int64_t(r.heightTiles.layers()) * 4});
         if (r.pyramid.present()) plan.buffers.push_back({FrameBuffer::HeightPyramid, r.pyramid.bytes()});
+        if (r.key.effects & kEffectImagery) plan.buffers.push_back({FrameBuffer::Imagery, imageryBytes(r.imagery)});
         plan.buffers.push_back({FrameBuffer::PatchCorners, patches * 4 * 8});
         // A frame draws at most one patch per base patch.
         plan.buffers.push_back({FrameBuffer::DrawnPatches, kNodeHeaderBytes + base * kNodeBytes});

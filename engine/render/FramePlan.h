@@ -24,6 +24,7 @@ namespace tessera::render {
     X(Heightmap, "heightmap texture")                      \
     X(HeightSlots, "height tile slots")                    \
     X(HeightPyramid, "height pyramid texture")             \
+    X(Imagery, "imagery texture")                          \
     X(PatchCorners, "patch corners")                       \
     X(DrawnPatches, "drawn patches")                       \
     X(DrawnPatchCorners, "drawn patch corners")            \
@@ -58,6 +59,7 @@ struct FrameRequest {
     int mapWidth = 0, mapHeight = 0;
     HeightTiles heightTiles;  // how the renderer holds the map's heights
     PyramidTiles pyramid;     // and the pyramid above them
+    glm::ivec2 imagery{0};    // the draped image's size (with the imagery effect)
     const terrain::PatchTree* tree = nullptr;
     int maxTessLevel = 64;
     int particleCount = 0;  // with the particles effect

@@ -104,7 +104,8 @@ std::vector<RenderKey> RenderKey::all() {
             constexpr std::uint32_t kSurface = kEffectMaterials | kEffectContours | kEffectFog | kEffectEdges;
             for (Shading s : kShadings)
                 for (std::uint32_t e : {std::uint32_t(kEffectMaterials), std::uint32_t(kEffectContours), std::uint32_t(kEffectFog),
-                                        std::uint32_t(kEffectEdges), kSurface | kEffectLodColour | kEffectCulling})
+                                        std::uint32_t(kEffectEdges), kSurface | kEffectLodColour | kEffectCulling,
+                                        std::uint32_t(kEffectImagery), kEffectImagery | kEffectWorldPosition | kEffectFog})
                     keys.push_back({s, sp, p, e});
         }
     return keys;

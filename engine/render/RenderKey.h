@@ -61,7 +61,9 @@ enum Need : unsigned {
 // for a tree whose coarse levels sample it (terrain/HeightPyramid.h), and resident tiles, past a
 // height budget (HeightResidency.h), and given levels, which hand the control shader the CPU twin's
 // levels under a triangle budget (terrain/TriangleBudget.h) in place of the policy's and the
-// culling's own (neither define reaches it then). Materials reach
+// culling's own (neither define reaches it then), and imagery, which a scene's `[terrain] imagery`
+// (or --imagery) adds: the texel position reaches the fragment stage, which takes the image's
+// colour for albedo (Gouraud multiplies it into the vertices' light). Materials reach
 // the evaluation stage for Gouraud, which lights the tessellated vertices there.
 #define TESSERA_EFFECTS(X)                                                                                            \
     X(LevelCapture, "level-capture", "EFFECT_LEVEL_CAPTURE", kTessControl, kNeedLevelBuffer, false)                   \
@@ -80,7 +82,8 @@ enum Need : unsigned {
     X(HeightTiles, "height-tiles", "HEIGHT_TILES", kTessControl | kTessEvaluation, 0u, false)                         \
     X(HeightPyramid, "height-pyramid", "HEIGHT_PYRAMID", kTessControl | kTessEvaluation, 0u, false)                   \
     X(HeightResident, "height-resident", "HEIGHT_RESIDENT", kTessControl | kTessEvaluation, 0u, false)                \
-    X(GivenLevels, "given-levels", "EFFECT_GIVEN_LEVELS", kTessControl, kNeedGivenLevels, false)
+    X(GivenLevels, "given-levels", "EFFECT_GIVEN_LEVELS", kTessControl, kNeedGivenLevels, false)                      \
+    X(Imagery, "imagery", "EFFECT_IMAGERY", kTessEvaluation | kGeometry | kFragment, 0u, false)
 
 enum class EffectIndex { TESSERA_EFFECTS(TESSERA_REGISTRY_ENUMERATOR) };
 

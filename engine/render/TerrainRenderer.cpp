@@ -13,6 +13,7 @@
 
 #include "engine/core/Check.h"
 #include "engine/math/Perspective.h"
+#include "engine/render/ImageryTexture.h"
 #include "engine/render/RingCapture.h"
 #include "engine/terrain/HeightPyramid.h"
 #include "engine/terrain/KnobSearch.h"
@@ -109,7 +110,14 @@ private:
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings) const { return plan(settings, 0, 0); }
 
 FramePlan TerrainRenderer::plan(const TerrainSettings& settings, int width, int height) const {
-    return planFrame(withHeightTiles(frameRequest(settings, *mTerrain, mInfo.maxTessLevel, width, height), mTiles, mPyramidTiles));
+    FrameRequest request = withHeightTiles(frameRequest(settings, *mTerrain, mInfo.maxTessLevel, width, height), mTiles, mPyramidTiles);
+    request.imagery = mImagerySize;
+    return planFrame(request);
+}
+
+void TerrainRenderer::setImagery(const raster::Imagery& imagery) {
+    mImagery = uploadImagery(imagery, "imagery");
+    mImagerySize = {imagery.width, imagery.height};
 }
 
 void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodParams& lod) {
@@ -226,6 +234,8 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
         programs.push_back(program.value());
         setUniforms(*program.value(), planned.key, camera, settings, lod, view);
     }
+    if (plan.has(FrameBuffer::Imagery) && !mImagery.id())
+        return core::makeError(core::ErrorCode::InvalidValue, "the frame asks for imagery, and none was draped (setImagery)");
     if (mResidency && plan.has(FrameBuffer::ParticleState))
         return core::makeError(core::ErrorCode::InvalidValue,
                                "particles read the map's heights anywhere, so they need all of them on the GPU: drop the height budget");
@@ -255,6 +265,7 @@ core::Result<FrameStats> TerrainRenderer::draw(const math::Camera& camera, const
     glDepthFunc(reversed ? GL_GREATER : GL_LESS);
     glBindTextureUnit(0, mResidency ? mResidency->texture() : mHeight.id());
     if (mPyramidTiles.present()) glBindTextureUnit(kPyramidUnit, mPyramid.id());
+    if (plan.has(FrameBuffer::Imagery)) glBindTextureUnit(kImageryUnit, mImagery.id());
     glBindVertexArray(mVao.id());
     glPatchParameteri(GL_PATCH_VERTICES, 4);
     for (std::size_t i = 0; i < plan.passes.size(); ++i) {
@@ -385,7 +396,9 @@ void TerrainRenderer::setUniforms(const gl::Program& p, const RenderKey& key, co
     }
     if (key.effects & kEffectWireframe) return;  // flat line colour: no lighting
     p.set("u_normalMatrix", math::normalMatrix(view.modelToWorld));
-    p.set("u_heightRange", glm::vec2(map.minHeight(), map.maxHeight()));
+    // The imagery is the albedo in place of the height ramp.
+    if (key.effects & kEffectImagery) p.set("u_imagery", static_cast<int>(kImageryUnit));
+    else p.set("u_heightRange", glm::vec2(map.minHeight(), map.maxHeight()));
     setLighting(p, key, settings, view);
     const EffectParams& e = settings.params;
     if (key.effects & kEffectContours) {

@@ -12,6 +12,7 @@
 #include "engine/gl/GlObject.h"
 #include "engine/gl/PipelineQueries.h"
 #include "engine/math/Camera.h"
+#include "engine/raster/Imagery.h"
 #include "engine/render/FramePlan.h"
 #include "engine/render/HeightResidency.h"
 #include "engine/render/LodInputs.h"
@@ -86,6 +87,9 @@ public:
     /// How the heights lie on the GPU (one texture, or tiles past the texture limit).
     const HeightTiles& heightTiles() const { return mTiles; }
     const PyramidTiles& pyramid() const { return mPyramidTiles; }
+    /// Drapes `imagery` (on the map's extent, raster/Imagery.h) over the terrain for the frames
+    /// whose key has kEffectImagery: RGBA8 with its full mip chain (imageryBytes()).
+    void setImagery(const raster::Imagery& imagery);
     /// Past the height budget, the resident tiles; else null.
     const HeightResidency* residency() const { return mResidency ? &*mResidency : nullptr; }
     /// The triangles' vertices of the last frame drawn with kEffectVertexCapture, three per
@@ -144,7 +148,8 @@ private:
     gl::ContextInfo mInfo;
     ProgramCache* mPrograms = nullptr;
     // The terrain's data on the GPU.
-    gl::Texture mHeight, mPyramid;
+    gl::Texture mHeight, mPyramid, mImagery;
+    glm::ivec2 mImagerySize{0};
     HeightTiles mTiles;
     PyramidTiles mPyramidTiles;
     gl::Buffer mCorners;

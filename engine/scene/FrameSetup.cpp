@@ -36,6 +36,7 @@ render::TerrainSettings frameSettings(const Scene& sc, const terrain::Heightmap&
                                       int viewportHeight, double time) {
     render::TerrainSettings s;
     s.key = sc.key;
+    if (!sc.imagery.empty()) s.key.effects |= render::kEffectImagery;
     s.knob = sc.knob;
     s.triangleBudget = sc.triangleBudget;
     s.viewportHeight = viewportHeight;

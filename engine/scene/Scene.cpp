@@ -134,12 +134,19 @@ private:
 
 core::Status readTerrain(const Reader& r, const toml::table& t, const std::filesystem::path& baseDir, Scene& s) {
     TESSERA_TRY(r.keys(t, "[terrain]", {"heightmap", "height_scale", "height_offset", "texel_size", "encoding", "fill_voids",
-                                         "patch_texels", "patch_levels", "world_offset"}));
+                                         "patch_texels", "patch_levels", "world_offset", "imagery"}));
     auto path = r.text(t, "terrain", "heightmap");
     if (!path) return path.error();
     if (!path.value() || path.value()->empty()) return r.error("[terrain] heightmap is missing");
     s.heightmap = std::filesystem::path(*path.value());
     if (s.heightmap.is_relative() && !raster::isConnectionName(*path.value())) s.heightmap = baseDir / s.heightmap;
+    auto imagery = r.text(t, "terrain", "imagery");
+    if (!imagery) return imagery.error();
+    if (imagery.value()) {
+        if (imagery.value()->empty()) return r.error("[terrain] imagery is empty: name an image or leave the key out");
+        s.imagery = std::filesystem::path(*imagery.value());
+        if (s.imagery.is_relative() && !raster::isConnectionName(*imagery.value())) s.imagery = baseDir / s.imagery;
+    }
     TESSERA_TRY(r.number(t, "terrain", "height_scale", s.heightmapOptions.heightScale));
     TESSERA_TRY(r.number(t, "terrain", "height_offset", s.heightmapOptions.heightOffset));
     TESSERA_TRY(r.spacing(t, "terrain", "texel_size", s.heightmapOptions.texelSize));

@@ -26,6 +26,9 @@ struct Scene {
     std::string source;  // the file it came from, for errors found later (heightmap, camera)
     std::filesystem::path heightmap;  // resolved against the scene file's folder
     terrain::HeightmapOptions heightmapOptions;
+    /// [terrain] imagery: an image draped over the map (raster/Imagery.h), resolved as the
+    /// heightmap is; empty: none, and the frame's colour is the height ramp or the materials.
+    std::filesystem::path imagery;
     /// The defaults of every command (a command line is made a scene): the tree that makes
     /// error-bounded LOD cheap, error-bounded at 1 px against the data under equal spacing.
     int patchTexels = terrain::kDefaultPatchTexels;

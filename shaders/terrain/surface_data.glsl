@@ -8,8 +8,10 @@ vec3 colour;
 #ifdef EFFECT_LOD_COLOUR
 flat float lodLevel;
 #endif
-#ifdef EFFECT_WORLD_POSITION
+#if defined(EFFECT_WORLD_POSITION) || defined(EFFECT_IMAGERY)
 vec2 texel;              // the surface position in texels, interpolated like world
+#endif
+#ifdef EFFECT_WORLD_POSITION
 flat vec4 patchTexels;   // the patch's texel box: lo.xy, hi.xy
 flat vec2 patchHeights;  // and its height range
 vec3 barycentric;        // its weights on its own triangle's corners (the geometry stage's)

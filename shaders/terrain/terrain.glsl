@@ -316,14 +316,18 @@ void main() {
 #else
     o_surface.normal = vec3(0.0, 1.0, 0.0);
 #endif
-#ifdef SHADING_GOURAUD
+#if defined(SHADING_GOURAUD) && defined(EFFECT_IMAGERY)
+    o_surface.colour = shadeAlbedo(world.xyz, normal, vec3(1.0));  // the fragment stage multiplies in the imagery
+#elif defined(SHADING_GOURAUD)
     o_surface.colour = shade(world.xyz, normal, h);
+#endif
+#if defined(EFFECT_WORLD_POSITION) || defined(EFFECT_IMAGERY)
+    o_surface.texel = texel;
 #endif
 #ifdef EFFECT_LOD_COLOUR
     o_surface.lodLevel = o_patchLevel;
 #endif
 #ifdef EFFECT_WORLD_POSITION
-    o_surface.texel = texel;
     o_surface.patchTexels = vec4(min(i_vertex[0].texel, i_vertex[2].texel), max(i_vertex[0].texel, i_vertex[2].texel));
     int boundsBase = globalPatch(u_nodes.nodes[u_firstPatch + gl_PrimitiveID].cell) * 8;
     o_surface.patchHeights = vec2(tableAt(u_patchBounds, boundsBase), tableAt(u_patchBounds, boundsBase + 1));
@@ -438,13 +442,20 @@ float contourCoverage(float h) {
 #ifdef EFFECT_FOG
 #include "render/fog.glsl"
 #endif
+#ifdef EFFECT_IMAGERY
+#include "terrain/imagery.glsl"
+#endif
 
 void main() {
 #ifdef EFFECT_WIREFRAME
     o_colour = vec4(0.04, 0.05, 0.08, 1.0);
 #else
-#ifdef SHADING_GOURAUD
+#if defined(SHADING_GOURAUD) && defined(EFFECT_IMAGERY)
+    vec3 colour = i_surface.colour * imageryAt(i_surface.texel);
+#elif defined(SHADING_GOURAUD)
     vec3 colour = i_surface.colour;
+#elif defined(EFFECT_IMAGERY)
+    vec3 colour = shadeAlbedo(i_surface.world, normalize(i_surface.normal), imageryAt(i_surface.texel));
 #else
     vec3 colour = shade(i_surface.world, normalize(i_surface.normal), i_surface.height);
 #endif

@@ -161,6 +161,29 @@ TEST(FramePlanTest, HeightTilesPlanTheirBytesAndTheirPermutation) {
     }
 }
 
+// Imagery plans its texture (RGBA8 and every mip level: 1000x500, 500x250, ... 1x1) and reaches
+// the terrain's evaluation and fragment stages; the wireframe overlay draws no colour and does
+// not sample it. Without the effect there is no texture, whatever size is given.
+TEST(FramePlanTest, ImageryPlansItsMipChainAndReachesTheTerrainAlone) {
+    const auto t = tree();
+    auto r = request(t);
+    r.wireframeOverlay = true;
+    r.imagery = {1000, 500};
+    EXPECT_FALSE(render::planFrame(r).has(FrameBuffer::Imagery));
+    r.key.effects |= render::kEffectImagery;
+    const auto plan = render::planFrame(r);
+    std::int64_t bytes = 0;
+    for (int w = 1000, h = 500; ; w = std::max(1, w / 2), h = std::max(1, h / 2)) {
+        bytes += std::int64_t(w) * h * 4;
+        if (w == 1 && h == 1) break;
+    }
+    EXPECT_EQ(plan.bytes(FrameBuffer::Imagery), bytes);
+    ASSERT_EQ(plan.programs.size(), 2u);
+    const auto& terrain = plan.programs[0].defines;
+    for (int stage : {2, 3}) EXPECT_NE(std::find(terrain[stage].begin(), terrain[stage].end(), "EFFECT_IMAGERY"), terrain[stage].end());
+    EXPECT_FALSE(plan.programs[1].key.effects & render::kEffectImagery);
+}
+
 TEST(FramePlanTest, TheWireframeIsASecondPassWithItsOwnProgram) {
     const auto t = tree();
     render::FrameRequest r = request(t);

@@ -14,8 +14,8 @@ TEST(RenderKeyTest, AllKeysHaveDistinctBitsAndNames) {
     const auto keys = RenderKey::all();
     // 3 spacings x 4 policies x (3 shadings x 16 effect sets + 2 wireframe overlays + 2 with height
     // tiles + vertex capture + 3 with given levels + 2 edge nudges), and for one spacing 4 policies
-    // x 3 shadings x 5 surface-effect sets.
-    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 10u) + 4u * 3u * 5u);
+    // x 3 shadings x 7 surface-effect sets (5, and 2 with imagery).
+    EXPECT_EQ(keys.size(), 3u * 4u * (3u * 16u + 10u) + 4u * 3u * 7u);
     std::set<std::uint32_t> bits;
     std::set<std::string> names;
     for (const auto& k : keys) {
