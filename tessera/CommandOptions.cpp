@@ -203,8 +203,9 @@ core::Result<std::optional<raster::Imagery>> loadSceneImagery(const scene::Scene
     if (!imagery)
         return sc.source.empty() ? imagery.error() : core::Error{imagery.error().code, "scene '" + sc.source + "': " + imagery.error().message};
     for (const auto& w : imagery.value().warnings) std::fprintf(stderr, "tessera: warning: %s\n", w.c_str());
-    std::fprintf(stderr, "tessera: imagery '%s': %dx%d, %s\n", sc.imagery.c_str(), imagery.value().width, imagery.value().height,
-                 imagery.value().alignment.c_str());
+    const auto& c = imagery.value().cache;
+    std::fprintf(stderr, "tessera: imagery '%s': %dx%d, %s%s\n", sc.imagery.c_str(), imagery.value().width, imagery.value().height,
+                 imagery.value().alignment.c_str(), c ? (c->hits ? "; from the block cache" : "; fetched into the block cache") : "");
     return std::optional<raster::Imagery>(std::move(imagery).value());
 }
 

@@ -23,7 +23,7 @@ struct Header {
     char magic[8];
     std::uint32_t version, reserved;
     std::int64_t created;  // seconds since the epoch
-    std::uint64_t keyBytes, samples, checksum;
+    std::uint64_t keyBytes, bytes, checksum;
 };
 
 // FNV-1a over 8-byte words (the tail bytewise): a check against torn and altered files, not an
@@ -41,10 +41,10 @@ struct Fnv {
     }
 };
 
-std::uint64_t checksum(const std::string& key, std::span<const float> samples) {
+std::uint64_t checksum(const std::string& key, std::span<const std::byte> bytes) {
     Fnv f;
     f.add(key.data(), key.size());
-    f.add(samples.data(), samples.size_bytes());
+    f.add(bytes.data(), bytes.size());
     return f.h;
 }
 
@@ -69,7 +69,7 @@ fs::path BlockCache::entryPath(const std::string& key) const {
     return mPolicy.folder / std::string(name, 2) / (std::string(name + 2) + ".blk");
 }
 
-bool BlockCache::get(const std::string& block, std::span<float> out) {
+bool BlockCache::get(const std::string& block, std::span<std::byte> out) {
     const std::string key = mIdentity + "\n" + block;
     const fs::path path = entryPath(key);
     std::ifstream in(path, std::ios::binary);
@@ -89,16 +89,16 @@ bool BlockCache::get(const std::string& block, std::span<float> out) {
     std::error_code sizeError;
     const auto fileBytes = fs::file_size(path, sizeError);
     if (!in.read(reinterpret_cast<char*>(&h), sizeof h) || std::memcmp(h.magic, kMagic, 8) != 0 || h.version != kVersion ||
-        sizeError || fileBytes != sizeof h + h.keyBytes + h.samples * sizeof(float))
+        sizeError || fileBytes != sizeof h + h.keyBytes + h.bytes)
         return discard();
     std::string stored(h.keyBytes, '\0');
     if (!in.read(stored.data(), static_cast<std::streamsize>(stored.size()))) return discard();
-    if (stored != key || h.samples != out.size()) {  // another block under the same name: not this one's
+    if (stored != key || h.bytes != out.size()) {  // another block under the same name: not this one's
         ++mCounts.misses;
         return false;
     }
     if (!mValidated && double(std::time(nullptr) - h.created) >= mPolicy.maxAgeHours * 3600.0) return discard();
-    if (!in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(out.size_bytes())) ||
+    if (!in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(out.size())) ||
         checksum(key, out) != h.checksum)
         return discard();
     std::error_code ignored;
@@ -108,10 +108,10 @@ bool BlockCache::get(const std::string& block, std::span<float> out) {
     return true;
 }
 
-void BlockCache::put(const std::string& block, std::span<const float> samples) {
+void BlockCache::put(const std::string& block, std::span<const std::byte> data) {
     const std::string key = mIdentity + "\n" + block;
     const fs::path path = entryPath(key);
-    const std::int64_t bytes = static_cast<std::int64_t>(sizeof(Header) + key.size() + samples.size_bytes());
+    const std::int64_t bytes = static_cast<std::int64_t>(sizeof(Header) + key.size() + data.size());
     if (bytes > mPolicy.maxBytes) return;
     std::error_code error;
     fs::create_directories(path.parent_path(), error);
@@ -125,13 +125,13 @@ void BlockCache::put(const std::string& block, std::span<const float> samples) {
     h.version = kVersion;
     h.created = static_cast<std::int64_t>(std::time(nullptr));
     h.keyBytes = key.size();
-    h.samples = samples.size();
-    h.checksum = checksum(key, samples);
+    h.bytes = data.size();
+    h.checksum = checksum(key, data);
     {
         std::ofstream o(temporary, std::ios::binary | std::ios::trunc);
         o.write(reinterpret_cast<const char*>(&h), sizeof h);
         o.write(key.data(), static_cast<std::streamsize>(key.size()));
-        o.write(reinterpret_cast<const char*>(samples.data()), static_cast<std::streamsize>(samples.size_bytes()));
+        o.write(reinterpret_cast<const char*>(data.data()), static_cast<std::streamsize>(data.size()));
         o.close();
         if (!o) {
             fs::remove(temporary, error);

@@ -1,5 +1,5 @@
 // Blocks read from a server, kept on disk between runs (issue 33). An entry is one read's decoded
-// samples under the source's identity: its URL and the validator the server gave (ETag, else
+// bytes (a band of rows' samples, a warped image) under the source's identity: its URL and the validator the server gave (ETag, else
 // Last-Modified and length), so a changed source misses; a source with no validator (a service
 // description's tiles, a connection string) keeps entries for a stated age, as GDAL's WMS cache
 // does. Each entry carries its key and a checksum and is written under a temporary name, then
@@ -7,6 +7,7 @@
 // again, never used. Past the size limit the least recently read entries go first.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -39,9 +40,9 @@ public:
     BlockCache(CachePolicy policy, std::string identity, bool validated);
 
     /// Fills `out` from the entry for `block` where one is whole and its size matches.
-    bool get(const std::string& block, std::span<float> out);
-    /// Stores `samples` for `block`; a failure to write costs only the entry (the read goes on).
-    void put(const std::string& block, std::span<const float> samples);
+    bool get(const std::string& block, std::span<std::byte> out);
+    /// Stores `bytes` for `block`; a failure to write costs only the entry (the read goes on).
+    void put(const std::string& block, std::span<const std::byte> bytes);
     /// Deletes the least recently read entries until the folder holds at most maxBytes.
     void trim();
 

@@ -19,7 +19,7 @@
 
 #include "engine/raster/GdalErrors.h"
 #include "engine/raster/GeoReference.h"
-#include "engine/raster/VrtSources.h"
+#include "engine/raster/SourceCache.h"
 
 namespace tessera::raster {
 namespace {
@@ -112,56 +112,6 @@ CPLErr readRows(GDALDataset& ds, const ReadRequest& request, int row, int rows, 
     return err;
 }
 
-// What a file the dataset reads is now: a server's validator (one HEAD: the ETag, else
-// Last-Modified and the length, as an HTTP cache revalidates; empty where it gives neither), or a
-// local file's bytes (a service description's, so that an edited one misses).
-std::string version(const std::string& file) {
-    if (file.rfind("/vsicurl/", 0) == 0) {
-        char** headers = VSIGetFileMetadata(file.c_str(), "HEADERS", nullptr);
-        const char* etag = CSLFetchNameValue(headers, "ETag");
-        const char* modified = CSLFetchNameValue(headers, "Last-Modified");
-        const char* length = CSLFetchNameValue(headers, "Content-Length");
-        std::string v = etag ? "etag " + std::string(etag) : modified ? "modified " + std::string(modified) + " length " + (length ? length : "?") : "";
-        CSLDestroy(headers);
-        return v;
-    }
-    VSILFILE* f = VSIFOpenL(file.c_str(), "rb");
-    if (!f) return "";
-    std::string text(1 << 16, '\0');
-    text.resize(VSIFReadL(text.data(), 1, text.size(), f));
-    VSIFCloseL(f);
-    return "bytes " + text;
-}
-
-// The block cache for a server's source, under its identity: its name, size, sample type and
-// encoding, and the version of every file it reads. Entries never expire where each of those
-// files is on a server that validates it, and the tiles behind a service description are not
-// (they last the cache's age). None for a local source, with the cache off, or where the folder
-// cannot be made (a warning says so).
-std::optional<BlockCache> openCache(const Source& source, GDALDataset& ds, const ReadRequest& request, Raster& r) {
-    const CachePolicy& policy = accessPolicy().cache;
-    if (!source.network || !policy.on()) return std::nullopt;
-    std::error_code error;
-    std::filesystem::create_directories(policy.folder, error);
-    if (error || !std::filesystem::is_directory(policy.folder)) {
-        r.warnings.push_back("cache folder '" + policy.folder.string() + "' cannot be made (" +
-                             (error ? error.message() : "not a folder") + "): reading without a cache");
-        return std::nullopt;
-    }
-    std::string identity = source.gdalName + "\n" + std::to_string(r.width) + "x" + std::to_string(r.height) + " " +
-                           r.sampleType + " encoding " + std::string(encodingName(request.encoding));
-    bool validated = describedBy(source.gdalName) != Description::Service;
-    char** files = ds.GetFileList();
-    if (CSLCount(files) == 0) files = CSLAddString(files, source.gdalName.c_str());
-    for (char** f = files; *f; ++f) {
-        const std::string v = version(*f);
-        identity += "\n" + std::string(*f) + " " + v;
-        validated = validated && std::string_view(*f).rfind("/vsicurl/", 0) == 0 && !v.empty();
-    }
-    CSLDestroy(files);
-    return BlockCache(policy, std::move(identity), validated);
-}
-
 // Reads band after band, turned to the map's orientation (row 0 north, column 0 west); through
 // `cache` where there is one, each band of rows one entry.
 core::Status readBands(GDALDataset& ds, const ReadRequest& request, const GeoGrid& grid, const Conversion& conversion,
@@ -174,13 +124,13 @@ core::Status readBands(GDALDataset& ds, const ReadRequest& request, const GeoGri
         const int rows = std::min(step, r.height - row);
         const std::span<float> samples(band.data(), w * std::size_t(rows));
         const std::string block = "rows " + std::to_string(row) + "+" + std::to_string(rows);
-        const bool hit = cache && cache->get(block, samples);
+        const bool hit = cache && cache->get(block, std::as_writable_bytes(samples));
         if (!hit && (readRows(ds, request, row, rows, r.width, samples.data(), rgb) != CE_None || !errors.failure.empty()))
             return source.network ? rasterError(ErrorCode::SourceUnreachable, source.name,
                                                 "rows " + std::to_string(row) + ".." + std::to_string(row + rows - 1) +
                                                     " could not be read: " + errors.all())
                                   : rasterError(ErrorCode::FileCorrupt, source.name, "truncated or corrupt pixel data: " + errors.failure);
-        if (cache && !hit) cache->put(block, samples);  // as read, before conversion
+        if (cache && !hit) cache->put(block, std::as_bytes(samples));  // as read, before conversion
         r.noData += conversion.apply(samples);
         if (grid.flipX)
             for (int z = 0; z < rows; ++z) std::reverse(samples.begin() + z * w, samples.begin() + (z + 1) * w);
@@ -243,7 +193,10 @@ core::Result<Raster> stream(const Source& source, const ReadRequest& request, Ro
     auto conversion = Conversion::of(*ds->GetRasterBand(1), request, name);
     if (!conversion) return conversion.error();
     r.noDataValue = conversion.value().noData();
-    std::optional<BlockCache> cache = openCache(source, *ds, request, r);
+    std::optional<BlockCache> cache = openSourceCache(source, *ds,
+                                                      std::to_string(r.width) + "x" + std::to_string(r.height) + " " + r.sampleType +
+                                                          " encoding " + std::string(encodingName(request.encoding)),
+                                                      r.warnings);
     if (auto s = sink.begin(r); !s) return s.error();
     const core::Status read = readBands(*ds, request, grid.value(), conversion.value(), r, sink, errors, source, cache ? &*cache : nullptr);
     if (cache) {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <span>
 
 #include <cpl_string.h>
 #include <gdal_alg.h>
@@ -12,6 +14,7 @@
 
 #include "engine/raster/GdalErrors.h"
 #include "engine/raster/SourceAccess.h"
+#include "engine/raster/SourceCache.h"
 
 namespace tessera::raster {
 namespace {
@@ -57,15 +60,14 @@ core::Result<glm::ivec2> warpedSize(GDALDatasetH image, const std::string& wkt, 
     return glm::ivec2(std::max(1.0, std::round(w * scale)), std::max(1.0, std::round(h * scale)));
 }
 
-// gdalwarp into memory: the map's CRS, extent and the size above, bilinear; pixels the image does
-// not cover are 0 (black).
-core::Result<Dataset> warp(GDALDatasetH image, const GeoReference& geo, const DrapeTarget& target, const std::string& name) {
-    const Extent e = extentOf(geo, target.mapWidth, target.mapHeight);
-    auto size = warpedSize(image, geo.wkt, e, target.maxSide, name);
-    if (!size) return size.error();
-    const std::vector<std::string> args = {"-of", "MEM", "-t_srs", geo.wkt, "-te", std::to_string(e.west), std::to_string(e.south),
-                                           std::to_string(e.east), std::to_string(e.north), "-ts",
-                                           std::to_string(size.value().x), std::to_string(size.value().y), "-r", "bilinear"};
+// gdalwarp into memory: the map's CRS and extent at `size`, bilinear; pixels the image does not
+// cover are 0 (black).
+core::Result<Dataset> warp(GDALDatasetH image, const GeoReference& geo, const Extent& e, glm::ivec2 size, const std::string& name) {
+    char bounds[128];
+    std::snprintf(bounds, sizeof bounds, "%.17g %.17g %.17g %.17g", e.west, e.south, e.east, e.north);
+    const CPLStringList te(CSLTokenizeString(bounds));
+    const std::vector<std::string> args = {"-of", "MEM", "-t_srs", geo.wkt, "-te", te[0], te[1], te[2], te[3], "-ts",
+                                           std::to_string(size.x), std::to_string(size.y), "-r", "bilinear"};
     CPLStringList argv;
     for (const std::string& a : args) argv.AddString(a.c_str());
     GDALWarpAppOptions* options = GDALWarpAppOptionsNew(argv.List(), nullptr);
@@ -110,20 +112,19 @@ core::Result<Imagery> loadImagery(const std::string& name, const DrapeTarget& ta
     const OGRSpatialReference* srs = dataset->GetSpatialRef();
     const bool imageGeo = srs && dataset->GetGeoTransform(gt) == CE_None;
     const bool mapGeo = target.geo && !target.geo->wkt.empty();
-    Dataset warped;
-    GDALDataset* read = dataset;
-    if (imageGeo && mapGeo) {
-        auto w = warp(ds.get(), *target.geo, target, name);
-        if (!w) return w.error();
-        warped = std::move(w).value();
-        read = GDALDataset::FromHandle(warped.get());
+    const bool warped = imageGeo && mapGeo;
+    Extent extent{};
+    if (warped) {
+        extent = extentOf(*target.geo, target.mapWidth, target.mapHeight);
+        auto size = warpedSize(ds.get(), target.geo->wkt, extent, target.maxSide, name);
+        if (!size) return size.error();
+        img.width = size.value().x;
+        img.height = size.value().y;
         OGRSpatialReference mapSrs;
         mapSrs.importFromWkt(target.geo->wkt.c_str());
         img.alignment = srs->IsSame(&mapSrs) ? "on the map's grid by both georeferencings"
                                              : "reprojected from " + std::string(srs->GetName() ? srs->GetName() : "its CRS") +
                                                    " onto the map's grid";
-        img.width = read->GetRasterXSize();
-        img.height = read->GetRasterYSize();
     } else {
         const double scale = std::min(1.0, double(target.maxSide) / std::max(dataset->GetRasterXSize(), dataset->GetRasterYSize()));
         img.width = std::max(1, int(std::round(dataset->GetRasterXSize() * scale)));
@@ -133,8 +134,27 @@ core::Result<Imagery> loadImagery(const std::string& name, const DrapeTarget& ta
                                (imageGeo ? std::string("the map") : mapGeo ? "the imagery" : "neither the map nor the imagery") +
                                " has no georeferencing");
     }
-    // Grey fills all three channels; alpha is opaque unless the image gives one.
     img.rgba.assign(std::size_t(img.width) * img.height * 4, 255);
+    // From a server, the finished pixels are one cache entry, under the map's grid they lie on.
+    std::optional<BlockCache> cache = openSourceCache(
+        source.value(), *dataset,
+        "imagery " + std::to_string(img.width) + "x" + std::to_string(img.height) + " on " + std::to_string(target.mapWidth) + "x" +
+            std::to_string(target.mapHeight) + (warped ? " texels of " + target.geo->wkt : " texels, stretched"),
+        img.warnings);
+    const std::string block = "rgba";
+    if (cache && cache->get(block, std::as_writable_bytes(std::span(img.rgba)))) {
+        img.cache = cache->counts();
+        return img;
+    }
+    Dataset warpedImage;
+    GDALDataset* read = dataset;
+    if (warped) {
+        auto w = warp(ds.get(), *target.geo, extent, {img.width, img.height}, name);
+        if (!w) return w.error();
+        warpedImage = std::move(w).value();
+        read = GDALDataset::FromHandle(warpedImage.get());
+    }
+    // Grey fills all three channels; alpha is opaque unless the image gives one.
     GDALRasterIOExtraArg extra;
     INIT_RASTERIO_EXTRA_ARG(extra);
     extra.eResampleAlg = GRIORA_Bilinear;
@@ -145,6 +165,11 @@ core::Result<Imagery> loadImagery(const std::string& name, const DrapeTarget& ta
                            GDT_Byte, 4, std::int64_t(img.width) * 4, &extra) != CE_None)
             return imageryError(source.value().network ? ErrorCode::SourceUnreachable : ErrorCode::FileCorrupt, name,
                                 "pixels could not be read: " + errors.all());
+    }
+    if (cache) {
+        cache->put(block, std::as_bytes(std::span(img.rgba)));
+        cache->trim();
+        img.cache = cache->counts();
     }
     for (const std::string& w : errors.warnings) img.warnings.push_back("imagery '" + name + "': " + w);
     return img;

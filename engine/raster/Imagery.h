@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/core/Result.h"
+#include "engine/raster/BlockCache.h"
 #include "engine/raster/Raster.h"
 
 namespace tessera::raster {
@@ -28,6 +29,7 @@ struct Imagery {
     std::vector<std::uint8_t> rgba;  // row 0 north, 4 bytes a pixel
     std::string alignment;           // how it was placed, for the log
     std::vector<std::string> warnings;
+    std::optional<CacheCounts> cache;  // from a server with the block cache on: what it found
 };
 
 /// Reads `name` (a file, a URL or a service description, under the access policy of every read)

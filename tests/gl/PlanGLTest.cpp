@@ -40,7 +40,7 @@ Frame drawOnce(const terrain::Heightmap& map, const render::TerrainSettings& s, 
     EXPECT_TRUE(t) << t.error().message;
     auto r = render::TerrainRenderer::create(t.value(), test::contextInfo(), programs);
     EXPECT_TRUE(r) << r.error().message;
-    if (s.key.effects & render::kEffectImagery) r.value().setImagery({"grey", 4, 4, std::vector<std::uint8_t>(64, 128), "", {}});
+    if (s.key.effects & render::kEffectImagery) r.value().setImagery({"grey", 4, 4, std::vector<std::uint8_t>(64, 128), "", {}, {}});
     const auto camera = math::Camera::create(terrain::overviewCamera(map, 4.0 / 3.0, 50.0)).value();
     const auto stats = r.value().draw(camera, s);
     EXPECT_TRUE(stats) << stats.error().message;

@@ -328,6 +328,37 @@ TEST_F(NetworkTest, XyzTilesThroughAServiceDescriptionGiveTheLocalFilesFrame) {
     EXPECT_EQ(server.requests(), 32);
 }
 
+// Imagery by URL drapes as the same file does locally, and a second run takes it from the block
+// cache: the server answers the probe, the revalidation and the header, not the pixels again.
+TEST_F(NetworkTest, ImageryByUrlIsTheLocalFilesAndIsCached) {
+    Server server(mRoot, {});
+    ASSERT_TRUE(server.up());
+    {
+        constexpr int n = 300;
+        GDALDatasetUniquePtr ds(GetGDALDriverManager()->GetDriverByName("GTiff")->Create((mRoot / "photo.tif").c_str(), n, n, 3, GDT_Byte, nullptr));
+        std::vector<std::uint8_t> rgb(std::size_t(n) * n * 3);
+        for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<std::uint8_t>((i / 3 % n) * 255 / n * (i % 3 != 1) + (i / 3 / n) * (i % 3 == 1));
+        int bands[3] = {1, 2, 3};
+        ASSERT_EQ(ds->RasterIO(GF_Write, 0, 0, n, n, rgb.data(), n, n, GDT_Byte, 3, bands, 3, 3 * n, 1, nullptr), CE_None);
+    }
+    const std::string map = " --heightmap " + (mRoot / "hills.tif").string() + kFrame;
+    const Command local = tessera("render --imagery " + (mRoot / "photo.tif").string() + map + "--out " + out("local.png").string());
+    ASSERT_EQ(local.status, 0) << local.output;
+    const std::string remote = "render --allow-network --imagery " + server.url("photo.tif") + map + "--out ";
+    const Command first = tessera(remote + out("first.png").string());
+    ASSERT_EQ(first.status, 0) << first.output;
+    EXPECT_NE(first.output.find("fetched into the block cache"), std::string::npos) << first.output;
+    const int before = server.requests();
+    const Command second = tessera(remote + out("second.png").string());
+    ASSERT_EQ(second.status, 0) << second.output;
+    EXPECT_NE(second.output.find("from the block cache"), std::string::npos) << second.output;
+    EXPECT_LE(server.requests() - before, 4);
+    EXPECT_EQ(readAll(out("local.png")), readAll(out("first.png")));
+    EXPECT_EQ(readAll(out("local.png")), readAll(out("second.png")));
+    ASSERT_EQ(tessera("render" + map + "--out " + out("plain.png").string()).status, 0);
+    EXPECT_NE(readAll(out("local.png")), readAll(out("plain.png")));  // the imagery was drawn
+}
+
 // With the network off (the default policy, in this process), GDAL's /vsicurl/ itself refuses a
 // live server's file: nothing is requested.
 TEST_F(NetworkTest, GdalItselfMakesNoRequestWhenTheNetworkIsOff) {

@@ -71,22 +71,25 @@ def main():
                         stop.wait()
                         return
                     if kind == "corrupt":
-                        return self.send(b"\x00not an image\xff" * 64, body)
+                        junk = b"\x00not an image\xff" * 64
+                        return self.send(len(junk), lambda start, length: junk[start:start + length], body)
             file = os.path.realpath(os.path.join(root, path.lstrip("/")))
             if not file.startswith(root + os.sep) or not os.path.isfile(file):
                 return self.status(404)
-            with open(file, "rb") as f:
-                data = f.read()
             stat = os.stat(file)
-            self.send(data, body, mtime=stat.st_mtime)
+
+            def read(start, length):  # only the range asked for: a COG of gigabytes is served by parts
+                with open(file, "rb") as f:
+                    f.seek(start)
+                    return f.read(length)
+            self.send(stat.st_size, read, body, mtime=stat.st_mtime)
 
         def status(self, code):
             self.send_response(code)
             self.send_header("Content-Length", "0")
             self.end_headers()
 
-        def send(self, data, body, mtime=None):
-            size = len(data)
+        def send(self, size, read, body, mtime=None):
             match = re.fullmatch(r"bytes=(\d*)-(\d*)", self.headers.get("Range", ""))
             start, end = 0, size - 1
             if match and (match.group(1) or match.group(2)):
@@ -112,7 +115,7 @@ def main():
                 self.send_header("ETag", '"%x-%x"' % (int(mtime * 1e6), size))
             self.end_headers()
             if body:
-                self.wfile.write(data[start:end + 1])
+                self.wfile.write(read(start, end - start + 1))
 
     class Server(socketserver.ThreadingMixIn, http.server.HTTPServer):
         daemon_threads = True

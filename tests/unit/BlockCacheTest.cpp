@@ -4,6 +4,7 @@
 #include <ctime>
 #include <fstream>
 #include <numeric>
+#include <span>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -30,6 +31,10 @@ std::vector<float> ramp(std::size_t n, float start) {
     return v;
 }
 
+// The cache holds bytes; these tests store floats, as a band of rows is.
+std::span<const std::byte> bytes(const std::vector<float>& v) { return std::as_bytes(std::span(v)); }
+std::span<std::byte> bytes(std::vector<float>& v) { return std::as_writable_bytes(std::span(v)); }
+
 std::vector<fs::path> entries(const fs::path& folder) {
     std::vector<fs::path> out;
     for (const auto& e : fs::recursive_directory_iterator(folder))
@@ -49,23 +54,23 @@ TEST(BlockCacheTest, ReturnsWhatWasStoredForTheSameSourceVersionOnly) {
     const auto samples = ramp(1000, 0.5f);
     BlockCache cache(policyIn(dir), "http://h/a.tif etag \"1\"", true);
     std::vector<float> out(1000);
-    EXPECT_FALSE(cache.get("rows 0+10", out));
-    cache.put("rows 0+10", samples);
-    ASSERT_TRUE(cache.get("rows 0+10", out));
+    EXPECT_FALSE(cache.get("rows 0+10", bytes(out)));
+    cache.put("rows 0+10", bytes(samples));
+    ASSERT_TRUE(cache.get("rows 0+10", bytes(out)));
     EXPECT_EQ(out, samples);
-    EXPECT_FALSE(cache.get("rows 10+10", out));  // another block
+    EXPECT_FALSE(cache.get("rows 10+10", bytes(out)));  // another block
     std::vector<float> wrongSize(999);
-    EXPECT_FALSE(cache.get("rows 0+10", wrongSize));
+    EXPECT_FALSE(cache.get("rows 0+10", bytes(wrongSize)));
     EXPECT_EQ(cache.counts().hits, 1);
     EXPECT_EQ(cache.counts().misses, 3);
     EXPECT_EQ(cache.counts().discarded, 0);
     // The same block of the source once its server's validator changed: a miss, not the old samples.
     BlockCache changed(policyIn(dir), "http://h/a.tif etag \"2\"", true);
-    EXPECT_FALSE(changed.get("rows 0+10", out));
+    EXPECT_FALSE(changed.get("rows 0+10", bytes(out)));
     // A later run of the same version finds it.
     BlockCache again(policyIn(dir), "http://h/a.tif etag \"1\"", true);
     std::fill(out.begin(), out.end(), 0.0f);
-    ASSERT_TRUE(again.get("rows 0+10", out));
+    ASSERT_TRUE(again.get("rows 0+10", bytes(out)));
     EXPECT_EQ(out, samples);
 }
 
@@ -75,7 +80,7 @@ TEST(BlockCacheTest, AnAlteredOrTruncatedEntryIsDeletedNotUsed) {
     std::vector<float> out(samples.size());
     {
         BlockCache cache(policyIn(dir), "id", true);
-        cache.put("b", samples);
+        cache.put("b", bytes(samples));
     }
     auto files = entries(dir);
     ASSERT_EQ(files.size(), 1u);
@@ -83,12 +88,12 @@ TEST(BlockCacheTest, AnAlteredOrTruncatedEntryIsDeletedNotUsed) {
     const float altered = 1e9f;
     patch(files[0], static_cast<std::streamoff>(size - 100 * sizeof(float)), &altered, sizeof altered);  // one sample
     BlockCache cache(policyIn(dir), "id", true);
-    EXPECT_FALSE(cache.get("b", out));
+    EXPECT_FALSE(cache.get("b", bytes(out)));
     EXPECT_EQ(cache.counts().discarded, 1);
     EXPECT_FALSE(fs::exists(files[0]));
-    cache.put("b", samples);
+    cache.put("b", bytes(samples));
     fs::resize_file(files[0], size - 1);  // a torn copy
-    EXPECT_FALSE(cache.get("b", out));
+    EXPECT_FALSE(cache.get("b", bytes(out)));
     EXPECT_EQ(cache.counts().discarded, 2);
     EXPECT_TRUE(entries(dir).empty());
 }
@@ -102,20 +107,20 @@ TEST(BlockCacheTest, AnUnvalidatedEntryLastsItsAgeAValidatedOneUntilItChanges) {
     for (bool validated : {false, true}) {
         const std::string id = validated ? "validated" : "tiles";
         BlockCache cache(policyIn(dir), id, validated);
-        cache.put("b", samples);
+        cache.put("b", bytes(samples));
     }
     const std::int64_t dayAndAnHourAgo = std::int64_t(std::time(nullptr)) - 25 * 3600;
     for (const fs::path& f : entries(dir)) patch(f, 16, &dayAndAnHourAgo, sizeof dayAndAnHourAgo);  // Header::created
     BlockCache tiles(policyIn(dir), "tiles", false);
-    EXPECT_FALSE(tiles.get("b", out));
+    EXPECT_FALSE(tiles.get("b", bytes(out)));
     EXPECT_EQ(tiles.counts().discarded, 1);
     BlockCache validated(policyIn(dir), "validated", true);
-    EXPECT_TRUE(validated.get("b", out));
+    EXPECT_TRUE(validated.get("b", bytes(out)));
     CachePolicy longer = policyIn(dir);
     longer.maxAgeHours = 48.0;
     BlockCache kept(longer, "tiles", false);
-    kept.put("b", samples);
-    EXPECT_TRUE(kept.get("b", out));
+    kept.put("b", bytes(samples));
+    EXPECT_TRUE(kept.get("b", bytes(out)));
 }
 
 TEST(BlockCacheTest, TrimKeepsTheFolderWithinItsSizeLeastRecentlyReadFirst) {
@@ -125,19 +130,19 @@ TEST(BlockCacheTest, TrimKeepsTheFolderWithinItsSizeLeastRecentlyReadFirst) {
     BlockCache cache(policyIn(dir, 2 * entry + 1000), "id", true);
     std::vector<float> out(samples.size());
     for (const char* b : {"a", "b", "c"}) {
-        cache.put(b, samples);
+        cache.put(b, bytes(samples));
         // File times have a resolution of their own: make each entry's use strictly later.
         for (const fs::path& f : entries(dir)) fs::last_write_time(f, fs::last_write_time(f) - std::chrono::seconds(10));
     }
-    ASSERT_TRUE(cache.get("a", out));  // a read now: the most recent
+    ASSERT_TRUE(cache.get("a", bytes(out)));  // a read now: the most recent
     cache.trim();
     EXPECT_EQ(entries(dir).size(), 2u);
-    EXPECT_TRUE(cache.get("a", out));
-    EXPECT_FALSE(cache.get("b", out));  // the least recently read went
-    EXPECT_TRUE(cache.get("c", out));
+    EXPECT_TRUE(cache.get("a", bytes(out)));
+    EXPECT_FALSE(cache.get("b", bytes(out)));  // the least recently read went
+    EXPECT_TRUE(cache.get("c", bytes(out)));
     // An entry larger than the whole cache is not written at all.
     BlockCache tiny(policyIn(dir / "tiny", 1000), "id", true);
-    tiny.put("a", samples);
+    tiny.put("a", bytes(samples));
     EXPECT_FALSE(fs::exists(dir / "tiny"));
 }
 
