@@ -17,7 +17,8 @@ E next(E value, int count) {
 }  // namespace
 
 render::TerrainSettings FlySettings::applyTo(render::TerrainSettings s) const {
-    s.key = {shading, spacing, policy, effects | render::kEffectLevelCapture};
+    // Imagery comes with the scene's data, not a toggle: the frame keeps it.
+    s.key = {shading, spacing, policy, effects | render::kEffectLevelCapture | (s.key.effects & render::kEffectImagery)};
     s.params = params;
     s.knob = knobs[static_cast<std::size_t>(policy)];
     s.triangleBudget = triangleBudget;

@@ -35,7 +35,8 @@ struct FlySettings {
 
     float& knob() { return knobs[static_cast<std::size_t>(policy)]; }
     /// A frame's settings (scene::frameSettings()) with what the person chose: the key, with level
-    /// capture for the HUD's counts, the effect parameters, the knob, the triangle budget, the overlay.
+    /// capture for the HUD's counts and the frame's imagery, the effect parameters, the knob, the
+    /// triangle budget, the overlay.
     render::TerrainSettings applyTo(render::TerrainSettings frame) const;
 };
 

@@ -131,8 +131,8 @@ core::Result<Imagery> loadImagery(const std::string& name, const DrapeTarget& ta
         img.height = std::max(1, int(std::round(dataset->GetRasterYSize() * scale)));
         img.alignment = "stretched over the map";
         img.warnings.push_back("imagery '" + name + "': stretched over the map's extent, as " +
-                               (imageGeo ? std::string("the map") : mapGeo ? "the imagery" : "neither the map nor the imagery") +
-                               " has no georeferencing");
+                               (imageGeo ? std::string("the map is") : mapGeo ? "the imagery is" : "neither the map nor the imagery is") +
+                               " georeferenced");
     }
     img.rgba.assign(std::size_t(img.width) * img.height * 4, 255);
     // From a server, the finished pixels are one cache entry, under the map's grid they lie on.

@@ -2,7 +2,7 @@
 // the map's own grid. Where both are georeferenced GDAL warps the image into the map's CRS over the
 // map's extent (gdalwarp's model: a general image-to-image transformer, bilinear resampling), at
 // the image's own resolution there, at most maxSide a side; else it is stretched over the map, and
-// a warning says which one has no georeferencing. Row 0 is north, as the map's.
+// a warning says which one is not georeferenced. Row 0 is north, as the map's.
 #pragma once
 
 #include <cstdint>

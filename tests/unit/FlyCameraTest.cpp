@@ -83,6 +83,10 @@ TEST(FlySettingsTest, KeysToggleAndCycleEverySetting) {
     const auto r = s.applyTo({});
     EXPECT_TRUE(r.wireframeOverlay);
     EXPECT_EQ(r.key.effects, s.effects | render::kEffectLevelCapture);
+    // A scene's imagery stays whatever the toggles are; the frame's other effects are the toggles'.
+    render::TerrainSettings draped;
+    draped.key.effects = render::kEffectImagery | render::kEffectEdges;
+    EXPECT_EQ(s.applyTo(draped).key.effects, s.effects | render::kEffectLevelCapture | render::kEffectImagery);
     EXPECT_EQ(fly::keyCode("F12"), GLFW_KEY_F12);
     EXPECT_EQ(fly::keyCode("W"), GLFW_KEY_W);
     EXPECT_FALSE(fly::keyCode("F13"));

@@ -81,6 +81,34 @@ TEST_F(FlyTest, ShowsTerrainAndAToggledSettingChangesTheFrame) {
     EXPECT_GT(differing, half / 20);
 }
 
+// --imagery in the window: a plain blue image (a PNG stretched over the ungeoreferenced hills, with
+// the warning saying so) is the terrain's colour in every frame, whatever the effects toggled: its lit
+// pixels are blue-dominant, where the height ramp has none.
+TEST_F(FlyTest, ImageryIsTheTerrainsColourWhateverIsToggled) {
+    const fs::path image = mDir / "blue.png";
+    ASSERT_TRUE(tessera::render::writeRgba8(image, {4, 4, [] {
+        std::vector<std::uint8_t> p(64);
+        for (std::size_t i = 0; i < p.size(); i += 4) p[i] = 30, p[i + 1] = 60, p[i + 2] = 230, p[i + 3] = 255;
+        return p;
+    }()}));
+    std::string output;
+    ASSERT_EQ(fly("--imagery " + image.string() + " --frames 4 --fixed-step 0.5 --inject F10@1 --screenshot " +
+                      (mDir / "draped.png").string(), &output),
+              0)
+        << output;
+    EXPECT_NE(output.find("stretched over the map's extent, as neither the map nor the imagery is georeferenced"), std::string::npos)
+        << output;
+    const Rgba8Image im = load(mDir / "draped.png");
+    int blue = 0;
+    for (int y = 0; y < im.height; ++y)
+        for (int x = firstCounted(im); x < im.width; ++x) {
+            const auto* p = &im.pixels[(static_cast<std::size_t>(y) * im.width + x) * 4];
+            const bool sky = p[0] == 158 && p[1] == 189 && p[2] == 219;
+            blue += !sky && p[2] > p[0] + 40 && p[2] > p[1] + 40;
+        }
+    EXPECT_GT(blue, terrainPixels(im) * 9 / 10) << "the frame is not drawn in the imagery's colour";
+}
+
 // --stats: one entry a frame, with the counts the renderer saw and the bound error-bounded LOD
 // (fly's default policy, 1 px) holds; uniform LOD (F6, the next policy) has no bound to report, but
 // what set its knob.
