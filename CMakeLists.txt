@@ -61,7 +61,7 @@ tessera_module(math
 tessera_module(raster
   SOURCES engine/raster/Raster.cpp engine/raster/ElevationEncoding.cpp engine/raster/GeoReference.cpp
           engine/raster/GdalRaster.cpp engine/raster/ExrRaster.cpp engine/raster/VoidFill.cpp
-          engine/raster/SourceAccess.cpp engine/raster/VrtSources.cpp engine/raster/BlockCache.cpp engine/raster/Imagery.cpp
+          engine/raster/SourceAccess.cpp engine/raster/VrtSources.cpp engine/raster/BlockCache.cpp engine/raster/Imagery.cpp engine/raster/GdalOpen.cpp
           engine/raster/SourceCache.cpp
   DEPS tessera_core glm::glm GDAL::GDAL PkgConfig::OIIO)
 tessera_module(terrain

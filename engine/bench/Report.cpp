@@ -248,9 +248,7 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
               megabytes(run.mapBytes) + ")" +
               (run.fetched ? "; read from a server in " + num(run.fetched->waitMs, 0) + " ms: " +
                                  std::to_string(run.fetched->traffic.requests) + " requests, " + megabytes(run.fetched->traffic.bytes) +
-                                 (run.fetched->cache ? "; block cache: " + std::to_string(run.fetched->cache->hits) + " hit, " +
-                                                           std::to_string(run.fetched->cache->misses) + " missed"
-                                                     : "")
+                                 (run.fetched->cache ? "; " + raster::describe(*run.fetched->cache) : "")
                            : "") +
               (run.heightTiles.tiled() ? "; heights past the texture limit in " + std::to_string(run.heightTiles.count.x) + " x " +
                                              std::to_string(run.heightTiles.count.y) + " tiles of " + std::to_string(run.heightTiles.side.x) +

@@ -52,6 +52,11 @@ bool isEntry(const fs::path& p) { return p.extension() == ".blk"; }
 
 }  // namespace
 
+std::string describe(const CacheCounts& c) {
+    return "block cache: " + std::to_string(c.hits) + " hit, " + std::to_string(c.misses) + " missed" +
+           (c.discarded ? ", " + std::to_string(c.discarded) + " discarded" : "");
+}
+
 fs::path defaultCacheFolder() {
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "tessera";
     if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache" / "tessera";

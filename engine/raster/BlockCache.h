@@ -33,6 +33,9 @@ struct CacheCounts {
     std::int64_t bytesRead = 0, bytesWritten = 0;
 };
 
+/// "block cache: H hit, M missed" and ", D discarded" where any were: the log's and the report's words.
+std::string describe(const CacheCounts& counts);
+
 class BlockCache {
 public:
     /// The entries of one version of one source. `validated`: the identity holds a validator, so

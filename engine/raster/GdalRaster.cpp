@@ -18,6 +18,7 @@
 #include <gdal_priv.h>
 
 #include "engine/raster/GdalErrors.h"
+#include "engine/raster/GdalOpen.h"
 #include "engine/raster/GeoReference.h"
 #include "engine/raster/SourceCache.h"
 
@@ -143,23 +144,11 @@ core::Status readBands(GDALDataset& ds, const ReadRequest& request, const GeoGri
 }
 
 core::Result<Raster> stream(const Source& source, const ReadRequest& request, RowSink& sink) {
-    registerGdal();
     const std::string& name = source.name;
     ErrorCapture errors;
-    GDALDatasetUniquePtr ds(GDALDataset::Open(source.gdalName.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
-    // A server that answered the probe but not this (an HTTP status in GDAL's words) is unreachable;
-    // bytes that no driver reads are corrupt, wherever they came from.
-    const bool unanswered = std::any_of(errors.warnings.begin(), errors.warnings.end(),
-                                        [](const std::string& w) { return w.find("HTTP") != std::string::npos; });
-    if (!ds && source.network && unanswered)
-        return rasterError(ErrorCode::SourceUnreachable, name, "cannot be read: " + errors.all());
-    if (!ds)
-        return rasterError(ErrorCode::FileCorrupt, name,
-                           "not a readable image: " + (errors.failure.empty() ? "no GDAL raster driver recognises it" : errors.failure));
-    char** files = ds->GetFileList();
-    const core::Status access = checkFileList(files, source, accessPolicy());
-    CSLDestroy(files);
-    if (!access) return access.error();
+    auto opened = openSource(source, "heightmap", errors);
+    if (!opened) return opened.error();
+    GDALDatasetUniquePtr ds = std::move(opened).value();
     Raster r;
     r.width = ds->GetRasterXSize();
     r.height = ds->GetRasterYSize();

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <span>
 
 #include <cpl_string.h>
@@ -13,6 +12,7 @@
 #include <ogr_spatialref.h>
 
 #include "engine/raster/GdalErrors.h"
+#include "engine/raster/GdalOpen.h"
 #include "engine/raster/SourceAccess.h"
 #include "engine/raster/SourceCache.h"
 
@@ -24,11 +24,6 @@ using core::ErrorCode;
 core::Error imageryError(ErrorCode code, const std::string& name, const std::string& reason) {
     return core::makeError(code, "imagery '" + name + "': " + reason);
 }
-
-struct DatasetClose {
-    void operator()(GDALDatasetH ds) const { GDALClose(ds); }
-};
-using Dataset = std::unique_ptr<void, DatasetClose>;
 
 // The map's extent in its CRS: its texels' areas, whatever way its geotransform runs.
 struct Extent {
@@ -62,7 +57,7 @@ core::Result<glm::ivec2> warpedSize(GDALDatasetH image, const std::string& wkt, 
 
 // gdalwarp into memory: the map's CRS and extent at `size`, bilinear; pixels the image does not
 // cover are 0 (black).
-core::Result<Dataset> warp(GDALDatasetH image, const GeoReference& geo, const Extent& e, glm::ivec2 size, const std::string& name) {
+core::Result<GDALDatasetUniquePtr> warp(GDALDatasetH image, const GeoReference& geo, const Extent& e, glm::ivec2 size, const std::string& name) {
     char bounds[128];
     std::snprintf(bounds, sizeof bounds, "%.17g %.17g %.17g %.17g", e.west, e.south, e.east, e.north);
     const CPLStringList te(CSLTokenizeString(bounds));
@@ -73,7 +68,7 @@ core::Result<Dataset> warp(GDALDatasetH image, const GeoReference& geo, const Ex
     GDALWarpAppOptions* options = GDALWarpAppOptionsNew(argv.List(), nullptr);
     int usageError = 0;
     ErrorCapture errors;
-    Dataset out(GDALWarp("", nullptr, 1, &image, options, &usageError));
+    GDALDatasetUniquePtr out(GDALDataset::FromHandle(GDALWarp("", nullptr, 1, &image, options, &usageError)));
     GDALWarpAppOptionsFree(options);
     if (!out) return imageryError(ErrorCode::UnsupportedFormat, name, "cannot be warped onto the map: " + errors.all());
     return out;
@@ -86,16 +81,10 @@ core::Result<Imagery> loadImagery(const std::string& name, const DrapeTarget& ta
     if (!source) return source.error();
     if (source.value().local && !std::filesystem::exists(name)) return imageryError(ErrorCode::FileUnreadable, name, "no such file");
     ErrorCapture errors;
-    Dataset ds(GDALOpenEx(source.value().gdalName.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, nullptr,
-                          nullptr, nullptr));
-    if (!ds)
-        return imageryError(source.value().network ? ErrorCode::SourceUnreachable : ErrorCode::FileCorrupt, name,
-                            "not a readable image: " + (errors.failure.empty() ? "no GDAL raster driver recognises it" : errors.all()));
-    auto* dataset = GDALDataset::FromHandle(ds.get());
-    char** files = dataset->GetFileList();
-    const core::Status access = checkFileList(files, source.value(), accessPolicy());
-    CSLDestroy(files);
-    if (!access) return access.error();
+    auto opened = openSource(source.value(), "imagery", errors);
+    if (!opened) return opened.error();
+    GDALDataset* dataset = opened.value().get();
+    GDALDatasetH ds = GDALDataset::ToHandle(dataset);
     const int bands = dataset->GetRasterCount();
     if (bands != 1 && bands != 3 && bands != 4)
         return imageryError(ErrorCode::UnsupportedFormat, name,
@@ -116,7 +105,7 @@ core::Result<Imagery> loadImagery(const std::string& name, const DrapeTarget& ta
     Extent extent{};
     if (warped) {
         extent = extentOf(*target.geo, target.mapWidth, target.mapHeight);
-        auto size = warpedSize(ds.get(), target.geo->wkt, extent, target.maxSide, name);
+        auto size = warpedSize(ds, target.geo->wkt, extent, target.maxSide, name);
         if (!size) return size.error();
         img.width = size.value().x;
         img.height = size.value().y;
@@ -146,13 +135,13 @@ core::Result<Imagery> loadImagery(const std::string& name, const DrapeTarget& ta
         img.cache = cache->counts();
         return img;
     }
-    Dataset warpedImage;
+    GDALDatasetUniquePtr warpedImage;
     GDALDataset* read = dataset;
     if (warped) {
-        auto w = warp(ds.get(), *target.geo, extent, {img.width, img.height}, name);
+        auto w = warp(ds, *target.geo, extent, {img.width, img.height}, name);
         if (!w) return w.error();
         warpedImage = std::move(w).value();
-        read = GDALDataset::FromHandle(warpedImage.get());
+        read = warpedImage.get();
     }
     // Grey fills all three channels; alpha is opaque unless the image gives one.
     GDALRasterIOExtraArg extra;

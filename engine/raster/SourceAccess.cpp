@@ -194,7 +194,7 @@ core::Result<Source> resolveSource(const std::string& name, const AccessPolicy& 
         if (auto reached = probe(s, s.gdalName.substr(9)); !reached) return reached.error();
     switch (describedBy(s.gdalName)) {
         case Description::Service:
-            s.network = true;
+            s.network = s.service = true;
             if (!policy.network) return refusedNetwork(name, "is a GDAL service description, whose tiles come from a server");
             break;
         case Description::Vrt:

@@ -44,6 +44,7 @@ struct Source {
     std::string gdalName;  // an http(s) URL under /vsicurl/ (read by range requests), else the name
     bool local = false;    // a path on this machine, read as a file
     bool network = false;  // reaches past this machine's files
+    bool service = false;  // a GDAL_WMS, GDAL_WMTS or WCS_GDAL description: tiles with no validator
 };
 
 /// Whether `text` is a URL, a GDAL /vsi path or a DRIVER:... connection string rather than a path.

@@ -7,8 +7,6 @@
 #include <cpl_vsi.h>
 #include <gdal_priv.h>
 
-#include "engine/raster/VrtSources.h"
-
 namespace tessera::raster {
 namespace {
 
@@ -48,7 +46,7 @@ std::optional<BlockCache> openSourceCache(const Source& source, GDALDataset& dat
         return std::nullopt;
     }
     std::string identity = source.gdalName + "\n" + what;
-    bool validated = describedBy(source.gdalName) != Description::Service;
+    bool validated = !source.service;
     char** files = dataset.GetFileList();
     if (CSLCount(files) == 0) files = CSLAddString(files, source.gdalName.c_str());
     for (char** f = files; *f; ++f) {

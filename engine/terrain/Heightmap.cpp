@@ -354,10 +354,7 @@ std::string Heightmap::describe() const {
     if (mFetched)
         line += "; from a server: " + std::to_string(mFetched->traffic.requests) + " requests, " + bytesText(mFetched->traffic.bytes) +
                 ", " + number(std::round(mFetched->waitMs)) + " ms" +
-                (mFetched->cache ? "; block cache: " + std::to_string(mFetched->cache->hits) + " hit, " +
-                                       std::to_string(mFetched->cache->misses) + " missed" +
-                                       (mFetched->cache->discarded ? ", " + std::to_string(mFetched->cache->discarded) + " discarded" : "")
-                                 : "");
+                (mFetched->cache ? "; " + raster::describe(*mFetched->cache) : "");
     return line;
 }
 
