@@ -69,7 +69,7 @@ tessera_module(terrain
           engine/terrain/ContainerCheck.cpp
           engine/terrain/PatchGrid.cpp engine/terrain/PatchTree.cpp engine/terrain/PatchSelection.cpp engine/terrain/LodPolicy.cpp engine/terrain/ErrorBounds.cpp
           engine/terrain/OverviewCamera.cpp engine/terrain/Rtin.cpp engine/terrain/RingPatterns.cpp
-          engine/terrain/PatchBatch.cpp engine/terrain/TriangleStencils.cpp engine/terrain/Terrain.cpp
+          engine/terrain/PatchBatch.cpp engine/terrain/TriangleStencils.cpp engine/terrain/Terrain.cpp engine/terrain/HeightStream.cpp
           engine/terrain/HeightPyramid.cpp engine/terrain/ErrorReference.cpp engine/terrain/DataMesh.cpp
           engine/terrain/KnobSearch.cpp engine/terrain/TriangleBudget.cpp
   DEPS tessera_core tessera_math tessera_raster)
@@ -116,7 +116,7 @@ tessera_module(fly
   DEPS tessera_bench tessera_imgui)
 
 add_executable(tessera tessera/main.cpp tessera/CommandOptions.cpp tessera/RenderCommand.cpp tessera/BenchCommand.cpp
-               tessera/FlyCommand.cpp tessera/PlanCommand.cpp)
+               tessera/FlyCommand.cpp tessera/PlanCommand.cpp tessera/StreamFeed.cpp)
 # Each command keeps its options and run() in an anonymous namespace: no unity build here.
 set_target_properties(tessera PROPERTIES UNITY_BUILD OFF)
 target_link_libraries(tessera PRIVATE tessera_fly tessera_scene CLI11::CLI11 nlohmann_json::nlohmann_json tessera_warnings)

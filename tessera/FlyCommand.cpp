@@ -27,7 +27,9 @@
 #include "engine/scene/FrameSetup.h"
 #include "engine/scene/Scene.h"
 #include "engine/terrain/OverviewCamera.h"
+#include "engine/terrain/PrimitiveCount.h"
 #include "tessera/CommandOptions.h"
+#include "tessera/StreamFeed.h"
 
 namespace tessera::cli {
 namespace {
@@ -45,6 +47,7 @@ struct FlyOptions {
     std::int64_t triangleBudget = 0;
     double frameBudgetMs = 0.0;
     double heightBudgetMb = 0.0;  // 0: the whole map on the GPU
+    std::string stream = "auto";  // auto: maps on a server stream by view
     bool glDebug = false;
 };
 
@@ -124,15 +127,23 @@ int run(const FlyOptions& o) {
     if (!window) return report(window.error());
     const gl::ContextInfo& info = window.value().info();
     const std::int64_t budget = budgetBytes(o.heightBudgetMb);
-    auto map = loadSceneHeightmap(sc, render::loadableSide(info), budget);
-    if (!map) return report(map.error());
-    const terrain::Heightmap& m = map.value();
+    auto stream = openSceneStream(sc, render::loadableSide(info), o.stream);
+    if (!stream) return report(stream.error());
+    std::optional<terrain::Heightmap> whole;
+    if (!stream.value()) {
+        auto map = loadSceneHeightmap(sc, render::loadableSide(info), budget);
+        if (!map) return report(map.error());
+        whole = std::move(map).value();
+    }
+    const terrain::Heightmap& m = whole ? *whole : stream.value()->map();
     auto terrainData = terrain::Terrain::create(m, sc.patchTexels, sc.patchLevels, info.maxTessLevel, sc.errorReference);
     if (!terrainData) return report(terrainData.error());
     render::ProgramCache programs;
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);
     if (!renderer) return report(renderer.error());
     describeResidency(renderer.value());
+    StreamFeed feed(stream.value().get());
+    if (stream.value()) stream.value()->start(terrainData.value());
     auto imagery = loadSceneImagery(sc, m, info);
     if (!imagery) return report(imagery.error());
     if (imagery.value()) renderer.value().setImagery(*imagery.value());
@@ -261,6 +272,8 @@ int run(const FlyOptions& o) {
             glClearDepth(math::farDepth(desc.depth));
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         }
+        // What has arrived of a streamed map goes in between frames; the frame never waits for it.
+        const int applied = feed.frame(camera.eye(), dt, terrainData.value(), renderer.value());
         auto stats = renderer.value().draw(cam.value(), frameSettings);
         if (!stats) return report(stats.error());
         if (auto unmet = budgetUnmet(stats.value(), frameSettings); unmet && !warnedUnmet) {
@@ -288,6 +301,9 @@ int run(const FlyOptions& o) {
         hs.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
         hs.frameMs = lastFrameMs;
         hs.triangleBudget = frameSettings.triangleBudget;
+        const terrain::StreamCounts streamed = feed.counts();
+        hs.streamTiles = streamed.tiles;
+        hs.streamArrived = streamed.arrived;
         hud.draw(hs, settings);
 
         const bool last = (o.frames > 0 && frame + 1 >= o.frames) ||
@@ -313,21 +329,30 @@ int run(const FlyOptions& o) {
             if (timer) timer->update(lastFrameMs, st.counts.primitivesGenerated);
         }
         if (!o.stats.empty()) {
+            // The CPU twin's count of the patches drawn, from the tables as the frame read them.
+            render::TerrainSettings drawn = frameSettings;
+            drawn.knob = st.knob;
+            const auto cpuLevels = terrainData.value().levels(renderer.value().drawnPatches(),
+                                                              render::lodParams(cam.value(), drawn, renderer.value().maxLevel()),
+                                                              render::lodView(cam.value(), drawn));
             nlohmann::json entry{{"triangles", st.counts.primitivesGenerated},
+                                 {"predicted", terrain::predictTriangles(cpuLevels, drawn.key.spacing, renderer.value().maxLevel())},
                                  {"patches", st.patches},
                                  {"wall_ms", lastFrameMs},
                                  {"gpu_ms", st.counts.gpuMs}};
             entry.update(lodOutcomeJson(st, frameSettings));
             if (timer) entry["frame_budget_ms"] = timer->targetMs();
+            if (streamed.tiles > 0) entry["stream"] = {{"tiles", streamed.tiles}, {"arrived", streamed.arrived}, {"failed", streamed.failed}, {"applied", applied}};
             statFrames.push_back(std::move(entry));
         }
         if (last) break;
     }
 
     if (!o.stats.empty()) {
-        const nlohmann::json json{{"size", {sc.width, sc.height}},
-                                  {"error_reference", terrain::errorReferenceName(terrainData.value().reference())},
-                                  {"frames", statFrames}};
+        nlohmann::json json{{"size", {sc.width, sc.height}},
+                            {"error_reference", terrain::errorReferenceName(terrainData.value().reference())},
+                            {"frames", statFrames}};
+        if (stream.value()) json["stream"] = streamJson(feed.counts());
         if (auto s = writeJson(o.stats, json); !s) return report(s.error());
     }
     if (!o.record.empty()) {
@@ -368,6 +393,7 @@ std::function<int()> addFlyCommand(CLI::App& app) {
     addFrameBudgetOption(*cmd, o.frameBudgetMs, "frame");
     cmd->add_option("--msaa", o.msaa, "MSAA samples of the window")->capture_default_str();
     addHeightBudgetOption(*cmd, o.heightBudgetMb);
+    addStreamOption(*cmd, o.stream);
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");
     cmd->footer("Keys:\n" + std::string(fly::keyHelp()) +
                 "\nWithout a display, run it under xvfb-run, or use the headless commands (render, bench).");

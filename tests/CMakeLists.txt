@@ -21,7 +21,7 @@ add_executable(tessera_unit_tests
   unit/RenderKeyTest.cpp unit/SceneTest.cpp unit/AccuracyTest.cpp unit/ImageFileTest.cpp unit/ReportTest.cpp
   unit/KnobSearchTest.cpp unit/TriangleBudgetTest.cpp unit/ClearanceTest.cpp unit/FrameTimeBudgetTest.cpp unit/RtinTest.cpp unit/RasterTest.cpp unit/PatchTreeTest.cpp unit/FramePlanTest.cpp unit/HeightTilesTest.cpp unit/DataMeshTest.cpp unit/TriangleStencilsTest.cpp
   unit/HeightPyramidTest.cpp
-  unit/SupersampleTest.cpp unit/ObjectsTest.cpp unit/SourceAccessTest.cpp unit/BlockCacheTest.cpp)
+  unit/SupersampleTest.cpp unit/ObjectsTest.cpp unit/SourceAccessTest.cpp unit/BlockCacheTest.cpp unit/HeightStreamTest.cpp)
 target_link_libraries(tessera_unit_tests PRIVATE tessera_fly tessera_scene tessera_test_main tessera_warnings)
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/heightmaps"
   TESSERA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds" TESSERA_SHARED_HEIGHTMAPS="${PROJECT_SOURCE_DIR}/../shared/heightmaps"

@@ -70,6 +70,7 @@ void Hud::draw(const HudStats& s, FlySettings& settings) {
     if (ImGui::InputFloat("frame budget (ms)", &frameBudget, 5.0f, 50.0f, "%.0f")) settings.frameBudgetMs = std::max(0.0f, frameBudget);
     if (settings.frameBudgetMs > 0.0) ImGui::Text("frame %.1f ms of %.0f: %lld triangles allowed", s.frameMs, settings.frameBudgetMs, s.triangleBudget);
     if (s.triangleBudget > 0) ImGui::Text("budget search %d frames predicted, %.2f ms", s.budgetProbes, s.budgetMs);
+    if (s.streamTiles > 0) ImGui::Text("streamed tiles %d of %d", s.streamArrived, s.streamTiles);
     combo("spacing", settings.spacing, terrain::kSpacingCount, terrain::spacingName);
     combo("shading", settings.shading, render::kShadingCount, render::shadingName);
     // Every effect a scene can name; the frame's plan follows the next draw.

@@ -20,6 +20,7 @@ struct HudStats {
     glm::dvec3 position{0.0};
     double altitude = 0.0;
     double speed = 0.0;
+    int streamTiles = 0, streamArrived = 0;  // a map streamed by view (terrain::HeightStream); 0: none
 };
 
 class Hud {

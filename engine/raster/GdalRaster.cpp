@@ -55,7 +55,10 @@ int rowsPerRead(GDALRasterBand& band, int width, int height) {
     return std::min(height, std::max(blockY, rows - rows % std::max(blockY, 1)));
 }
 
-// The band's signed bytes, scale, offset and unit, and no-data to NaN, for any run of samples.
+}  // namespace
+
+// The band's signed bytes, scale, offset and unit, and no-data to NaN, for any run of samples
+// (outside the unnamed namespace: WindowReader's source holds one).
 class Conversion {
 public:
     static core::Result<Conversion> of(GDALRasterBand& band, const ReadRequest& request, const std::string& name) {
@@ -97,6 +100,8 @@ private:
     bool mSignedByte = false, mHasNoData = false;
     double mNoData = 0.0, mK = 1.0, mB = 0.0;
 };
+
+namespace {
 
 // One band of rows as the file holds them: the first band as float, or 8-bit RGB decoded.
 CPLErr readRows(GDALDataset& ds, const ReadRequest& request, int row, int rows, int width, float* out,
@@ -143,9 +148,21 @@ core::Status readBands(GDALDataset& ds, const ReadRequest& request, const GeoGri
     return core::Ok{};
 }
 
-core::Result<Raster> stream(const Source& source, const ReadRequest& request, RowSink& sink) {
+}  // namespace
+
+// A source opened and checked, everything but its samples read (stream()'s and WindowReader's).
+struct OpenedSource {
+    GDALDatasetUniquePtr ds;
+    Raster header;
+    GeoGrid grid;
+    Conversion conversion;
+    std::optional<BlockCache> cache;
+};
+
+namespace {
+
+core::Result<OpenedSource> openChecked(const Source& source, const ReadRequest& request, ErrorCapture& errors) {
     const std::string& name = source.name;
-    ErrorCapture errors;
     auto opened = openSource(source, "heightmap", errors);
     if (!opened) return opened.error();
     GDALDatasetUniquePtr ds = std::move(opened).value();
@@ -186,15 +203,25 @@ core::Result<Raster> stream(const Source& source, const ReadRequest& request, Ro
                                                       std::to_string(r.width) + "x" + std::to_string(r.height) + " " + r.sampleType +
                                                           " encoding " + std::string(encodingName(request.encoding)),
                                                       r.warnings);
+    return OpenedSource{std::move(ds), std::move(r), grid.value(), conversion.value(), std::move(cache)};
+}
+
+core::Result<Raster> stream(const Source& source, const ReadRequest& request, RowSink& sink) {
+    ErrorCapture errors;
+    auto opened = openChecked(source, request, errors);
+    if (!opened) return opened.error();
+    OpenedSource& o = opened.value();
+    Raster& r = o.header;
+    std::optional<BlockCache>& cache = o.cache;
     if (auto s = sink.begin(r); !s) return s.error();
-    const core::Status read = readBands(*ds, request, grid.value(), conversion.value(), r, sink, errors, source, cache ? &*cache : nullptr);
+    const core::Status read = readBands(*o.ds, request, o.grid, o.conversion, r, sink, errors, source, cache ? &*cache : nullptr);
     if (cache) {
         cache->trim();
         r.cache = cache->counts();
     }
     if (!read) return read.error();
-    for (const std::string& w : errors.warnings) r.warnings.push_back("heightmap '" + name + "': " + w);
-    return r;
+    for (const std::string& w : errors.warnings) r.warnings.push_back("heightmap '" + source.name + "': " + w);
+    return std::move(r);
 }
 
 core::Result<Raster> read(const Source& source, const ReadRequest& request) {
@@ -206,6 +233,74 @@ core::Result<Raster> read(const Source& source, const ReadRequest& request) {
 
 core::Result<Raster> streamGdal(const Source& source, const ReadRequest& request, RowSink& sink) {
     return stream(source, request, sink);
+}
+
+WindowReader::WindowReader() = default;
+WindowReader::~WindowReader() = default;
+WindowReader::WindowReader(WindowReader&&) noexcept = default;
+WindowReader& WindowReader::operator=(WindowReader&&) noexcept = default;
+
+core::Result<WindowReader> WindowReader::open(const Source& source, const ReadRequest& request) {
+    ErrorCapture errors;
+    auto opened = openChecked(source, request, errors);
+    if (!opened) return opened.error();
+    WindowReader w;
+    w.mSource = source;
+    w.mRequest = request;
+    w.mOpened = std::make_unique<OpenedSource>(std::move(opened).value());
+    return w;
+}
+
+const Raster& WindowReader::header() const { return mOpened->header; }
+
+int WindowReader::overviews() const { return mOpened->ds->GetRasterBand(1)->GetOverviewCount(); }
+
+std::optional<CacheCounts> WindowReader::cacheCounts() const {
+    return mOpened->cache ? std::optional(mOpened->cache->counts()) : std::nullopt;
+}
+
+core::Result<std::vector<float>> WindowReader::read(int x, int z, int width, int height, int outWidth, int outHeight) {
+    OpenedSource& o = *mOpened;
+    const Raster& r = o.header;
+    // The file's window: the map's turned back where the file runs east to west or south up.
+    const int fx = o.grid.flipX ? r.width - x - width : x, fz = o.grid.flipZ ? r.height - z - height : z;
+    const std::size_t n = std::size_t(outWidth) * std::size_t(outHeight);
+    std::vector<float> out(n);
+    const std::string block = "window " + std::to_string(fx) + "," + std::to_string(fz) + " " + std::to_string(width) + "x" +
+                              std::to_string(height) + " as " + std::to_string(outWidth) + "x" + std::to_string(outHeight);
+    const bool hit = o.cache && o.cache->get(block, std::as_writable_bytes(std::span(out)));
+    if (!hit) {
+        ErrorCapture errors;
+        CPLErr err = CE_None;
+        if (mRequest.encoding == Encoding::None) {
+            err = o.ds->GetRasterBand(1)->RasterIO(GF_Read, fx, fz, width, height, out.data(), outWidth, outHeight, GDT_Float32, 0, 0, nullptr);
+        } else {
+            std::vector<std::uint8_t> rgb(n * 3);
+            int bands[3] = {1, 2, 3};
+            err = o.ds->RasterIO(GF_Read, fx, fz, width, height, rgb.data(), outWidth, outHeight, GDT_Byte, 3, bands, 3, 3 * outWidth, 1,
+                                 nullptr);
+            for (std::size_t i = 0; i < n && err == CE_None; ++i)
+                out[i] = static_cast<float>(decodeElevation(mRequest.encoding, rgb[i * 3], rgb[i * 3 + 1], rgb[i * 3 + 2]));
+        }
+        if (err != CE_None || !errors.failure.empty())
+            return rasterError(mSource.network ? ErrorCode::SourceUnreachable : ErrorCode::FileCorrupt, mSource.name,
+                               "texels " + std::to_string(x) + "," + std::to_string(z) + " (" + std::to_string(width) + "x" +
+                                   std::to_string(height) + ") could not be read: " + errors.all());
+        if (o.cache) o.cache->put(block, std::as_bytes(std::span(out)));  // as read, before conversion
+    }
+    o.conversion.apply(out);
+    const auto w = std::size_t(outWidth);
+    if (o.grid.flipX)
+        for (int row = 0; row < outHeight; ++row) std::reverse(out.begin() + std::ptrdiff_t(row * w), out.begin() + std::ptrdiff_t((row + 1) * w));
+    if (o.grid.flipZ)
+        for (int row = 0; row < outHeight / 2; ++row)
+            std::swap_ranges(out.begin() + std::ptrdiff_t(row * w), out.begin() + std::ptrdiff_t((row + 1) * w),
+                             out.begin() + std::ptrdiff_t((outHeight - 1 - row) * w));
+    return out;
+}
+
+void WindowReader::trimCache() {
+    if (mOpened->cache) mOpened->cache->trim();
 }
 
 core::Result<Raster> decodeGdal(std::string_view bytes, const std::string& name, const ReadRequest& request) {

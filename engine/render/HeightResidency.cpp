@@ -136,6 +136,25 @@ core::Status HeightResidency::makeResident(const std::vector<terrain::PatchNode>
     return core::Ok{};
 }
 
+void HeightResidency::invalidate(const terrain::TexelRect& rect) {
+    const int step = mTiles.side.x - 1;
+    // Tile i holds texels i step .. i step + step (one overlapping the next).
+    const auto range = [&](int lo, int hi, int count) { return std::pair{std::clamp((lo - 1) / step, 0, count - 1), std::clamp(hi / step, 0, count - 1)}; };
+    const auto [x0, x1] = range(rect.x0, rect.x1, mTiles.count.x);
+    const auto [z0, z1] = range(rect.z0, rect.z1, mTiles.count.y);
+    bool changed = false;
+    for (int j = z0; j <= z1; ++j)
+        for (int i = x0; i <= x1; ++i) {
+            int& slot = mSlotOf[std::size_t(j * mTiles.count.x + i)];
+            if (slot < 0) continue;
+            mTileIn[std::size_t(slot)] = -1;
+            mLastUsed[std::size_t(slot)] = -1;
+            slot = -1;
+            changed = true;
+        }
+    if (changed) glNamedBufferSubData(mSlotTable.id(), 0, GLsizeiptr(mSlotOf.size() * sizeof(int)), mSlotOf.data());
+}
+
 int HeightResidency::resident() const { return int(std::count_if(mTileIn.begin(), mTileIn.end(), [](int t) { return t >= 0; })); }
 
 }  // namespace tessera::render

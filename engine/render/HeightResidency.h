@@ -48,6 +48,10 @@ public:
     /// they exceed the pool.
     core::Status makeResident(const std::vector<terrain::PatchNode>& drawn, const terrain::Heightmap& map);
 
+    /// After the map's heights in `rect` changed (a streamed tile): the resident tiles over it
+    /// leave their slots, to be uploaded again when a frame reads them.
+    void invalidate(const terrain::TexelRect& rect);
+
     GLuint texture() const { return mTexture.id(); }
     GLuint slotTable() const { return mSlotTable.id(); }
     int resident() const;

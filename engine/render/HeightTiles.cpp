@@ -18,7 +18,44 @@ std::pair<int, int> tilesAlong(int texels, int limit) {
     return {n, (texels - 2) / n + 2};
 }
 
+// Texels `rect` of the map again in the tiles of `side` (overlapping by one, from layer
+// firstLayer, `across` a row) holding the lattice `step` apart: only the part of each tile whose
+// lattice points lie in rect, and past the lattice's last point the clamped copies of it.
+void updateLattice(const terrain::Heightmap& map, int step, glm::ivec2 side, int across, int firstLayer, GLuint texture,
+                   const terrain::TexelRect& rect) {
+    const glm::ivec2 last((map.width() - 1) / step, (map.height() - 1) / step);
+    const glm::ivec2 lo((rect.x0 + step - 1) / step, (rect.z0 + step - 1) / step), hi(rect.x1 / step, rect.z1 / step);
+    if (lo.x > hi.x || lo.y > hi.y) return;
+    const glm::ivec2 count(tilesOfSideAlong(last.x + 1, side.x), tilesOfSideAlong(last.y + 1, side.y));
+    std::vector<float> texels;
+    for (int j = 0; j < count.y; ++j)
+        for (int i = 0; i < count.x; ++i) {
+            const glm::ivec2 start = glm::ivec2(i, j) * (side - 1);
+            const glm::ivec2 from = glm::max(lo - start, glm::ivec2(0));
+            glm::ivec2 to = glm::min(hi - start, side - 1);
+            if (hi.x == last.x) to.x = side.x - 1;  // the clamp's copies of the last point
+            if (hi.y == last.y) to.y = side.y - 1;
+            if (from.x > to.x || from.y > to.y) continue;
+            fillTile(map, step, start + from, to - from + 1, texels);
+            glTextureSubImage3D(texture, 0, from.x, from.y, firstLayer + j * across + i, to.x - from.x + 1, to.y - from.y + 1, 1, GL_RED,
+                                GL_FLOAT, texels.data());
+        }
+}
+
 }  // namespace
+
+void updateHeights(const terrain::Heightmap& map, const HeightTiles& tiles, const gl::Texture& texture, const terrain::TexelRect& rect) {
+    if (tiles.tiled()) return updateLattice(map, 1, tiles.side, tiles.count.x, 0, texture.id(), rect);
+    std::vector<float> texels;
+    fillTile(map, 1, {rect.x0, rect.z0}, {rect.width(), rect.height()}, texels);
+    glTextureSubImage2D(texture.id(), 0, rect.x0, rect.z0, rect.width(), rect.height(), GL_RED, GL_FLOAT, texels.data());
+}
+
+void updatePyramid(const terrain::Heightmap& map, const PyramidTiles& pyramid, const gl::Texture& texture, const terrain::TexelRect& rect) {
+    for (std::size_t l = 1; l < pyramid.firstLayer.size(); ++l)
+        updateLattice(map, 1 << l, glm::ivec2(pyramid.side), tilesOfSideAlong(terrain::latticeTexels(map.width(), int(l)), pyramid.side),
+                      pyramid.firstLayer[l], texture.id(), rect);
+}
 
 std::int64_t HeightTiles::bytes(int width, int height) const {
     return tiled() ? std::int64_t(side.x) * side.y * (resident() ? slots : layers()) * 4 : std::int64_t(width) * height * 4;

@@ -49,6 +49,9 @@ int loadableSide(const gl::ContextInfo& info);
 /// The map in the texture `tiles` plans (GL_TEXTURE_2D, or GL_TEXTURE_2D_ARRAY by tiles), linear
 /// filtering, clamped; a tile past the map's last texel repeats it, as the clamp does.
 gl::Texture uploadHeights(const terrain::Heightmap& map, const HeightTiles& tiles, std::string_view label);
+/// Texels `rect` of the map uploaded again into `texture` (uploadHeights()'s), after a streamed
+/// tile changed them.
+void updateHeights(const terrain::Heightmap& map, const HeightTiles& tiles, const gl::Texture& texture, const terrain::TexelRect& rect);
 /// The sampler (texture unit 0) and, for tiles, their sides and counts.
 void setHeightUniforms(const gl::Program& program, const HeightTiles& tiles);
 
@@ -84,6 +87,8 @@ core::Result<PyramidTiles> planPyramid(int width, int height, const std::vector<
 
 /// The pyramid `pyramid` plans, decimated from the map tile by tile, linear filtering, clamped.
 gl::Texture uploadPyramid(const terrain::Heightmap& map, const PyramidTiles& pyramid, std::string_view label);
+/// The pyramid's lattice points in `rect` uploaded again into `texture` (uploadPyramid()'s).
+void updatePyramid(const terrain::Heightmap& map, const PyramidTiles& pyramid, const gl::Texture& texture, const terrain::TexelRect& rect);
 /// Its sampler (texture unit kPyramidUnit), tile side, layers and the levels the tree samples.
 void setPyramidUniforms(const gl::Program& program, const PyramidTiles& pyramid);
 inline constexpr unsigned kPyramidUnit = 1;

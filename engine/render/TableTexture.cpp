@@ -22,6 +22,21 @@ TableTexture makeTable(FrameBuffer id, std::initializer_list<std::span<const flo
     return t;
 }
 
+const TableParts* tableOf(const terrain::TableSpan& span, const terrain::ErrorBounds& bounds, std::size_t& firstFloat) {
+    for (const TableParts& t : kTableParts) {
+        std::size_t before = 0;
+        for (const auto part : t.parts) {
+            if (!part) break;
+            if (part == span.table) {
+                firstFloat = before + span.first;
+                return &t;
+            }
+            before += (bounds.*part).size();
+        }
+    }
+    return nullptr;
+}
+
 void setTableSamplers(const gl::Program& program, bool errorTables) {
     for (std::size_t i = 0; i < std::size(kTables); ++i)
         if (errorTables || kTables[i].id == FrameBuffer::PatchBounds) program.set(kTables[i].sampler, int(kFirstTableUnit + i));

@@ -15,6 +15,7 @@
 #include "engine/gl/GlObject.h"
 #include "engine/gl/Program.h"
 #include "engine/render/FramePlan.h"
+#include "engine/terrain/ErrorBounds.h"
 
 namespace tessera::render {
 
@@ -43,6 +44,23 @@ constexpr std::size_t tableIndex(FrameBuffer id) {
     while (i < std::size(kTables) && kTables[i].id != id) ++i;
     return i;
 }
+
+/// The ErrorBounds tables each GPU table holds, one after the other.
+struct TableParts {
+    FrameBuffer id;
+    terrain::ErrorBounds::Table terrain::ErrorBounds::* parts[2];  // the second may be null
+};
+inline constexpr TableParts kTableParts[] = {
+    {FrameBuffer::EdgeErrors, {&terrain::ErrorBounds::edgeError, nullptr}},
+    {FrameBuffer::EdgeRanges, {&terrain::ErrorBounds::edgeMinMax, &terrain::ErrorBounds::edgeShift}},
+    {FrameBuffer::InteriorErrors, {&terrain::ErrorBounds::interiorError, nullptr}},
+    {FrameBuffer::PatchBounds, {&terrain::ErrorBounds::patchBounds, nullptr}},
+    {FrameBuffer::RingWindowErrors, {&terrain::ErrorBounds::ringWindowError, nullptr}},
+    {FrameBuffer::RingErrors, {&terrain::ErrorBounds::ringError, &terrain::ErrorBounds::subTexel}},
+    {FrameBuffer::Quarters, {&terrain::ErrorBounds::quarterError, &terrain::ErrorBounds::quarterMinMax}}};
+
+/// The GPU table that holds `span`'s table and the span's first float in it; null where none does.
+const TableParts* tableOf(const terrain::TableSpan& span, const terrain::ErrorBounds& bounds, std::size_t& firstFloat);
 
 /// A table of `floats` floats in whole texels of four.
 constexpr std::int64_t tableBytes(std::int64_t floats) { return (floats + 3) / 4 * 16; }

@@ -145,22 +145,46 @@ void TerrainRenderer::prepareBounds(const FramePlan& plan, const terrain::LodPar
         mBoundsVersion = mTerrain->boundsVersion();
         mTables = {};  // stale: each goes up again when a plan has it
     }
-    const auto upload = [&](FrameBuffer id, std::initializer_list<std::span<const float>> parts) {
-        if (!mTables[tableIndex(id)].texture) mTables[tableIndex(id)] = makeTable(id, parts);
-    };
-    if (plan.has(FrameBuffer::PatchBounds)) upload(FrameBuffer::PatchBounds, {b->patchBounds});
-    if (!plan.has(FrameBuffer::EdgeErrors) || !b->hasTables()) return;
-    upload(FrameBuffer::EdgeErrors, {b->edgeError});
-    upload(FrameBuffer::EdgeRanges, {b->edgeMinMax, b->edgeShift});
-    upload(FrameBuffer::InteriorErrors, {b->interiorError});
-    upload(FrameBuffer::RingWindowErrors, {b->ringWindowError});
-    upload(FrameBuffer::Quarters, {b->quarterError, b->quarterMinMax});
+    const bool errorTables = plan.has(FrameBuffer::EdgeErrors) && b->hasTables();
     // An empty buffer cannot be bound; one unused float stands in until the rings are measured.
     constexpr float kUnused = 0.0f;
-    if (b->exactRings())
-        upload(FrameBuffer::RingErrors, {b->ringError, b->subTexel});
-    else
-        upload(FrameBuffer::RingErrors, {std::span<const float>(&kUnused, 1)});
+    for (const TableParts& t : kTableParts) {
+        TableTexture& table = mTables[tableIndex(t.id)];
+        if (table.texture || !(t.id == FrameBuffer::PatchBounds ? plan.has(FrameBuffer::PatchBounds) : errorTables)) continue;
+        if (t.id == FrameBuffer::RingErrors && !b->exactRings())
+            table = makeTable(t.id, {std::span<const float>(&kUnused, 1)});
+        else if (t.parts[1])
+            table = makeTable(t.id, {(*b).*(t.parts[0]), (*b).*(t.parts[1])});
+        else
+            table = makeTable(t.id, {(*b).*(t.parts[0])});
+    }
+}
+
+void TerrainRenderer::applyArrivals(const std::vector<terrain::StreamArrival>& arrivals) {
+    const terrain::Heightmap& map = mTerrain->heightmap();
+    const terrain::ErrorBounds* bounds = mTerrain->bounds();
+    // Tables built again since they went up (a rebuild, or the stream's own remeasure) go up whole
+    // with the next frame; else only the spans the tiles changed.
+    const bool current = bounds && mBoundsVersion == mTerrain->boundsVersion();
+    for (const terrain::StreamArrival& a : arrivals) {
+        for (const terrain::StreamTile& t : a.tiles) {
+            if (t.heights.empty()) continue;
+            if (mResidency)
+                mResidency->invalidate(t.rect);
+            else
+                updateHeights(map, mTiles, mHeight, t.rect);
+            if (mPyramidTiles.present()) updatePyramid(map, mPyramidTiles, mPyramid, t.rect);
+        }
+        for (std::size_t i = 0; current && i < a.spans.size(); ++i) {
+            std::size_t first = 0;
+            const TableParts* t = tableOf(a.spans[i], *bounds, first);
+            const TableTexture* table = t ? &mTables[tableIndex(t->id)] : nullptr;
+            if (!table || !table->texture) continue;
+            glNamedBufferSubData(table->buffer.id(), GLintptr(first * sizeof(float)), GLsizeiptr(a.values[i].size() * sizeof(float)),
+                                 a.values[i].data());
+        }
+    }
+    mDrawnVersion = -1;  // levels the CPU gave may have changed with the tables
 }
 
 namespace {

@@ -22,6 +22,7 @@
 #include "engine/render/RenderKey.h"
 #include "engine/render/TableTexture.h"
 #include "engine/render/TerrainSettings.h"
+#include "engine/terrain/HeightStream.h"
 #include "engine/terrain/LodPolicy.h"
 #include "engine/terrain/Heightmap.h"
 #include "engine/terrain/PatchSelection.h"
@@ -90,6 +91,9 @@ public:
     /// Drapes `imagery` (on the map's extent, raster/Imagery.h) over the terrain for the frames
     /// whose key has kEffectImagery: RGBA8 with its full mip chain (imageryBytes()).
     void setImagery(const raster::Imagery& imagery);
+    /// Uploads what streamed tiles changed (HeightStream::take() applied them to the terrain):
+    /// their heights, pyramid levels and table entries.
+    void applyArrivals(const std::vector<terrain::StreamArrival>& arrivals);
     /// Past the height budget, the resident tiles; else null.
     const HeightResidency* residency() const { return mResidency ? &*mResidency : nullptr; }
     /// The triangles' vertices of the last frame drawn with kEffectVertexCapture, three per

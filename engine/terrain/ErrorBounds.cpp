@@ -587,11 +587,22 @@ void measureRings(const PatchGrid& grid, const std::vector<char>& drawable, cons
     });
 }
 
-// Which patches of a level can be drawn (PatchTree::complete()); the others' tables stay infinite.
-std::vector<char> drawablePatches(const PatchTree& tree, int level) {
+// Whether texels [x0, x1] x [z0, z1] come within a texel of `region` (null: the whole map): what
+// new heights there can change. Every measure reads its patch's or edge's own texels (a pyramid
+// level's lattice points among them), so those and no others are measured again.
+bool touches(const TexelRect* region, int x0, int z0, int x1, int z1) {
+    return !region || (x0 <= region->x1 + 1 && x1 >= region->x0 - 1 && z0 <= region->z1 + 1 && z1 >= region->z0 - 1);
+}
+
+// Which patches of a level can be drawn (PatchTree::complete()) and touch `region`; the others'
+// tables stay infinite (or, remeasured, as they were).
+std::vector<char> drawablePatches(const PatchTree& tree, int level, const TexelRect* region = nullptr) {
     const PatchGrid& grid = tree.levels[std::size_t(level)];
     std::vector<char> drawable(static_cast<std::size_t>(grid.patchCount()));
-    for (int p = 0; p < grid.patchCount(); ++p) drawable[std::size_t(p)] = tree.complete(level, p % grid.patchesX, p / grid.patchesX);
+    for (int p = 0; p < grid.patchCount(); ++p) {
+        const PatchBox b = box(grid, p);
+        drawable[std::size_t(p)] = tree.complete(level, p % grid.patchesX, p / grid.patchesX) && touches(region, b.x0, b.z0, b.x1, b.z1);
+    }
     return drawable;
 }
 
@@ -642,7 +653,7 @@ LevelTables levelTables(ErrorBounds& e, const PatchTree& tree, int level) {
 // again, and its bounds merged from theirs (finerBounds).
 void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const Heightmap& map, int maxSegments, int measuredSegments,
                 unsigned threads, std::size_t roundFloats, const float* finer, const float* finerBounds, const PatchGrid* finerGrid,
-                const LevelPyramid& pyramid, ErrorReference reference, const LevelTables& out) {
+                const LevelPyramid& pyramid, ErrorReference reference, const TexelRect* region, const LevelTables& out) {
     const int step = 1 << pyramid.own;
     const bool data = reference == ErrorReference::Data;
     const EdgeIds edges{grid.patchesX, grid.patchesZ};
@@ -673,6 +684,7 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
     std::vector<std::vector<float>> ends(threads), heights(threads);
     parallelFor(edgeCount, threads, [&](int id, unsigned thread) {
         const auto [xa, za, xb, zb] = edgeTexels[id];
+        if (!touches(region, xa, za, xb, zb)) return;
         std::vector<float>& h = heights[thread];
         h.clear();
         for (int x = xa, z = za;; x += (xb > xa), z += (zb > za)) {
@@ -778,6 +790,19 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
     });
 }
 
+// Every level's tables but the rings and the window bounds, bottom up, of the patches (and edges)
+// touching region: a level's larger patches read their children's entries.
+void measureLevels(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, std::size_t roundFloats,
+                   const TexelRect* region = nullptr) {
+    for (int k = 0; k < tree.levelCount(); ++k) {
+        const LevelTables out = levelTables(e, tree, k);
+        const LevelTables finer = k > 0 ? levelTables(e, tree, k - 1) : LevelTables{};
+        buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k, region), map, e.maxSegments, measuredSegments(tree, k, e.maxSegments),
+                   threads, roundFloats, finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr,
+                   levelPyramid(e.pyramid, k), e.reference, region, out);
+    }
+}
+
 // Each level's edge numbering and first edge (ErrorBounds::edges, edgeBase); returns the edges of all levels.
 int numberEdges(ErrorBounds& e, const PatchTree& tree) {
     int edges = 0;
@@ -789,18 +814,63 @@ int numberEdges(ErrorBounds& e, const PatchTree& tree) {
     return edges;
 }
 
-// The window bounds of levels from..to-1 of e's tree.
+// The window bounds of levels from..to-1 of e's tree, of the patches touching region.
 void measureWindows(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, std::size_t summedTexels,
-                    int from, int to) {
+                    int from, int to, const TexelRect* region = nullptr) {
     for (int k = from; k < to; ++k)
-        measureLevelWindows(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, e.maxSegments,
+        measureLevelWindows(tree.levels[std::size_t(k)], drawablePatches(tree, k, region), map, e.maxSegments,
                             measuredSegments(tree, k, e.maxSegments), threads, summedTexels, levelPyramid(e.pyramid, k),
                             &e.ringWindowError[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * e.maxSegments]);
+}
+
+// The patch bounds of every level, bottom up (a level above the base merges its children's), of
+// the patches touching region.
+void measurePatchBounds(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, const TexelRect* region = nullptr) {
+    for (int k = 0; k < tree.levelCount(); ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        const std::vector<char> drawable = drawablePatches(tree, k, region);
+        float* out = &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
+        const float* finer = k > 0 ? &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k - 1)]) * 8] : nullptr;
+        parallelFor(grid.patchCount(), threads, [&](int p) {
+            if (drawable[std::size_t(p)])
+                patchBoundsOf(map, grid, p, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, finer, out + static_cast<std::size_t>(p) * 8);
+        });
+    }
+}
+
+// The exact ring tables of the levels that have them (ErrorBounds::ringLevels, presized), of the
+// patches touching region.
+void measureRingLevels(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads,
+                       std::size_t roundFloats, const TexelRect* region = nullptr) {
+    for (int k = 0; k < e.ringLevels; ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        const std::vector<char> drawable = drawablePatches(tree, k, region);
+        // Only the surface's entries take the twist floor (withFloor()).
+        std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
+        if (e.reference == ErrorReference::Surface)
+            parallelFor(grid.patchCount(), threads, [&](int p) {
+                if (drawable[std::size_t(p)]) twists[std::size_t(p)] = cellFloor(map, box(grid, p));
+            });
+        measureRings(grid, drawable, map, rings, e.ringInner[std::size_t(k)], threads, roundFloats, twists, e.reference,
+                     levelPyramid(e.pyramid, k).own, &e.ringError[std::size_t(e.ringBase[std::size_t(k)])]);
+    }
 }
 
 // The patches of the tree's levels below `level`.
 int patchesBelow(const PatchTree& tree, int level) {
     return level < tree.levelCount() ? tree.patchBase[std::size_t(level)] : tree.patchCount();
+}
+
+// The sub-texel levels' roughness (ErrorBounds::subTexel's per patch J and T) of the patches touching region.
+void measureRoughnessOf(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, const TexelRect* region = nullptr) {
+    for (int k = 0; k < e.subTexelLevels; ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        const std::vector<char> drawable = drawablePatches(tree, k, region);
+        float* out = &e.subTexel[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
+        parallelFor(grid.patchCount(), threads, [&](int p) {
+            if (drawable[std::size_t(p)]) measureRoughness(map, box(grid, p), out + static_cast<std::size_t>(p) * 8);
+        });
+    }
 }
 
 // ErrorBounds::subTexel of e's tree, from the rings' patterns.
@@ -812,14 +882,9 @@ void addSubTexel(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, co
     if (e.subTexelLevels == 0) return;
     const bool data = e.reference == ErrorReference::Data;
     std::size_t next = std::size_t(patchesBelow(tree, e.subTexelLevels)) * 8;
+    measureRoughnessOf(e, tree, map, threads);
     for (int k = 0; k < e.subTexelLevels; ++k) {
-        const PatchGrid& grid = tree.levels[std::size_t(k)];
-        const std::vector<char> drawable = drawablePatches(tree, k);
-        float* out = &e.subTexel[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
-        parallelFor(grid.patchCount(), threads, [&](int p) {
-            if (drawable[std::size_t(p)]) measureRoughness(map, box(grid, p), out + static_cast<std::size_t>(p) * 8);
-        });
-        const int n = grid.patchTexels, m = e.maxSegments / n;
+        const int n = tree.levels[std::size_t(k)].patchTexels, m = e.maxSegments / n;
         e.subTexelSide.push_back(n);
         e.subTexelPairs.push_back(int(next));
         for (int side = 0; side < 4; ++side)
@@ -917,13 +982,7 @@ ErrorBounds ErrorBounds::build(const PatchTree& tree, const Heightmap& map, int 
     parallelAssign(e.quarterError, patches * 4 * m, kInf, threads);
     e.quarterMinMax.assign(patches * 8, 0.0f);
     e.patchBounds.assign(patches * 8, 0.0f);
-    for (int k = 0; k < tree.levelCount(); ++k) {
-        const LevelTables out = levelTables(e, tree, k);
-        const LevelTables finer = k > 0 ? levelTables(e, tree, k - 1) : LevelTables{};
-        buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k), map, maxSegments, measuredSegments(tree, k, maxSegments), threads,
-                   limits.roundFloats, finer.interiorError, finer.patchBounds, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr,
-                   levelPyramid(e.pyramid, k), reference, out);
-    }
+    measureLevels(e, tree, map, threads, limits.roundFloats);
     parallelAssign(e.ringWindowError, e.interiorError.size(), kInf, threads);
     e.windowsFrom = rings ? exactRingLevels(tree) : 0;
     measureWindows(e, tree, map, threads, limits.summedTexels, e.windowsFrom, tree.levelCount());
@@ -947,16 +1006,7 @@ ErrorBounds ErrorBounds::buildPatchBounds(const PatchTree& tree, const Heightmap
     e.maxSegments = 0;
     e.patchBounds.assign(static_cast<std::size_t>(tree.patchCount()) * 8, 0.0f);
     numberEdges(e, tree);
-    for (int k = 0; k < tree.levelCount(); ++k) {
-        const PatchGrid& grid = tree.levels[std::size_t(k)];
-        const std::vector<char> drawable = drawablePatches(tree, k);
-        float* out = &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
-        const float* finer = k > 0 ? &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k - 1)]) * 8] : nullptr;
-        parallelFor(grid.patchCount(), threads, [&](int p) {
-            if (drawable[std::size_t(p)])
-                patchBoundsOf(map, grid, p, k > 0 ? &tree.levels[std::size_t(k - 1)] : nullptr, finer, out + static_cast<std::size_t>(p) * 8);
-        });
-    }
+    measurePatchBounds(e, tree, map, threads);
     e.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return e;
 }
@@ -976,17 +1026,70 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
                 std::size_t(RingPatterns::pairsPerInner());
     }
     parallelAssign(ringError, size, std::numeric_limits<float>::infinity(), threads);
-    for (int k = 0; k < ringLevels; ++k) {
-        const PatchGrid& grid = tree.levels[std::size_t(k)];
-        // Only the surface's entries take the twist floor (withFloor()).
-        std::vector<float> twists(static_cast<std::size_t>(grid.patchCount()));
-        if (reference == ErrorReference::Surface)
-            parallelFor(grid.patchCount(), threads, [&](int p) { twists[std::size_t(p)] = cellFloor(map, box(grid, p)); });
-        measureRings(grid, drawablePatches(tree, k), map, rings, ringInner[std::size_t(k)], threads, limits.roundFloats, twists,
-                     reference, levelPyramid(pyramid, k).own, &ringError[std::size_t(ringBase[std::size_t(k)])]);
-    }
+    measureRingLevels(*this, tree, map, rings, threads, limits.roundFloats);
     addSubTexel(*this, tree, map, rings, threads);
     buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<TableSpan> regionSpans(const ErrorBounds& e, const PatchTree& tree, const TexelRect& region) {
+    std::vector<TableSpan> spans;
+    const auto add = [&](ErrorBounds::Table ErrorBounds::* table, std::size_t first, std::size_t count) {
+        if (count > 0 && first + count <= (e.*table).size()) spans.push_back({table, first, count});
+    };
+    const auto m = std::size_t(e.maxSegments);
+    for (int k = 0; k < tree.levelCount(); ++k) {
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        // The patch rows within a texel of the region (rows are whole: a row's other patches are
+        // copied unchanged).
+        int z0 = grid.patchesZ, z1 = -1;
+        for (int pz = 0; pz < grid.patchesZ; ++pz) {
+            const PatchBox b = box(grid, pz * grid.patchesX);
+            if (touches(&region, 0, b.z0, region.x1, b.z1)) z0 = std::min(z0, pz), z1 = pz;
+        }
+        if (z1 < 0) continue;
+        const auto base = std::size_t(tree.patchBase[std::size_t(k)]);
+        const std::size_t first = base + std::size_t(z0) * std::size_t(grid.patchesX), count = std::size_t(z1 - z0 + 1) * std::size_t(grid.patchesX);
+        add(&ErrorBounds::patchBounds, first * 8, count * 8);
+        if (!e.hasTables()) continue;
+        add(&ErrorBounds::interiorError, first * m, count * m);
+        add(&ErrorBounds::ringWindowError, first * m, count * m);
+        add(&ErrorBounds::quarterError, first * 4 * m, count * 4 * m);
+        add(&ErrorBounds::quarterMinMax, first * 8, count * 8);
+        const EdgeIds& ids = e.edges[std::size_t(k)];
+        const auto edge0 = std::size_t(e.edgeBase[std::size_t(k)]);
+        // Edges along x: rows z0..z1 + 1; along z: rows z0..z1, each of patchesX + 1.
+        const std::size_t ax = edge0 + std::size_t(ids.alongX(0, z0)), axCount = std::size_t(z1 - z0 + 2) * std::size_t(grid.patchesX);
+        const std::size_t az = edge0 + std::size_t(ids.alongZ(0, z0)), azCount = std::size_t(z1 - z0 + 1) * std::size_t(grid.patchesX + 1);
+        for (const auto& [at, n] : {std::pair{ax, axCount}, std::pair{az, azCount}}) {
+            add(&ErrorBounds::edgeError, at * m, n * m);
+            add(&ErrorBounds::edgeMinMax, at * 2, n * 2);
+            add(&ErrorBounds::edgeShift, at, n);
+        }
+        if (e.exactRings(k) && e.exactRings()) {
+            const auto pairs = std::size_t(e.ringInner[std::size_t(k)] * RingPatterns::pairsPerInner());
+            add(&ErrorBounds::ringError, std::size_t(e.ringBase[std::size_t(k)]) + (first - base) * 4 * pairs, count * 4 * pairs);
+        }
+        if (k < e.subTexelLevels) add(&ErrorBounds::subTexel, first * 8, count * 8);
+    }
+    return spans;
+}
+
+double ErrorBounds::remeasure(const PatchTree& tree, const Heightmap& map, const TexelRect& region, const RingPatterns* rings,
+                              unsigned threads, const BuildLimits& limits) {
+    const auto start = std::chrono::steady_clock::now();
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    if (!hasTables()) {
+        measurePatchBounds(*this, tree, map, threads, &region);
+    } else {
+        measureLevels(*this, tree, map, threads, limits.roundFloats, &region);
+        measureWindows(*this, tree, map, threads, limits.summedTexels, windowsFrom, tree.levelCount(), &region);
+        if (exactRings()) {
+            TESSERA_CHECK(rings, "remeasuring exact ring tables needs the patterns they were measured with");
+            measureRingLevels(*this, tree, map, *rings, threads, limits.roundFloats, &region);
+            measureRoughnessOf(*this, tree, map, threads, &region);
+        }
+    }
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace tessera::terrain

@@ -174,6 +174,12 @@ struct ErrorBounds {
     /// Adds the exact ring tables (equal spacing reads them) to tables built without.
     void addRings(const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads = 0,
                   const BuildLimits& limits = {});
+    /// Measures again every entry that heights within `region` enter (the patches and edges
+    /// within a texel of it, every level), after the map's heights there changed, so that the
+    /// tables equal a build on the new map; the rest stay. rings: the patterns the exact rings
+    /// were measured with (needed where they exist). Returns the milliseconds it took.
+    double remeasure(const PatchTree& tree, const Heightmap& map, const TexelRect& region, const RingPatterns* rings, unsigned threads = 0,
+                     const BuildLimits& limits = {});
     /// The global number of edge `id` (EdgeIds) of `level`.
     int edgeId(int level, int id) const { return edgeBase[std::size_t(level)] + id; }
     bool exactRings() const { return !ringError.empty(); }
@@ -210,5 +216,16 @@ struct ErrorBounds {
         return interiorError[static_cast<std::size_t>(patch) * maxSegments + segments - 1];
     }
 };
+
+/// A run of one table's floats: [first, first + count) of (bounds.*table).
+struct TableSpan {
+    ErrorBounds::Table ErrorBounds::* table = nullptr;
+    std::size_t first = 0, count = 0;
+};
+
+/// The runs of `bounds`'s tables that ErrorBounds::remeasure() over `region` can change: on every
+/// level the rows of patches (and their edges) within a texel of it, whole rows, so a few runs a
+/// table and level. Only the tables `bounds` holds.
+std::vector<TableSpan> regionSpans(const ErrorBounds& bounds, const PatchTree& tree, const TexelRect& region);
 
 }  // namespace tessera::terrain

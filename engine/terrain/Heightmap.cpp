@@ -15,6 +15,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/core/Check.h"
 #include "engine/core/ScratchMapping.h"
 #include "engine/raster/ExrRaster.h"
 #include "engine/raster/GdalRaster.h"
@@ -377,6 +378,21 @@ core::Result<Heightmap> Heightmap::crop(int x, int z, int width, int height) con
         cropped.value().mSampleType = mSampleType;
     }
     return cropped;
+}
+
+void Heightmap::write(const TexelRect& rect, std::span<const float> rows) {
+    TESSERA_CHECK(!mOutOfCore && rect.x0 >= 0 && rect.z0 >= 0 && rect.x1 < mWidth && rect.z1 < mHeight &&
+                      rows.size() == std::size_t(rect.width()) * std::size_t(rect.height()),
+                  "heightmap '%s': write of %dx%d texels at %d,%d outside the map or of the wrong size", mName.c_str(), rect.width(),
+                  rect.height(), rect.x0, rect.z0);
+    float* data = const_cast<float*>(mData);  // built from samples into a vector this map's copies share
+    for (int z = rect.z0; z <= rect.z1; ++z) {
+        const auto row = rows.subspan(std::size_t(z - rect.z0) * std::size_t(rect.width()), std::size_t(rect.width()));
+        std::copy(row.begin(), row.end(), data + std::size_t(z) * mWidth + rect.x0);
+        const auto [lo, hi] = std::minmax_element(row.begin(), row.end());
+        mMin = std::min(mMin, *lo);
+        mMax = std::max(mMax, *hi);
+    }
 }
 
 void Heightmap::releasePages() const {

@@ -44,6 +44,13 @@ inline HeightmapOptions squareTexels(double heightScale, double heightOffset, do
     return o;
 }
 
+/// Texels [x0, x1] x [z0, z1] of a map, inclusive.
+struct TexelRect {
+    int x0 = 0, z0 = 0, x1 = -1, z1 = -1;
+    int width() const { return x1 - x0 + 1; }
+    int height() const { return z1 - z0 + 1; }
+};
+
 class Heightmap {
 public:
     /// Reads the first band (warning when there are two) in the file's height unit as metres,
@@ -61,6 +68,12 @@ public:
                                                const HeightmapOptions& options, const std::string& name);
     /// Builds from what a reader returned (samples in metres, voids as NaN), with the same checks.
     static core::Result<Heightmap> fromRaster(raster::Raster raster, const HeightmapOptions& options, const std::string& name);
+
+    /// A map whose heights arrive as it is drawn (HeightStream): replaces texels `rect` with
+    /// `rows` (its rows, metres, finite), widening the height range to hold them. The store is
+    /// shared by copies, so they see it too: a streamed map's owner alone writes it, between frames.
+    /// In memory only (not outOfCore()).
+    void write(const TexelRect& rect, std::span<const float> rows);
 
     /// The window [x, x + width) x [z, z + height) as its own map, named "<name>[x,z wxh]";
     /// InvalidValue when the window leaves the map or is smaller than 2x2.

@@ -52,7 +52,16 @@ const ErrorBounds& Terrain::errorTables(const LodParams& lod) {
     return exact ? *mBounds : errorTables();
 }
 
+void Terrain::applyEntries(const std::vector<TableSpan>& spans, const std::vector<std::vector<float>>& values) {
+    if (!mBounds) return;
+    for (std::size_t i = 0; i < spans.size(); ++i) {
+        ErrorBounds::Table& table = (*mBounds).*(spans[i].table);
+        std::copy(values[i].begin(), values[i].end(), table.begin() + std::ptrdiff_t(spans[i].first));
+    }
+}
+
 void Terrain::addRings(const RingPatterns& rings) {
+    mRings = rings;
     if (!mBounds || !mBounds->hasTables())
         preprocess([&] { mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, &rings, {}, true, mReference); });
     else

@@ -40,6 +40,11 @@ public:
     /// Adds the driver's transition rings to the tables (equal spacing reads them), building the
     /// tables with them, but the window bounds on the levels with rings, where there are none yet.
     void addRings(const RingPatterns& rings);
+    /// The ring patterns the tables were measured with (addRings()); null before.
+    const RingPatterns* rings() const { return mRings ? &*mRings : nullptr; }
+    /// Entries measured elsewhere on the same map and tables (HeightStream's worker), written in;
+    /// the version stays: whoever copies the tables to the GPU copies these spans too.
+    void applyEntries(const std::vector<TableSpan>& spans, const std::vector<std::vector<float>>& values);
     /// Null until a frame or a caller asked for them.
     const ErrorBounds* bounds() const { return mBounds ? &*mBounds : nullptr; }
     /// Changes whenever the bounds do, so a GPU copy knows to upload them again.
@@ -74,6 +79,7 @@ private:
     int mMaxSegments = 0;
     ErrorReference mReference = ErrorReference::Data;
     std::optional<ErrorBounds> mBounds;
+    std::optional<RingPatterns> mRings;
     int mBoundsVersion = 0;
 };
 

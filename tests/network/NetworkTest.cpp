@@ -105,11 +105,12 @@ struct Command {
     double seconds = 0.0;
 };
 
-// The command in the test's scratch folder's own cache (--cache), never the user's.
-Command tessera(const std::string& args) {
+// The command in the test's scratch folder's own cache (--cache), never the user's; `wrapper`
+// runs it (xvfb-run for fly).
+Command tessera(const std::string& args, const std::string& wrapper = "") {
     const auto start = Clock::now();
     const std::string cache = (tessera::test::scratchDir() / "cache").string();
-    FILE* pipe = popen((TESSERA_BINARY " " + args + " --cache " + cache + " 2>&1").c_str(), "r");
+    FILE* pipe = popen((wrapper + TESSERA_BINARY " " + args + " --cache " + cache + " 2>&1").c_str(), "r");
     Command run;
     if (!pipe) return run;
     char buffer[4096];
@@ -395,3 +396,83 @@ TEST_F(NetworkTest, AServedVrtReadsOnlyItsOwnFolder) {
 }
 
 }  // namespace
+
+namespace {
+
+// The frame's pixels right of fly's HUD (which prints times and the stream's counts), through GDAL.
+std::vector<std::uint8_t> rightOfHud(const fs::path& png) {
+    GDALDatasetUniquePtr ds(GDALDataset::Open(png.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    if (!ds) return {};
+    const int w = ds->GetRasterXSize(), h = ds->GetRasterYSize(), x0 = 370;  // the HUD is 362 px wide
+    std::vector<std::uint8_t> rgb(std::size_t(w - x0) * h * 3);
+    int bands[3] = {1, 2, 3};
+    if (ds->RasterIO(GF_Read, x0, 0, w - x0, h, rgb.data(), w - x0, h, GDT_Byte, 3, bands, 3, 3 * (w - x0), 1, nullptr) != CE_None) return {};
+    return rgb;
+}
+
+// `tessera fly` under Xvfb at 640x360 without samples, at fixed steps (frame k is the same view in
+// every run).
+Command fly(const std::string& args) {
+    return tessera("fly --texel-size 30 --size 640x360 --msaa 0 " + args, "xvfb-run -a -s '-screen 0 640x360x24' ");
+}
+
+}  // namespace
+
+// fly over a COG by URL streams it by view, the server taking 300 ms over each answer: the first
+// frames draw its overview while tiles arrive frame after frame (none waited for them), every
+// frame draws the triangles the CPU twin predicts from the tables it holds, and once every tile is
+// in, frames are the local file's along the same path: the same triangles, the same pixels.
+TEST_F(NetworkTest, FlyStreamsAMapByViewUntilItsFramesAreTheLocalFiles) {
+    const std::string local = (mRoot / "hills.tif").string();
+    const Command recorded = fly("--heightmap " + local + " --frames 20 --fixed-step 0.1 --record " + out("path.txt").string());
+    ASSERT_EQ(recorded.status, 0) << recorded.output;
+    Server server(mRoot, {"--delay-ms", "300"});
+    ASSERT_TRUE(server.up());
+    // 2 s of path in 1500 frames: a few ms each here, so the tiles (and their tables) arrive mid-flight.
+    constexpr int kFrames = 1500;
+    const std::string flight = " --fixed-step 0.0015 --frames " + std::to_string(kFrames) + " --play " + out("path.txt").string();
+    const Command streamed = fly("--allow-network --heightmap " + server.url("hills.tif") + flight + " --stats " + out("streamed.json").string() +
+                                 " --screenshot " + out("streamed.png").string());
+    ASSERT_EQ(streamed.status, 0) << streamed.output;
+    EXPECT_NE(streamed.output.find("streamed by view in 9 tiles"), std::string::npos) << streamed.output;
+    const Command whole = fly("--heightmap " + local + flight + " --stats " + out("local.json").string() + " --screenshot " + out("local.png").string());
+    ASSERT_EQ(whole.status, 0) << whole.output;
+    const auto s = nlohmann::json::parse(readAll(out("streamed.json"))), l = nlohmann::json::parse(readAll(out("local.json")));
+    ASSERT_EQ(s["frames"].size(), std::size_t(kFrames));
+    EXPECT_LT(s["frames"][0]["stream"]["arrived"].get<int>(), 9) << "the first frame did not wait for the map";
+    int complete = -1, last = 0;
+    for (std::size_t i = 0; i < s["frames"].size(); ++i) {
+        const auto& f = s["frames"][i];
+        EXPECT_EQ(f["triangles"], f["predicted"]) << "frame " << i;
+        const int arrived = f["stream"]["arrived"].get<int>();
+        EXPECT_GE(arrived, last) << "frame " << i;
+        last = arrived;
+        if (arrived == 9 && complete < 0) complete = int(i);
+        if (complete >= 0) {
+            EXPECT_EQ(f["triangles"], l["frames"][i]["triangles"]) << "frame " << i << ", every tile in since " << complete;
+        }
+    }
+    ASSERT_GE(complete, 1) << "the tiles arrived while frames were drawn";
+    ASSERT_LT(complete, kFrames - 10) << "every tile arrived within the flight";
+    EXPECT_EQ(s["stream"]["failed"], 0);
+    const std::vector<std::uint8_t> a = rightOfHud(out("streamed.png")), b = rightOfHud(out("local.png"));
+    ASSERT_FALSE(a.empty());
+    EXPECT_TRUE(a == b) << "the last frames differ right of the HUD";
+}
+
+// A server that goes away mid-flight: the tiles it no longer answers keep the overview, with a
+// warning naming the URL, and the flight goes on to its end.
+TEST_F(NetworkTest, AServerGoingAwayMidFlightLeavesTheOverviewAndTheFlightGoesOn) {
+    Server server(mRoot, {"--quit-after", "8"});
+    ASSERT_TRUE(server.up());
+    const Command run = fly("--allow-network --network-timeout 5 --heightmap " + server.url("hills.tif") + " --frames 1000 --fixed-step 0.002 --stats " +
+                            out("gone.json").string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("warning: tile"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(server.url("hills.tif")), std::string::npos) << run.output;
+    const auto stats = nlohmann::json::parse(readAll(out("gone.json")));
+    EXPECT_GT(stats["stream"]["failed"].get<int>(), 0);
+    EXPECT_EQ(stats["stream"]["arrived"].get<int>() + stats["stream"]["failed"].get<int>(), 9);
+    // The overview's one entry and a tile's each, a failed tile's none.
+    EXPECT_EQ(cacheEntries(), 1 + stats["stream"]["arrived"].get<int>()) << "a failed tile leaves nothing in the cache";
+}

@@ -627,3 +627,59 @@ TEST(ErrorBoundsTest, WindowBoundsDoNotDependOnWhetherTheMomentsAreSummed) {
     EXPECT_GT(largest, 1000.0f * tolerance) << "bounds that could tell the two apart";
     EXPECT_EQ(added.interiorError, summed.interiorError);
 }
+
+namespace {
+
+// Every table of two builds, entry for entry (bit equality: NaN never occurs, infinities compare).
+void expectSameTables(const ErrorBounds& a, const ErrorBounds& b, const std::string& what) {
+    EXPECT_EQ(a.edgeError, b.edgeError) << what;
+    EXPECT_EQ(a.edgeMinMax, b.edgeMinMax) << what;
+    EXPECT_EQ(a.edgeShift, b.edgeShift) << what;
+    EXPECT_EQ(a.interiorError, b.interiorError) << what;
+    EXPECT_EQ(a.quarterError, b.quarterError) << what;
+    EXPECT_EQ(a.quarterMinMax, b.quarterMinMax) << what;
+    EXPECT_EQ(a.ringWindowError, b.ringWindowError) << what;
+    EXPECT_EQ(a.ringError, b.ringError) << what;
+    EXPECT_EQ(a.subTexel, b.subTexel) << what;
+    EXPECT_EQ(a.patchBounds, b.patchBounds) << what;
+}
+
+bool sameTables(const ErrorBounds& a, const ErrorBounds& b) {
+    return a.edgeError == b.edgeError && a.edgeMinMax == b.edgeMinMax && a.edgeShift == b.edgeShift && a.interiorError == b.interiorError &&
+           a.quarterError == b.quarterError && a.quarterMinMax == b.quarterMinMax && a.ringWindowError == b.ringWindowError &&
+           a.ringError == b.ringError && a.subTexel == b.subTexel && a.patchBounds == b.patchBounds;
+}
+
+}  // namespace
+
+// A streamed tile replaces the heights of one rectangle: remeasuring it gives the tables of a build
+// on the new map, bit for bit, on every level (rings, windows, sub-texel roughness and patch bounds
+// included, both references); a rectangle two texels short of the change does not, so the test
+// sees a region that misses what the new heights enter.
+TEST_P(ReferenceTablesTest, RemeasuringAChangedRegionEqualsABuildOnTheNewMap) {
+    const PatchTree tree = PatchTree::build(kBumpyWidth, kBumpyHeight, 12, 3);
+    const RingPatterns rings = tessera::test::madeUpRings(5, 16);
+    const Heightmap before = bumpyMap(kBumpyWidth, kBumpyHeight);
+    // Not on a patch boundary: texels 50..131 x 30..77 rise by a ridge.
+    const TexelRect changed{50, 30, 131, 77};
+    const auto inside = [&](int x, int z) { return x >= changed.x0 && x <= changed.x1 && z >= changed.z0 && z <= changed.z1; };
+    std::vector<float> raised(before.metres().begin(), before.metres().end());
+    for (int z = 0; z < kBumpyHeight; ++z)
+        for (int x = 0; x < kBumpyWidth; ++x)
+            if (inside(x, z)) raised[std::size_t(z) * kBumpyWidth + x] += 40.0f * std::sin(0.3f * float(x + z));
+    const Heightmap after = fromRows(kBumpyWidth, kBumpyHeight, std::move(raised));
+    for (const bool exact : {false, true}) {
+        const RingPatterns* r = exact ? &rings : nullptr;
+        const ErrorBounds target = ErrorBounds::build(tree, after, 16, 2, r, {}, true, GetParam());
+        ErrorBounds streamed = ErrorBounds::build(tree, before, 16, 2, r, {}, true, GetParam());
+        ASSERT_FALSE(sameTables(streamed, target)) << "the change reaches the tables";
+        ErrorBounds missed = streamed;
+        EXPECT_GE(streamed.remeasure(tree, after, changed, r, 2), 0.0);
+        expectSameTables(streamed, target, exact ? "with exact rings" : "window bounds only");
+        missed.remeasure(tree, after, {changed.x0 + 2, changed.z0 + 2, changed.x1 - 2, changed.z1 - 2}, r, 2);
+        EXPECT_FALSE(sameTables(missed, target)) << "a region short of the change leaves entries of the old heights";
+    }
+    ErrorBounds bounds = ErrorBounds::buildPatchBounds(tree, before, 2);
+    bounds.remeasure(tree, after, changed, nullptr, 2);
+    EXPECT_EQ(bounds.patchBounds, ErrorBounds::buildPatchBounds(tree, after, 2).patchBounds) << "the patch bounds alone";
+}
