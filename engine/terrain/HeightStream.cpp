@@ -155,7 +155,10 @@ void HeightStream::handOver(StreamArrival a, std::uint64_t measuredUnder) {
 void HeightStream::run() {
     std::unique_lock lock(mMutex);
     for (;;) {
-        mWake.wait(lock, [&] { return mStop || nextTile() >= 0 || !mReturned.empty() || mAdopted != mPosted; });
+        // Fetching waits while kMaxPending arrivals wait for the frames: never far ahead of what
+        // the frames take, so that tables built again send back only a few tiles to measure.
+        const auto fetching = [&] { return nextTile() >= 0 && mReady.size() + mReturned.size() < std::size_t(kMaxPending); };
+        mWake.wait(lock, [&] { return mStop || fetching() || !mReturned.empty() || mAdopted != mPosted; });
         if (mStop) return;
         // The worker's own map and tables are its alone: measured without the lock, so that a
         // frame's take() never waits for a measure.
@@ -170,7 +173,7 @@ void HeightStream::run() {
         StreamArrival returned;
         returned.tiles = std::move(mReturned);
         mReturned.clear();
-        const int tile = nextTile();
+        const int tile = fetching() ? nextTile() : -1;
         if (tile >= 0) mFetched[std::size_t(tile)] = 1;
         ++mBusy;
         lock.unlock();

@@ -34,6 +34,9 @@ inline constexpr int kPlaceholderSide = 1024;
 /// The streamed tiles' side in texels: a COG's 512² block, four 256² XYZ tiles.
 inline constexpr int kStreamTileSide = 512;
 
+/// The arrivals the worker lets wait for the frames before it fetches more.
+inline constexpr int kMaxPending = 8;
+
 /// One tile's heights.
 struct StreamTile {
     int tile = 0;
