@@ -793,8 +793,8 @@ void buildLevel(const PatchGrid& grid, const std::vector<char>& drawable, const 
 // Every level's tables but the rings and the window bounds, bottom up, of the patches (and edges)
 // touching region: a level's larger patches read their children's entries.
 void measureLevels(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, std::size_t roundFloats,
-                   const TexelRect* region = nullptr) {
-    for (int k = 0; k < tree.levelCount(); ++k) {
+                   const TexelRect* region = nullptr, TreeLevels levels = {}) {
+    for (int k = levels.from; k < std::min(levels.to, tree.levelCount()); ++k) {
         const LevelTables out = levelTables(e, tree, k);
         const LevelTables finer = k > 0 ? levelTables(e, tree, k - 1) : LevelTables{};
         buildLevel(tree.levels[std::size_t(k)], drawablePatches(tree, k, region), map, e.maxSegments, measuredSegments(tree, k, e.maxSegments),
@@ -825,8 +825,9 @@ void measureWindows(ErrorBounds& e, const PatchTree& tree, const Heightmap& map,
 
 // The patch bounds of every level, bottom up (a level above the base merges its children's), of
 // the patches touching region.
-void measurePatchBounds(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, const TexelRect* region = nullptr) {
-    for (int k = 0; k < tree.levelCount(); ++k) {
+void measurePatchBounds(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, const TexelRect* region = nullptr,
+                        TreeLevels levels = {}) {
+    for (int k = levels.from; k < std::min(levels.to, tree.levelCount()); ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         const std::vector<char> drawable = drawablePatches(tree, k, region);
         float* out = &e.patchBounds[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
@@ -841,8 +842,8 @@ void measurePatchBounds(ErrorBounds& e, const PatchTree& tree, const Heightmap& 
 // The exact ring tables of the levels that have them (ErrorBounds::ringLevels, presized), of the
 // patches touching region.
 void measureRingLevels(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, const RingPatterns& rings, unsigned threads,
-                       std::size_t roundFloats, const TexelRect* region = nullptr) {
-    for (int k = 0; k < e.ringLevels; ++k) {
+                       std::size_t roundFloats, const TexelRect* region = nullptr, TreeLevels levels = {}) {
+    for (int k = levels.from; k < std::min(levels.to, e.ringLevels); ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         const std::vector<char> drawable = drawablePatches(tree, k, region);
         // Only the surface's entries take the twist floor (withFloor()).
@@ -862,8 +863,9 @@ int patchesBelow(const PatchTree& tree, int level) {
 }
 
 // The sub-texel levels' roughness (ErrorBounds::subTexel's per patch J and T) of the patches touching region.
-void measureRoughnessOf(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, const TexelRect* region = nullptr) {
-    for (int k = 0; k < e.subTexelLevels; ++k) {
+void measureRoughnessOf(ErrorBounds& e, const PatchTree& tree, const Heightmap& map, unsigned threads, const TexelRect* region = nullptr,
+                        TreeLevels levels = {}) {
+    for (int k = levels.from; k < std::min(levels.to, e.subTexelLevels); ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         const std::vector<char> drawable = drawablePatches(tree, k, region);
         float* out = &e.subTexel[static_cast<std::size_t>(tree.patchBase[std::size_t(k)]) * 8];
@@ -1031,13 +1033,13 @@ void ErrorBounds::addRings(const PatchTree& tree, const Heightmap& map, const Ri
     buildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<TableSpan> regionSpans(const ErrorBounds& e, const PatchTree& tree, const TexelRect& region) {
+std::vector<TableSpan> regionSpans(const ErrorBounds& e, const PatchTree& tree, const TexelRect& region, TreeLevels levels) {
     std::vector<TableSpan> spans;
     const auto add = [&](ErrorBounds::Table ErrorBounds::* table, std::size_t first, std::size_t count) {
         if (count > 0 && first + count <= (e.*table).size()) spans.push_back({table, first, count});
     };
     const auto m = std::size_t(e.maxSegments);
-    for (int k = 0; k < tree.levelCount(); ++k) {
+    for (int k = levels.from; k < std::min(levels.to, tree.levelCount()); ++k) {
         const PatchGrid& grid = tree.levels[std::size_t(k)];
         // The patch rows within a texel of the region (rows are whole: a row's other patches are
         // copied unchanged).
@@ -1075,21 +1077,45 @@ std::vector<TableSpan> regionSpans(const ErrorBounds& e, const PatchTree& tree, 
 }
 
 double ErrorBounds::remeasure(const PatchTree& tree, const Heightmap& map, const TexelRect& region, const RingPatterns* rings,
-                              unsigned threads, const BuildLimits& limits) {
+                              unsigned threads, const BuildLimits& limits, TreeLevels levels) {
     const auto start = std::chrono::steady_clock::now();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     if (!hasTables()) {
-        measurePatchBounds(*this, tree, map, threads, &region);
+        measurePatchBounds(*this, tree, map, threads, &region, levels);
     } else {
-        measureLevels(*this, tree, map, threads, limits.roundFloats, &region);
-        measureWindows(*this, tree, map, threads, limits.summedTexels, windowsFrom, tree.levelCount(), &region);
+        measureLevels(*this, tree, map, threads, limits.roundFloats, &region, levels);
+        measureWindows(*this, tree, map, threads, limits.summedTexels, std::max(windowsFrom, levels.from), std::min(levels.to, tree.levelCount()),
+                       &region);
         if (exactRings()) {
             TESSERA_CHECK(rings, "remeasuring exact ring tables needs the patterns they were measured with");
-            measureRingLevels(*this, tree, map, *rings, threads, limits.roundFloats, &region);
-            measureRoughnessOf(*this, tree, map, threads, &region);
+            measureRingLevels(*this, tree, map, *rings, threads, limits.roundFloats, &region, levels);
+            measureRoughnessOf(*this, tree, map, threads, &region, levels);
         }
     }
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void ErrorBounds::invalidate(const PatchTree& tree, const Heightmap& map, const TexelRect& region, int from) {
+    measurePatchBounds(*this, tree, map, 1, &region, {from, tree.levelCount()});
+    if (!hasTables()) return;
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    const auto m = std::size_t(maxSegments);
+    for (int k = from; k < tree.levelCount(); ++k) {
+        TESSERA_CHECK(k >= ringLevels && k >= subTexelLevels, "level %d has rings or sub-texel joins: remeasure it instead", k);
+        const PatchGrid& grid = tree.levels[std::size_t(k)];
+        const std::vector<char> touched = drawablePatches(tree, k, &region);
+        const auto base = std::size_t(tree.patchBase[std::size_t(k)]);
+        const EdgeIds& ids = edges[std::size_t(k)];
+        for (int p = 0; p < grid.patchCount(); ++p) {
+            if (!touched[std::size_t(p)]) continue;
+            const std::size_t row = base + std::size_t(p);
+            std::fill_n(interiorError.begin() + std::ptrdiff_t(row * m), m, kInf);
+            std::fill_n(ringWindowError.begin() + std::ptrdiff_t(row * m), m, kInf);
+            std::fill_n(quarterError.begin() + std::ptrdiff_t(row * 4 * m), 4 * m, kInf);
+            for (const int id : ids.ofPatch(p % grid.patchesX, p / grid.patchesX))
+                std::fill_n(edgeError.begin() + std::ptrdiff_t(std::size_t(edgeId(k, id)) * m), m, kInf);
+        }
+    }
 }
 
 }  // namespace tessera::terrain

@@ -83,6 +83,11 @@ struct BuildLimits {
     std::size_t summedTexels = (std::size_t(64) << 20) / (3 * sizeof(double));
 };
 
+/// Tree levels [from, to).
+struct TreeLevels {
+    int from = 0, to = std::numeric_limits<int>::max();
+};
+
 struct ErrorBounds {
     /// Tens of megabytes on a large tree: on huge pages (core::HugeVector).
     using Table = core::HugeVector<float>;
@@ -179,7 +184,13 @@ struct ErrorBounds {
     /// tables equal a build on the new map; the rest stay. rings: the patterns the exact rings
     /// were measured with (needed where they exist). Returns the milliseconds it took.
     double remeasure(const PatchTree& tree, const Heightmap& map, const TexelRect& region, const RingPatterns* rings, unsigned threads = 0,
-                     const BuildLimits& limits = {});
+                     const BuildLimits& limits = {}, TreeLevels levels = {});
+    /// What heights changed within `region` leave the levels from `from` up (above the rings and
+    /// sub-texel levels) until remeasure() of them: their patch bounds merged again from the level
+    /// below (culling stays right), and the error entries of the patches and edges within a texel
+    /// of it +infinity, so that the selection splits those patches into finer ones, whose entries
+    /// hold. A streamed tile's large patches are measured so, later, many tiles at once.
+    void invalidate(const PatchTree& tree, const Heightmap& map, const TexelRect& region, int from);
     /// The global number of edge `id` (EdgeIds) of `level`.
     int edgeId(int level, int id) const { return edgeBase[std::size_t(level)] + id; }
     bool exactRings() const { return !ringError.empty(); }
@@ -226,6 +237,6 @@ struct TableSpan {
 /// The runs of `bounds`'s tables that ErrorBounds::remeasure() over `region` can change: on every
 /// level the rows of patches (and their edges) within a texel of it, whole rows, so a few runs a
 /// table and level. Only the tables `bounds` holds.
-std::vector<TableSpan> regionSpans(const ErrorBounds& bounds, const PatchTree& tree, const TexelRect& region);
+std::vector<TableSpan> regionSpans(const ErrorBounds& bounds, const PatchTree& tree, const TexelRect& region, TreeLevels levels = {});
 
 }  // namespace tessera::terrain

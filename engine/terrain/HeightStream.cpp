@@ -105,6 +105,12 @@ void HeightStream::start(const Terrain& terrain) {
         if (terrain.bounds()) mWorkBounds = *terrain.bounds();
         if (terrain.rings()) mRings = *terrain.rings();
         mSyncedVersion = terrain.boundsVersion();  // the worker's tables are these
+        mDeferFrom = mTree.levelCount();
+        for (int k = 0; k < mTree.levelCount(); ++k)
+            if (mTree.levels[std::size_t(k)].patchTexels > kStreamTileSide) {
+                mDeferFrom = k;
+                break;
+            }
     }
     if (std::find(mFetched.begin(), mFetched.end(), char(0)) != mFetched.end()) mWorker = std::thread([this] { run(); });
 }
@@ -130,15 +136,38 @@ int HeightStream::nextTile() {
     return best;
 }
 
+void HeightStream::copySpans(StreamArrival& a, const TexelRect& rect, TreeLevels levels) {
+    for (const TableSpan& s : regionSpans(*mWorkBounds, mTree, rect, levels)) {
+        const ErrorBounds::Table& table = (*mWorkBounds).*(s.table);
+        a.spans.push_back(s);
+        a.values.emplace_back(table.begin() + std::ptrdiff_t(s.first), table.begin() + std::ptrdiff_t(s.first + s.count));
+    }
+}
+
 void HeightStream::measureInto(StreamArrival& a, const std::vector<TexelRect>& rects) {
     if (!mWorkBounds) return;
-    for (const TexelRect& r : rects) a.tablesMs += mWorkBounds->remeasure(mTree, mWorkMap, r, mRings ? &*mRings : nullptr, 1);
-    for (const TexelRect& r : rects)
-        for (const TableSpan& s : regionSpans(*mWorkBounds, mTree, r)) {
-            const ErrorBounds::Table& table = (*mWorkBounds).*(s.table);
-            a.spans.push_back(s);
-            a.values.emplace_back(table.begin() + std::ptrdiff_t(s.first), table.begin() + std::ptrdiff_t(s.first + s.count));
+    const auto start = Clock::now();
+    for (const TexelRect& r : rects) {
+        mWorkBounds->remeasure(mTree, mWorkMap, r, mRings ? &*mRings : nullptr, 1, {}, {0, mDeferFrom});
+        mWorkBounds->invalidate(mTree, mWorkMap, r, mDeferFrom);
+        if (mDeferFrom < mTree.levelCount()) {
+            mDeferred = mDeferred ? TexelRect{std::min(mDeferred->x0, r.x0), std::min(mDeferred->z0, r.z0), std::max(mDeferred->x1, r.x1),
+                                              std::max(mDeferred->z1, r.z1)}
+                                  : r;
+            ++mDeferredTiles;
         }
+    }
+    for (const TexelRect& r : rects) copySpans(a, r, {});
+    a.tablesMs += msSince(start);
+}
+
+void HeightStream::measureDeferred(StreamArrival& a) {
+    const auto start = Clock::now();
+    mWorkBounds->remeasure(mTree, mWorkMap, *mDeferred, mRings ? &*mRings : nullptr, 1, {}, {mDeferFrom, mTree.levelCount()});
+    copySpans(a, *mDeferred, {mDeferFrom, mTree.levelCount()});
+    a.tablesMs += msSince(start);
+    mDeferred.reset();
+    mDeferredTiles = 0;
 }
 
 void HeightStream::handOver(StreamArrival a, std::uint64_t measuredUnder) {
@@ -158,16 +187,21 @@ void HeightStream::run() {
         // Fetching waits while kMaxPending arrivals wait for the frames: never far ahead of what
         // the frames take, so that tables built again send back only a few tiles to measure.
         const auto fetching = [&] { return nextTile() >= 0 && mReady.size() + mReturned.size() < std::size_t(kMaxPending); };
-        mWake.wait(lock, [&] { return mStop || fetching() || !mReturned.empty() || mAdopted != mPosted; });
+        mWake.wait(lock, [&] { return mStop || fetching() || !mReturned.empty() || mAdopted != mPosted || mDeferredWaiting; });
         if (mStop) return;
         // The worker's own map and tables are its alone: measured without the lock, so that a
         // frame's take() never waits for a measure.
+        std::shared_ptr<const ErrorBounds> adopted;  // copied below, without the lock
         if (mAdopted != mPosted) {
-            mWorkBounds = std::move(mPostedBounds);
+            adopted = std::move(mPostedBounds);
             mPostedBounds.reset();
             if (mPostedRings) mRings = std::move(mPostedRings);
             mPostedRings.reset();
             mAdopted = mPosted;
+            // A build on the frames' map: every tile it holds is measured there on every level.
+            mDeferred.reset();
+            mDeferredTiles = 0;
+            mDeferredWaiting = false;
         }
         const std::uint64_t under = mAdopted;
         StreamArrival returned;
@@ -175,8 +209,14 @@ void HeightStream::run() {
         mReturned.clear();
         const int tile = fetching() ? nextTile() : -1;
         if (tile >= 0) mFetched[std::size_t(tile)] = 1;
+        // The large patches over the tiles so far, when there is nothing to fetch or enough of them.
+        const bool flush = mDeferredWaiting && (tile < 0 || mDeferredTiles + 1 >= kDeferredTiles);
         ++mBusy;
         lock.unlock();
+        if (adopted) {
+            mWorkBounds = *adopted;
+            adopted.reset();  // the frames' tables are theirs alone again
+        }
         if (!returned.tiles.empty()) {
             std::vector<TexelRect> rects;
             for (const StreamTile& t : returned.tiles)
@@ -192,10 +232,14 @@ void HeightStream::run() {
             }
             fetched.tiles.push_back(std::move(t));
         }
+        StreamArrival deferred;
+        if (flush && mDeferred) measureDeferred(deferred);
         lock.lock();
         --mBusy;
         if (!returned.tiles.empty()) handOver(std::move(returned), under);
         if (tile >= 0) handOver(std::move(fetched), under);
+        if (!deferred.spans.empty()) handOver(std::move(deferred), under);
+        mDeferredWaiting = mDeferred.has_value();
         if (tile >= 0 && nextTile() < 0) mReader.trimCache();
         mArrived.notify_all();
     }
@@ -226,10 +270,10 @@ StreamTile HeightStream::fetch(int tile) {
 
 std::vector<StreamArrival> HeightStream::take(Terrain& terrain, int most) {
     std::vector<StreamArrival> out;
-    // Tables built again on the frame's map (another policy asked for more): a copy for the worker,
-    // made outside the lock.
-    std::optional<ErrorBounds> rebuilt;
-    if (terrain.bounds() && terrain.boundsVersion() != mSyncedVersion) rebuilt = *terrain.bounds();
+    // Tables built again on the frame's map (another policy asked for more): lent to the worker,
+    // which copies them on its own thread.
+    std::shared_ptr<const ErrorBounds> rebuilt;
+    if (terrain.bounds() && terrain.boundsVersion() != mSyncedVersion) rebuilt = terrain.sharedBounds();
     {
         std::lock_guard lock(mMutex);
         if (rebuilt) {
@@ -260,7 +304,7 @@ std::vector<StreamArrival> HeightStream::take(Terrain& terrain, int most) {
     for (const StreamArrival& a : out) {
         for (const StreamTile& t : a.tiles)
             if (!t.heights.empty()) mMap.write(t.rect, t.heights);
-        terrain.applyEntries(a.spans, a.values);
+        if (!a.spans.empty()) terrain.applyEntries(a.spans, a.values);
     }
     return out;
 }
@@ -273,7 +317,7 @@ std::vector<StreamArrival> HeightStream::finish(Terrain& terrain) {
         for (StreamArrival& a : some) all.push_back(std::move(a));
         std::unique_lock lock(mMutex);
         const auto done = [&] {
-            return mReady.empty() && mReturned.empty() && mBusy == 0 && mAdopted == mPosted && nextTile() < 0;
+            return mReady.empty() && mReturned.empty() && mBusy == 0 && mAdopted == mPosted && !mDeferredWaiting && nextTile() < 0;
         };
         if (done() && (terrain.bounds() == nullptr || terrain.boundsVersion() == mSyncedVersion)) return all;
         mArrived.wait_for(lock, std::chrono::milliseconds(50), [&] { return !mReady.empty() || done(); });

@@ -37,6 +37,11 @@ inline constexpr int kStreamTileSide = 512;
 /// The arrivals the worker lets wait for the frames before it fetches more.
 inline constexpr int kMaxPending = 8;
 
+/// Tiles whose large patches (over kStreamTileSide texels: each tile would measure them again
+/// whole) wait, drawn split into finer ones (ErrorBounds::invalidate()), until this many have
+/// arrived or the worker has nothing to fetch; then they are measured once over all of them.
+inline constexpr int kDeferredTiles = 16;
+
 /// One tile's heights.
 struct StreamTile {
     int tile = 0;
@@ -97,8 +102,12 @@ private:
     TexelRect rectOf(int tile) const;
     /// The worker's: one tile read and scaled, voids kept at the worker map's heights.
     StreamTile fetch(int tile);
-    /// The worker's: its tables measured again over `rects`, and the entries that changed, into `a`.
+    /// The worker's: its tables measured again over `rects` below mDeferFrom and left to
+    /// measureDeferred() above, and the entries that changed, into `a`.
     void measureInto(StreamArrival& a, const std::vector<TexelRect>& rects);
+    /// The worker's: the levels from mDeferFrom up over the tiles since the last time, into `a`.
+    void measureDeferred(StreamArrival& a);
+    void copySpans(StreamArrival& a, const TexelRect& rect, TreeLevels levels);
     /// Under mMutex: `a` to the frames, or back to be measured again where tables were posted
     /// after the ones it was measured under.
     void handOver(StreamArrival a, std::uint64_t measuredUnder);
@@ -113,18 +122,22 @@ private:
     std::optional<ErrorBounds> mWorkBounds;  // the worker's copy of the tables
     std::optional<RingPatterns> mRings;
     int mSyncedVersion = -1;  // the frames' Terrain::boundsVersion() last posted (or started with)
+    int mDeferFrom = 0;       // the first tree level whose patches exceed kStreamTileSide
+    std::optional<TexelRect> mDeferred;  // the worker's: the tiles' bounding rect since the last measureDeferred()
+    int mDeferredTiles = 0;
 
     mutable std::mutex mMutex;
     std::condition_variable mWake, mArrived;
     std::deque<StreamArrival> mReady;
     std::vector<StreamTile> mReturned;  // to measure again under tables posted since
-    std::optional<ErrorBounds> mPostedBounds;  // tables take() posted, for the worker to adopt
+    std::shared_ptr<const ErrorBounds> mPostedBounds;  // tables take() posted, for the worker to copy
     std::optional<RingPatterns> mPostedRings;
     std::uint64_t mPosted = 0, mAdopted = 0;
     std::vector<char> mFetched;  // per tile: taken by the worker
     glm::dvec2 mAhead{0.0};
     bool mStop = false;
     int mBusy = 0;  // the worker's fetches and measures under way
+    bool mDeferredWaiting = false;  // mDeferred holds tiles (set under mMutex)
     StreamCounts mCounts;
     std::thread mWorker;
 };

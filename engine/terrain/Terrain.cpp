@@ -25,6 +25,11 @@ core::Result<Terrain> Terrain::create(const Heightmap& map, int patchTexels, int
     return t;
 }
 
+ErrorBounds& Terrain::writableBounds() {
+    if (mBounds.use_count() > 1) mBounds = std::make_shared<ErrorBounds>(*mBounds);
+    return *mBounds;
+}
+
 void Terrain::preprocess(const std::function<void()>& step) {
     const std::int64_t held = mBounds ? mBounds->bytes() : 0, before = mBounds ? mBounds->peakBytes : 0;
     const core::ResidentPeak peak;
@@ -35,15 +40,15 @@ void Terrain::preprocess(const std::function<void()>& step) {
 }
 
 const ErrorBounds& Terrain::patchBounds() {
-    if (!mBounds) preprocess([&] { mBounds = ErrorBounds::buildPatchBounds(mTree, *mMap); });
+    if (!mBounds) preprocess([&] { mBounds = std::make_shared<ErrorBounds>(ErrorBounds::buildPatchBounds(mTree, *mMap)); });
     return *mBounds;
 }
 
 const ErrorBounds& Terrain::errorTables() {
     if (!mBounds || !mBounds->hasTables())
-        preprocess([&] { mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, nullptr, {}, true, mReference); });
+        preprocess([&] { mBounds = std::make_shared<ErrorBounds>(ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, nullptr, {}, true, mReference)); });
     else if (mBounds->windowsFrom > 0)
-        preprocess([&] { mBounds->addWindows(mTree, *mMap); });
+        preprocess([&] { writableBounds().addWindows(mTree, *mMap); });
     return *mBounds;
 }
 
@@ -54,8 +59,9 @@ const ErrorBounds& Terrain::errorTables(const LodParams& lod) {
 
 void Terrain::applyEntries(const std::vector<TableSpan>& spans, const std::vector<std::vector<float>>& values) {
     if (!mBounds) return;
+    ErrorBounds& bounds = writableBounds();
     for (std::size_t i = 0; i < spans.size(); ++i) {
-        ErrorBounds::Table& table = (*mBounds).*(spans[i].table);
+        ErrorBounds::Table& table = bounds.*(spans[i].table);
         std::copy(values[i].begin(), values[i].end(), table.begin() + std::ptrdiff_t(spans[i].first));
     }
 }
@@ -63,9 +69,9 @@ void Terrain::applyEntries(const std::vector<TableSpan>& spans, const std::vecto
 void Terrain::addRings(const RingPatterns& rings) {
     mRings = rings;
     if (!mBounds || !mBounds->hasTables())
-        preprocess([&] { mBounds = ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, &rings, {}, true, mReference); });
+        preprocess([&] { mBounds = std::make_shared<ErrorBounds>(ErrorBounds::build(mTree, *mMap, mMaxSegments, 0, &rings, {}, true, mReference)); });
     else
-        preprocess([&] { mBounds->addRings(mTree, *mMap, rings); });
+        preprocess([&] { writableBounds().addRings(mTree, *mMap, rings); });
 }
 
 const ErrorBounds* Terrain::boundsFor(const LodParams& lod) {

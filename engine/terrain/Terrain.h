@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -46,7 +47,10 @@ public:
     /// the version stays: whoever copies the tables to the GPU copies these spans too.
     void applyEntries(const std::vector<TableSpan>& spans, const std::vector<std::vector<float>>& values);
     /// Null until a frame or a caller asked for them.
-    const ErrorBounds* bounds() const { return mBounds ? &*mBounds : nullptr; }
+    const ErrorBounds* bounds() const { return mBounds.get(); }
+    /// The same, held for a reader on another thread (HeightStream's worker copies them there):
+    /// while it holds them, a change here goes to a copy of its own.
+    std::shared_ptr<const ErrorBounds> sharedBounds() const { return mBounds; }
     /// Changes whenever the bounds do, so a GPU copy knows to upload them again.
     int boundsVersion() const { return mBoundsVersion; }
 
@@ -78,7 +82,10 @@ private:
     PatchTree mTree;
     int mMaxSegments = 0;
     ErrorReference mReference = ErrorReference::Data;
-    std::optional<ErrorBounds> mBounds;
+    /// The bounds, to be changed in place: a copy first where sharedBounds() lent them.
+    ErrorBounds& writableBounds();
+
+    std::shared_ptr<ErrorBounds> mBounds;
     std::optional<RingPatterns> mRings;
     int mBoundsVersion = 0;
 };
