@@ -48,6 +48,7 @@ struct FlyOptions {
     double frameBudgetMs = 0.0;
     double heightBudgetMb = 0.0;  // 0: the whole map on the GPU
     std::string stream = "auto";  // auto: maps on a server stream by view
+    bool untilStreamed = false;
     bool glDebug = false;
 };
 
@@ -306,8 +307,8 @@ int run(const FlyOptions& o) {
         hs.streamArrived = streamed.arrived;
         hud.draw(hs, settings);
 
-        const bool last = (o.frames > 0 && frame + 1 >= o.frames) ||
-                          (!o.play.empty() && o.frames == 0 && flightTime >= path->duration());
+        const bool last = ((o.frames > 0 && frame + 1 >= o.frames) || (!o.play.empty() && o.frames == 0 && flightTime >= path->duration())) &&
+                          (!o.untilStreamed || !stream.value() || streamed.settled);
         if (settings.screenshot) {
             settings.screenshot = false;
             const std::string file = "tessera-screenshot-" + std::to_string(++screenshots) + ".png";
@@ -342,7 +343,9 @@ int run(const FlyOptions& o) {
                                  {"gpu_ms", st.counts.gpuMs}};
             entry.update(lodOutcomeJson(st, frameSettings));
             if (timer) entry["frame_budget_ms"] = timer->targetMs();
-            if (streamed.tiles > 0) entry["stream"] = {{"tiles", streamed.tiles}, {"arrived", streamed.arrived}, {"failed", streamed.failed}, {"applied", applied}};
+            if (streamed.tiles > 0)
+                entry["stream"] = {{"tiles", streamed.tiles}, {"arrived", streamed.arrived}, {"failed", streamed.failed},
+                                   {"applied", applied}, {"settled", streamed.settled}};
             statFrames.push_back(std::move(entry));
         }
         if (last) break;
@@ -394,6 +397,9 @@ std::function<int()> addFlyCommand(CLI::App& app) {
     cmd->add_option("--msaa", o.msaa, "MSAA samples of the window")->capture_default_str();
     addHeightBudgetOption(*cmd, o.heightBudgetMb);
     addStreamOption(*cmd, o.stream);
+    cmd->add_flag("--until-streamed", o.untilStreamed,
+                  "with --frames or --play: fly on (held at the path's end) until every tile of a streamed map has arrived and "
+                  "its tables are measured");
     cmd->add_flag("--gl-debug", o.glDebug, "debug context with KHR_debug output");
     cmd->footer("Keys:\n" + std::string(fly::keyHelp()) +
                 "\nWithout a display, run it under xvfb-run, or use the headless commands (render, bench).");

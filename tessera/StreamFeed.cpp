@@ -32,7 +32,8 @@ core::Result<std::unique_ptr<terrain::HeightStream>> openSceneStream(const scene
 }
 
 nlohmann::json streamJson(const terrain::StreamCounts& c) {
-    return {{"tiles", c.tiles}, {"arrived", c.arrived}, {"failed", c.failed}, {"fetch_ms", c.fetchMs}, {"tables_ms", c.tablesMs}};
+    return {{"tiles", c.tiles},        {"arrived", c.arrived},    {"failed", c.failed},
+            {"fetch_ms", c.fetchMs}, {"tables_ms", c.tablesMs}, {"settled", c.settled}};
 }
 
 int StreamFeed::frame(const glm::dvec3& eye, double dt, terrain::Terrain& terrain, render::TerrainRenderer& renderer) {

@@ -148,7 +148,10 @@ nlohmann::json fetchedJson(const raster::Fetched& f) {
     if (f.cache)
         cache = {{"hits", f.cache->hits}, {"misses", f.cache->misses}, {"discarded", f.cache->discarded},
                  {"bytes_read", f.cache->bytesRead}, {"bytes_written", f.cache->bytesWritten}};
-    return {{"requests", f.traffic.requests}, {"bytes_fetched", f.traffic.bytes}, {"wait_ms", f.waitMs}, {"cache", cache}};
+    return {{"requests", f.traffic ? nlohmann::json(f.traffic->requests) : nlohmann::json()},
+            {"bytes_fetched", f.traffic ? nlohmann::json(f.traffic->bytes) : nlohmann::json()},
+            {"wait_ms", f.waitMs},
+            {"cache", cache}};
 }
 
 std::vector<Summary> summarize(const HeightmapRun& run) {
@@ -247,7 +250,9 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
               (run.boundsPeakBytes >= 0 ? ", at most " + megabytes(run.boundsPeakBytes) + " while built" : "") + " (the map: " +
               megabytes(run.mapBytes) + ")" +
               (run.fetched ? "; read from a server in " + num(run.fetched->waitMs, 0) + " ms: " +
-                                 std::to_string(run.fetched->traffic.requests) + " requests, " + megabytes(run.fetched->traffic.bytes) +
+                                 (run.fetched->traffic ? std::to_string(run.fetched->traffic->requests) + " requests, " +
+                                                             megabytes(run.fetched->traffic->bytes)
+                                                       : std::string("requests not counted (GDAL's WMS driver)")) +
                                  (run.fetched->cache ? "; " + raster::describe(*run.fetched->cache) : "")
                            : "") +
               (run.heightTiles.tiled() ? "; heights past the texture limit in " + std::to_string(run.heightTiles.count.x) + " x " +

@@ -67,11 +67,12 @@ struct Traffic {
 Traffic networkTraffic();
 
 /// What reading a source on a server took: its traffic (networkTraffic() over the load, the probe
-/// and the VRT's reading included), and the load's wall time from the probe to its last row, which
-/// the command waited for (fetching, decoding and the cache's reading), and what the block cache
-/// found, where it was on.
+/// and the VRT's reading included; none for a service description, whose tiles GDAL's WMS driver
+/// fetches outside the network statistics, so that no count reads as 0 requests), and the load's
+/// wall time from the probe to its last row, which the command waited for (fetching, decoding and
+/// the cache's reading), and what the block cache found, where it was on.
 struct Fetched {
-    Traffic traffic;
+    std::optional<Traffic> traffic;
     double waitMs = 0.0;
     std::optional<CacheCounts> cache;
 };

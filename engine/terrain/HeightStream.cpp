@@ -123,7 +123,7 @@ void HeightStream::focus(glm::dvec2 at, glm::dvec2 ahead) {
     mWake.notify_all();
 }
 
-int HeightStream::nextTile() {
+int HeightStream::nextTile() const {
     int best = -1;
     double bestDistance = std::numeric_limits<double>::infinity();
     for (int t = 0; t < int(mFetched.size()); ++t) {
@@ -316,17 +316,20 @@ std::vector<StreamArrival> HeightStream::finish(Terrain& terrain) {
         std::vector<StreamArrival> some = take(terrain);
         for (StreamArrival& a : some) all.push_back(std::move(a));
         std::unique_lock lock(mMutex);
-        const auto done = [&] {
-            return mReady.empty() && mReturned.empty() && mBusy == 0 && mAdopted == mPosted && !mDeferredWaiting && nextTile() < 0;
-        };
-        if (done() && (terrain.bounds() == nullptr || terrain.boundsVersion() == mSyncedVersion)) return all;
-        mArrived.wait_for(lock, std::chrono::milliseconds(50), [&] { return !mReady.empty() || done(); });
+        if (settled() && (terrain.bounds() == nullptr || terrain.boundsVersion() == mSyncedVersion)) return all;
+        mArrived.wait_for(lock, std::chrono::milliseconds(50), [&] { return !mReady.empty() || settled(); });
     }
+}
+
+bool HeightStream::settled() const {
+    return mReady.empty() && mReturned.empty() && mBusy == 0 && mAdopted == mPosted && !mDeferredWaiting && nextTile() < 0;
 }
 
 StreamCounts HeightStream::counts() const {
     std::lock_guard lock(mMutex);
-    return mCounts;
+    StreamCounts c = mCounts;
+    c.settled = settled();
+    return c;
 }
 
 }  // namespace tessera::terrain

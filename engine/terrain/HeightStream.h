@@ -65,6 +65,9 @@ struct StreamArrival {
 struct StreamCounts {
     int tiles = 0, arrived = 0, failed = 0;
     double fetchMs = 0.0, tablesMs = 0.0;  // summed over the arrivals applied
+    /// Every tile fetched (or failed), measured on every level and applied: the frames hold all
+    /// there is, under tables a build on that map would give.
+    bool settled = false;
 };
 
 class HeightStream {
@@ -98,7 +101,9 @@ public:
 private:
     HeightStream() = default;
     void run();
-    int nextTile();
+    int nextTile() const;
+    /// Under mMutex: every tile fetched, measured on every level and taken by the frames.
+    bool settled() const;
     TexelRect rectOf(int tile) const;
     /// The worker's: one tile read and scaled, voids kept at the worker map's heights.
     StreamTile fetch(int tile);

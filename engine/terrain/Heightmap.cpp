@@ -281,7 +281,7 @@ core::Result<Heightmap> Heightmap::load(const std::filesystem::path& path, const
     const auto cache = read ? read.value().cache : std::nullopt;
     auto map = sink.finish(std::move(read));
     if (map && source.value().network)
-        map.value().mFetched = raster::Fetched{raster::networkTraffic() - before,
+        map.value().mFetched = raster::Fetched{source.value().service ? std::nullopt : std::optional(raster::networkTraffic() - before),
                                                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
                                                cache};
     return map;
@@ -353,7 +353,9 @@ std::string Heightmap::describe() const {
         line += "; " + std::to_string(mFilledVoids) + " voids filled by inverse-distance interpolation from their rims";
     if (mOutOfCore) line += "; out of core: read by blocks into a mapped scratch file";
     if (mFetched)
-        line += "; from a server: " + std::to_string(mFetched->traffic.requests) + " requests, " + bytesText(mFetched->traffic.bytes) +
+        line += "; from a server: " +
+                (mFetched->traffic ? std::to_string(mFetched->traffic->requests) + " requests, " + bytesText(mFetched->traffic->bytes)
+                                   : std::string("requests not counted (GDAL's WMS driver)")) +
                 ", " + number(std::round(mFetched->waitMs)) + " ms" +
                 (mFetched->cache ? "; " + raster::describe(*mFetched->cache) : "");
     return line;

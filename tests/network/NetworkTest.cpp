@@ -319,7 +319,10 @@ TEST_F(NetworkTest, XyzTilesThroughAServiceDescriptionGiveTheLocalFilesFrame) {
     ASSERT_EQ(again.status, 0) << again.output;
     EXPECT_EQ(server.requests(), 16);
     EXPECT_EQ(readAll(out("local.png")), readAll(out("again.png")));
-    const auto cache = nlohmann::json::parse(readAll(out("again.json")))["heightmap"]["network"]["cache"];
+    const auto network = nlohmann::json::parse(readAll(out("again.json")))["heightmap"]["network"];
+    // GDAL's WMS driver fetches outside its network statistics: not counted, rather than 0.
+    EXPECT_TRUE(network["requests"].is_null() && network["bytes_fetched"].is_null()) << network.dump();
+    const auto& cache = network["cache"];
     EXPECT_EQ(cache["misses"], 0);
     EXPECT_GT(cache["hits"].get<int>(), 0);
     // With an age of 0 h the tiles are fetched again: nothing says they did not change.
@@ -421,40 +424,45 @@ Command fly(const std::string& args) {
 // fly over a COG by URL streams it by view, the server taking 300 ms over each answer: the first
 // frames draw its overview while tiles arrive frame after frame (none waited for them), every
 // frame draws the triangles the CPU twin predicts from the tables it holds, and once every tile is
-// in, frames are the local file's along the same path: the same triangles, the same pixels.
+// in and measured (settled), frames are the local file's along the same path: the same triangles,
+// the same pixels. --until-streamed holds the path's end until then, however slow the build.
 TEST_F(NetworkTest, FlyStreamsAMapByViewUntilItsFramesAreTheLocalFiles) {
     const std::string local = (mRoot / "hills.tif").string();
     const Command recorded = fly("--heightmap " + local + " --frames 20 --fixed-step 0.1 --record " + out("path.txt").string());
     ASSERT_EQ(recorded.status, 0) << recorded.output;
     Server server(mRoot, {"--delay-ms", "300"});
     ASSERT_TRUE(server.up());
-    // 2 s of path in 1500 frames: a few ms each here, so the tiles (and their tables) arrive mid-flight.
-    constexpr int kFrames = 1500;
-    const std::string flight = " --fixed-step 0.0015 --frames " + std::to_string(kFrames) + " --play " + out("path.txt").string();
-    const Command streamed = fly("--allow-network --heightmap " + server.url("hills.tif") + flight + " --stats " + out("streamed.json").string() +
+    // 2 s of path in 600 frames: a few ms each here, so the tiles (and their tables) arrive mid-flight.
+    constexpr int kFrames = 600;
+    const std::string flight = " --fixed-step 0.0035 --frames " + std::to_string(kFrames) + " --play " + out("path.txt").string();
+    const Command streamed = fly("--allow-network --until-streamed --heightmap " + server.url("hills.tif") + flight + " --stats " + out("streamed.json").string() +
                                  " --screenshot " + out("streamed.png").string());
     ASSERT_EQ(streamed.status, 0) << streamed.output;
     EXPECT_NE(streamed.output.find("streamed by view in 9 tiles"), std::string::npos) << streamed.output;
     const Command whole = fly("--heightmap " + local + flight + " --stats " + out("local.json").string() + " --screenshot " + out("local.png").string());
     ASSERT_EQ(whole.status, 0) << whole.output;
     const auto s = nlohmann::json::parse(readAll(out("streamed.json"))), l = nlohmann::json::parse(readAll(out("local.json")));
-    ASSERT_EQ(s["frames"].size(), std::size_t(kFrames));
+    ASSERT_GE(s["frames"].size(), std::size_t(kFrames));
+    ASSERT_EQ(l["frames"].size(), std::size_t(kFrames));
     EXPECT_LT(s["frames"][0]["stream"]["arrived"].get<int>(), 9) << "the first frame did not wait for the map";
-    int complete = -1, last = 0;
+    int settled = -1, last = 0;
     for (std::size_t i = 0; i < s["frames"].size(); ++i) {
         const auto& f = s["frames"][i];
         EXPECT_EQ(f["triangles"], f["predicted"]) << "frame " << i;
         const int arrived = f["stream"]["arrived"].get<int>();
         EXPECT_GE(arrived, last) << "frame " << i;
         last = arrived;
-        if (arrived == 9 && complete < 0) complete = int(i);
-        if (complete >= 0) {
-            EXPECT_EQ(f["triangles"], l["frames"][i]["triangles"]) << "frame " << i << ", every tile in since " << complete;
+        if (f["stream"]["settled"].get<bool>() && settled < 0) settled = int(i);
+        // Past the local flight's frames both hold the path's end.
+        const auto& local = l["frames"][std::min(i, std::size_t(kFrames) - 1)];
+        if (settled >= 0) {
+            EXPECT_EQ(f["triangles"], local["triangles"]) << "frame " << i << ", settled since " << settled;
         }
     }
-    ASSERT_GE(complete, 1) << "the tiles arrived while frames were drawn";
-    ASSERT_LT(complete, kFrames - 10) << "every tile arrived within the flight";
+    ASSERT_GE(settled, 1) << "the tiles arrived while frames were drawn";
+    EXPECT_EQ(last, 9);
     EXPECT_EQ(s["stream"]["failed"], 0);
+    EXPECT_TRUE(s["stream"]["settled"].get<bool>());
     const std::vector<std::uint8_t> a = rightOfHud(out("streamed.png")), b = rightOfHud(out("local.png"));
     ASSERT_FALSE(a.empty());
     EXPECT_TRUE(a == b) << "the last frames differ right of the HUD";
@@ -465,7 +473,7 @@ TEST_F(NetworkTest, FlyStreamsAMapByViewUntilItsFramesAreTheLocalFiles) {
 TEST_F(NetworkTest, AServerGoingAwayMidFlightLeavesTheOverviewAndTheFlightGoesOn) {
     Server server(mRoot, {"--quit-after", "8"});
     ASSERT_TRUE(server.up());
-    const Command run = fly("--allow-network --network-timeout 5 --heightmap " + server.url("hills.tif") + " --frames 1000 --fixed-step 0.002 --stats " +
+    const Command run = fly("--allow-network --until-streamed --network-timeout 5 --heightmap " + server.url("hills.tif") + " --frames 100 --fixed-step 0.02 --stats " +
                             out("gone.json").string());
     ASSERT_EQ(run.status, 0) << run.output;
     EXPECT_NE(run.output.find("warning: tile"), std::string::npos) << run.output;
