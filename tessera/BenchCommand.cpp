@@ -176,8 +176,7 @@ std::function<int()> addBenchCommand(CLI::App& app) {
                     "instead of the options (policies, knobs and flights stay the options')");
     cmd->add_option("--heightmap", o.heightmaps, "heightmap image; repeat for several (same scale options)");
     addHeightScaleOptions(*cmd, o.terrain);
-    cmd->add_option("--patch-texels", o.patchTexels,
-                    "patch side in texels; default: 12, so the maximum level gives 5.3 segments per texel near the camera");
+    cmd->add_option("--patch-texels", o.patchTexels, kPatchTexelsHelp)->check(CLI::Range(0, 4096));
     cmd->add_option("--patch-levels", o.patchLevels, "patch sizes from --patch-texels up, doubling (1: one size); "
                                                       "default 0: as many as fit the map")
         ->check(CLI::Range(0, terrain::kMaxPatchLevels));

@@ -64,8 +64,7 @@ void addTerrainOptions(CLI::App& app, TerrainOptions& o) {
                    "service description; placed by both georeferencings (reprojected where the CRSs differ), else stretched "
                    "over the map");
     addHeightScaleOptions(app, o);
-    app.add_option("--patch-texels", o.patchTexels, "patch side in texels (up to 64 segments each)")
-        ->capture_default_str();
+    app.add_option("--patch-texels", o.patchTexels, kPatchTexelsHelp)->check(CLI::Range(0, 4096))->capture_default_str();
     app.add_option("--patch-levels", o.patchLevels,
                    "patch sizes from --patch-texels up, doubling, chosen per frame by the LOD policy (0: as many as fit)")
         ->check(CLI::Range(0, terrain::kMaxPatchLevels))
@@ -194,6 +193,18 @@ core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& sc, int 
     auto map = loadHeightmap(sc.heightmap, options);
     if (!map && !sc.source.empty()) return core::Error{map.error().code, "scene '" + sc.source + "': " + map.error().message};
     return map;
+}
+
+core::Result<terrain::Terrain> createSceneTerrain(const scene::Scene& sc, const terrain::Heightmap& map, const gl::ContextInfo& info) {
+    int texels = sc.patchTexels;
+    if (texels == 0) {
+        texels = render::fittedPatchTexels(map.width(), map.height(), sc.patchLevels, info.maxTessLevel, info.maxTextureBufferTexels);
+        if (texels != terrain::kDefaultPatchTexels)
+            std::fprintf(stderr, "tessera: patches of %d texels: in smaller ones this %dx%d map's error tables would pass %lld MiB "
+                                 "or GL_MAX_TEXTURE_BUFFER_SIZE (--patch-texels sets the side)\n",
+                         texels, map.width(), map.height(), static_cast<long long>(render::kErrorTableBudget >> 20));
+    }
+    return terrain::Terrain::create(map, texels, sc.patchLevels, info.maxTessLevel, sc.errorReference);
 }
 
 core::Result<std::optional<raster::Imagery>> loadSceneImagery(const scene::Scene& sc, const terrain::Heightmap& map,

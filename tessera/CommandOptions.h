@@ -31,6 +31,11 @@ struct TerrainOptions {
     std::string errorReference = "data";
 };
 
+/// --patch-texels' text, for every command that takes it.
+inline constexpr const char* kPatchTexelsHelp =
+    "patch side in texels (up to 64 segments each); 0: 12, or larger where the map's error tables would "
+    "pass 2 GiB or the driver's GL_MAX_TEXTURE_BUFFER_SIZE";
+
 /// --allow-network, --allow-outside-files and --network-timeout: what reading maps may touch
 /// (raster/SourceAccess.h), for every command; a scene file has no say in them.
 void addAccessOptions(CLI::App& app, raster::AccessPolicy& policy);
@@ -57,6 +62,11 @@ core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path
 core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxSide, std::int64_t memoryBudget = 0);
 /// The scene's imagery on `map`, at most the context's texture side and 8192 (none where the
 /// scene names none), its warnings and placement printed.
+/// The scene's terrain over `map`: its tree of `patch_texels`, or where that is 0 of the side
+/// fitted to the map and this driver (render::fittedPatchTexels), said on stderr where it is not
+/// the default.
+core::Result<terrain::Terrain> createSceneTerrain(const scene::Scene& scene, const terrain::Heightmap& map,
+                                                  const gl::ContextInfo& info);
 core::Result<std::optional<raster::Imagery>> loadSceneImagery(const scene::Scene& scene, const terrain::Heightmap& map,
                                                               const gl::ContextInfo& info);
 

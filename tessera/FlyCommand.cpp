@@ -137,7 +137,7 @@ int run(const FlyOptions& o) {
         whole = std::move(map).value();
     }
     const terrain::Heightmap& m = whole ? *whole : stream.value()->map();
-    auto terrainData = terrain::Terrain::create(m, sc.patchTexels, sc.patchLevels, info.maxTessLevel, sc.errorReference);
+    auto terrainData = createSceneTerrain(sc, m, info);
     if (!terrainData) return report(terrainData.error());
     render::ProgramCache programs;
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);
@@ -274,7 +274,7 @@ int run(const FlyOptions& o) {
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         }
         // What has arrived of a streamed map goes in between frames; the frame never waits for it.
-        const int applied = feed.frame(camera.eye(), dt, terrainData.value(), renderer.value());
+        nlohmann::json applied = feed.frame(camera.eye(), dt, terrainData.value(), renderer.value());
         auto stats = renderer.value().draw(cam.value(), frameSettings);
         if (!stats) return report(stats.error());
         if (auto unmet = budgetUnmet(stats.value(), frameSettings); unmet && !warnedUnmet) {
@@ -345,7 +345,7 @@ int run(const FlyOptions& o) {
             if (timer) entry["frame_budget_ms"] = timer->targetMs();
             if (streamed.tiles > 0)
                 entry["stream"] = {{"tiles", streamed.tiles}, {"arrived", streamed.arrived}, {"failed", streamed.failed},
-                                   {"applied", applied}, {"settled", streamed.settled}};
+                                   {"applied", std::move(applied)}, {"settled", streamed.settled}};
             statFrames.push_back(std::move(entry));
         }
         if (last) break;

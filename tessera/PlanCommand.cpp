@@ -53,7 +53,7 @@ int run(const std::string& scenePath, const std::string& out) {
     auto map = loadSceneHeightmap(sc.value(), render::loadableSide(info));
     if (!map) return report(map.error());
     const scene::Scene& s = sc.value();
-    const auto terrainData = terrain::Terrain::create(map.value(), s.patchTexels, s.patchLevels, info.maxTessLevel, s.errorReference);
+    const auto terrainData = createSceneTerrain(s, map.value(), info);
     if (!terrainData) return report(terrainData.error());
     const glm::dvec3 worldOffset = scene::worldOffsetOf(s, map.value());
     const render::TerrainSettings settings = scene::frameSettings(s, map.value(), worldOffset, s.height, s.time);

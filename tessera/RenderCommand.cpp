@@ -163,7 +163,7 @@ int renderScene(const scene::Scene& sc, const RenderOptions& o) {
     auto camera = math::Camera::create(desc);
     if (!camera) return fail(camera.error());
 
-    auto terrainData = terrain::Terrain::create(map.value(), sc.patchTexels, sc.patchLevels, info.maxTessLevel, sc.errorReference);
+    auto terrainData = createSceneTerrain(sc, map.value(), info);
     if (!terrainData) return fail(terrainData.error());
     render::ProgramCache programs;
     auto renderer = render::TerrainRenderer::create(terrainData.value(), info, programs, budget);

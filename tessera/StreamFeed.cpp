@@ -36,8 +36,9 @@ nlohmann::json streamJson(const terrain::StreamCounts& c) {
             {"fetch_ms", c.fetchMs}, {"tables_ms", c.tablesMs}, {"settled", c.settled}};
 }
 
-int StreamFeed::frame(const glm::dvec3& eye, double dt, terrain::Terrain& terrain, render::TerrainRenderer& renderer) {
-    if (!mStream) return 0;
+nlohmann::json StreamFeed::frame(const glm::dvec3& eye, double dt, terrain::Terrain& terrain, render::TerrainRenderer& renderer) {
+    nlohmann::json applied = nlohmann::json::array();
+    if (!mStream) return applied;
     const glm::dvec2 spacing(terrain.heightmap().spacing());
     const glm::dvec2 at(eye.x / spacing.x, eye.z / spacing.y);
     glm::dvec2 ahead(0.0);
@@ -45,11 +46,17 @@ int StreamFeed::frame(const glm::dvec3& eye, double dt, terrain::Terrain& terrai
     mLastEye = eye;
     mStream->focus(at, ahead);
     const std::vector<terrain::StreamArrival> arrived = mStream->take(terrain, kTilesPerFrame);
-    for (const terrain::StreamArrival& a : arrived)
-        for (const terrain::StreamTile& t : a.tiles)
+    for (const terrain::StreamArrival& a : arrived) {
+        nlohmann::json tiles = nlohmann::json::array(), fetchMs = nlohmann::json::array();
+        for (const terrain::StreamTile& t : a.tiles) {
             if (!t.warning.empty() && mWarned++ < 8) std::fprintf(stderr, "tessera: warning: tile %d: %s\n", t.tile, t.warning.c_str());
+            tiles.push_back(t.tile);
+            fetchMs.push_back(t.fetchMs);
+        }
+        applied.push_back({{"tiles", tiles}, {"fetch_ms", fetchMs}, {"tables_ms", a.tablesMs}});
+    }
     renderer.applyArrivals(arrived);
-    return int(arrived.size());
+    return applied;
 }
 
 }  // namespace tessera::cli

@@ -29,9 +29,11 @@ nlohmann::json streamJson(const terrain::StreamCounts& counts);
 class StreamFeed {
 public:
     explicit StreamFeed(terrain::HeightStream* stream) : mStream(stream) {}
-    /// Before the frame drawn from `eye` (model metres), dt seconds after the last: returns the
-    /// tiles it applied (at most kTilesPerFrame, so one frame's uploads stay small).
-    int frame(const glm::dvec3& eye, double dt, terrain::Terrain& terrain, render::TerrainRenderer& renderer);
+    /// Before the frame drawn from `eye` (model metres), dt seconds after the last: applies at
+    /// most kTilesPerFrame arrivals (so one frame's uploads stay small) and returns them, each its
+    /// tiles with their fetch times and the milliseconds its tables took (shared by the tiles of
+    /// one arrival: measured once over them).
+    nlohmann::json frame(const glm::dvec3& eye, double dt, terrain::Terrain& terrain, render::TerrainRenderer& renderer);
     terrain::StreamCounts counts() const { return mStream ? mStream->counts() : terrain::StreamCounts{}; }
 
     static constexpr int kTilesPerFrame = 4;

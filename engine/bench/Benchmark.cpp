@@ -114,9 +114,10 @@ core::Result<std::unique_ptr<MeasuringRig>> makeMeasuringRig(const terrain::Heig
     return rig;
 }
 
-int patchTexelsFor(const BenchConfig& c, const gl::ContextInfo& info) {
-    return c.patchTexels > 0 ? c.patchTexels
-                             : std::min(terrain::kDefaultPatchTexels, terrain::levelRange(c.spacing, info.maxTessLevel).last);
+int patchTexelsFor(const BenchConfig& c, const terrain::Heightmap& map, const gl::ContextInfo& info) {
+    if (c.patchTexels > 0) return c.patchTexels;
+    const int fitted = render::fittedPatchTexels(map.width(), map.height(), c.patchLevels, info.maxTessLevel, info.maxTextureBufferTexels);
+    return std::min(fitted, terrain::levelRange(c.spacing, info.maxTessLevel).last);
 }
 
 std::vector<PolicySweep> BenchConfig::defaultSweeps() {
@@ -165,7 +166,7 @@ core::Result<render::Rgba8Image> wireframeFrame(render::TerrainRenderer& r, cons
 
 core::Result<HeightmapRun> runBenchmark(const terrain::Heightmap& map, const std::string& name, const FlightPath& flight,
                                         const BenchConfig& c, const gl::ContextInfo& info, const Progress& progress) {
-    const int patchTexels = patchTexelsFor(c, info);
+    const int patchTexels = patchTexelsFor(c, map, info);
     if (patchTexels > info.maxTessLevel)
         return core::makeError(core::ErrorCode::InvalidValue,
                                "patch size " + std::to_string(patchTexels) + " texels exceeds GL_MAX_TESS_GEN_LEVEL " +

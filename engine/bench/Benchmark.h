@@ -46,8 +46,9 @@ struct BenchConfig {
     /// maxima are measured and reported on every frame.
     terrain::ErrorReference errorReference = terrain::ErrorReference::Data;
     render::Shading shading = render::Shading::Phong;
-    /// 0: terrain::kDefaultPatchTexels (or the spacing's largest level, if smaller), so that levels up to
-    /// the maximum give several segments per texel near the camera.
+    /// 0: fitted to the map (render::fittedPatchTexels: terrain::kDefaultPatchTexels where its tables
+    /// fit), at most the spacing's largest level, so that levels up to the maximum give several
+    /// segments per texel near the camera.
     int patchTexels = 0;
     /// Patch sizes from patchTexels up (PatchTree); 0: as many as fit the map.
     int patchLevels = 0;
@@ -177,8 +178,8 @@ core::Result<math::Camera> flightCamera(const FlightPath& flight, double t, cons
 /// Settings for one configuration: the benchmark's shading, spacing and viewport, the map's light.
 render::TerrainSettings settingsFor(const BenchConfig& config, const terrain::Heightmap& map, terrain::LodPolicy policy,
                                     float knob, std::uint32_t effects);
-/// Patch size in texels: the configured one, or the spacing's largest level.
-int patchTexelsFor(const BenchConfig& config, const gl::ContextInfo& info);
+/// Patch size in texels over `map`: the configured one, else fitted to it (BenchConfig::patchTexels).
+int patchTexelsFor(const BenchConfig& config, const terrain::Heightmap& map, const gl::ContextInfo& info);
 
 /// A terrain, its renderer and, bound, a single-sampled target with world positions at the
 /// benchmark's size. The renderer refers to the terrain and the programs: the rig stays in place.

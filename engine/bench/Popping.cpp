@@ -13,7 +13,7 @@ namespace tessera::bench {
 core::Result<PoppingResult> measurePopping(const terrain::Heightmap& map, const FlightPath& flight,
                                            const BenchConfig& c, const gl::ContextInfo& info, terrain::LodPolicy policy,
                                            float knob, int steps) {
-    auto rig = makeMeasuringRig(map, c, info, patchTexelsFor(c, info));
+    auto rig = makeMeasuringRig(map, c, info, patchTexelsFor(c, map, info));
     if (!rig) return rig.error();
     auto& r = rig.value()->renderer;
     auto& t = rig.value()->target;

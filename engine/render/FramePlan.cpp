@@ -35,32 +35,50 @@ PlannedProgram program(std::string name, const RenderKey& key) {
 // A table of `floats` floats (TableTexture): its bytes in whole texels, its buffer and texture.
 PlannedBuffer table(FrameBuffer id, std::int64_t floats) { return {id, tableBytes(floats), 2}; }
 
-// The error tables' sizes (ErrorBounds): per edge and per patch of every level, a row of
-// maxTessLevel floats; the exact rings for the levels up to kExactRingTexels, under equal spacing
-// (ErrorBounds::ringError's blocks) and the sub-texel joins' tables after them (ErrorBounds::subTexel);
-// each in whole texels of four floats (table()).
-void planErrorTables(const FrameRequest& r, std::vector<PlannedBuffer>& out) {
-    const terrain::PatchTree& tree = *r.tree;
+}  // namespace
+
+// Per edge and per patch of every level, a row of maxTessLevel floats; the exact rings for the
+// levels up to kExactRingTexels, under equal spacing (ErrorBounds::ringError's blocks) and the
+// sub-texel joins' tables after them (ErrorBounds::subTexel); each in whole texels of four floats
+// (table()).
+std::vector<PlannedBuffer> planErrorTables(const terrain::PatchTree& tree, int maxTessLevel, terrain::Spacing spacing) {
+    std::vector<PlannedBuffer> out;
     std::int64_t edges = 0;
     for (const terrain::PatchGrid& g : tree.levels) edges += terrain::EdgeIds{g.patchesX, g.patchesZ}.count();
-    const std::int64_t patches = tree.patchCount(), row = r.maxTessLevel;
+    const std::int64_t patches = tree.patchCount(), row = maxTessLevel;
     out.push_back(table(FrameBuffer::EdgeErrors, edges * row));
     out.push_back(table(FrameBuffer::EdgeRanges, edges * 3));  // heights, then shifts
     out.push_back(table(FrameBuffer::InteriorErrors, patches * row));
     out.push_back(table(FrameBuffer::RingWindowErrors, patches * row));
     out.push_back(table(FrameBuffer::Quarters, patches * 4 * row + patches * 8));
-    if (r.key.spacing != terrain::Spacing::Equal) {
+    if (spacing != terrain::Spacing::Equal) {
         out.push_back(table(FrameBuffer::RingErrors, 1));  // one unused float: an empty buffer cannot be bound
-        return;
+        return out;
     }
     std::int64_t ring = 0;
     for (int k = 0; k < terrain::exactRingLevels(tree); ++k)
         ring += std::int64_t(tree.levels[std::size_t(k)].patchCount()) * 4 * terrain::ringInnerLevels(tree, k, exactRingInner(tree)) *
                 terrain::RingPatterns::pairsPerInner();
-    out.push_back(table(FrameBuffer::RingErrors, ring + terrain::subTexelFloats(tree, r.maxTessLevel)));
+    out.push_back(table(FrameBuffer::RingErrors, ring + terrain::subTexelFloats(tree, maxTessLevel)));
+    return out;
 }
 
-}  // namespace
+int fittedPatchTexels(int mapWidth, int mapHeight, int levels, int maxTessLevel, std::int64_t maxTableTexels) {
+    int last = kFittedPatchTexels[0];
+    for (int texels : kFittedPatchTexels) {
+        if (texels > maxTessLevel) break;
+        last = texels;
+        const auto tree = terrain::PatchTree::build(mapWidth, mapHeight, texels, levels);
+        std::int64_t total = 0;
+        bool fits = true;
+        for (const PlannedBuffer& b : planErrorTables(tree, maxTessLevel, terrain::Spacing::Equal)) {
+            total += b.bytes;
+            fits = fits && b.bytes / 16 <= maxTableTexels;
+        }
+        if (fits && total <= kErrorTableBudget) return texels;
+    }
+    return last;
+}
 
 int exactRingInner(const terrain::PatchTree& tree) {
     return std::min(std::min(tree.levels.back().patchTexels, terrain::kExactRingTexels) - 1, kMaxExactInner);
@@ -193,7 +211,8 @@ FramePlan planFrame(const FrameRequest& r) {
         plan.buffers.push_back({FrameBuffer::DrawnPatches, kNodeHeaderBytes + base * kNodeBytes});
         plan.buffers.push_back({FrameBuffer::DrawnPatchCorners, base * 4 * 4});
         if (needs & kNeedPatchBounds) plan.buffers.push_back(table(FrameBuffer::PatchBounds, patches * 8));
-        if (r.key.policy == terrain::LodPolicy::ErrorBounded && lodOnGpu(r)) planErrorTables(r, plan.buffers);
+        if (r.key.policy == terrain::LodPolicy::ErrorBounded && lodOnGpu(r))
+            for (const PlannedBuffer& b : planErrorTables(tree, r.maxTessLevel, r.key.spacing)) plan.buffers.push_back(b);
         if (needs & kNeedLevelBuffer) plan.buffers.push_back({FrameBuffer::LevelCapture, base * 6 * 4});
         if (needs & kNeedGivenLevels) plan.buffers.push_back({FrameBuffer::GivenLevels, base * 6 * 4});
         if (needs & kNeedVertexBuffer) {

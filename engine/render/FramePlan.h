@@ -135,6 +135,21 @@ inline constexpr std::string_view kParticlesSimulateProgram = "particles-simulat
 /// The scene objects' program (variants by shading, fog and edges).
 inline constexpr std::string_view kObjectsProgram = "objects";
 
+/// The error tables of error-bounded LOD over `tree` (ErrorBounds), as the GPU holds them.
+std::vector<PlannedBuffer> planErrorTables(const terrain::PatchTree& tree, int maxTessLevel, terrain::Spacing spacing);
+
+/// The patch sides a map's patches default to, smallest first: the first is
+/// terrain::kDefaultPatchTexels, the last GL's least GL_MAX_TESS_GEN_LEVEL.
+inline constexpr int kFittedPatchTexels[] = {terrain::kDefaultPatchTexels, 16, 24, 32, 48, 64};
+/// What the error tables may take together by default: they are held twice, on the CPU and the GPU,
+/// 4 GiB in all, and a 16,800^2 map's in 48-texel patches take 1.2 GB where 12 would take 14.7 GB.
+inline constexpr std::int64_t kErrorTableBudget = std::int64_t(2) << 30;
+/// The smallest of kFittedPatchTexels (up to maxTessLevel) whose error tables, over a tree of
+/// `levels` (0: as many as fit), take at most kErrorTableBudget with each within maxTableTexels
+/// (GL_MAX_TEXTURE_BUFFER_SIZE); the largest tried where none does (tablesFit() then names the
+/// table). Whatever the policy: fly switches to error-bounded LOD mid-flight.
+int fittedPatchTexels(int mapWidth, int mapHeight, int levels, int maxTessLevel, std::int64_t maxTableTexels);
+
 /// Pure: no GL, no heights.
 FramePlan planFrame(const FrameRequest& request);
 /// The request with the map's heights held as `tiles`: the buffer's bytes, and height tiles in its

@@ -154,8 +154,8 @@ core::Status readTerrain(const Reader& r, const toml::table& t, const std::files
                         s.heightmapOptions.encoding));
     TESSERA_TRY(r.boolean(t, "terrain", "fill_voids", s.heightmapOptions.fillVoids));
     TESSERA_TRY(r.number(t, "terrain", "patch_texels", s.patchTexels));
-    if (s.patchTexels < 1 || s.patchTexels > 4096)
-        return r.error("[terrain] patch_texels " + std::to_string(s.patchTexels) + " is outside 1..4096");
+    if (s.patchTexels < 0 || s.patchTexels > 4096)
+        return r.error("[terrain] patch_texels " + std::to_string(s.patchTexels) + " is outside 0..4096 (0: fitted to the map)");
     TESSERA_TRY(r.number(t, "terrain", "patch_levels", s.patchLevels));
     if (s.patchLevels < 0 || s.patchLevels > terrain::kMaxPatchLevels)
         return r.error("[terrain] patch_levels " + std::to_string(s.patchLevels) + " is outside 0.." +

@@ -31,7 +31,9 @@ struct Scene {
     std::filesystem::path imagery;
     /// The defaults of every command (a command line is made a scene): the tree that makes
     /// error-bounded LOD cheap, error-bounded at 1 px against the data under equal spacing.
-    int patchTexels = terrain::kDefaultPatchTexels;
+    /// 0: fitted to the map (render::fittedPatchTexels): terrain::kDefaultPatchTexels, or larger
+    /// where its error tables would pass their budget or the driver's table limit.
+    int patchTexels = 0;
     int patchLevels = 0;  // PatchTree levels; 0: as many as fit
     // Where the terrain's model origin lies in the world; unset: where a projected map's
     // georeferencing puts it (x east, z south, so z = -northing), else the origin.

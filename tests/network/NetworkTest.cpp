@@ -432,9 +432,10 @@ TEST_F(NetworkTest, FlyStreamsAMapByViewUntilItsFramesAreTheLocalFiles) {
     ASSERT_EQ(recorded.status, 0) << recorded.output;
     Server server(mRoot, {"--delay-ms", "300"});
     ASSERT_TRUE(server.up());
-    // 2 s of path in 600 frames: a few ms each here, so the tiles (and their tables) arrive mid-flight.
-    constexpr int kFrames = 600;
-    const std::string flight = " --fixed-step 0.0035 --frames " + std::to_string(kFrames) + " --play " + out("path.txt").string();
+    // 2 s of path in 200 frames: a few ms each here, so the tiles (and their tables) arrive mid-flight
+    // or at the path's end, which --until-streamed holds.
+    constexpr int kFrames = 200;
+    const std::string flight = " --fixed-step 0.0105 --frames " + std::to_string(kFrames) + " --play " + out("path.txt").string();
     const Command streamed = fly("--allow-network --until-streamed --heightmap " + server.url("hills.tif") + flight + " --stats " + out("streamed.json").string() +
                                  " --screenshot " + out("streamed.png").string());
     ASSERT_EQ(streamed.status, 0) << streamed.output;
@@ -446,9 +447,17 @@ TEST_F(NetworkTest, FlyStreamsAMapByViewUntilItsFramesAreTheLocalFiles) {
     ASSERT_EQ(l["frames"].size(), std::size_t(kFrames));
     EXPECT_LT(s["frames"][0]["stream"]["arrived"].get<int>(), 9) << "the first frame did not wait for the map";
     int settled = -1, last = 0;
+    std::vector<int> tiles;  // as the frames applied them: each once, with its fetch and table times
+    double fetchMs = 0.0, tablesMs = 0.0;
     for (std::size_t i = 0; i < s["frames"].size(); ++i) {
         const auto& f = s["frames"][i];
         EXPECT_EQ(f["triangles"], f["predicted"]) << "frame " << i;
+        for (const auto& a : f["stream"]["applied"]) {
+            ASSERT_EQ(a["tiles"].size(), a["fetch_ms"].size()) << a.dump();
+            for (const auto& t : a["tiles"]) tiles.push_back(t.get<int>());
+            for (const auto& ms : a["fetch_ms"]) fetchMs += ms.get<double>();
+            tablesMs += a["tables_ms"].get<double>();
+        }
         const int arrived = f["stream"]["arrived"].get<int>();
         EXPECT_GE(arrived, last) << "frame " << i;
         last = arrived;
@@ -461,6 +470,12 @@ TEST_F(NetworkTest, FlyStreamsAMapByViewUntilItsFramesAreTheLocalFiles) {
     }
     ASSERT_GE(settled, 1) << "the tiles arrived while frames were drawn";
     EXPECT_EQ(last, 9);
+    std::sort(tiles.begin(), tiles.end());
+    EXPECT_EQ(tiles, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+    // The frames' times add up to the flight's (the same sums; 1e-6 ms for the decimal round trip).
+    EXPECT_NEAR(fetchMs, s["stream"]["fetch_ms"].get<double>(), 1e-6);
+    EXPECT_NEAR(tablesMs, s["stream"]["tables_ms"].get<double>(), 1e-6);
+    EXPECT_GT(fetchMs, 300.0) << "no tile waited for the server's 300 ms";
     EXPECT_EQ(s["stream"]["failed"], 0);
     EXPECT_TRUE(s["stream"]["settled"].get<bool>());
     const std::vector<std::uint8_t> a = rightOfHud(out("streamed.png")), b = rightOfHud(out("local.png"));

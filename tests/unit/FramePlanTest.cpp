@@ -373,3 +373,52 @@ TEST(FramePlanTest, TablesPastTheTextureBufferLimitAreRefusedByName) {
                                            std::to_string(rings / 16 - 1) +
                                            " texels of 16 bytes: draw the map in larger patches (--patch-texels)");
 }
+
+namespace {
+
+// The error tables over a map in patches of `texels`: their bytes together and their largest.
+std::pair<std::int64_t, std::int64_t> errorTableBytes(int side, int texels, int maxTessLevel) {
+    const auto t = terrain::PatchTree::build(side, side, texels, 0);
+    std::int64_t total = 0, largest = 0;
+    for (const render::PlannedBuffer& b : render::planErrorTables(t, maxTessLevel, terrain::Spacing::Equal)) {
+        total += b.bytes;
+        largest = std::max(largest, b.bytes);
+    }
+    return {total, largest};
+}
+
+}  // namespace
+
+// The default patch side is 12 texels on the shared maps and grows where a map's error tables
+// would pass 2 GiB or the driver's texture-buffer limit: each side chosen is the smallest whose
+// tables fit, checked against the planned tables themselves, smaller sides' not fitting.
+TEST(FramePlanTest, PatchesAreFittedToTheMapSoItsTablesStayWithinTheirBudgetAndTheDriversLimit) {
+    constexpr std::int64_t kLlvmpipeTexels = std::int64_t(1) << 27;  // llvmpipe's GL_MAX_TEXTURE_BUFFER_SIZE
+    EXPECT_EQ(render::fittedPatchTexels(1025, 1025, 0, 64, kLlvmpipeTexels), 12);
+    EXPECT_EQ(render::fittedPatchTexels(1201, 1201, 0, 64, kLlvmpipeTexels), 12);
+    EXPECT_EQ(render::fittedPatchTexels(317, 460, 0, 64, kLlvmpipeTexels), 12);
+    const auto fits = [&](int side, int texels, std::int64_t limit) {
+        const auto [total, largest] = errorTableBytes(side, texels, 64);
+        return total <= render::kErrorTableBudget && largest / 16 <= limit;
+    };
+    for (int side : {8193, 16800}) {
+        const int fitted = render::fittedPatchTexels(side, side, 0, 64, kLlvmpipeTexels);
+        EXPECT_GT(fitted, 12) << side;
+        EXPECT_TRUE(fits(side, fitted, kLlvmpipeTexels)) << side << "^2 in " << fitted;
+        for (int texels : render::kFittedPatchTexels) {
+            if (texels < fitted) {
+                EXPECT_FALSE(fits(side, texels, kLlvmpipeTexels)) << side << "^2 in " << texels;
+            }
+        }
+    }
+    // A driver whose table limit sets the side rather than the budget: the 16,800^2 map's largest
+    // table in 48-texel patches is one texel past it.
+    const std::int64_t limit = errorTableBytes(16800, 48, 64).second / 16 - 1;
+    EXPECT_EQ(render::fittedPatchTexels(8193, 8193, 0, 64, kLlvmpipeTexels), 24);
+    EXPECT_EQ(render::fittedPatchTexels(16800, 16800, 0, 64, kLlvmpipeTexels), 48);
+    EXPECT_EQ(render::fittedPatchTexels(16800, 16800, 0, 64, limit), 64);
+    // No side past the driver's tessellation limit (full resolution would be out of reach); where
+    // none fits, the largest tried, which tablesFit() then refuses by name.
+    EXPECT_EQ(render::fittedPatchTexels(16800, 16800, 0, 24, 1), 24);
+    EXPECT_EQ(render::fittedPatchTexels(16800, 16800, 0, 64, 1), 64);
+}

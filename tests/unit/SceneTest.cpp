@@ -56,7 +56,7 @@ TEST(Scene, RefusesValuesOfTheWrongKindNamingTheKey) {
          "unknown key 'rate' in [particles] (it takes count, kind, seed, steps, volume, wind)"},
         {"[camera]\nnear = 1\n", "near and far go together"},
         {"[camera]\neye = [1, 'x', 3]\n", "eye must be an array of 3 numbers"},
-        {"tessera_scene = 1\n[terrain]\nheightmap = 'a.png'\npatch_texels = 0\n", "patch_texels 0 is outside 1..4096"},
+        {"tessera_scene = 1\n[terrain]\nheightmap = 'a.png'\npatch_texels = -1\n", "patch_texels -1 is outside 0..4096 (0: fitted to the map)"},
         {"[render]\ntriangle_budget = -5\n", "[render] triangle_budget -5 must be at least 0 (0: none)"},
         {"[render]\nframe_budget_ms = -1\n", "[render] frame_budget_ms -1.000000 is outside 0..100000 (0: none)"},
         {"[render]\npolicy = 'uniform'\nknob = 100\n", "[render] knob 100 is outside uniform's level range 1..64"},
@@ -93,13 +93,13 @@ TEST(Scene, TheKnobDefaultsByPolicyAndTheTriangleBudgetIsRead) {
     ASSERT_TRUE(distance) << distance.error().message;
     EXPECT_EQ(distance.value().knob, 256.0f);
     EXPECT_EQ(distance.value().triangleBudget, 500000);
-    // Every command's defaults: error-bounded at 1 px under equal spacing over the 12-texel tree.
+    // Every command's defaults: error-bounded at 1 px under equal spacing over the tree fitted to the map.
     const auto plain = parseScene(base, "t.toml", "/");
     ASSERT_TRUE(plain) << plain.error().message;
     EXPECT_EQ(plain.value().key.policy, tessera::terrain::LodPolicy::ErrorBounded);
     EXPECT_EQ(plain.value().key.spacing, tessera::terrain::Spacing::Equal);
     EXPECT_EQ(plain.value().knob, 1.0f);
-    EXPECT_EQ(plain.value().patchTexels, 12);
+    EXPECT_EQ(plain.value().patchTexels, 0);
     EXPECT_EQ(plain.value().patchLevels, 0);
     EXPECT_EQ(plain.value().triangleBudget, 0);
 }
