@@ -165,6 +165,9 @@ private:
 };
 
 const std::string kFrame = " --size 160x120 --msaa 0 --texel-size 30 ";
+// For the cases about bytes and the cache, whose frames need not be error-bounded: distance LOD
+// builds no error tables, which under ASan took most of each render (about 40 s a run).
+const std::string kFrameWithoutTables = kFrame + "--policy distance ";
 
 class NetworkTest : public ::testing::Test {
 protected:
@@ -204,7 +207,7 @@ TEST_F(NetworkTest, ACogByUrlGivesTheLocalFilesFrameByteForByte) {
 TEST_F(NetworkTest, ASecondRunReadsTheCacheAndAnAlteredEntryIsFetchedAgain) {
     Server server(mRoot, {});
     ASSERT_TRUE(server.up());
-    const std::string remote = "render --allow-network --heightmap " + server.url("hills.tif") + kFrame;
+    const std::string remote = "render --allow-network --heightmap " + server.url("hills.tif") + kFrameWithoutTables;
     const auto run = [&](const std::string& name) {
         const Command c = tessera(remote + "--out " + out(name + ".png").string() + " --stats " + out(name + ".json").string());
         EXPECT_EQ(c.status, 0) << c.output;
@@ -290,11 +293,11 @@ TEST_F(NetworkTest, AServerGoingAwayMidReadNamesTheUrl) {
 // Between two runs the served map changes: the second run draws the new map, as its local file does.
 TEST_F(NetworkTest, ASourceThatChangesBetweenRunsIsReadAnew) {
     Server server(mRoot, {});
-    const std::string remote = "render --allow-network --heightmap " + server.url("hills.tif") + kFrame + "--out ";
+    const std::string remote = "render --allow-network --heightmap " + server.url("hills.tif") + kFrameWithoutTables + "--out ";
     ASSERT_EQ(tessera(remote + out("before.png").string()).status, 0);
     writeCog(mRoot / "hills.tif", 1025, 1.5f);
     ASSERT_EQ(tessera(remote + out("after.png").string()).status, 0);
-    ASSERT_EQ(tessera("render --heightmap " + (mRoot / "hills.tif").string() + kFrame + "--out " + out("local.png").string()).status, 0);
+    ASSERT_EQ(tessera("render --heightmap " + (mRoot / "hills.tif").string() + kFrameWithoutTables + "--out " + out("local.png").string()).status, 0);
     EXPECT_NE(readAll(out("before.png")), readAll(out("after.png")));
     EXPECT_EQ(readAll(out("after.png")), readAll(out("local.png")));
 }
@@ -345,7 +348,7 @@ TEST_F(NetworkTest, ImageryByUrlIsTheLocalFilesAndIsCached) {
         int bands[3] = {1, 2, 3};
         ASSERT_EQ(ds->RasterIO(GF_Write, 0, 0, n, n, rgb.data(), n, n, GDT_Byte, 3, bands, 3, 3 * n, 1, nullptr), CE_None);
     }
-    const std::string map = " --heightmap " + (mRoot / "hills.tif").string() + kFrame;
+    const std::string map = " --heightmap " + (mRoot / "hills.tif").string() + kFrameWithoutTables;
     const Command local = tessera("render --imagery " + (mRoot / "photo.tif").string() + map + "--out " + out("local.png").string());
     ASSERT_EQ(local.status, 0) << local.output;
     const std::string remote = "render --allow-network --imagery " + server.url("photo.tif") + map + "--out ";
@@ -432,10 +435,11 @@ TEST_F(NetworkTest, FlyStreamsAMapByViewUntilItsFramesAreTheLocalFiles) {
     ASSERT_EQ(recorded.status, 0) << recorded.output;
     Server server(mRoot, {"--delay-ms", "300"});
     ASSERT_TRUE(server.up());
-    // 2 s of path in 200 frames: a few ms each here, so the tiles (and their tables) arrive mid-flight
-    // or at the path's end, which --until-streamed holds.
-    constexpr int kFrames = 200;
-    const std::string flight = " --fixed-step 0.0105 --frames " + std::to_string(kFrames) + " --play " + out("path.txt").string();
+    // 2 s of path in 60 frames, so the tiles (and their tables) arrive mid-flight or at the path's
+    // end, which --until-streamed holds. Few frames and 24-texel patches: under ASan a frame of fly
+    // takes about 1 s and the tables a third of their work in 12.
+    constexpr int kFrames = 60;
+    const std::string flight = " --patch-texels 24 --fixed-step 0.035 --frames " + std::to_string(kFrames) + " --play " + out("path.txt").string();
     const Command streamed = fly("--allow-network --until-streamed --heightmap " + server.url("hills.tif") + flight + " --stats " + out("streamed.json").string() +
                                  " --screenshot " + out("streamed.png").string());
     ASSERT_EQ(streamed.status, 0) << streamed.output;
@@ -488,7 +492,9 @@ TEST_F(NetworkTest, FlyStreamsAMapByViewUntilItsFramesAreTheLocalFiles) {
 TEST_F(NetworkTest, AServerGoingAwayMidFlightLeavesTheOverviewAndTheFlightGoesOn) {
     Server server(mRoot, {"--quit-after", "8"});
     ASSERT_TRUE(server.up());
-    const Command run = fly("--allow-network --until-streamed --network-timeout 5 --heightmap " + server.url("hills.tif") + " --frames 100 --fixed-step 0.02 --stats " +
+    // Distance LOD: no error tables to measure over the tiles that do arrive (the case is the fault's).
+    const Command run = fly("--allow-network --until-streamed --network-timeout 5 --policy distance --heightmap " + server.url("hills.tif") +
+                            " --frames 100 --fixed-step 0.02 --stats " +
                             out("gone.json").string());
     ASSERT_EQ(run.status, 0) << run.output;
     EXPECT_NE(run.output.find("warning: tile"), std::string::npos) << run.output;
