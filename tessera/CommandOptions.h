@@ -60,13 +60,13 @@ core::Result<terrain::Heightmap> loadHeightmap(const std::filesystem::path& path
 /// out of core past memoryBudget bytes (0: none); an error names the scene file it came from
 /// (none for a scene made from options).
 core::Result<terrain::Heightmap> loadSceneHeightmap(const scene::Scene& scene, int maxSide, std::int64_t memoryBudget = 0);
-/// The scene's imagery on `map`, at most the context's texture side and 8192 (none where the
-/// scene names none), its warnings and placement printed.
 /// The scene's terrain over `map`: its tree of `patch_texels`, or where that is 0 of the side
 /// fitted to the map and this driver (render::fittedPatchTexels), said on stderr where it is not
 /// the default.
 core::Result<terrain::Terrain> createSceneTerrain(const scene::Scene& scene, const terrain::Heightmap& map,
                                                   const gl::ContextInfo& info);
+/// The scene's imagery on `map`, at most the context's texture side and 8192 (none where the
+/// scene names none), its warnings and placement printed.
 core::Result<std::optional<raster::Imagery>> loadSceneImagery(const scene::Scene& scene, const terrain::Heightmap& map,
                                                               const gl::ContextInfo& info);
 

@@ -252,7 +252,7 @@ core::Status writeReport(const fs::path& dir, const std::vector<HeightmapRun>& r
               (run.fetched ? "; read from a server in " + num(run.fetched->waitMs, 0) + " ms: " +
                                  (run.fetched->traffic ? std::to_string(run.fetched->traffic->requests) + " requests, " +
                                                              megabytes(run.fetched->traffic->bytes)
-                                                       : std::string("requests not counted (GDAL's WMS driver)")) +
+                                                       : std::string(raster::Fetched::kNotCounted)) +
                                  (run.fetched->cache ? "; " + raster::describe(*run.fetched->cache) : "")
                            : "") +
               (run.heightTiles.tiled() ? "; heights past the texture limit in " + std::to_string(run.heightTiles.count.x) + " x " +

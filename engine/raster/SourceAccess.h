@@ -73,6 +73,8 @@ Traffic networkTraffic();
 /// the cache's reading), and what the block cache found, where it was on.
 struct Fetched {
     std::optional<Traffic> traffic;
+    /// How the log and the report word a traffic that is none.
+    static constexpr std::string_view kNotCounted = "requests not counted (GDAL's WMS driver)";
     double waitMs = 0.0;
     std::optional<CacheCounts> cache;
 };

@@ -355,7 +355,7 @@ std::string Heightmap::describe() const {
     if (mFetched)
         line += "; from a server: " +
                 (mFetched->traffic ? std::to_string(mFetched->traffic->requests) + " requests, " + bytesText(mFetched->traffic->bytes)
-                                   : std::string("requests not counted (GDAL's WMS driver)")) +
+                                   : std::string(raster::Fetched::kNotCounted)) +
                 ", " + number(std::round(mFetched->waitMs)) + " ms" +
                 (mFetched->cache ? "; " + raster::describe(*mFetched->cache) : "");
     return line;
